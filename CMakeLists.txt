@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(Nacre VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Where the Khronos sample models and HDR maps live. Tests that need them are skipped, with the
+# reason, when this folder is absent (a user's fresh clone); the project's own tests never need it.
+set(NACRE_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
+    "Folder holding gltf/ (Khronos sample models) and hdr/ (environment maps)")
+
+option(NACRE_BUILD_TESTS "Build the tests" ON)
+option(NACRE_BUILD_BENCH "Build nacre-bench (Google Benchmark)" ON)
+
+include(cmake/NacreWarnings.cmake)
+include(cmake/NacreDependencies.cmake)
+
+enable_testing()
+
+add_subdirectory(engine)
+add_subdirectory(shaders)
+add_subdirectory(apps)
+if(NACRE_BUILD_TESTS)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+# One library per folder, each with a narrow header. Dependencies only flow down the road
+# file -> scene -> geometry -> render (see docs/architecture.md).
+function(nacre_add_library name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+    add_library(nacre_${name} STATIC ${ARG_SOURCES})
+    add_library(nacre::${name} ALIAS nacre_${name})
+    target_include_directories(nacre_${name} PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+    target_link_libraries(nacre_${name} PUBLIC ${ARG_DEPS} PRIVATE nacre_warnings ${ARG_PRIVATE_DEPS})
+    target_compile_definitions(nacre_${name} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+endfunction()
+
+foreach(module math shading image scene geometry spatial gl render)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+        add_subdirectory(${module})
+    endif()
+endforeach()

@@ -1,0 +1,214 @@
+#pragma once
+// The scene model: what a glTF file describes, in plain CPU data, validated and independent of GL.
+// Everything the renderer reads about a scene is here; the loader (Gltf.h) fills it.
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nacre::scene {
+
+// ---- Images, samplers, textures (glTF 2.0 §3.8) ------------------------------------------------
+
+// Decoded pixels, always 8-bit RGBA (the PNG/JPEG sources glTF allows are 8 or 16 bits; 16-bit sources
+// are rounded to 8 bits, which is what the texture formats Nacre uploads hold anyway).
+struct Image {
+    std::string name;  // uri or name, for messages
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // width * height * 4, rows top to bottom as stored in the file
+};
+
+// GL enum values, as glTF stores them (glTF 2.0 §5.26).
+struct Sampler {
+    int magFilter = 0x2601;  // GL_LINEAR      (glTF: undefined -> implementation choice)
+    int minFilter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
+    int wrapS = 0x2901;      // GL_REPEAT
+    int wrapT = 0x2901;
+};
+
+struct Texture {
+    int image = -1;    // index into Scene::images
+    int sampler = -1;  // index into Scene::samplers, -1: default sampler
+};
+
+// KHR_texture_transform: uv' = T * R * S * uv, applied before sampling.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians, counter-clockwise in UV space (see the extension's spec)
+    glm::vec2 scale{1.0f};
+    std::optional<int> texCoord;  // overrides TextureRef::texCoord when present
+
+    glm::mat3 matrix() const;  // the 3x3 UV matrix T * R * S
+};
+
+struct TextureRef {
+    int texture = -1;  // index into Scene::textures; -1: no texture
+    int texCoord = 0;  // which TEXCOORD_n set
+    std::optional<TextureTransform> transform;
+    bool present() const { return texture >= 0; }
+    int effectiveTexCoord() const { return transform && transform->texCoord ? *transform->texCoord : texCoord; }
+};
+
+// ---- Materials (glTF 2.0 §3.9 and the KHR extensions Nacre supports) -----------------------------
+
+enum class AlphaMode { Opaque, Mask, Blend };
+
+struct Material {
+    std::string name;
+
+    // pbrMetallicRoughness
+    glm::vec4 baseColorFactor{1.0f};
+    TextureRef baseColorTexture;  // sRGB, RGBA
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    TextureRef metallicRoughnessTexture;  // linear; G = roughness, B = metallic
+
+    TextureRef normalTexture;  // linear, tangent space
+    float normalScale = 1.0f;
+    TextureRef occlusionTexture;  // linear, R channel
+    float occlusionStrength = 1.0f;
+    TextureRef emissiveTexture;  // sRGB
+    glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+
+    // KHR_materials_ior
+    float ior = 1.5f;
+    // KHR_materials_specular
+    float specularFactor = 1.0f;
+    TextureRef specularTexture;  // linear, A channel
+    glm::vec3 specularColorFactor{1.0f};
+    TextureRef specularColorTexture;  // sRGB, RGB
+    bool usesSpecularExtension = false;  // KHR_materials_specular or KHR_materials_ior present
+
+    glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
+};
+
+// ---- Geometry -------------------------------------------------------------------------------------
+
+// One glTF mesh primitive, de-indexed from accessors into plain arrays (sparse accessors applied,
+// normalized integers converted to float). Only triangle lists reach the renderer: strips and fans
+// are converted at load; points and lines are skipped with a warning.
+struct Primitive {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;                // empty when the file has none (geometry/ fills them)
+    std::vector<glm::vec4> tangents;               // xyz, w = handedness; empty when absent
+    std::vector<std::vector<glm::vec2>> texCoords; // TEXCOORD_0, TEXCOORD_1, ...
+    std::vector<glm::vec4> colors;                 // COLOR_0 as RGBA (RGB sources get A = 1); empty if absent
+    std::vector<std::uint32_t> indices;            // triangle list; empty: non-indexed (every 3 vertices)
+    int material = -1;                             // -1: the glTF default material
+
+    glm::vec3 boundsMin{0.0f};  // object-space bounds of positions (from the data, not the accessor)
+    glm::vec3 boundsMax{0.0f};
+
+    std::size_t vertexCount() const { return positions.size(); }
+    std::size_t triangleCount() const { return (indices.empty() ? positions.size() : indices.size()) / 3; }
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Primitive> primitives;
+};
+
+// ---- Cameras and lights ---------------------------------------------------------------------------
+
+struct Camera {
+    enum class Type { Perspective, Orthographic };
+    std::string name;
+    Type type = Type::Perspective;
+    // perspective
+    float yfov = 0.8f;                  // radians
+    std::optional<float> aspectRatio;   // absent: the image's aspect
+    // orthographic
+    float xmag = 1.0f;
+    float ymag = 1.0f;
+    float znear = 0.01f;
+    std::optional<float> zfar;  // absent (perspective only): infinite projection
+};
+
+// KHR_lights_punctual. Intensity is in candela (point, spot) or lux (directional).
+struct Light {
+    enum class Type { Directional, Point, Spot };
+    std::string name;
+    Type type = Type::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    std::optional<float> range;  // absent: infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.7853981633974483f;  // pi/4
+    // Course attenuation 1/(kc + kl d + kq d^2), from extras {"nacre": {"attenuation": [kc, kl, kq]}}.
+    // Absent: the physical inverse square law with the spec's range window.
+    std::optional<glm::vec3> classicAttenuation;
+};
+
+// ---- Node hierarchy -------------------------------------------------------------------------------
+
+struct Node {
+    std::string name;
+    glm::dmat4 local{1.0};  // TRS or matrix, composed in double (far from the origin stays exact)
+    std::vector<int> children;
+    int mesh = -1;
+    int camera = -1;
+    int light = -1;
+};
+
+struct SceneRoots {
+    std::string name;
+    std::vector<int> nodes;
+};
+
+// ---- Flattened instances (one per node that references something), for one chosen glTF scene -------
+
+struct MeshInstance {
+    int node = -1;
+    int mesh = -1;
+    glm::dmat4 world{1.0};
+};
+struct CameraInstance {
+    int node = -1;
+    int camera = -1;
+    glm::dmat4 world{1.0};  // the camera looks down -Z of this frame, +Y up (glTF 2.0 §3.10)
+};
+struct LightInstance {
+    int node = -1;
+    int light = -1;
+    glm::dmat4 world{1.0};  // the light points down -Z of this frame (KHR_lights_punctual)
+};
+
+struct Scene {
+    std::string sourcePath;  // the file it was loaded from, for messages
+
+    std::vector<Image> images;
+    std::vector<Sampler> samplers;
+    std::vector<Texture> textures;
+    std::vector<Material> materials;
+    std::vector<Mesh> meshes;
+    std::vector<Camera> cameras;
+    std::vector<Light> lights;
+    std::vector<Node> nodes;
+    std::vector<SceneRoots> scenes;
+    int defaultScene = 0;
+
+    std::vector<std::string> warnings;  // optional extensions ignored, BLEND drawn opaque, ...
+};
+
+// The instances of one glTF scene: every node reachable from its roots, world transforms composed in
+// double. Throws std::out_of_range with a message when sceneIndex is not a scene of the file.
+struct FlatScene {
+    int sceneIndex = 0;
+    std::vector<MeshInstance> meshes;
+    std::vector<CameraInstance> cameras;  // in traversal order: the first is `--camera 0`
+    std::vector<LightInstance> lights;
+    glm::dvec3 boundsMin{0.0};  // world bounds of all mesh instances (empty scene: min > max)
+    glm::dvec3 boundsMax{0.0};
+};
+FlatScene flatten(const Scene& scene, int sceneIndex);
+
+}  // namespace nacre::scene

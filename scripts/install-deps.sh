@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Nacre needs to build, run and test. Idempotent: packages
+# already present are left as they are, and apt is only asked when something is missing.
+set -euo pipefail
+
+packages=(
+    build-essential cmake ninja-build pkg-config python3
+    libglm-dev                               # math
+    libegl-dev libegl1-mesa-dev libgl-dev    # EGL (Mesa surfaceless, EGL device platform)
+    libosmesa6-dev                           # OSMesa fallback
+    libgl1-mesa-dri                          # llvmpipe
+    libglfw3-dev                             # windowed viewer
+    libtinygltf-dev nlohmann-json3-dev libstb-dev   # glTF
+    libopenimageio-dev openimageio-tools     # images (PNG, JPEG, EXR, HDR); idiff for inspection
+    glslang-tools                            # shader validation at build time
+    libgtest-dev libgmock-dev                # unit tests
+    libbenchmark-dev                         # nacre-bench
+    xvfb xauth                               # window tests under xvfb-run
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+    echo "install-deps: all ${#packages[@]} packages already installed"
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
