@@ -1,0 +1,6 @@
+# Thin mains over the engine: parse options, call the engine, print.
+foreach(app shot view bench envgen)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${app}/CMakeLists.txt)
+        add_subdirectory(${app})
+    endif()
+endforeach()
