@@ -1,0 +1,8 @@
+nacre_add_library(render
+    SOURCES
+        CameraView.cpp
+        LightData.cpp
+        GpuScene.cpp
+        GBuffer.cpp
+        Renderer.cpp
+    DEPS nacre::gl nacre::math nacre::scene glm::glm)

@@ -1,0 +1,80 @@
+#include "render/CameraView.h"
+
+#include "math/Projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace nacre::render {
+namespace {
+
+// A camera node's matrix may carry scale (glTF forbids it only for skinned meshes); the view frame
+// is its orthonormalized rotation.
+glm::dmat3 orthonormalRotation(const glm::dmat4& world) {
+    glm::dvec3 back = glm::dvec3(world[2]);
+    glm::dvec3 up = glm::dvec3(world[1]);
+    back = glm::length(back) > 0.0 ? glm::normalize(back) : glm::dvec3(0, 0, 1);
+    glm::dvec3 right = glm::cross(up, back);
+    if (glm::length(right) < 1e-12) right = glm::dvec3(world[0]);
+    right = glm::normalize(right);
+    up = glm::cross(back, right);
+    return glm::dmat3(right, up, back);
+}
+
+}  // namespace
+
+glm::mat4 CameraView::viewProjection() const {
+    const glm::mat3 cameraFromWorld = glm::mat3(glm::transpose(worldFromCamera));
+    return projection * glm::mat4(cameraFromWorld);
+}
+
+CameraView cameraFromScene(const scene::Scene& scene, const scene::FlatScene& flat, int index, float aspect) {
+    if (index < 0 || index >= static_cast<int>(flat.cameras.size()))
+        throw std::out_of_range("camera " + std::to_string(index) + " does not exist: scene " +
+                                std::to_string(flat.sceneIndex) + " has " + std::to_string(flat.cameras.size()) +
+                                " camera(s)");
+    const auto& instance = flat.cameras[static_cast<std::size_t>(index)];
+    const auto& camera = scene.cameras.at(static_cast<std::size_t>(instance.camera));
+    CameraView view;
+    view.eye = glm::dvec3(instance.world[3]);
+    view.worldFromCamera = orthonormalRotation(instance.world);
+    view.znear = camera.znear;
+    view.zfar = camera.zfar;
+    if (camera.type == scene::Camera::Type::Perspective) {
+        view.projection = math::perspectiveReversedZ(camera.yfov, aspect, camera.znear, camera.zfar);
+    } else {
+        view.orthographic = true;
+        const float far = camera.zfar.value_or(camera.znear + 1000.0f);
+        view.projection = math::orthographicReversedZ(camera.ymag * aspect, camera.ymag, camera.znear, far);
+    }
+    return view;
+}
+
+CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax, float aspect) {
+    const bool empty = boundsMin.x > boundsMax.x;
+    const glm::dvec3 center = empty ? glm::dvec3(0.0) : 0.5 * (boundsMin + boundsMax);
+    // A point-sized scene still gets a camera at a finite distance.
+    constexpr double MIN_FRAMING_RADIUS = 1e-6;
+    const double radius = empty ? 1.0 : std::max(0.5 * glm::length(boundsMax - boundsMin), MIN_FRAMING_RADIUS);
+    constexpr float FRAMING_YFOV = 0.7853981633974483f;  // 45 degrees, as the Sample Viewer
+    const double halfY = FRAMING_YFOV / 2.0;
+    const double halfX = std::atan(std::tan(halfY) * aspect);
+    const double distance = radius / std::sin(std::min(halfX, halfY));
+    CameraView view;
+    view.eye = center + glm::dvec3(0.0, 0.0, distance);
+    view.worldFromCamera = glm::dmat3(1.0);
+    // Near plane just in front of the bounding sphere, and never closer than a small fraction of the
+    // distance so that reversed-Z float depth keeps its precision (docs/numerics.md).
+    view.znear = static_cast<float>(std::max(distance - radius, distance * 1e-3) * 0.9);
+    view.projection = math::perspectiveReversedZ(FRAMING_YFOV, aspect, view.znear, std::nullopt);
+    return view;
+}
+
+CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect) {
+    if (!flat.cameras.empty()) return cameraFromScene(scene, flat, 0, aspect);
+    return cameraFramingBounds(flat.boundsMin, flat.boundsMax, aspect);
+}
+
+}  // namespace nacre::render

@@ -1,0 +1,38 @@
+#pragma once
+// The camera a frame is seen through: a glTF camera node, or one that frames the scene's bounds.
+// The eye is kept in double; everything the GPU sees is relative to it.
+
+#include "scene/Scene.h"
+
+#include <glm/glm.hpp>
+
+#include <optional>
+
+namespace nacre::render {
+
+struct CameraView {
+    glm::dvec3 eye{0.0};
+    glm::dmat3 worldFromCamera{1.0};  // columns: right (+X), up (+Y), back (+Z); the view looks down -Z
+    glm::mat4 projection{1.0};        // reversed-Z (depth 1 at near, 0 at far), glClipControl ZERO_TO_ONE
+    bool orthographic = false;
+    float znear = 0.01f;
+    std::optional<float> zfar;
+
+    glm::vec3 forward() const { return glm::vec3(-worldFromCamera[2]); }
+    // Camera-relative world -> clip: rotation and projection only (the translation is the eye).
+    glm::mat4 viewProjection() const;
+};
+
+// glTF camera `index` (in the flattened scene's traversal order). The image's aspect ratio is always
+// used (glTF 2.0 §3.10.2 allows letterboxing or stretching when aspectRatio differs; Nacre keeps yfov
+// for perspective and ymag for orthographic, and never distorts). Throws std::out_of_range.
+CameraView cameraFromScene(const scene::Scene& scene, const scene::FlatScene& flat, int index, float aspect);
+
+// A perspective camera looking down -Z at the bounds' center, far enough that the bounding sphere
+// fits both the vertical and horizontal field of view.
+CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax, float aspect);
+
+// The default when the scene has a camera: its first; otherwise the framing camera.
+CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect);
+
+}  // namespace nacre::render

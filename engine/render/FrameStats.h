@@ -1,0 +1,29 @@
+#pragma once
+// What one frame cost and did: the numbers behind nacre-shot --json.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace nacre::render {
+
+struct PassTiming {
+    std::string name;
+    double gpuMs = 0.0;  // GL_TIME_ELAPSED
+    double cpuMs = 0.0;  // wall time spent issuing the pass on the CPU
+};
+
+struct FrameStats {
+    double frameMs = 0.0;  // CPU wall time of the whole frame, GPU work finished (glFinish) included
+    double cullMs = 0.0;
+    std::vector<PassTiming> passes;
+    std::size_t drawCalls = 0;
+    std::size_t triangles = 0;
+    std::size_t objectsTotal = 0;
+    std::size_t objectsVisible = 0;
+    std::size_t lightsTotal = 0;
+    std::size_t lightsShaded = 0;
+    std::vector<std::string> variants;  // program variants the frame used
+};
+
+}  // namespace nacre::render

@@ -1,0 +1,188 @@
+#include "render/GpuScene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace nacre::render {
+namespace {
+
+template <typename T>
+gl::Buffer uploadArray(const std::vector<T>& values, std::size_t& bytes) {
+    bytes += values.size() * sizeof(T);
+    return gl::Buffer::fromSpan(std::span<const T>(values));
+}
+
+// Attribute locations of gbuffer.vert.
+enum AttributeLocation : GLuint { POSITION = 0, NORMAL = 1, TANGENT = 2, UV0 = 3, UV1 = 4, COLOR0 = 5 };
+
+void attach(GpuPrimitive& gpu, AttributeLocation location, gl::Buffer buffer, GLint components, GLsizei stride) {
+    const GLuint binding = location;
+    glVertexArrayVertexBuffer(gpu.vertexArray.name(), binding, buffer.name(), 0, stride);
+    glVertexArrayAttribFormat(gpu.vertexArray.name(), location, components, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(gpu.vertexArray.name(), location, binding);
+    glEnableVertexArrayAttrib(gpu.vertexArray.name(), location);
+    gpu.buffers.push_back(std::move(buffer));
+}
+
+GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& bytes) {
+    GpuPrimitive gpu;
+    gpu.vertexArray = gl::VertexArray::create();
+    gpu.material = primitive.material;
+    gpu.objectBounds = math::Aabb::fromMinMax(primitive.boundsMin, primitive.boundsMax);
+    attach(gpu, POSITION, uploadArray(primitive.positions, bytes), 3, sizeof(glm::vec3));
+    attach(gpu, NORMAL, uploadArray(primitive.normals, bytes), 3, sizeof(glm::vec3));
+    if (!primitive.tangents.empty()) {
+        attach(gpu, TANGENT, uploadArray(primitive.tangents, bytes), 4, sizeof(glm::vec4));
+        gpu.vertexFeatures |= VERTEX_TANGENTS;
+    }
+    if (primitive.texCoords.size() > 0 && !primitive.texCoords[0].empty()) {
+        attach(gpu, UV0, uploadArray(primitive.texCoords[0], bytes), 2, sizeof(glm::vec2));
+        gpu.vertexFeatures |= VERTEX_UV0;
+    }
+    if (primitive.texCoords.size() > 1 && !primitive.texCoords[1].empty()) {
+        attach(gpu, UV1, uploadArray(primitive.texCoords[1], bytes), 2, sizeof(glm::vec2));
+        gpu.vertexFeatures |= VERTEX_UV1;
+    }
+    if (!primitive.colors.empty()) {
+        attach(gpu, COLOR0, uploadArray(primitive.colors, bytes), 4, sizeof(glm::vec4));
+        gpu.vertexFeatures |= VERTEX_COLOR0;
+    }
+    if (!primitive.indices.empty()) {
+        gpu.indexBuffer = uploadArray(primitive.indices, bytes);
+        glVertexArrayElementBuffer(gpu.vertexArray.name(), gpu.indexBuffer.name());
+        gpu.indexed = true;
+        gpu.elementCount = static_cast<GLsizei>(primitive.indices.size());
+    } else {
+        gpu.elementCount = static_cast<GLsizei>(primitive.positions.size() - primitive.positions.size() % 3);
+    }
+    return gpu;
+}
+
+bool isMipmapped(int minFilter) {
+    return minFilter == GL_NEAREST_MIPMAP_NEAREST || minFilter == GL_LINEAR_MIPMAP_NEAREST ||
+           minFilter == GL_NEAREST_MIPMAP_LINEAR || minFilter == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+gl::Sampler makeSampler(const scene::Sampler& description) {
+    gl::Sampler sampler = gl::Sampler::create();
+    glSamplerParameteri(sampler.name(), GL_TEXTURE_MAG_FILTER, description.magFilter);
+    glSamplerParameteri(sampler.name(), GL_TEXTURE_MIN_FILTER, description.minFilter);
+    glSamplerParameteri(sampler.name(), GL_TEXTURE_WRAP_S, description.wrapS);
+    glSamplerParameteri(sampler.name(), GL_TEXTURE_WRAP_T, description.wrapT);
+    // Anisotropic filtering where the sampler filters across mip levels (16x: the common maximum,
+    // clamped to what the driver offers).
+    constexpr float MAX_ANISOTROPY = 16.0f;
+    if (isMipmapped(description.minFilter) && description.minFilter == GL_LINEAR_MIPMAP_LINEAR &&
+        (GLAD_GL_EXT_texture_filter_anisotropic || GLAD_GL_ARB_texture_filter_anisotropic)) {
+        float driverMax = 1.0f;
+        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &driverMax);
+        glSamplerParameterf(sampler.name(), GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(MAX_ANISOTROPY, driverMax));
+    }
+    return sampler;
+}
+
+}  // namespace
+
+GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat) : scene_(&scene) {
+    for (const auto& mesh : scene.meshes) {
+        auto& uploaded = primitives_.emplace_back();
+        for (const auto& primitive : mesh.primitives) uploaded.push_back(uploadPrimitive(primitive, bufferBytes_));
+    }
+    for (const auto& sampler : scene.samplers) samplers_.push_back(makeSampler(sampler));
+    samplers_.push_back(makeSampler(scene::Sampler{}));
+
+    std::vector<bool> materialUsed(scene.materials.size() + 1, false);
+    for (std::size_t i = 0; i < flat.meshes.size(); ++i) {
+        const auto& instance = flat.meshes[i];
+        const auto& mesh = scene.meshes.at(static_cast<std::size_t>(instance.mesh));
+        const bool mirrored = glm::determinant(glm::dmat3(instance.world)) < 0.0;
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const auto& primitive = mesh.primitives[p];
+            if (primitive.positions.empty()) continue;
+            Drawable drawable;
+            drawable.meshInstance = static_cast<int>(i);
+            drawable.mesh = instance.mesh;
+            drawable.primitive = static_cast<int>(p);
+            drawable.world = instance.world;
+            drawable.mirrored = mirrored;
+            // World bounds in double: the eight corners of the object box, transformed.
+            glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::dvec3 c((corner & 1) ? primitive.boundsMax.x : primitive.boundsMin.x,
+                                   (corner & 2) ? primitive.boundsMax.y : primitive.boundsMin.y,
+                                   (corner & 4) ? primitive.boundsMax.z : primitive.boundsMin.z);
+                const glm::dvec3 w = glm::dvec3(instance.world * glm::dvec4(c, 1.0));
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+            drawable.worldBoundsMin = lo;
+            drawable.worldBoundsMax = hi;
+            drawable.worldBounds = math::Aabb::fromMinMax(glm::vec3(lo), glm::vec3(hi));
+            drawables_.push_back(drawable);
+            const int material = primitive.material;
+            materialUsed[material < 0 ? scene.materials.size() : static_cast<std::size_t>(material)] = true;
+        }
+    }
+
+    // Textures are uploaded only for materials some drawable uses, once per (image, color space).
+    materialTextures_.resize(scene.materials.size() + 1);
+    for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+        if (!materialUsed[m]) continue;
+        const auto& material = scene.materials[m];
+        auto& textures = materialTextures_[m];
+        textures.baseColor = textureFor(material.baseColorTexture, true);
+        textures.metallicRoughness = textureFor(material.metallicRoughnessTexture, false);
+        textures.normal = textureFor(material.normalTexture, false);
+        textures.occlusion = textureFor(material.occlusionTexture, false);
+        textures.emissive = textureFor(material.emissiveTexture, true);
+        if (material.usesSpecularExtension) {
+            textures.specular = textureFor(material.specularTexture, false);
+            textures.specularColor = textureFor(material.specularColorTexture, true);
+            features_.specularTarget = true;
+        }
+        if (glm::any(glm::greaterThan(material.emission(), glm::vec3(0.0f)))) features_.emission = true;
+    }
+}
+
+GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
+    if (!ref.present()) return 0;
+    const auto& texture = scene_->textures.at(static_cast<std::size_t>(ref.texture));
+    if (texture.image < 0) return 0;
+    const auto key = std::make_pair(texture.image, srgb);
+    if (auto found = textures_.find(key); found != textures_.end()) return found->second.name();
+    const auto& image = scene_->images.at(static_cast<std::size_t>(texture.image));
+    const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
+    // Color textures (base color, emissive, specular color) are sRGB-encoded (glTF 2.0 §3.9.2);
+    // sampling an SRGB8_ALPHA8 texture decodes before filtering, as the spec expects.
+    gl::Texture uploaded = gl::Texture::create2D(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, levels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Rows go up in file order: texture coordinate (0,0) is the image's first (top-left) pixel, as
+    // glTF's UV convention wants, with no flip.
+    glTextureSubImage2D(uploaded.name(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                        image.rgba.data());
+    glGenerateTextureMipmap(uploaded.name());
+    textureBytes_ += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
+    const GLuint name = uploaded.name();
+    textures_.emplace(key, std::move(uploaded));
+    return name;
+}
+
+const GpuPrimitive& GpuScene::primitive(int mesh, int primitive) const {
+    return primitives_.at(static_cast<std::size_t>(mesh)).at(static_cast<std::size_t>(primitive));
+}
+
+const scene::Material& GpuScene::material(int index) const {
+    return index < 0 ? defaultMaterial_ : scene_->materials.at(static_cast<std::size_t>(index));
+}
+
+const MaterialTextures& GpuScene::textures(int material) const {
+    return materialTextures_.at(material < 0 ? scene_->materials.size() : static_cast<std::size_t>(material));
+}
+
+GLuint GpuScene::sampler(int texture) const {
+    const int index = texture >= 0 ? scene_->textures.at(static_cast<std::size_t>(texture)).sampler : -1;
+    return samplers_.at(index < 0 ? samplers_.size() - 1 : static_cast<std::size_t>(index)).name();
+}
+
+}  // namespace nacre::render

@@ -1,0 +1,88 @@
+#pragma once
+// The scene on the GPU: vertex and index buffers per primitive, textures (uploaded once per image
+// and color space, with mipmaps), samplers, and the list of drawables (one per primitive instance).
+// Built once at load; a frame only reads it.
+
+#include "gl/Objects.h"
+#include "math/Aabb.h"
+#include "scene/Scene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace nacre::render {
+
+// Vertex attributes a primitive has (beyond position and normal, which every one has after
+// geometry::prepareForRendering). They select the G-buffer program variant.
+enum VertexFeature : std::uint32_t {
+    VERTEX_TANGENTS = 1u << 0,
+    VERTEX_UV0 = 1u << 1,
+    VERTEX_UV1 = 1u << 2,
+    VERTEX_COLOR0 = 1u << 3,
+};
+
+struct GpuPrimitive {
+    gl::VertexArray vertexArray;
+    std::vector<gl::Buffer> buffers;
+    gl::Buffer indexBuffer;
+    GLsizei elementCount = 0;  // indices, or vertices when not indexed
+    bool indexed = false;
+    std::uint32_t vertexFeatures = 0;
+    int material = -1;
+    math::Aabb objectBounds;
+};
+
+struct Drawable {
+    int meshInstance = -1;  // index into FlatScene::meshes
+    int mesh = -1;
+    int primitive = -1;
+    glm::dmat4 world{1.0};
+    math::Aabb worldBounds;  // conservative, float (culling compares against the camera-relative box)
+    glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0};
+    bool mirrored = false;  // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
+};
+
+// What the scene's materials use, which decides the G-buffer targets and lighting variant.
+struct SceneFeatures {
+    bool specularTarget = false;  // any material with KHR_materials_ior/specular away from defaults
+    bool emission = false;        // any material that emits
+};
+
+struct MaterialTextures {
+    GLuint baseColor = 0, metallicRoughness = 0, normal = 0, occlusion = 0, emissive = 0, specular = 0,
+           specularColor = 0;
+};
+
+class GpuScene {
+public:
+    GpuScene(const scene::Scene& scene, const scene::FlatScene& flat);
+
+    const scene::Scene& scene() const { return *scene_; }
+    const std::vector<Drawable>& drawables() const { return drawables_; }
+    const GpuPrimitive& primitive(int mesh, int primitive) const;
+    const scene::Material& material(int index) const;  // -1: the glTF default material
+    const MaterialTextures& textures(int material) const;
+    GLuint sampler(int texture) const;  // the GL sampler of a glTF texture
+    const SceneFeatures& features() const { return features_; }
+    std::size_t textureBytes() const { return textureBytes_; }
+    std::size_t bufferBytes() const { return bufferBytes_; }
+
+private:
+    GLuint textureFor(const scene::TextureRef& ref, bool srgb);
+
+    const scene::Scene* scene_;
+    std::vector<std::vector<GpuPrimitive>> primitives_;  // [mesh][primitive]
+    std::vector<Drawable> drawables_;
+    std::map<std::pair<int, bool>, gl::Texture> textures_;  // (image, sRGB) -> texture
+    std::vector<gl::Sampler> samplers_;                     // per glTF sampler, then the default one
+    std::vector<MaterialTextures> materialTextures_;        // per material, then the default material
+    scene::Material defaultMaterial_;
+    SceneFeatures features_;
+    std::size_t textureBytes_ = 0, bufferBytes_ = 0;
+};
+
+}  // namespace nacre::render

@@ -1,0 +1,38 @@
+#pragma once
+// Punctual lights as the lighting pass reads them (std430, mirrors GpuLight in lighting.frag),
+// built from the scene's KHR_lights_punctual instances relative to the eye.
+
+#include "render/CameraView.h"
+#include "scene/Scene.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace nacre::render {
+
+struct GpuLight {
+    glm::vec4 positionRange;   // camera-relative position, range (<= 0: infinite)
+    glm::vec4 directionType;   // direction the light points to, type (0 directional, 1 point, 2 spot)
+    glm::vec4 intensityModel;  // color * intensity, attenuation model (0 inverse square, 1 classic)
+    glm::vec4 spotCones;       // cos(outer), cos(inner)
+    glm::vec4 classic;         // kc, kl, kq
+};
+static_assert(sizeof(GpuLight) == 80, "GpuLight must match the std430 layout of lighting.frag");
+
+enum class LightType { Directional = 0, Point = 1, Spot = 2 };
+
+struct LightSet {
+    std::vector<GpuLight> lights;
+    bool hasDirectional = false, hasPoint = false, hasSpot = false, hasClassic = false;
+    bool isDefault = false;  // the scene had none and the default light was added
+};
+
+// The scene's lights, relative to the view's eye (world positions composed in double).
+LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat, const CameraView& view);
+
+// The light a scene without lights gets: one directional light of DEFAULT_LIGHT_LUX, coming from
+// above and to the right of the camera.
+GpuLight defaultDirectionalLight(const CameraView& view);
+
+}  // namespace nacre::render

@@ -1,0 +1,337 @@
+#include "render/Renderer.h"
+
+#include "math/Frustum.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace nacre::render {
+namespace {
+
+double nowMs() {
+    using clock = std::chrono::steady_clock;
+    return std::chrono::duration<double, std::milli>(clock::now().time_since_epoch()).count();
+}
+
+std::string variantName(const std::string& kind, const std::vector<gl::ShaderDefine>& defines) {
+    std::string name = kind;
+    for (const auto& define : defines) name += "+" + define.name;
+    return name;
+}
+
+void addIf(std::vector<gl::ShaderDefine>& defines, bool condition, const char* name) {
+    if (condition) defines.push_back({name});
+}
+
+glm::mat3 uvMatrix(const scene::TextureRef& ref) { return ref.transform ? ref.transform->matrix() : glm::mat3(1.0f); }
+
+// Texture units of gbuffer.frag's samplers, in the order of its uTexCoord[] / uUvTransform[] slots.
+enum TextureSlot { SLOT_BASE_COLOR, SLOT_METAL_ROUGH, SLOT_NORMAL, SLOT_OCCLUSION, SLOT_EMISSIVE, SLOT_SPECULAR,
+                   SLOT_SPECULAR_COLOR, SLOT_COUNT };
+
+}  // namespace
+
+std::optional<Aov> parseAov(const std::string& name) {
+    static const std::pair<const char*, Aov> names[] = {
+        {"position", Aov::Position}, {"normal", Aov::Normal},     {"albedo", Aov::Albedo},
+        {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic}, {"depth", Aov::Depth},
+        {"emissive", Aov::Emissive}};
+    for (const auto& [text, aov] : names)
+        if (name == text) return aov;
+    return std::nullopt;
+}
+
+std::optional<Tonemap> parseTonemap(const std::string& name) {
+    if (name == "neutral") return Tonemap::PbrNeutral;
+    if (name == "aces") return Tonemap::Aces;
+    if (name == "none") return Tonemap::None;
+    return std::nullopt;
+}
+
+Renderer::Renderer(std::filesystem::path shaderRoot)
+    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {}
+
+void Renderer::beginPass(const std::string& name) {
+    currentPass_ = name;
+    passStartMs_ = nowMs();
+    timer_.begin(name);
+}
+
+void Renderer::endPass(FrameStats& stats) {
+    timer_.end();
+    stats.passes.push_back({currentPass_, 0.0, nowMs() - passStartMs_});
+}
+
+const gl::Program& Renderer::program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
+                                     const std::vector<gl::ShaderDefine>& defines, FrameStats& stats) {
+    const std::string name = variantName(kind, defines);
+    if (std::find(stats.variants.begin(), stats.variants.end(), name) == stats.variants.end())
+        stats.variants.push_back(name);
+    auto found = programs_.find(name);
+    if (found == programs_.end())
+        found = programs_.emplace(name, gl::Program::build(shaderRoot_, stages, defines)).first;
+    return found->second;
+}
+
+FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const LightSet& lights,
+                            const FrameSettings& settings) {
+    FrameStats stats;
+    const double frameStart = nowMs();
+    if (!gbuffer_ || gbuffer_->width() != settings.width || gbuffer_->height() != settings.height ||
+        gbufferScene_ != &scene) {
+        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features());
+        gbufferScene_ = &scene;
+    }
+    // Reversed Z: clip depth in [0, 1] with near at 1 (docs/numerics.md); the depth test keeps the
+    // greater value.
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glViewport(0, 0, settings.width, settings.height);
+
+    const auto visible = cull(scene, view, stats);
+    geometryPass(scene, view, visible, stats);
+    if (settings.output == Output::AovImage) {
+        aovPass(view, settings.aov, stats);
+    } else {
+        lightingPass(scene, view, lights, stats);
+        if (settings.output == Output::Display) displayPass(settings, stats);
+    }
+    lastOutput_ = settings.output;
+
+    glFinish();
+    const auto gpuTimes = timer_.collect();
+    for (std::size_t i = 0; i < gpuTimes.size() && i < stats.passes.size(); ++i)
+        stats.passes[i].gpuMs = gpuTimes[i].second;
+    stats.frameMs = nowMs() - frameStart;
+    return stats;
+}
+
+std::vector<const Drawable*> Renderer::cull(const GpuScene& scene, const CameraView& view, FrameStats& stats) const {
+    const double start = nowMs();
+    // Frustum planes in camera-relative space, boxes shifted by the eye in double first.
+    const math::Frustum frustum = math::frustumFromViewProjection(view.viewProjection());
+    std::vector<const Drawable*> visible;
+    visible.reserve(scene.drawables().size());
+    for (const auto& drawable : scene.drawables()) {
+        const auto box = math::Aabb::fromMinMax(glm::vec3(drawable.worldBoundsMin - view.eye),
+                                                glm::vec3(drawable.worldBoundsMax - view.eye));
+        if (frustum.classify(box) != math::Containment::Outside) visible.push_back(&drawable);
+    }
+    stats.objectsTotal = scene.drawables().size();
+    stats.objectsVisible = visible.size();
+    stats.cullMs = nowMs() - start;
+    return visible;
+}
+
+void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
+                            const std::vector<const Drawable*>& visible, FrameStats& stats) {
+    beginPass("gbuffer");
+    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->geometryPass.name());
+    // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats.
+    glEnable(GL_FRAMEBUFFER_SRGB);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_GREATER);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    for (GLint target = 0; target < 5; ++target) glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, target, zero);
+    const float farDepth = 0.0f;
+    glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_DEPTH, 0, &farDepth);
+
+    const glm::mat4 viewProjection = view.viewProjection();
+    const gl::ShaderStage stages[] = {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
+    for (const Drawable* drawable : visible) {
+        const GpuPrimitive& primitive = scene.primitive(drawable->mesh, drawable->primitive);
+        const scene::Material& material = scene.material(primitive.material);
+        const MaterialTextures& textures = scene.textures(primitive.material);
+        const std::uint32_t vertex = primitive.vertexFeatures;
+        const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
+
+        std::vector<gl::ShaderDefine> defines;
+        addIf(defines, vertex & VERTEX_TANGENTS, "HAS_TANGENTS");
+        addIf(defines, vertex & VERTEX_UV0, "HAS_UV0");
+        addIf(defines, vertex & VERTEX_UV1, "HAS_UV1");
+        addIf(defines, vertex & VERTEX_COLOR0, "HAS_COLOR0");
+        addIf(defines, hasUv && textures.baseColor, "BASECOLOR_MAP");
+        addIf(defines, hasUv && textures.metallicRoughness, "METALROUGH_MAP");
+        addIf(defines, hasUv && textures.normal && (vertex & VERTEX_TANGENTS), "NORMAL_MAP");
+        addIf(defines, hasUv && textures.occlusion, "OCCLUSION_MAP");
+        addIf(defines, gbuffer_->writesEmission() && hasUv && textures.emissive, "EMISSIVE_MAP");
+        addIf(defines, material.alphaMode == scene::AlphaMode::Mask, "ALPHA_MASK");
+        addIf(defines, material.doubleSided, "DOUBLE_SIDED");
+        addIf(defines, gbuffer_->hasSpecular(), "WRITE_SPECULAR");
+        addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specular, "SPECULAR_MAP");
+        addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specularColor, "SPECULAR_COLOR_MAP");
+        addIf(defines, gbuffer_->writesEmission(), "WRITE_EMISSION");
+        const gl::Program& gbuffer = program("gbuffer", {stages[0], stages[1]}, defines, stats);
+
+        // Model matrix relative to the eye, composed in double before the cast to float.
+        glm::dmat4 relative = drawable->world;
+        relative[3] = glm::dvec4(glm::dvec3(drawable->world[3]) - view.eye, 1.0);
+        const glm::mat4 modelRelative = glm::mat4(relative);
+        const glm::mat3 normalMatrix = glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world))));
+        gbuffer.set("uModelRelative", modelRelative);
+        gbuffer.set("uNormalMatrix", normalMatrix);
+        gbuffer.set("uViewProjection", viewProjection);
+        gbuffer.set("uBaseColorFactor", material.baseColorFactor);
+        gbuffer.set("uMetallicFactor", material.metallicFactor);
+        gbuffer.set("uRoughnessFactor", material.roughnessFactor);
+        gbuffer.set("uNormalScale", material.normalScale);
+        gbuffer.set("uOcclusionStrength", material.occlusionStrength);
+        gbuffer.set("uEmission", material.emission());
+        gbuffer.set("uAlphaCutoff", material.alphaCutoff);
+        const float iorRatio = (material.ior - 1.0f) / (material.ior + 1.0f);
+        gbuffer.set("uIorF0", iorRatio * iorRatio);
+        gbuffer.set("uSpecularColorFactor", material.specularColorFactor);
+        gbuffer.set("uSpecularWeight", material.specularFactor);
+
+        const scene::TextureRef* refs[SLOT_COUNT] = {
+            &material.baseColorTexture, &material.metallicRoughnessTexture, &material.normalTexture,
+            &material.occlusionTexture, &material.emissiveTexture,          &material.specularTexture,
+            &material.specularColorTexture};
+        const GLuint names[SLOT_COUNT] = {textures.baseColor, textures.metallicRoughness, textures.normal,
+                                          textures.occlusion, textures.emissive,          textures.specular,
+                                          textures.specularColor};
+        GLint texCoords[SLOT_COUNT];
+        glm::mat3 transforms[SLOT_COUNT];
+        for (int slot = 0; slot < SLOT_COUNT; ++slot) {
+            texCoords[slot] = refs[slot]->effectiveTexCoord();
+            transforms[slot] = uvMatrix(*refs[slot]);
+            if (names[slot] != 0) {
+                glBindTextureUnit(static_cast<GLuint>(slot), names[slot]);
+                glBindSampler(static_cast<GLuint>(slot), scene.sampler(refs[slot]->texture));
+            }
+        }
+        glProgramUniform1iv(gbuffer.name(), gbuffer.uniform("uTexCoord[0]"), SLOT_COUNT, texCoords);
+        glProgramUniformMatrix3fv(gbuffer.name(), gbuffer.uniform("uUvTransform[0]"), SLOT_COUNT, GL_FALSE,
+                                  &transforms[0][0][0]);
+
+        // glTF 2.0 §3.9.6: single-sided materials cull back faces; a mirroring transform flips the
+        // winding of front faces (§3.7.4).
+        if (material.doubleSided) glDisable(GL_CULL_FACE);
+        else glEnable(GL_CULL_FACE);
+        glFrontFace(drawable->mirrored ? GL_CW : GL_CCW);
+
+        glUseProgram(gbuffer.name());
+        glBindVertexArray(primitive.vertexArray.name());
+        if (primitive.indexed) glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+        else glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        ++stats.drawCalls;
+        stats.triangles += static_cast<std::size_t>(primitive.elementCount) / 3;
+    }
+    glFrontFace(GL_CCW);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    for (GLuint unit = 0; unit < SLOT_COUNT; ++unit) glBindSampler(unit, 0);
+    endPass(stats);
+}
+
+void Renderer::lightingPass(const GpuScene& scene, const CameraView& view, const LightSet& lights,
+                            FrameStats& stats) {
+    (void)scene;
+    beginPass("lighting");
+    if (lightBuffer_.size() < lights.lights.size() * sizeof(GpuLight) || !lightBuffer_)
+        lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(lights.lights.size(), 1) * sizeof(GpuLight), nullptr,
+                                          GL_DYNAMIC_STORAGE_BIT);
+    if (!lights.lights.empty())
+        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(lights.lights.size() * sizeof(GpuLight)),
+                             lights.lights.data());
+
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
+    const gl::Program& lighting =
+        program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
+    lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
+    lighting.set("uOrthographic", view.orthographic ? 1 : 0);
+    lighting.set("uViewForward", view.forward());
+
+    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->lightingPass.name());
+    if (!gbuffer_->writesEmission()) {
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        glClearNamedFramebufferfv(gbuffer_->lightingPass.name(), GL_COLOR, 0, zero);
+    } else {
+        // Emission is already in the target: add the lights to it.
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+    }
+    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindTextureUnit(1, gbuffer_->surface.name());
+    glBindTextureUnit(2, gbuffer_->albedo.name());
+    if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
+    glUseProgram(lighting.name());
+    glBindVertexArray(emptyVertexArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_BLEND);
+    ++stats.drawCalls;
+    stats.lightsTotal = lights.lights.size();
+    stats.lightsShaded = lights.lights.size();  // every light reaches the lighting loop (no light culling yet)
+    endPass(stats);
+}
+
+void Renderer::displayPass(const FrameSettings& settings, FrameStats& stats) {
+    beginPass("tonemap");
+    gbuffer_->ensureDisplayTarget();
+    const gl::Program& tonemap =
+        program("tonemap", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "tonemap.frag"}}, {}, stats);
+    tonemap.set("uExposureEv", settings.exposureEv);
+    tonemap.set("uTonemap", static_cast<int>(settings.tonemap));
+    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
+    glBindTextureUnit(0, gbuffer_->radiance.name());
+    glUseProgram(tonemap.name());
+    glBindVertexArray(emptyVertexArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats.drawCalls;
+    endPass(stats);
+}
+
+void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {
+    beginPass("aov");
+    gbuffer_->ensureLinearTarget();
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, gbuffer_->writesEmission(), "HAS_EMISSION_TARGET");
+    const gl::Program& resolve =
+        program("aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, defines, stats);
+    resolve.set("uChannel", static_cast<int>(aov));
+    resolve.set("uEyeWorld", glm::vec3(view.eye));
+    resolve.set("uViewForward", view.forward());
+    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->linearPass.name());
+    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindTextureUnit(1, gbuffer_->surface.name());
+    glBindTextureUnit(2, gbuffer_->albedo.name());
+    glBindTextureUnit(4, gbuffer_->radiance.name());
+    glUseProgram(resolve.name());
+    glBindVertexArray(emptyVertexArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats.drawCalls;
+    endPass(stats);
+}
+
+std::vector<std::uint8_t> Renderer::readDisplay() const {
+    const int w = gbuffer_->width(), h = gbuffer_->height();
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(gbuffer_->display.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()),
+                      pixels.data());
+    // GL's first row is the bottom one; images are stored top row first.
+    const std::size_t row = static_cast<std::size_t>(w) * 4;
+    for (int y = 0; y < h / 2; ++y)
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+    return pixels;
+}
+
+std::vector<float> Renderer::readLinear() const {
+    const int w = gbuffer_->width(), h = gbuffer_->height();
+    const GLuint texture = lastOutput_ == Output::AovImage ? gbuffer_->linearOutput.name() : gbuffer_->radiance.name();
+    std::vector<float> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
+    const std::size_t row = static_cast<std::size_t>(w) * 4;
+    for (int y = 0; y < h / 2; ++y)
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+    return pixels;
+}
+
+}  // namespace nacre::render

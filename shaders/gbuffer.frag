@@ -1,0 +1,146 @@
+// G-buffer pass, fragment stage: evaluate the material's textures and factors once per pixel and
+// store what the lighting pass needs (glTF 2.0 §3.9 materials; the layout in gbuffer_layout.glsl).
+#include "include/constants.glsl"
+#include "include/gbuffer_layout.glsl"
+#include "include/normal_encoding.glsl"
+#include "include/vectors.glsl"
+
+in vec3 vPosition;
+in vec3 vNormal;
+#ifdef HAS_TANGENTS
+in vec4 vTangent;
+#endif
+#ifdef HAS_UV0
+in vec2 vTexCoord0;
+#endif
+#ifdef HAS_UV1
+in vec2 vTexCoord1;
+#endif
+#ifdef HAS_COLOR0
+in vec4 vColor0;
+#endif
+
+// Factors (glTF pbrMetallicRoughness and extensions), always present.
+uniform vec4 uBaseColorFactor;
+uniform float uMetallicFactor;
+uniform float uRoughnessFactor;
+uniform float uNormalScale;
+uniform float uOcclusionStrength;
+uniform vec3 uEmission;          // emissiveFactor * KHR_materials_emissive_strength
+uniform float uAlphaCutoff;
+uniform float uIorF0;            // ((ior-1)/(ior+1))^2, KHR_materials_ior (0.04 for ior 1.5)
+uniform vec3 uSpecularColorFactor;  // KHR_materials_specular
+uniform float uSpecularWeight;   // KHR_materials_specular specularFactor
+
+// Each texture: its sampler, which TEXCOORD set, and its KHR_texture_transform matrix.
+layout(binding = 0) uniform sampler2D uBaseColorTexture;
+layout(binding = 1) uniform sampler2D uMetallicRoughnessTexture;
+layout(binding = 2) uniform sampler2D uNormalTexture;
+layout(binding = 3) uniform sampler2D uOcclusionTexture;
+layout(binding = 4) uniform sampler2D uEmissiveTexture;
+layout(binding = 5) uniform sampler2D uSpecularTexture;
+layout(binding = 6) uniform sampler2D uSpecularColorTexture;
+uniform int uTexCoord[7];
+uniform mat3 uUvTransform[7];
+
+layout(location = GBUFFER_POSITION) out vec4 outPosition;
+layout(location = GBUFFER_SURFACE) out vec4 outSurface;
+layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
+#ifdef WRITE_SPECULAR
+layout(location = GBUFFER_SPECULAR) out vec4 outSpecular;
+#endif
+#ifdef WRITE_EMISSION
+layout(location = GBUFFER_EMISSION) out vec4 outEmission;
+#endif
+
+vec2 uvFor(int slot) {
+    vec2 uv = vec2(0.0);
+#ifdef HAS_UV0
+    uv = vTexCoord0;
+#endif
+#ifdef HAS_UV1
+    if (uTexCoord[slot] == 1) uv = vTexCoord1;
+#endif
+    return (uUvTransform[slot] * vec3(uv, 1.0)).xy;
+}
+
+// The interpolated normal can vanish (opposite vertex normals) or be NaN-free but zero-length; fall
+// back to the triangle's geometric normal, which screen-space derivatives always give.
+vec3 surfaceNormal() {
+    vec3 geometric = cross(dFdx(vPosition), dFdy(vPosition));
+    vec3 n = dot(vNormal, vNormal) > MIN_NORMAL_LENGTH_SQUARED ? normalize(vNormal) : normalize(geometric);
+#ifdef DOUBLE_SIDED
+    // glTF 2.0 §3.9.6: back faces of double-sided materials are lit with the normal reversed.
+    if (!gl_FrontFacing) n = -n;
+#endif
+    return n;
+}
+
+void main() {
+    vec4 baseColor = uBaseColorFactor;
+#ifdef BASECOLOR_MAP
+    baseColor *= texture(uBaseColorTexture, uvFor(0));
+#endif
+#ifdef HAS_COLOR0
+    baseColor *= vColor0;
+#endif
+#ifdef ALPHA_MASK
+    // glTF 2.0 §3.9.4: MASK renders the fragment fully opaque when alpha >= alphaCutoff, else drops it.
+    if (baseColor.a < uAlphaCutoff) discard;
+#endif
+
+    float roughness = uRoughnessFactor;
+    float metallic = uMetallicFactor;
+#ifdef METALROUGH_MAP
+    vec4 metallicRoughness = texture(uMetallicRoughnessTexture, uvFor(1));
+    roughness *= metallicRoughness.g;
+    metallic *= metallicRoughness.b;
+#endif
+
+    vec3 n = surfaceNormal();
+#if defined(NORMAL_MAP) && defined(HAS_TANGENTS)
+    // Tangent-space normal map (glTF 2.0 §3.9.3): n = normalize(TBN * ((2 t - 1) * (scale, scale, 1))).
+    vec3 t = vTangent.xyz - n * dot(n, vTangent.xyz);
+    t = dot(t, t) > MIN_NORMAL_LENGTH_SQUARED ? normalize(t) : anyPerpendicular(n);
+    vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+#ifdef DOUBLE_SIDED
+    if (!gl_FrontFacing) b = -b, t = -t;
+#endif
+    vec3 mapped = texture(uNormalTexture, uvFor(2)).xyz * 2.0 - 1.0;
+    mapped.xy *= uNormalScale;
+    vec3 perturbed = mat3(t, b, n) * mapped;
+    n = dot(perturbed, perturbed) > MIN_NORMAL_LENGTH_SQUARED ? normalize(perturbed) : n;
+#endif
+
+    float occlusion = 1.0;
+#ifdef OCCLUSION_MAP
+    // glTF 2.0: occlusion = 1 + strength * (texel.r - 1).
+    occlusion = 1.0 + uOcclusionStrength * (texture(uOcclusionTexture, uvFor(3)).r - 1.0);
+#endif
+
+    outPosition = vec4(vPosition, 1.0);
+    outSurface = vec4(octEncode(n) * 0.5 + 0.5, clamp(roughness, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
+    outAlbedo = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
+
+#ifdef WRITE_SPECULAR
+    // KHR_materials_specular: dielectric F0 = min(F0(ior) * specularColor, 1), F90 = specular weight.
+    vec3 specularColor = uSpecularColorFactor;
+#ifdef SPECULAR_COLOR_MAP
+    specularColor *= texture(uSpecularColorTexture, uvFor(6)).rgb;
+#endif
+    vec3 f0 = min(vec3(uIorF0) * specularColor, vec3(1.0));
+    float weight = uSpecularWeight;
+#ifdef SPECULAR_MAP
+    weight *= texture(uSpecularTexture, uvFor(5)).a;
+#endif
+    outSpecular = vec4(clamp(f0, 0.0, 1.0), clamp(weight, 0.0, 1.0));
+#endif
+
+#ifdef WRITE_EMISSION
+    vec3 emission = uEmission;
+#ifdef EMISSIVE_MAP
+    emission *= texture(uEmissiveTexture, uvFor(4)).rgb;
+#endif
+    outEmission = vec4(min(emission, vec3(MAX_RADIANCE)), 1.0);
+#endif
+}

@@ -1,0 +1,17 @@
+#ifndef NACRE_GBUFFER_LAYOUT_GLSL
+#define NACRE_GBUFFER_LAYOUT_GLSL
+// The G-buffer's attachments, their fragment output locations and texture units (the C++ side is
+// engine/render/GBuffer.h; docs/pipeline.md says why each format). A target is allocated only when
+// the scene needs it: the specular target with KHR_materials_ior/specular, emission with emissive
+// materials.
+//   0 position   RGBA32F        camera-relative world position (xyz), coverage (w = 1)
+//   1 surface    RGBA16         octahedral normal (xy in [0,1]), perceptual roughness, metallic
+//   2 albedo     SRGB8_ALPHA8   base color (sRGB-encoded storage), ambient occlusion (linear alpha)
+//   3 specular   RGBA16         dielectric F0 (rgb), specular weight (a)
+//   4 emission   RGBA32F        the light accumulation target itself: emission is its first term
+#define GBUFFER_POSITION 0
+#define GBUFFER_SURFACE 1
+#define GBUFFER_ALBEDO 2
+#define GBUFFER_SPECULAR 3
+#define GBUFFER_EMISSION 4
+#endif
