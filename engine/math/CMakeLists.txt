@@ -1,0 +1,9 @@
+nacre_add_library(math
+    SOURCES
+        Projection.cpp
+        LookAt.cpp
+        Aabb.cpp
+        Frustum.cpp
+        Barycentric.cpp
+        DoubleTransform.cpp
+    DEPS glm::glm)

@@ -1,0 +1,9 @@
+nacre_add_gtest(NAME math_tests
+    SOURCES
+        ProjectionTest.cpp
+        LookAtTest.cpp
+        AabbTest.cpp
+        FrustumTest.cpp
+        BarycentricTest.cpp
+        DoubleTransformTest.cpp
+    DEPS nacre::math)
