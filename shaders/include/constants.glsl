@@ -1,0 +1,82 @@
+// Nacre's shading constants: THE single list, read by both languages.
+//  - GLSL: the shader loader defines NACRE_CONSTANT(type, name, value) as `const type name = value;`
+//    before including this file (see engine/gl/ShaderSource.cpp).
+//  - C++: engine/shading/Constants.h defines it as `inline constexpr type name = value;` in namespace
+//    nacre::shading.
+// Only comments and NACRE_CONSTANT lines belong here; values must be literals valid in both
+// languages. docs/shading.md explains each constant and the error it introduces.
+
+// ---- Numbers ------------------------------------------------------------------------------------
+
+NACRE_CONSTANT(float, PI, 3.14159265358979)
+
+// ---- BRDF clamps (brdf.glsl, engine/shading/Brdf*.h) ----------------------------------------------
+
+// Smallest perceptual roughness shaded. alpha = r^2 and D's peak is 1 / (pi alpha^2) = 1 / (pi r^4).
+// At r = 0.045, alpha^2 = 4.1e-6: D's denominator at N.H = 1, (N.H^2 (alpha^2 - 1) + 1)^2, is then
+// computed from 1 + (alpha^2 - 1) with an fp32 rounding of ~3e-8 on a result of 4.1e-6, i.e. D's
+// peak (7.8e4) is exact to ~1.5%; below r ~ 0.016 that sum rounds to 0 and D becomes infinite. The
+// peak times V (0.25 at normal incidence) stays below the fp16 maximum 65504, so one light of unit
+// irradiance on a mirror cannot overflow a half-float HDR target. Same value as Filament's
+// non-mobile MIN_PERCEPTUAL_ROUGHNESS (shaders/src/common_material.fs; its mobile fp16 value is
+// 0.089), here for the fp32 reason above.
+NACRE_CONSTANT(float, MIN_PERCEPTUAL_ROUGHNESS, 0.045)
+// N.V is clamped to this before V_SmithGGXCorrelated: at grazing view (N.V -> 0, or < 0 with normal
+// maps) the visibility term grows as 1 / N.V; 1e-4 bounds it while changing N.V only for views within
+// 0.006 degrees of the horizon (Filament's clampNoV, shaders/src/common_material.fs, after Neubelt &
+// Pettineo 2013, "Crafting a Next-gen Material Pipeline for The Order: 1886").
+NACRE_CONSTANT(float, MIN_N_DOT_V, 1e-4)
+// v + l shorter than this (v and l opposite, only possible with one of them below the horizon) has no
+// direction; the half vector is then taken as n (the contribution is zero anyway, as N.L <= 0).
+NACRE_CONSTANT(float, MIN_HALF_VECTOR_LENGTH, 1e-6)
+
+// ---- Punctual lights (lights.glsl, engine/shading/Lights.h) ---------------------------------------
+
+// Distances to a punctual light are clamped to 1 cm: a real light has a size, and 1 / d^2 diverges at
+// the light's position. Frostbite's choice ("Moving Frostbite to Physically Based Rendering 3.0",
+// Lagarde & de Rousiers 2014, §4.1.2). It bounds the inverse square factor by 1 / 0.01^2 = 1e4, so
+// the irradiance from a light of intensity I candela is at most 1e4 I lux.
+NACRE_CONSTANT(float, MIN_LIGHT_DISTANCE, 0.01)
+// The course's attenuation 1 / (kc + kl d + kq d^2) is evaluated with the denominator clamped to
+// this: a light with kc = kl = kq = 0, or a point at d = 0 with kc = 0, stays finite. Equal to
+// MIN_LIGHT_DISTANCE^2 so that (kc, kl, kq) = (0, 0, 1) gives exactly inverseSquareAttenuation.
+NACRE_CONSTANT(float, MIN_CLASSIC_ATTENUATION_DENOMINATOR, 1e-4)
+// KHR_lights_punctual's spot falloff divides by cos(inner) - cos(outer); the specification's sample
+// code clamps that difference to 0.001 so that inner == outer gives a (very steep) ramp, not a NaN.
+NACRE_CONSTANT(float, MIN_SPOT_COS_DIFFERENCE, 0.001)
+// Below this squared length, a direction given to spotAttenuation is taken as zero (cos = 0).
+NACRE_CONSTANT(float, MIN_DIRECTION_LENGTH_SQUARED, 1e-24)
+
+// ---- Tone mapping and color (tonemap.glsl, engine/shading/Tonemap.h, ColorSpace.h) ---------------
+
+// Tone mappers clamp their input to [0, MAX_TONEMAP_INPUT] first: Inf (or a huge value whose square
+// overflows) would make Inf / Inf = NaN in the curves. 65504 is the largest half float (an RGBA16F HDR
+// target cannot hold more); both curves are saturated there to within 1e-6 of their limit.
+NACRE_CONSTANT(float, MAX_TONEMAP_INPUT, 65504.0)
+// Khronos PBR Neutral (KhronosGroup/ToneMapping, PBR_Neutral/README.md and pbrNeutral.glsl): the
+// curve is linear (identity after the offset) up to startCompression = 0.8 - 0.04, then compresses.
+NACRE_CONSTANT(float, PBR_NEUTRAL_START_COMPRESSION, 0.76)
+NACRE_CONSTANT(float, PBR_NEUTRAL_DESATURATION, 0.15)
+// The offset the curve subtracts in the linear part, the 4% Fresnel reflectance of a default glTF
+// dielectric at normal incidence, so that a base color lit by a unit white light reads back exactly;
+// below PBR_NEUTRAL_OFFSET_KNEE of the darkest channel the offset tapers to 0 as x - 6.25 x^2.
+NACRE_CONSTANT(float, PBR_NEUTRAL_OFFSET, 0.04)
+NACRE_CONSTANT(float, PBR_NEUTRAL_OFFSET_KNEE, 0.08)
+// The taper's coefficient, 1 / (4 PBR_NEUTRAL_OFFSET) = 6.25: x - 6.25 x^2 reaches the offset 0.04
+// with zero slope at the knee x = 0.08, so the offset is C1-continuous.
+NACRE_CONSTANT(float, PBR_NEUTRAL_OFFSET_TAPER, 6.25)
+// ACES (Hill fit): the glTF Sample Viewer's "ACES Hill exposure boost" variant divides the input by
+// 0.6 before the fit (three.js PR 19621): the fit is calibrated for a darker reference exposure.
+NACRE_CONSTANT(float, ACES_EXPOSURE_BOOST_DIVISOR, 0.6)
+// sRGB transfer function, IEC 61966-2-1:1999 §5.2 (OETF) and §5.3 (EOTF).
+NACRE_CONSTANT(float, SRGB_LINEAR_THRESHOLD, 0.0031308)
+NACRE_CONSTANT(float, SRGB_ENCODED_THRESHOLD, 0.04045)
+NACRE_CONSTANT(float, SRGB_LINEAR_SLOPE, 12.92)
+NACRE_CONSTANT(float, SRGB_GAMMA, 2.4)
+NACRE_CONSTANT(float, SRGB_OFFSET, 0.055)
+
+// ---- Normal encoding (normal_encoding.glsl, engine/shading/NormalEncoding.h) ----------------------
+
+// octEncode divides by |x| + |y| + |z|; a zero vector (a degenerate normal) would give 0 / 0. The
+// L1 norm is clamped to this, so the zero vector encodes like (0, 0, -1) and decodes to a unit vector.
+NACRE_CONSTANT(float, MIN_OCT_L1_NORM, 1e-20)
