@@ -1,5 +1,5 @@
 nacre_add_gtest(NAME image_tests
-    SOURCES ImageIOTest.cpp AtomicWriteTest.cpp CompareTest.cpp FiniteStatsTest.cpp TestFolder.cpp
+    SOURCES ImageIOTest.cpp AtomicWriteTest.cpp CompareTest.cpp FiniteStatsTest.cpp CropTest.cpp TestFolder.cpp
     DEPS nacre::image)
 
 # The image tools (nacre-imgcompare, nacre-imgstats) live in tests/tools, which tests/CMakeLists.txt
