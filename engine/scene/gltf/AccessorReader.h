@@ -1,0 +1,44 @@
+#pragma once
+// Reads accessors (glTF 2.0 §3.6.2) into plain arrays, checking every byte range itself (64-bit
+// arithmetic) instead of trusting tinygltf: offsets, byteStride, sparse indices and values.
+
+#include "LoadContext.h"
+
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <tiny_gltf.h>
+#include <vector>
+
+namespace nacre::scene::gltf {
+
+class AccessorReader {
+  public:
+    AccessorReader(const tinygltf::Model& model, const LoadContext& context)
+        : model_(model), context_(context) {}
+
+    // Every component as float: count * components values. Integers are converted as values, or by
+    // §3.11's normalization formulas when accessor.normalized is set. `allowedComponentCounts` lists the
+    // accessor types the caller accepts (1 = SCALAR ... 4 = VEC4); `usedBy` names the referencing place.
+    std::vector<float> readFloats(int accessorIndex, std::initializer_list<int> allowedComponentCounts,
+                                  const std::string& usedBy, int* componentCountOut = nullptr) const;
+
+    // An index accessor: SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (§3.7.2.1).
+    std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& usedBy) const;
+
+    std::size_t elementCount(int accessorIndex, const std::string& usedBy) const;
+
+  private:
+    const tinygltf::Accessor& accessor(int accessorIndex, const std::string& usedBy) const;
+
+    template <typename Out, typename Convert>
+    std::vector<Out> read(int accessorIndex, const std::string& usedBy, Convert convert) const;
+
+    const tinygltf::Model& model_;
+    const LoadContext& context_;
+};
+
+// Exposed for tests: one component at `bytes` converted to float.
+float componentToFloat(const std::uint8_t* bytes, int componentType, bool normalized);
+
+} // namespace nacre::scene::gltf

@@ -1,0 +1,209 @@
+#include "MeshConverter.h"
+
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+namespace nacre::scene::gltf {
+namespace {
+
+bool isDegenerate(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    return a == b || b == c || a == c;
+}
+
+const char* modeName(int mode) {
+    switch (mode) {
+    case TINYGLTF_MODE_POINTS:
+        return "POINTS";
+    case TINYGLTF_MODE_LINE:
+        return "LINES";
+    case TINYGLTF_MODE_LINE_LOOP:
+        return "LINE_LOOP";
+    case TINYGLTF_MODE_LINE_STRIP:
+        return "LINE_STRIP";
+    default:
+        return "?";
+    }
+}
+
+template <typename Vec> std::vector<Vec> toVectors(const std::vector<float>& values, int components) {
+    const auto count = values.size() / static_cast<std::size_t>(components);
+    std::vector<Vec> vectors(count, Vec(0.0f));
+    for (std::size_t i = 0; i < count; ++i)
+        for (int c = 0; c < components && c < Vec::length(); ++c)
+            vectors[i][c] = values[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)];
+    return vectors;
+}
+
+// TEXCOORD_n, for n = 0, 1, ...: the set number, or -1 when `name` is not a TEXCOORD attribute.
+int texCoordSet(const std::string& name) {
+    constexpr std::string_view prefix = "TEXCOORD_";
+    if (!name.starts_with(prefix) || name.size() == prefix.size() || name.size() > prefix.size() + 2)
+        return -1;
+    int set = 0;
+    for (std::size_t i = prefix.size(); i < name.size(); ++i) {
+        if (name[i] < '0' || name[i] > '9') return -1;
+        set = set * 10 + (name[i] - '0');
+    }
+    return set;
+}
+
+std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& source,
+                                          const std::string& where, const AccessorReader& reader,
+                                          LoadContext& context) {
+    Primitive primitive;
+    const auto position = source.attributes.find("POSITION");
+    if (position == source.attributes.end())
+        context.fail("primitive has no POSITION attribute", where + ".attributes");
+    const std::string positionPlace = where + ".attributes.POSITION";
+    primitive.positions = toVectors<glm::vec3>(reader.readFloats(position->second, {3}, positionPlace), 3);
+    const std::size_t vertexCount = primitive.positions.size();
+    for (std::size_t i = 0; i < vertexCount; ++i)
+        if (!std::isfinite(primitive.positions[i].x) || !std::isfinite(primitive.positions[i].y) ||
+            !std::isfinite(primitive.positions[i].z))
+            context.fail("POSITION " + std::to_string(i) + " is not finite", positionPlace);
+
+    // Every attribute of a primitive has the same count (§3.7.2.1).
+    auto readAttribute = [&](const std::string& name, std::initializer_list<int> components,
+                             int* componentsOut) {
+        const std::string place = where + ".attributes." + name;
+        auto values = reader.readFloats(source.attributes.at(name), components, place, componentsOut);
+        if (values.size() / static_cast<std::size_t>(*componentsOut) != vertexCount)
+            context.fail(name + " has " +
+                             std::to_string(values.size() / static_cast<std::size_t>(*componentsOut)) +
+                             " elements but POSITION has " + std::to_string(vertexCount),
+                         place);
+        return values;
+    };
+
+    int components = 0;
+    int highestTexCoordSet = -1;
+    for (const auto& [name, accessorIndex] : source.attributes) {
+        (void)accessorIndex;
+        if (name == "NORMAL") {
+            primitive.normals = toVectors<glm::vec3>(readAttribute(name, {3}, &components), 3);
+        } else if (name == "TANGENT") {
+            primitive.tangents = toVectors<glm::vec4>(readAttribute(name, {4}, &components), 4);
+        } else if (name == "COLOR_0") {
+            const auto values = readAttribute(name, {3, 4}, &components);
+            primitive.colors = toVectors<glm::vec4>(values, components);
+            if (components == 3)
+                for (auto& color : primitive.colors) color.w = 1.0f; // RGB sources are opaque (Scene.h)
+        } else if (const int set = texCoordSet(name); set >= 0) {
+            highestTexCoordSet = std::max(highestTexCoordSet, set);
+        }
+    }
+    // §3.7.2.1: TEXCOORD_n sets are numbered from 0 without gaps; a gap is filled with zeros and reported.
+    primitive.texCoords.resize(static_cast<std::size_t>(highestTexCoordSet + 1));
+    for (int set = 0; set <= highestTexCoordSet; ++set) {
+        const std::string name = "TEXCOORD_" + std::to_string(set);
+        if (source.attributes.count(name) == 0) {
+            context.warn(name + " is missing although a higher set exists: zeros used",
+                         where + ".attributes");
+            primitive.texCoords[static_cast<std::size_t>(set)].assign(vertexCount, glm::vec2(0.0f));
+            continue;
+        }
+        primitive.texCoords[static_cast<std::size_t>(set)] =
+            toVectors<glm::vec2>(readAttribute(name, {2}, &components), 2);
+    }
+
+    std::vector<std::uint32_t> indices;
+    if (source.indices >= 0) {
+        indices = reader.readIndices(source.indices, where + ".indices");
+        for (std::size_t i = 0; i < indices.size(); ++i)
+            if (indices[i] >= vertexCount)
+                context.fail("index value " + std::to_string(indices[i]) + " at position " +
+                                 std::to_string(i) + " is >= the vertex count " + std::to_string(vertexCount),
+                             where + ".indices");
+    }
+
+    const int mode = source.mode < 0 ? TINYGLTF_MODE_TRIANGLES : source.mode;
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (indices.empty()) {
+            indices.resize(vertexCount);
+            std::iota(indices.begin(), indices.end(), 0u);
+        }
+        indices =
+            mode == TINYGLTF_MODE_TRIANGLE_STRIP ? triangleStripToList(indices) : triangleFanToList(indices);
+    } else {
+        const std::size_t corners = indices.empty() ? vertexCount : indices.size();
+        if (corners % 3 != 0)
+            context.warn("triangle list of " + std::to_string(corners) +
+                             " vertices is not a multiple of 3: the last incomplete triangle is dropped",
+                         where);
+        indices.resize(indices.size() - indices.size() % 3);
+    }
+
+    // An empty index list means "non-indexed" in Scene.h, so a primitive left without triangles must go.
+    const bool usesIndexList = source.indices >= 0 || mode != TINYGLTF_MODE_TRIANGLES;
+    if ((usesIndexList && indices.empty()) || (!usesIndexList && vertexCount < 3)) {
+        context.warn("primitive has no complete triangle: skipped", where);
+        return std::nullopt;
+    }
+    primitive.indices = std::move(indices);
+
+    if (source.material >= 0 && static_cast<std::size_t>(source.material) >= model.materials.size())
+        context.fail("material index " + std::to_string(source.material) + " out of range (" +
+                         std::to_string(model.materials.size()) + " materials)",
+                     where + ".material");
+    primitive.material = source.material;
+
+    primitive.boundsMin = primitive.boundsMax = primitive.positions.front();
+    for (const auto& p : primitive.positions) {
+        primitive.boundsMin = glm::min(primitive.boundsMin, p);
+        primitive.boundsMax = glm::max(primitive.boundsMax, p);
+    }
+    return primitive;
+}
+
+} // namespace
+
+std::vector<std::uint32_t> triangleStripToList(const std::vector<std::uint32_t>& strip) {
+    std::vector<std::uint32_t> list;
+    for (std::size_t i = 0; i + 2 < strip.size(); ++i) {
+        // §3.7.2.1: p_i = {v_i, v_{i+(1+i%2)}, v_{i+(2-i%2)}} keeps every triangle's winding.
+        const std::uint32_t a = strip[i], b = strip[i + 1 + i % 2], c = strip[i + 2 - i % 2];
+        if (isDegenerate(a, b, c)) continue;
+        list.insert(list.end(), {a, b, c});
+    }
+    return list;
+}
+
+std::vector<std::uint32_t> triangleFanToList(const std::vector<std::uint32_t>& fan) {
+    std::vector<std::uint32_t> list;
+    for (std::size_t i = 0; i + 2 < fan.size(); ++i) {
+        // §3.7.2.1: p_i = {v_{i+1}, v_{i+2}, v_0}.
+        const std::uint32_t a = fan[i + 1], b = fan[i + 2], c = fan[0];
+        if (isDegenerate(a, b, c)) continue;
+        list.insert(list.end(), {a, b, c});
+    }
+    return list;
+}
+
+Mesh convertMesh(const tinygltf::Model& model, std::size_t meshIndex, const AccessorReader& reader,
+                 LoadContext& context) {
+    const tinygltf::Mesh& source = model.meshes[meshIndex];
+    Mesh mesh;
+    mesh.name = source.name;
+    bool warnedMorphTargets = false;
+    for (std::size_t p = 0; p < source.primitives.size(); ++p) {
+        const tinygltf::Primitive& primitive = source.primitives[p];
+        const std::string where = at("meshes", meshIndex) + "." + at("primitives", p);
+        const int mode = primitive.mode;
+        if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) {
+            context.warn(std::string("mode ") + modeName(mode) + " is not drawn: primitive skipped", where);
+            continue;
+        }
+        if (mode > TINYGLTF_MODE_TRIANGLE_FAN || mode < -1)
+            context.fail("unknown primitive mode " + std::to_string(mode), where + ".mode");
+        if (!primitive.targets.empty() && !warnedMorphTargets) {
+            context.warn("morph targets are not supported: the base shape is drawn", at("meshes", meshIndex));
+            warnedMorphTargets = true;
+        }
+        if (auto converted = convertPrimitive(model, primitive, where, reader, context))
+            mesh.primitives.push_back(std::move(*converted));
+    }
+    return mesh;
+}
+
+} // namespace nacre::scene::gltf

@@ -1,0 +1,24 @@
+#pragma once
+// Cameras (§3.10), KHR_lights_punctual lights, the node hierarchy (§3.5) and scenes.
+
+#include "LoadContext.h"
+#include "scene/Scene.h"
+
+#include <tiny_gltf.h>
+
+namespace nacre::scene::gltf {
+
+std::vector<Camera> convertCameras(const tinygltf::Model& model, const LoadContext& context);
+std::vector<Light> convertLights(const tinygltf::Model& model, const LoadContext& context);
+
+// Nodes with their local matrices; checks every index they hold and that the hierarchy is a forest
+// (no cycles, no node with two parents: §3.5.3 "disjoint strict trees").
+std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& context);
+
+// Scenes and the default scene (the file's `scene`, or 0).
+void convertScenes(const tinygltf::Model& model, Scene& scene, LoadContext& context);
+
+// Local matrix from glTF TRS (T * R * S, §3.5.2), composed in double.
+glm::dmat4 composeTrs(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale);
+
+} // namespace nacre::scene::gltf
