@@ -1,0 +1,57 @@
+#include "geometry/PrepareForRendering.h"
+
+#include "geometry/Normals.h"
+#include "geometry/Sanitize.h"
+#include "geometry/Tangents.h"
+
+namespace nacre::geometry {
+namespace {
+
+std::string place(std::size_t mesh, std::size_t primitive) {
+    return "meshes[" + std::to_string(mesh) + "].primitives[" + std::to_string(primitive) + "]";
+}
+
+} // namespace
+
+PreparationReport prepareForRendering(scene::Scene& scene) {
+    PreparationReport report;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        for (std::size_t p = 0; p < scene.meshes[m].primitives.size(); ++p) {
+            scene::Primitive& primitive = scene.meshes[m].primitives[p];
+            if (primitive.normals.empty()) {
+                generateFlatNormals(primitive);
+                ++report.flatNormalPrimitives;
+            }
+            const SanitizeCounts fixed = sanitizeVertexData(primitive);
+            if (fixed.total() > 0) {
+                report.vectorsRepaired += fixed.total();
+                report.warnings.push_back(std::to_string(fixed.normalsReplaced) + " normal(s), " +
+                                          std::to_string(fixed.tangentsReplaced) + " tangent(s) and " +
+                                          std::to_string(fixed.handednessReplaced) +
+                                          " tangent sign(s) were zero or NaN: replaced (" + place(m, p) +
+                                          ")");
+            }
+            // -1 or a hand-made scene's bad index: the default material, which has no normal texture.
+            const bool hasMaterial = primitive.material >= 0 &&
+                                     static_cast<std::size_t>(primitive.material) < scene.materials.size();
+            if (!hasMaterial || !primitive.tangents.empty()) continue;
+            const scene::TextureRef& normalMap =
+                scene.materials[static_cast<std::size_t>(primitive.material)].normalTexture;
+            if (!normalMap.present()) continue;
+            const int set = normalMap.effectiveTexCoord();
+            if (static_cast<std::size_t>(set) >= primitive.texCoords.size()) {
+                report.warnings.push_back(
+                    "the normal texture reads TEXCOORD_" + std::to_string(set) +
+                    ", which the primitive lacks: no tangents, the normal map cannot apply (" + place(m, p) +
+                    ")");
+                continue;
+            }
+            generateTangents(primitive, set);
+            ++report.tangentPrimitives;
+        }
+    }
+    scene.warnings.insert(scene.warnings.end(), report.warnings.begin(), report.warnings.end());
+    return report;
+}
+
+} // namespace nacre::geometry
