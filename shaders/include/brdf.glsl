@@ -1,0 +1,99 @@
+// The glTF 2.0 metallic-roughness BRDF (glTF 2.0 specification, Appendix B) with KHR_materials_ior
+// and KHR_materials_specular, as the Khronos glTF Sample Viewer evaluates it (brdf.glsl, pbr.frag).
+// The CPU twin is engine/shading/BrdfTerms.cpp and Brdf.cpp: every function body here is the same
+// text (shading_glsl_tests checks it); docs/shading.md derives each formula and clamp.
+#ifndef NACRE_BRDF_GLSL
+#define NACRE_BRDF_GLSL
+
+#ifndef NACRE_CONSTANTS_GLSL
+#define NACRE_CONSTANTS_GLSL
+#include "include/constants.glsl"
+#endif
+
+// What the BRDF needs to know about a surface point (engine/shading/MaterialInputs.h, same fields).
+struct MaterialInputs {
+    vec3 baseColor;            // linear RGB; the F0 of metals, the albedo of dielectrics
+    float metallic;
+    float perceptualRoughness;
+    vec3 dielectricF0;         // dielectricF0FromIor(ior, specularColor); 0.04 for ior 1.5
+    float specularWeight;      // KHR_materials_specular specularFactor * specularTexture.a
+};
+
+// ---- Terms (Appendix B.3) --------------------------------------------------------------------------
+// alphaFromPerceptualRoughness: alpha = r^2, r clamped to [MIN_PERCEPTUAL_ROUGHNESS, 1].
+// D_GGX: Trowbridge-Reitz, alpha^2 / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2) (Walter et al. 2007 eq. 33).
+// V_SmithGGXCorrelated: height-correlated Smith G2 / (4 N.L N.V) (Heitz 2014 eq. 99).
+// F_Schlick: f0 + (f90 - f0) (1 - V.H)^5 (Schlick 1994 eq. 15).
+// diffuseLambert: color / pi.
+
+float alphaFromPerceptualRoughness(float perceptualRoughness) {
+    float r = clamp(perceptualRoughness, MIN_PERCEPTUAL_ROUGHNESS, 1.0f);
+    return r * r;
+}
+
+float D_GGX(float NdotH, float alpha) {
+    float a = max(alpha, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS);
+    float a2 = a * a;
+    float f = (NdotH * NdotH) * (a2 - 1.0f) + 1.0f;
+    return a2 / (PI * f * f);
+}
+
+float V_SmithGGXCorrelated(float NdotV, float NdotL, float alpha) {
+    float a2 = alpha * alpha;
+    float GGXV = NdotL * sqrt(NdotV * NdotV * (1.0f - a2) + a2);
+    float GGXL = NdotV * sqrt(NdotL * NdotL * (1.0f - a2) + a2);
+    float GGX = GGXV + GGXL;
+    return GGX > 0.0f ? 0.5f / GGX : 0.0f;
+}
+
+vec3 F_Schlick(vec3 f0, vec3 f90, float VdotH) {
+    float x = clamp(1.0f - VdotH, 0.0f, 1.0f);
+    float x2 = x * x;
+    float x5 = x * x2 * x2;
+    return f0 + (f90 - f0) * x5;
+}
+
+vec3 diffuseLambert(vec3 color) {
+    return color / PI;
+}
+
+float maxOfComponents(vec3 c) {
+    return max(max(c.x, c.y), c.z);
+}
+
+// ---- The material (Appendix B.3.5, KHR_materials_specular "Implementation") -------------------------
+// dielectricF0FromIor: min(((ior - 1) / (ior + 1))^2 * specularColorFactor, 1).
+// brdfTimesCosine: f(v, l) * max(N.L, 0), the radiance one punctual light of unit irradiance adds:
+//     metal      = F_Schlick(baseColor, 1) * V * D
+//     dielectric = F_d * V * D + (1 - max_value(F_d)) * baseColor / pi,
+//                  F_d = F_Schlick(specularWeight * dielectricF0, specularWeight)
+//     f          = mix(dielectric, metal, metallic)
+
+vec3 dielectricF0FromIor(float ior, vec3 specularColorFactor) {
+    float r = (ior - 1.0f) / (ior + 1.0f);
+    return min(r * r * specularColorFactor, vec3(1.0f));
+}
+
+vec3 brdfTimesCosine(MaterialInputs m, vec3 n, vec3 v, vec3 l) {
+    float NdotL = dot(n, l);
+    if (NdotL <= 0.0f) return vec3(0.0f);
+    NdotL = min(NdotL, 1.0f);
+    float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
+    vec3 vPlusL = v + l;
+    float vPlusLLength = length(vPlusL);
+    vec3 h = vPlusLLength > MIN_HALF_VECTOR_LENGTH ? vPlusL / vPlusLLength : n;
+    float NdotH = clamp(dot(n, h), 0.0f, 1.0f);
+    float VdotH = clamp(dot(v, h), 0.0f, 1.0f);
+
+    float alpha = alphaFromPerceptualRoughness(m.perceptualRoughness);
+    float specular = V_SmithGGXCorrelated(NdotV, NdotL, alpha) * D_GGX(NdotH, alpha);
+
+    vec3 dielectricFresnel = F_Schlick(m.specularWeight * m.dielectricF0, vec3(m.specularWeight), VdotH);
+    vec3 metalFresnel = F_Schlick(m.baseColor, vec3(1.0f), VdotH);
+    vec3 dielectricBrdf = dielectricFresnel * specular +
+                          (1.0f - maxOfComponents(dielectricFresnel)) * diffuseLambert(m.baseColor);
+    vec3 metalBrdf = metalFresnel * specular;
+    return mix(dielectricBrdf, metalBrdf, clamp(m.metallic, 0.0f, 1.0f)) * NdotL;
+}
+
+#endif  // NACRE_BRDF_GLSL

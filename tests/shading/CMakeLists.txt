@@ -1,0 +1,16 @@
+nacre_add_gtest(NAME shading_tests
+    SOURCES
+        BrdfTest.cpp
+        WhiteFurnaceTest.cpp
+        LightsTest.cpp
+        TonemapTest.cpp
+        NormalEncodingTest.cpp
+    DEPS nacre::shading)
+
+# The GLSL twins compile: every shaders/include file Nacre's shading owns is assembled the way the
+# engine's loader does it (textual #include, NACRE_CONSTANT defined) into a fragment shader that calls
+# every function, and glslangValidator checks it as OpenGL GLSL 4.50.
+nacre_add_gtest(NAME shading_glsl_tests
+    SOURCES GlslIncludesTest.cpp
+    DEPS nacre::shading)
+target_compile_definitions(shading_glsl_tests PRIVATE GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")
