@@ -34,8 +34,8 @@ NACRE_CONSTANT(float, MIN_HALF_VECTOR_LENGTH, 1e-6)
 
 // Distances to a punctual light are clamped to 1 cm: a real light has a size, and 1 / d^2 diverges at
 // the light's position. Frostbite's choice ("Moving Frostbite to Physically Based Rendering 3.0",
-// Lagarde & de Rousiers 2014, §4.1.2). It bounds the inverse square factor by 1 / 0.01^2 = 1e4, so
-// the irradiance from a light of intensity I candela is at most 1e4 I lux.
+// Lagarde & de Rousiers 2014, punctual lights). It bounds the inverse square factor by
+// 1 / 0.01^2 = 1e4, so the irradiance from a light of intensity I candela is at most 1e4 I lux.
 NACRE_CONSTANT(float, MIN_LIGHT_DISTANCE, 0.01)
 // The course's attenuation 1 / (kc + kl d + kq d^2) is evaluated with the denominator clamped to
 // this: a light with kc = kl = kq = 0, or a point at d = 0 with kc = 0, stays finite. Equal to

@@ -1,0 +1,74 @@
+# Golden-image tests (label "image") and finite-output tests for the stiff cases. See docs/testing.md.
+include(${PROJECT_SOURCE_DIR}/cmake/NacreGolden.cmake)
+
+# The committed assets must be exactly what scripts/make-assets.py generates (no hand edits).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME assets.up-to-date
+        COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make-assets.py --check)
+    set_tests_properties(assets.up-to-date PROPERTIES LABELS cpu)
+endif()
+
+if(NOT TARGET nacre-shot OR NOT TARGET nacre-imgcompare)
+    message(STATUS "Golden-image tests off: no nacre-shot or nacre-imgcompare target")
+    return()
+endif()
+
+# ---- the project's own scenes (assets/, always present) -------------------------------------------
+nacre_add_golden_test(NAME default SCENE assets/default/default.gltf)
+
+foreach(material metal-r03 dielectric-r07)
+    foreach(light directional point spot)
+        nacre_add_golden_test(NAME analytic-${material}-${light} SCENE assets/analytic/${material}-${light}.gltf)
+    endforeach()
+endforeach()
+
+set(stiff_scenes material-extremes grazing-plane light-on-surface sun-100000-lux point-1e6-cd
+    degenerate-triangles zero-normals-tangents)
+foreach(scene IN LISTS stiff_scenes)
+    nacre_add_golden_test(NAME stiff-${scene} SCENE assets/stiff/${scene}.gltf)
+    nacre_add_finite_test(NAME stiff-${scene} SCENE assets/stiff/${scene}.gltf)
+endforeach()
+# The second camera sits exactly in the floor's plane (N.V = 0 everywhere).
+nacre_add_finite_test(NAME stiff-grazing-plane-in-plane SCENE assets/stiff/grazing-plane.gltf ARGS --camera 1)
+# The sun alone and the 1e6 cd light alone, without the default light nacre-shot might add.
+nacre_add_finite_test(NAME stiff-sun-100000-lux-no-default-light SCENE assets/stiff/sun-100000-lux.gltf
+    ARGS --no-default-light)
+
+# ---- Khronos sample models (NACRE_SHARED_ASSETS, skipped when absent) --------------------------------
+# nacre_add_sample_golden(<Model> [NAME <test name>] [VARIANT glTF|glTF-Binary] [any nacre_add_golden_test option])
+function(nacre_add_sample_golden model)
+    cmake_parse_arguments(PARSE_ARGV 1 ARG "" "NAME;VARIANT" "")
+    if(NOT ARG_NAME)
+        set(ARG_NAME ${model})
+    endif()
+    if(NOT ARG_VARIANT)
+        set(ARG_VARIANT glTF)
+    endif()
+    if(ARG_VARIANT STREQUAL "glTF-Binary")
+        set(file ${model}.glb)
+    else()
+        set(file ${model}.gltf)
+    endif()
+    nacre_add_golden_test(NAME ${ARG_NAME} SCENE "${NACRE_SHARED_ASSETS}/gltf/${model}/${ARG_VARIANT}/${file}"
+        NEEDS_SHARED ${ARG_UNPARSED_ARGUMENTS})
+endfunction()
+
+foreach(model Box BoxTextured Duck DamagedHelmet MetalRoughSpheresNoTextures NormalTangentTest
+        NormalTangentMirrorTest TextureCoordinateTest TextureSettingsTest TextureTransformTest OrientationTest
+        NegativeScaleTest VertexColorTest SimpleMeshes Triangle TriangleWithoutIndices Suzanne WaterBottle
+        Avocado)
+    nacre_add_sample_golden(${model})
+endforeach()
+
+# Cameras holds a perspective (0) and an orthographic (1) camera; MultipleScenes two scenes.
+nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
+nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
+nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)
+nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene1 ARGS --scene 1)
+
+# AlphaBlendModeTest has no camera; its five boxes sit in a row (x = -3 OPAQUE, -1.5 BLEND, 0 MASK
+# cutoff 0.25, 1.5 MASK default 0.5, 3 MASK cutoff 0.75). Only the three MASK boxes are compared: with
+# nacre-shot framing the model's bounds across the 400-pixel width they are the right 58% of the
+# image. Check the crop against the first render (test-output/golden/AlphaBlendModeTest-mask.full.png).
+nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask CROP 168 0 232 300)
