@@ -19,10 +19,10 @@ struct MaterialInputs {
     float specularWeight;      // KHR_materials_specular specularFactor * specularTexture.a
 };
 
-// ---- Terms (Appendix B.3) --------------------------------------------------------------------------
+// ---- Terms (Appendix B) ----------------------------------------------------------------------------
 // alphaFromPerceptualRoughness: alpha = r^2, r clamped to [MIN_PERCEPTUAL_ROUGHNESS, 1].
 // D_GGX: Trowbridge-Reitz, alpha^2 / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2) (Walter et al. 2007 eq. 33).
-// V_SmithGGXCorrelated: height-correlated Smith G2 / (4 N.L N.V) (Heitz 2014 eq. 99).
+// V_SmithGGXCorrelated: height-correlated Smith G2 / (4 N.L N.V) (Heitz 2014, JCGT 3(2)).
 // F_Schlick: f0 + (f90 - f0) (1 - V.H)^5 (Schlick 1994 eq. 15).
 // diffuseLambert: color / pi.
 
