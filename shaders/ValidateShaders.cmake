@@ -3,13 +3,18 @@
 # and by ctest (test shaders.glslang).
 # Inputs: FLATTEN (the nacre-shader-flatten tool), VALIDATOR (glslangValidator), ROOT (shaders/),
 #         OUT (a folder for the flattened files), STAMP (touched on success).
+cmake_minimum_required(VERSION 3.25)
 include(${ROOT}/Programs.cmake)
 set(failures 0)
 foreach(program IN LISTS NACRE_SHADER_PROGRAMS)
     string(REPLACE "|" ";" parts "${program}")
     list(GET parts 0 name)
     list(GET parts 1 stages)
-    list(GET parts 2 features)
+    list(LENGTH parts part_count)
+    set(features "")
+    if(part_count GREATER 2)
+        list(GET parts 2 features)
+    endif()
     separate_arguments(stages)
     separate_arguments(features)
     set(define_args "")

@@ -141,6 +141,6 @@ void main() {
 #ifdef EMISSIVE_MAP
     emission *= texture(uEmissiveTexture, uvFor(4)).rgb;
 #endif
-    outEmission = vec4(min(emission, vec3(MAX_RADIANCE)), 1.0);
+    outEmission = vec4(min(emission, vec3(MAX_EMISSION_GBUFFER)), 1.0);
 #endif
 }

@@ -1,18 +1,25 @@
-// Lighting pass: for each covered pixel, read the G-buffer once and sum every punctual light's
-// contribution L_o = sum_i f(v, l_i) (n . l_i) E_i (the rendering equation for point sources, the
-// course's slide "Equation du rendu"; BRDF of glTF 2.0 Appendix B in brdf.glsl). Emission is already
-// in the target (written by the G-buffer pass); this pass adds to it by blending when it is there.
+// Lighting pass: for each covered pixel, read the G-buffer once and sum the emission and every
+// punctual light's contribution, L_o = L_e + sum_i f(v, l_i) (n . l_i) E_i (the rendering equation for
+// point sources, the course's slide "Equation du rendu"; BRDF of glTF 2.0 Appendix B in brdf.glsl).
+// OUTPUT_DISPLAY: the display transform (exposure, tone mapping, sRGB) is applied here, in the same
+// pass, and an 8-bit image is written; otherwise linear radiance goes to a 32-bit float target (EXR).
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
 #include "include/normal_encoding.glsl"
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
+#ifdef OUTPUT_DISPLAY
+#include "include/tonemap.glsl"
+#endif
 
 layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
 layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 #ifdef HAS_SPECULAR_TARGET
 layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;
+#endif
+#ifdef HAS_EMISSION_TARGET
+layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #endif
 
 // One punctual light, camera-relative (engine/render/LightData.h is the C++ side, std430).
@@ -29,13 +36,36 @@ layout(std430, binding = 0) readonly buffer Lights {
 uniform int uLightCount;
 uniform bool uOrthographic;
 uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
+#ifdef OUTPUT_DISPLAY
+uniform float uExposureEv;
+uniform int uTonemap;  // TONEMAP_NONE (clamp), TONEMAP_PBR_NEUTRAL, TONEMAP_ACES
+#endif
 
-layout(location = 0) out vec4 outRadiance;
+layout(location = 0) out vec4 outColor;
+
+// Linear radiance -> display: exposure 2^EV, tone mapping, then the sRGB transfer function.
+vec4 display(vec3 radiance) {
+#ifdef OUTPUT_DISPLAY
+    vec3 color = applyExposure(radiance, uExposureEv);
+    if (uTonemap == TONEMAP_PBR_NEUTRAL) color = tonemapPbrNeutral(color);
+    else if (uTonemap == TONEMAP_ACES) color = tonemapAces(color);
+    return vec4(linearToSrgb(clamp(color, 0.0, 1.0)), 1.0);
+#else
+    return vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0);
+#endif
+}
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 position = texelFetch(gPosition, pixel, 0);
-    if (position.w == 0.0) discard;  // background: nothing was drawn here
+    if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
+#ifdef OUTPUT_DISPLAY
+        outColor = vec4(0.0, 0.0, 0.0, 1.0);
+#else
+        outColor = vec4(0.0);
+#endif
+        return;
+    }
     vec4 surface = texelFetch(gSurface, pixel, 0);
     vec4 albedo = texelFetch(gAlbedo, pixel, 0);
 
@@ -57,6 +87,9 @@ void main() {
     vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
 
     vec3 radiance = vec3(0.0);
+#ifdef HAS_EMISSION_TARGET
+    radiance += texelFetch(gEmission, pixel, 0).rgb;
+#endif
     for (int i = 0; i < uLightCount; ++i) {
         GpuLight light = lights[i];
         int type = int(light.directionType.w);
@@ -77,5 +110,5 @@ void main() {
         }
         radiance += brdfTimesCosine(material, n, v, l) * light.intensityModel.rgb * attenuation;
     }
-    outRadiance = vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0);
+    outColor = display(radiance);
 }

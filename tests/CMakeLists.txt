@@ -18,6 +18,7 @@ function(nacre_add_gtest)
     gtest_discover_tests(${ARG_NAME} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${labels}")
 endfunction()
 
+add_subdirectory(support)
 foreach(module math shading image scene geometry spatial gl render apps golden)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
         add_subdirectory(${module})

@@ -14,7 +14,8 @@ constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT4;
 std::size_t bytesPerPixel(GLenum format) {
     switch (format) {
     case GL_RGBA32F: return 16;
-    case GL_RGBA16: return 8;
+    case GL_RGBA16:
+    case GL_RGBA16F: return 8;
     case GL_DEPTH_COMPONENT32F:
     case GL_SRGB8_ALPHA8:
     case GL_RGBA8: return 4;
@@ -23,8 +24,7 @@ std::size_t bytesPerPixel(GLenum format) {
 }
 }  // namespace
 
-GBuffer::GBuffer(int width, int height, const SceneFeatures& features)
-    : width_(width), height_(height), writesEmission_(features.emission) {
+GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(width), height_(height) {
     auto make = [&](GLenum format) {
         bytes_ += bytesPerPixel(format) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         return gl::Texture::create2D(format, width, height, 1);
@@ -33,7 +33,7 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features)
     surface = make(SURFACE_FORMAT);
     albedo = make(ALBEDO_FORMAT);
     if (features.specularTarget) specular = make(SPECULAR_FORMAT);
-    radiance = make(RADIANCE_FORMAT);
+    if (features.emission) emission = make(EMISSION_FORMAT);
     depth = make(DEPTH_FORMAT);
 
     geometryPass = gl::Framebuffer::create();
@@ -41,35 +41,42 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features)
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_ALBEDO, albedo.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
-    if (writesEmission_) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, radiance.name(), 0);
+    if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     glNamedFramebufferTexture(geometryPass.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
     const GLenum drawBuffers[] = {ATTACH_POSITION, ATTACH_SURFACE, ATTACH_ALBEDO,
                                   specular ? ATTACH_SPECULAR : GL_NONE,
-                                  writesEmission_ ? ATTACH_EMISSION : GL_NONE};
+                                  emission ? ATTACH_EMISSION : GL_NONE};
     glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 
-    lightingPass = gl::Framebuffer::create();
-    glNamedFramebufferTexture(lightingPass.name(), GL_COLOR_ATTACHMENT0, radiance.name(), 0);
-    lightingPass.checkComplete("lighting target");
+}
+
+gl::Framebuffer GBuffer::singleTarget(const gl::Texture& texture, const char* what) {
+    gl::Framebuffer framebuffer = gl::Framebuffer::create();
+    glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0, texture.name(), 0);
+    framebuffer.checkComplete(what);
+    return framebuffer;
 }
 
 void GBuffer::ensureDisplayTarget() {
     if (display) return;
     display = gl::Texture::create2D(DISPLAY_FORMAT, width_, height_, 1);
     bytes_ += bytesPerPixel(DISPLAY_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-    displayPass = gl::Framebuffer::create();
-    glNamedFramebufferTexture(displayPass.name(), GL_COLOR_ATTACHMENT0, display.name(), 0);
-    displayPass.checkComplete("display target");
+    displayPass = singleTarget(display, "display target");
+}
+
+void GBuffer::ensureRadianceTarget() {
+    if (radiance) return;
+    radiance = gl::Texture::create2D(RADIANCE_FORMAT, width_, height_, 1);
+    bytes_ += bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    radiancePass = singleTarget(radiance, "radiance target");
 }
 
 void GBuffer::ensureLinearTarget() {
     if (linearOutput) return;
     linearOutput = gl::Texture::create2D(RADIANCE_FORMAT, width_, height_, 1);
     bytes_ += bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
-    linearPass = gl::Framebuffer::create();
-    glNamedFramebufferTexture(linearPass.name(), GL_COLOR_ATTACHMENT0, linearOutput.name(), 0);
-    linearPass.checkComplete("AOV target");
+    linearPass = singleTarget(linearOutput, "AOV target");
 }
 
 }  // namespace nacre::render

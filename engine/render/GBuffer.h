@@ -15,13 +15,16 @@ namespace nacre::render {
 //  albedo    SRGB8_ALPHA8: base color is an 8-bit sRGB quantity in glTF; storing it sRGB-encoded keeps
 //            its perceptual precision; alpha holds linear ambient occlusion.
 //  specular  RGBA16: dielectric F0 is small (0.04 typical), 8 bits would quantize it by 10 %.
-//  radiance  RGBA32F: light accumulation; a 10^5 lux sun beside a 0.01 cd candle stays exact, and no
-//            fp16 overflow to Inf is possible. Emission is written here by the G-buffer pass.
+//  emission  RGBA16F: emitted radiance, clamped to the half-float maximum (MAX_EMISSION_GBUFFER).
+//  radiance  RGBA32F: the lit image for linear output (EXR); a 10^5 lux sun beside a 0.01 cd candle
+//            stays exact, and no fp16 overflow to Inf is possible. Allocated only for EXR output:
+//            PNG output is tone mapped inside the lighting pass, straight into the 8-bit target.
 //  depth     DEPTH_COMPONENT32F with reversed Z (near = 1, far = 0).
 constexpr GLenum POSITION_FORMAT = GL_RGBA32F;
 constexpr GLenum SURFACE_FORMAT = GL_RGBA16;
 constexpr GLenum ALBEDO_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum SPECULAR_FORMAT = GL_RGBA16;
+constexpr GLenum EMISSION_FORMAT = GL_RGBA16F;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_RGBA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
@@ -33,21 +36,22 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     bool hasSpecular() const { return static_cast<bool>(specular); }
-    bool writesEmission() const { return writesEmission_; }
+    bool hasEmission() const { return static_cast<bool>(emission); }
     std::size_t bytes() const { return bytes_; }
     // The output targets exist only for the outputs a frame asks for (8-bit display, float AOV).
     void ensureDisplayTarget();
+    void ensureRadianceTarget();
     void ensureLinearTarget();
 
-    gl::Texture position, surface, albedo, specular, radiance, display, linearOutput, depth;
-    gl::Framebuffer geometryPass;  // position, surface, albedo, [specular], [radiance], depth
-    gl::Framebuffer lightingPass;  // radiance
+    gl::Texture position, surface, albedo, specular, emission, radiance, display, linearOutput, depth;
+    gl::Framebuffer geometryPass;  // position, surface, albedo, [specular], [emission], depth
+    gl::Framebuffer radiancePass;  // radiance (RGBA32F)
     gl::Framebuffer displayPass;   // display (RGBA8)
     gl::Framebuffer linearPass;    // linearOutput (RGBA32F): AOVs
 
 private:
+    gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);
     int width_, height_;
-    bool writesEmission_;
     std::size_t bytes_ = 0;
 };
 

@@ -59,38 +59,32 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
     return gpu;
 }
 
-bool isMipmapped(int minFilter) {
-    return minFilter == GL_NEAREST_MIPMAP_NEAREST || minFilter == GL_LINEAR_MIPMAP_NEAREST ||
-           minFilter == GL_NEAREST_MIPMAP_LINEAR || minFilter == GL_LINEAR_MIPMAP_LINEAR;
-}
-
-gl::Sampler makeSampler(const scene::Sampler& description) {
+gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) {
     gl::Sampler sampler = gl::Sampler::create();
     glSamplerParameteri(sampler.name(), GL_TEXTURE_MAG_FILTER, description.magFilter);
     glSamplerParameteri(sampler.name(), GL_TEXTURE_MIN_FILTER, description.minFilter);
     glSamplerParameteri(sampler.name(), GL_TEXTURE_WRAP_S, description.wrapS);
     glSamplerParameteri(sampler.name(), GL_TEXTURE_WRAP_T, description.wrapT);
-    // Anisotropic filtering where the sampler filters across mip levels (16x: the common maximum,
-    // clamped to what the driver offers).
-    constexpr float MAX_ANISOTROPY = 16.0f;
-    if (isMipmapped(description.minFilter) && description.minFilter == GL_LINEAR_MIPMAP_LINEAR &&
+    // Anisotropic filtering where the sampler filters trilinearly, clamped to what the driver offers.
+    if (maxAnisotropy > 1.0f && description.minFilter == GL_LINEAR_MIPMAP_LINEAR &&
         (GLAD_GL_EXT_texture_filter_anisotropic || GLAD_GL_ARB_texture_filter_anisotropic)) {
         float driverMax = 1.0f;
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &driverMax);
-        glSamplerParameterf(sampler.name(), GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(MAX_ANISOTROPY, driverMax));
+        glSamplerParameterf(sampler.name(), GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(maxAnisotropy, driverMax));
     }
     return sampler;
 }
 
 }  // namespace
 
-GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat) : scene_(&scene) {
+GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, const TextureSettings& textureSettings)
+    : scene_(&scene) {
     for (const auto& mesh : scene.meshes) {
         auto& uploaded = primitives_.emplace_back();
         for (const auto& primitive : mesh.primitives) uploaded.push_back(uploadPrimitive(primitive, bufferBytes_));
     }
-    for (const auto& sampler : scene.samplers) samplers_.push_back(makeSampler(sampler));
-    samplers_.push_back(makeSampler(scene::Sampler{}));
+    for (const auto& sampler : scene.samplers) samplers_.push_back(makeSampler(sampler, textureSettings.maxAnisotropy));
+    samplers_.push_back(makeSampler(scene::Sampler{}, textureSettings.maxAnisotropy));
 
     std::vector<bool> materialUsed(scene.materials.size() + 1, false);
     for (std::size_t i = 0; i < flat.meshes.size(); ++i) {

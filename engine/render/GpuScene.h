@@ -57,9 +57,16 @@ struct MaterialTextures {
            specularColor = 0;
 };
 
+struct TextureSettings {
+    // Anisotropic filtering for trilinear samplers (1: off). Off by default: on llvmpipe 4x or more
+    // costs about 30 ms of G-buffer time at 1280x720 on DamagedHelmet (19 -> 48 ms), which is more
+    // than the whole frame's budget; a GPU pays almost nothing, so viewers on one may raise it.
+    float maxAnisotropy = 1.0f;
+};
+
 class GpuScene {
 public:
-    GpuScene(const scene::Scene& scene, const scene::FlatScene& flat);
+    GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, const TextureSettings& textureSettings = {});
 
     const scene::Scene& scene() const { return *scene_; }
     const std::vector<Drawable>& drawables() const { return drawables_; }

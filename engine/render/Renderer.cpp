@@ -49,7 +49,8 @@ std::optional<Tonemap> parseTonemap(const std::string& name) {
 }
 
 Renderer::Renderer(std::filesystem::path shaderRoot)
-    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {}
+    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {
+}
 
 void Renderer::beginPass(const std::string& name) {
     currentPass_ = name;
@@ -81,6 +82,17 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
         gbufferScene_ != &scene) {
         gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features());
         gbufferScene_ = &scene;
+        if (!timerWarmedUp_) {
+            // llvmpipe reports a meaningless duration (about the time since the context was made) for
+            // the first GL_TIME_ELAPSED query around the first rendering of a context: spend it on a
+            // clear, and drop its result.
+            glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->geometryPass.name());
+            timer_.begin("warm-up");
+            const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+            glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, 0, zero);
+            timer_.collect();
+            timerWarmedUp_ = true;
+        }
     }
     // Reversed Z: clip depth in [0, 1] with near at 1 (docs/numerics.md); the depth test keeps the
     // greater value.
@@ -92,8 +104,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     if (settings.output == Output::AovImage) {
         aovPass(view, settings.aov, stats);
     } else {
-        lightingPass(scene, view, lights, stats);
-        if (settings.output == Output::Display) displayPass(settings, stats);
+        lightingPass(view, lights, settings, stats);
     }
     lastOutput_ = settings.output;
 
@@ -124,8 +135,10 @@ std::vector<const Drawable*> Renderer::cull(const GpuScene& scene, const CameraV
 
 void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
                             const std::vector<const Drawable*>& visible, FrameStats& stats) {
-    beginPass("gbuffer");
+    // The framebuffer is bound before the pass's timer query begins: llvmpipe loses the start time of
+    // a query begun before a framebuffer change (it then reports the time since context creation).
     glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->geometryPass.name());
+    beginPass("gbuffer");
     // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats.
     glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
@@ -133,7 +146,9 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    for (GLint target = 0; target < 5; ++target) glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, target, zero);
+    // Only the position target is cleared: its w = 0 marks the background, and every later pass reads
+    // the other targets only where w = 1, so clearing them would be bandwidth for nothing.
+    glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, 0, zero);
     const float farDepth = 0.0f;
     glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_DEPTH, 0, &farDepth);
 
@@ -155,13 +170,13 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         addIf(defines, hasUv && textures.metallicRoughness, "METALROUGH_MAP");
         addIf(defines, hasUv && textures.normal && (vertex & VERTEX_TANGENTS), "NORMAL_MAP");
         addIf(defines, hasUv && textures.occlusion, "OCCLUSION_MAP");
-        addIf(defines, gbuffer_->writesEmission() && hasUv && textures.emissive, "EMISSIVE_MAP");
+        addIf(defines, gbuffer_->hasEmission() && hasUv && textures.emissive, "EMISSIVE_MAP");
         addIf(defines, material.alphaMode == scene::AlphaMode::Mask, "ALPHA_MASK");
         addIf(defines, material.doubleSided, "DOUBLE_SIDED");
         addIf(defines, gbuffer_->hasSpecular(), "WRITE_SPECULAR");
         addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specular, "SPECULAR_MAP");
         addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specularColor, "SPECULAR_COLOR_MAP");
-        addIf(defines, gbuffer_->writesEmission(), "WRITE_EMISSION");
+        addIf(defines, gbuffer_->hasEmission(), "WRITE_EMISSION");
         const gl::Program& gbuffer = program("gbuffer", {stages[0], stages[1]}, defines, stats);
 
         // Model matrix relative to the eye, composed in double before the cast to float.
@@ -226,11 +241,18 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     endPass(stats);
 }
 
-void Renderer::lightingPass(const GpuScene& scene, const CameraView& view, const LightSet& lights,
+void Renderer::lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                             FrameStats& stats) {
-    (void)scene;
+    const bool toDisplay = settings.output == Output::Display;
+    if (toDisplay) {
+        gbuffer_->ensureDisplayTarget();
+        glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
+    } else {
+        gbuffer_->ensureRadianceTarget();
+        glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->radiancePass.name());
+    }
     beginPass("lighting");
-    if (lightBuffer_.size() < lights.lights.size() * sizeof(GpuLight) || !lightBuffer_)
+    if (!lightBuffer_ || lightBuffer_.size() < lights.lights.size() * sizeof(GpuLight))
         lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(lights.lights.size(), 1) * sizeof(GpuLight), nullptr,
                                           GL_DYNAMIC_STORAGE_BIT);
     if (!lights.lights.empty())
@@ -239,67 +261,48 @@ void Renderer::lightingPass(const GpuScene& scene, const CameraView& view, const
 
     std::vector<gl::ShaderDefine> defines;
     addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
+    addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
+    addIf(defines, toDisplay, "OUTPUT_DISPLAY");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
     lighting.set("uViewForward", view.forward());
-
-    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->lightingPass.name());
-    if (!gbuffer_->writesEmission()) {
-        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-        glClearNamedFramebufferfv(gbuffer_->lightingPass.name(), GL_COLOR, 0, zero);
-    } else {
-        // Emission is already in the target: add the lights to it.
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
+    if (toDisplay) {
+        lighting.set("uExposureEv", settings.exposureEv);
+        lighting.set("uTonemap", static_cast<int>(settings.tonemap));
     }
+    // Every pixel is written (background included), so the target needs no clear.
     glBindTextureUnit(0, gbuffer_->position.name());
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
+    if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_BLEND);
     ++stats.drawCalls;
     stats.lightsTotal = lights.lights.size();
     stats.lightsShaded = lights.lights.size();  // every light reaches the lighting loop (no light culling yet)
     endPass(stats);
 }
 
-void Renderer::displayPass(const FrameSettings& settings, FrameStats& stats) {
-    beginPass("tonemap");
-    gbuffer_->ensureDisplayTarget();
-    const gl::Program& tonemap =
-        program("tonemap", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "tonemap.frag"}}, {}, stats);
-    tonemap.set("uExposureEv", settings.exposureEv);
-    tonemap.set("uTonemap", static_cast<int>(settings.tonemap));
-    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
-    glBindTextureUnit(0, gbuffer_->radiance.name());
-    glUseProgram(tonemap.name());
-    glBindVertexArray(emptyVertexArray_.name());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++stats.drawCalls;
-    endPass(stats);
-}
-
 void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {
-    beginPass("aov");
     gbuffer_->ensureLinearTarget();
+    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->linearPass.name());
+    beginPass("aov");
     std::vector<gl::ShaderDefine> defines;
-    addIf(defines, gbuffer_->writesEmission(), "HAS_EMISSION_TARGET");
+    addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
     const gl::Program& resolve =
         program("aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, defines, stats);
     resolve.set("uChannel", static_cast<int>(aov));
     resolve.set("uEyeWorld", glm::vec3(view.eye));
     resolve.set("uViewForward", view.forward());
-    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->linearPass.name());
     glBindTextureUnit(0, gbuffer_->position.name());
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());
-    glBindTextureUnit(4, gbuffer_->radiance.name());
+    if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());
     glUseProgram(resolve.name());
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -1,6 +1,7 @@
 #pragma once
-// The deferred frame, top to bottom: cull -> G-buffer pass -> lighting pass -> display transform
-// (or an AOV resolve) -> read back. Each pass is one function in Renderer.cpp.
+// The deferred frame, top to bottom: cull -> G-buffer pass -> lighting pass (with the display
+// transform when the output is 8-bit) or an AOV resolve -> read back. Each pass is one function in
+// Renderer.cpp.
 
 #include "gl/GpuTimer.h"
 #include "gl/Program.h"
@@ -49,13 +50,14 @@ public:
     // Results of the last frame, rows top to bottom.
     std::vector<std::uint8_t> readDisplay() const;  // RGBA8
     std::vector<float> readLinear() const;          // RGBA32F (radiance or AOV)
+    std::size_t gbufferBytes() const { return gbuffer_ ? gbuffer_->bytes() : 0; }  // every frame target
 
 private:
     std::vector<const Drawable*> cull(const GpuScene& scene, const CameraView& view, FrameStats& stats) const;
     void geometryPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
                       FrameStats& stats);
-    void lightingPass(const GpuScene& scene, const CameraView& view, const LightSet& lights, FrameStats& stats);
-    void displayPass(const FrameSettings& settings, FrameStats& stats);
+    void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
+                      FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
 
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
@@ -73,6 +75,7 @@ private:
     std::string currentPass_;
     double passStartMs_ = 0.0;
     Output lastOutput_ = Output::Display;
+    bool timerWarmedUp_ = false;
 };
 
 }  // namespace nacre::render

@@ -80,3 +80,30 @@ NACRE_CONSTANT(float, SRGB_OFFSET, 0.055)
 // octEncode divides by |x| + |y| + |z|; a zero vector (a degenerate normal) would give 0 / 0. The
 // L1 norm is clamped to this, so the zero vector encodes like (0, 0, -1) and decodes to a unit vector.
 NACRE_CONSTANT(float, MIN_OCT_L1_NORM, 1e-20)
+
+// ---- Render pipeline (gbuffer.frag, lighting.frag, tonemap.frag; engine/render) --------------------
+
+// A normal or tangent shorter than this (squared) after interpolation or normal mapping has lost its
+// direction (opposite vertex normals, a zero-length input); the shader falls back to the geometric
+// normal or to any perpendicular. 1e-12 is far below any length a real unit-vector interpolation
+// produces (it would need two normals within 1e-6 of opposite) and far above float underflow.
+NACRE_CONSTANT(float, MIN_NORMAL_LENGTH_SQUARED, 1e-12)
+// Radiance written to the light accumulation target is clamped to this (fp32 target): Inf from an
+// extreme light (10^9 cd at 1 cm gives 10^13) must never reach the image. 1e30 leaves 8 orders of
+// magnitude of headroom under the float maximum (3.4e38) and changes no physically plausible value.
+NACRE_CONSTANT(float, MAX_RADIANCE, 1e30)
+// F0 of a glTF dielectric without KHR_materials_ior/specular: ((1.5 - 1) / (1.5 + 1))^2 = 0.04
+// (glTF 2.0 Appendix B).
+NACRE_CONSTANT(float, DEFAULT_DIELECTRIC_F0, 0.04)
+// Light types, as GpuLight.directionType.w stores them (engine/render/LightData.h).
+NACRE_CONSTANT(int, LIGHT_DIRECTIONAL, 0)
+NACRE_CONSTANT(int, LIGHT_POINT, 1)
+NACRE_CONSTANT(int, LIGHT_SPOT, 2)
+// Display transforms, as tonemap.frag's uTonemap takes them (render::Tonemap).
+NACRE_CONSTANT(int, TONEMAP_NONE, 0)
+NACRE_CONSTANT(int, TONEMAP_PBR_NEUTRAL, 1)
+NACRE_CONSTANT(int, TONEMAP_ACES, 2)
+// The emission G-buffer target is RGBA16F: emitted radiance is clamped to the largest half float.
+// 65504 cd/m^2 is far above any emissive surface a glTF asset describes (a bright display is ~1000,
+// KHR_materials_emissive_strength examples stay below 100); a brighter emitter saturates, never wraps.
+NACRE_CONSTANT(float, MAX_EMISSION_GBUFFER, 65504.0)

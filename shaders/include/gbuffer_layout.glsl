@@ -8,7 +8,7 @@
 //   1 surface    RGBA16         octahedral normal (xy in [0,1]), perceptual roughness, metallic
 //   2 albedo     SRGB8_ALPHA8   base color (sRGB-encoded storage), ambient occlusion (linear alpha)
 //   3 specular   RGBA16         dielectric F0 (rgb), specular weight (a)
-//   4 emission   RGBA32F        the light accumulation target itself: emission is its first term
+//   4 emission   RGBA16F        emitted radiance (emissiveFactor * strength * texture), clamped to fp16
 #define GBUFFER_POSITION 0
 #define GBUFFER_SURFACE 1
 #define GBUFFER_ALBEDO 2

@@ -1,0 +1,65 @@
+#include "common/FrameReport.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <functional>
+
+namespace nacre::app {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json summarize(std::vector<double> values, bool several) {
+    if (values.empty()) return nullptr;
+    if (!several) return values.front();
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    return Json{{"median", median}, {"min", values.front()}, {"max", values.back()}};
+}
+
+Json timing(const std::vector<render::FrameStats>& frames, const std::function<double(const render::FrameStats&)>& get) {
+    std::vector<double> values;
+    for (const auto& frame : frames) values.push_back(get(frame));
+    return summarize(std::move(values), frames.size() > 1);
+}
+
+}  // namespace
+
+std::string frameReportJson(const ReportContext& context, const RunTimings& timings,
+                            const std::vector<render::FrameStats>& frames) {
+    Json report;
+    const render::FrameStats& last = frames.back();
+    report["scene"] = context.scene;
+    report["backend"] = context.backend;
+    report["renderer"] = context.renderer;
+    report["size"] = {context.width, context.height};
+    report["frames"] = frames.size();
+    report["frame_ms"] = timing(frames, [](const auto& f) { return f.frameMs; });
+    Json passes = Json::array();
+    for (std::size_t p = 0; p < last.passes.size(); ++p) {
+        Json pass;
+        pass["name"] = last.passes[p].name;
+        pass["gpu_ms"] = timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].gpuMs : 0.0; });
+        pass["cpu_ms"] = timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].cpuMs : 0.0; });
+        passes.push_back(pass);
+    }
+    report["passes"] = passes;
+    report["cull_ms"] = timing(frames, [](const auto& f) { return f.cullMs; });
+    report["draw_calls"] = last.drawCalls;
+    report["triangles"] = last.triangles;
+    report["objects"] = {{"total", last.objectsTotal}, {"visible", last.objectsVisible}};
+    report["lights"] = {{"total", last.lightsTotal}, {"shaded", last.lightsShaded}};
+    report["variants"] = last.variants;
+    report["memory_bytes"] = {{"gbuffer", context.gbufferBytes},
+                              {"textures", context.textureBytes},
+                              {"buffers", context.bufferBytes}};
+    report["load_ms"] = timings.loadMs;
+    report["prepare_ms"] = timings.prepareMs;
+    report["context_ms"] = timings.contextMs;
+    report["upload_ms"] = timings.uploadMs;
+    return report.dump(2);
+}
+
+}  // namespace nacre::app

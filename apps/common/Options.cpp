@@ -1,0 +1,119 @@
+#include "common/Options.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace nacre::app {
+namespace {
+
+int parseInt(const std::string& option, const std::string& text, int minimum) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < minimum)
+        throw UsageError(option + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+    return value;
+}
+
+float parseFloat(const std::string& option, const std::string& text) {
+    std::size_t used = 0;
+    float value = 0.0f;
+    try {
+        value = std::stof(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value))
+        throw UsageError(option + ": expected a finite number, got '" + text + "'");
+    return value;
+}
+
+}  // namespace
+
+std::string shotUsage() {
+    return "usage: nacre-shot SCENE -o OUT.png|OUT.exr [options]\n"
+           "  --size WxH              image size (default 1280x720)\n"
+           "  --scene N               glTF scene (default: the file's default scene)\n"
+           "  --camera N              glTF camera (default: the first; none: a camera framing the scene)\n"
+           "  --backend egl|osmesa    headless GL context (default: EGL, then OSMesa)\n"
+           "  --exposure EV           exposure in stops (PNG only, default 0)\n"
+           "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR Neutral)\n"
+           "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
+           "                          metallic depth emissive\n"
+           "  --json                  print frame statistics as one JSON object on stdout\n"
+           "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
+           "  --no-default-light      no directional light when the scene has none\n"
+           "  --anisotropy N          anisotropic texture filtering, 1 (off, default) to 16\n"
+           "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
+}
+
+ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
+    ShotOptions options;
+    std::vector<std::string> positional;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& argument = arguments[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= arguments.size()) throw UsageError(argument + ": missing value");
+            return arguments[++i];
+        };
+        if (argument == "-h" || argument == "--help") {
+            options.help = true;
+        } else if (argument == "-o" || argument == "--output") {
+            options.output = value();
+        } else if (argument == "--size") {
+            const std::string& size = value();
+            const auto x = size.find('x');
+            if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + size + "'");
+            // 16384 is the largest texture size GL 4.5 implementations commonly offer.
+            constexpr int MAX_IMAGE_SIZE = 16384;
+            options.width = parseInt("--size", size.substr(0, x), 1);
+            options.height = parseInt("--size", size.substr(x + 1), 1);
+            if (options.width > MAX_IMAGE_SIZE || options.height > MAX_IMAGE_SIZE)
+                throw UsageError("--size: at most " + std::to_string(MAX_IMAGE_SIZE) + " pixels a side");
+        } else if (argument == "--scene") {
+            options.sceneIndex = parseInt(argument, value(), 0);
+        } else if (argument == "--camera") {
+            options.cameraIndex = parseInt(argument, value(), 0);
+        } else if (argument == "--backend") {
+            const std::string& name = value();
+            if (name != "egl" && name != "osmesa") throw UsageError("--backend: expected egl or osmesa, got '" + name + "'");
+            options.backend = gl::parseBackend(name);
+        } else if (argument == "--exposure") {
+            options.exposureEv = parseFloat(argument, value());
+        } else if (argument == "--tonemap") {
+            const std::string& name = value();
+            const auto tonemap = render::parseTonemap(name);
+            if (!tonemap) throw UsageError("--tonemap: expected neutral, aces or none, got '" + name + "'");
+            options.tonemap = *tonemap;
+        } else if (argument == "--aov") {
+            const std::string& name = value();
+            options.aov = render::parseAov(name);
+            if (!options.aov)
+                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth or emissive, got '" +
+                                 name + "'");
+        } else if (argument == "--json") {
+            options.json = true;
+        } else if (argument == "--repeat") {
+            options.repeat = parseInt(argument, value(), 1);
+        } else if (argument == "--anisotropy") {
+            options.anisotropy = static_cast<float>(parseInt(argument, value(), 1));
+            if (options.anisotropy > 16.0f) throw UsageError("--anisotropy: at most 16");
+        } else if (argument == "--no-default-light") {
+            options.defaultLight = false;
+        } else if (!argument.empty() && argument[0] == '-') {
+            throw UsageError("unknown option '" + argument + "'");
+        } else {
+            positional.push_back(argument);
+        }
+    }
+    if (options.help) return options;
+    if (positional.size() != 1) throw UsageError(positional.empty() ? "no scene file given" : "more than one scene file given");
+    options.scene = positional[0];
+    if (options.output.empty()) throw UsageError("no output file given (-o OUT.png or OUT.exr)");
+    const std::string extension = options.output.extension().string();
+    if (extension != ".png" && extension != ".exr")
+        throw UsageError("-o: the output must end in .png or .exr, got '" + options.output.string() + "'");
+    if (options.aov && extension != ".exr") throw UsageError("--aov writes linear floats: the output must be .exr");
+    return options;
+}
+
+}  // namespace nacre::app

@@ -1,0 +1,43 @@
+#pragma once
+// Command-line options of nacre-shot (and, where they apply, of the other apps).
+
+#include "gl/Context.h"
+#include "render/Renderer.h"
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nacre::app {
+
+// A command line that cannot be understood: the message says which option and why.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ShotOptions {
+    std::filesystem::path scene;
+    std::filesystem::path output;
+    int width = 1280;
+    int height = 720;
+    std::optional<int> sceneIndex;   // default: the file's default scene
+    std::optional<int> cameraIndex;  // default: the first camera, else a framing camera
+    gl::Backend backend = gl::Backend::Auto;
+    float exposureEv = 0.0f;
+    render::Tonemap tonemap = render::Tonemap::PbrNeutral;
+    std::optional<render::Aov> aov;
+    bool json = false;
+    int repeat = 0;  // 0: one frame; N: one warm-up frame, then N measured frames
+    bool defaultLight = true;
+    float anisotropy = 1.0f;  // texture anisotropic filtering, 1 = off
+    bool help = false;
+};
+
+// Throws UsageError.
+ShotOptions parseShotOptions(const std::vector<std::string>& arguments);
+std::string shotUsage();
+
+}  // namespace nacre::app

@@ -1,0 +1,42 @@
+#include "common/SceneLoading.h"
+
+#include "geometry/PrepareForRendering.h"
+#include "scene/Gltf.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace nacre::app {
+namespace {
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex) {
+    LoadedScene loaded;
+    auto start = std::chrono::steady_clock::now();
+    loaded.scene = scene::loadGltf(file);
+    loaded.loadMs = msSince(start);
+
+    start = std::chrono::steady_clock::now();
+    geometry::prepareForRendering(loaded.scene);  // its warnings join Scene::warnings
+    loaded.warnings = loaded.scene.warnings;
+    const int index = sceneIndex.value_or(loaded.scene.defaultScene);
+    if (loaded.scene.scenes.empty() && index == 0) {
+        // A file with no scenes at all renders nothing; it is valid glTF (§3.5), so an empty frame.
+        loaded.flat = scene::FlatScene{};
+        loaded.flat.boundsMin = glm::dvec3(1.0);
+        loaded.flat.boundsMax = glm::dvec3(-1.0);
+    } else {
+        try {
+            loaded.flat = scene::flatten(loaded.scene, index);
+        } catch (const std::out_of_range& error) {
+            throw std::out_of_range(file.string() + ": " + error.what());
+        }
+    }
+    loaded.prepareMs = msSince(start);
+    return loaded;
+}
+
+}  // namespace nacre::app
