@@ -493,7 +493,7 @@ def stiff_material_extremes():
         name = "r%d-m%d" % (roughness, metallic)
         material = g.material(name, (0.9, 0.9, 0.9), metallic, roughness)
         nodes.append(g.mesh_node(name, sphere, material, translation=(i - 1.5, 0.0, 0.0)))
-    nodes.append(g.perspective_camera("camera", eye=(0.0, 0.4, 4.5), target=(0.0, 0.0, 0.0), yfov_degrees=35.0))
+    nodes.append(g.perspective_camera("camera", eye=(0.0, 0.5, 5.5), target=(0.0, 0.0, 0.0), yfov_degrees=35.0))
     nodes.append(g.sun("sun", direction=(-0.3, -0.5, -0.8), lux=3.0))
     # Right in front: its mirror reflection lands on the roughness-0 spheres where the camera sees it.
     nodes.append(g.point_light("point", position=(0.0, 0.8, 2.0), candela=10.0))
