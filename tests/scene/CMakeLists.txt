@@ -1,0 +1,14 @@
+# The glTF loader's tests write the small glTF files they need themselves (tests/scene/GltfWriter.h).
+find_package(nlohmann_json REQUIRED)
+
+nacre_add_gtest(NAME scene_tests
+    SOURCES
+        GltfWriter.cpp
+        AccessorTest.cpp
+        CameraLightTest.cpp
+        HierarchyTest.cpp
+        MaterialTest.cpp
+        SampleModelsTest.cpp
+        UriConfinementTest.cpp
+        ValidationTest.cpp
+    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json)
