@@ -121,10 +121,10 @@ Errors compare(const Rendered& r, const scene::Material& material, const scene::
             const glm::vec3 cpu = cpuRadiance(quantized, pixel(r.frame.position, x, y), pixel(r.frame.normal, x, y),
                                               light, lightWorld);
             // Relative error with a floor: a pixel near black differs by float noise alone.
-            const float scale = std::max({cpu.r, cpu.g, cpu.b, 1e-3f});
+            const float scale = std::max({cpu.x, cpu.y, cpu.z, 1e-3f});
             const glm::vec3 difference = glm::abs(gpu - cpu) / scale;
-            e.maxRelativeToCpu = std::max(e.maxRelativeToCpu, static_cast<double>(std::max({difference.r, difference.g, difference.b})));
-            e.maxValue = std::max(e.maxValue, static_cast<double>(std::max({gpu.r, gpu.g, gpu.b})));
+            e.maxRelativeToCpu = std::max(e.maxRelativeToCpu, static_cast<double>(std::max({difference.x, difference.y, difference.z})));
+            e.maxValue = std::max(e.maxValue, static_cast<double>(std::max({gpu.x, gpu.y, gpu.z})));
 
             // The ideal sphere, where the pixel center is well inside the disc.
             const glm::vec2 p = planePoint(x, y);
@@ -136,9 +136,9 @@ Errors compare(const Rendered& r, const scene::Material& material, const scene::
                 exact.metallic = material.metallicFactor;
                 exact.perceptualRoughness = material.roughnessFactor;
                 const glm::vec3 expected = cpuRadiance(exact, ideal, ideal, light, lightWorld);
-                const float expectedScale = std::max({expected.r, expected.g, expected.b, 1e-2f});
-                idealSum += std::max({std::abs(gpu.r - expected.r), std::abs(gpu.g - expected.g),
-                                      std::abs(gpu.b - expected.b)}) / expectedScale;
+                const float expectedScale = std::max({expected.x, expected.y, expected.z, 1e-2f});
+                idealSum += std::max({std::abs(gpu.x - expected.x), std::abs(gpu.y - expected.y),
+                                      std::abs(gpu.z - expected.z)}) / expectedScale;
                 ++idealCount;
             }
         }
@@ -201,6 +201,9 @@ std::vector<Case> cases() {
         {"Spot", spot, pointingFrom({0.0, 0.0, 3.0}, {0.2, 0.1, 0.0}), material({0.6f, 0.6f, 0.6f}, 0.0f, 0.4f)},
     };
 }
+
+// gtest prints parameters; a case is its name.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
 
 class AnalyticSphereGLTest : public GlTest, public ::testing::WithParamInterface<Case> {};
 
