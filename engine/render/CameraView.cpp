@@ -56,17 +56,22 @@ CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& bo
     const bool empty = boundsMin.x > boundsMax.x;
     const glm::dvec3 center = empty ? glm::dvec3(0.0) : 0.5 * (boundsMin + boundsMax);
     // A point-sized scene still gets a camera at a finite distance.
-    constexpr double MIN_FRAMING_RADIUS = 1e-6;
-    const double radius = empty ? 1.0 : std::max(0.5 * glm::length(boundsMax - boundsMin), MIN_FRAMING_RADIUS);
-    constexpr float FRAMING_YFOV = 0.7853981633974483f;  // 45 degrees, as the Sample Viewer
-    const double halfY = FRAMING_YFOV / 2.0;
-    const double halfX = std::atan(std::tan(halfY) * aspect);
-    const double distance = radius / std::sin(std::min(halfX, halfY));
+    constexpr double MIN_FRAMING_EXTENT = 1e-6;
+    const glm::dvec3 half = empty ? glm::dvec3(1.0) : glm::max(0.5 * (boundsMax - boundsMin), glm::dvec3(MIN_FRAMING_EXTENT));
+    constexpr float FRAMING_YFOV = 0.7853981633974483f;  // 45 degrees, the Sample Viewer's default
+    // Fit the box's front face in both fields of view, as the glTF Sample Viewer's fitViewToScene does,
+    // with a margin so that the silhouette does not touch the image border.
+    constexpr double FRAMING_MARGIN = 1.1;
+    const double tanHalfY = std::tan(FRAMING_YFOV / 2.0);
+    const double tanHalfX = tanHalfY * aspect;
+    const double fit = std::max(half.x / tanHalfX, half.y / tanHalfY) * FRAMING_MARGIN;
+    const double distance = half.z + fit;
     CameraView view;
     view.eye = center + glm::dvec3(0.0, 0.0, distance);
     view.worldFromCamera = glm::dmat3(1.0);
-    // Near plane just in front of the bounding sphere, and never closer than a small fraction of the
-    // distance so that reversed-Z float depth keeps its precision (docs/numerics.md).
+    // Near plane just in front of the bounds, and never closer than a small fraction of the distance
+    // so that reversed-Z float depth keeps its precision (docs/pipeline.md).
+    const double radius = glm::length(half);
     view.znear = static_cast<float>(std::max(distance - radius, distance * 1e-3) * 0.9);
     view.projection = math::perspectiveReversedZ(FRAMING_YFOV, aspect, view.znear, std::nullopt);
     return view;
