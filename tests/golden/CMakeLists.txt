@@ -69,9 +69,7 @@ nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene1 ARGS --scene 1
 
 # AlphaBlendModeTest has no camera; its five boxes stand in a row (x = -3 OPAQUE, -1.5 BLEND, 0 MASK
 # cutoff 0.25, 1.5 MASK default 0.5, 3 MASK cutoff 0.75) in front of a bed. Only the three MASK boxes
-# (with the green arrows above them) are compared. nacre-shot frames the model's bounding sphere with a
-# 45 degree camera on +Z, which leaves the boxes small, so this renders at 1200x900 (the later --size
-# wins) and crops the MASK part: boxes at x 549..930, y 369..543 of that image, projected from the
-# model's bounds, plus a margin that stays clear of the BLEND box (ends at x 512).
-nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask ARGS --size 1200x900
-    CROP 528 315 426 270)
+# (with the green arrows beside them and their labels) are compared: rendered at 800x600 (the later
+# --size wins) with nacre-shot's framing camera, the MASK part is x 350..697, y 227..407.
+nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask ARGS --size 800x600
+    CROP 350 227 347 180)
