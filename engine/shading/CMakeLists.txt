@@ -6,4 +6,5 @@ nacre_add_library(shading
         Lights.cpp
         NormalEncoding.cpp
         Tonemap.cpp
+        Vectors.cpp
     DEPS nacre::math glm::glm)

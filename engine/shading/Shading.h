@@ -10,3 +10,4 @@
 #include "shading/MaterialInputs.h"
 #include "shading/NormalEncoding.h"
 #include "shading/Tonemap.h"
+#include "shading/Vectors.h"

@@ -5,6 +5,7 @@ nacre_add_gtest(NAME shading_tests
         LightsTest.cpp
         TonemapTest.cpp
         NormalEncodingTest.cpp
+        VectorsTest.cpp
     DEPS nacre::shading)
 
 # The GLSL twins compile: every shaders/include file Nacre's shading owns is assembled the way the

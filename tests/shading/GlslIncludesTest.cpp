@@ -45,7 +45,7 @@ void appendResolved(const std::filesystem::path& file, std::set<std::filesystem:
     }
 }
 
-// Calls every function of the four include files, each included twice to exercise the guards.
+// Calls every function of the five include files, each included twice to exercise the guards.
 constexpr const char* TEST_SHADER_BODY = R"(
 layout(location = 0) in vec3 inNormal;
 layout(location = 0) out vec4 outColor;
@@ -60,7 +60,7 @@ void main() {
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
-                    + vec3(octSignNotZero(c.xy), PI), 1.0);
+                    + vec3(octSignNotZero(c.xy), PI) + anyPerpendicular(n), 1.0);
 }
 )";
 
@@ -69,7 +69,7 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
         "#version 450 core\n#define NACRE_CONSTANT(type, name, value) const type name = value;\n";
     std::set<std::filesystem::path> seen;
     for (int pass = 0; pass < 2; ++pass) {
-        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl"}) {
+        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"}) {
             appendResolved(SHADER_ROOT / "include" / include, seen, source);
         }
         seen.clear(); // the second pass really includes every file again: only the guards protect it
@@ -117,6 +117,7 @@ TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
         {{"Lights.cpp"}, "lights.glsl"},
         {{"Tonemap.cpp", "ColorSpace.cpp"}, "tonemap.glsl"},
         {{"NormalEncoding.cpp"}, "normal_encoding.glsl"},
+        {{"Vectors.cpp"}, "vectors.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;
