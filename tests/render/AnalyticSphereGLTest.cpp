@@ -89,7 +89,10 @@ glm::vec3 cpuRadiance(const shading::MaterialInputs& material, const glm::vec3& 
         const glm::vec3 toLight = lightPosition - worldPosition;
         const float distance = glm::length(toLight);
         l = toLight / distance;
-        attenuation = shading::inverseSquareAttenuation(distance, light.range.value_or(0.0f));
+        attenuation = light.classicAttenuation
+                          ? shading::classicAttenuation(distance, *light.classicAttenuation) *
+                                shading::rangeWindow(distance, light.range.value_or(0.0f))
+                          : shading::inverseSquareAttenuation(distance, light.range.value_or(0.0f));
         if (light.type == scene::Light::Type::Spot)
             attenuation *= shading::spotAttenuation(toLight, spotDirection, std::cos(light.outerConeAngle),
                                                     std::cos(light.innerConeAngle));
@@ -192,11 +195,15 @@ std::vector<Case> cases() {
     spot.outerConeAngle = 0.3f;
     scene::Light ranged = point;
     ranged.range = 2.5f;
+    // The course's 1 / (kc + kl d + kq d^2), from the light's extras.
+    scene::Light classic = point;
+    classic.classicAttenuation = glm::vec3(1.0f, 0.5f, 0.25f);
     return {
         {"DirectionalDielectric", directional, pointingFrom({2, 3, 4}, {0, 0, 0}), material({0.8f, 0.3f, 0.2f}, 0.0f, 0.7f)},
         {"DirectionalMetal", directional, pointingFrom({-2, 1, 4}, {0, 0, 0}), material({0.9f, 0.7f, 0.3f}, 1.0f, 0.3f)},
         {"PointDielectric", point, pointingFrom({1.5, 1.5, 2.5}, {0, 0, 0}), material({0.2f, 0.5f, 0.9f}, 0.0f, 0.5f)},
         {"PointMetalSmooth", point, pointingFrom({-1.0, 0.5, 2.0}, {0, 0, 0}), material({0.95f, 0.95f, 0.95f}, 1.0f, 0.15f)},
+        {"PointClassicAttenuation", classic, pointingFrom({1.0, 1.2, 2.2}, {0, 0, 0}), material({0.6f, 0.8f, 0.4f}, 0.0f, 0.5f)},
         {"PointWithRange", ranged, pointingFrom({0.5, 1.0, 2.0}, {0, 0, 0}), material({0.7f, 0.7f, 0.7f}, 0.0f, 0.6f)},
         {"Spot", spot, pointingFrom({0.0, 0.0, 3.0}, {0.2, 0.1, 0.0}), material({0.6f, 0.6f, 0.6f}, 0.0f, 0.4f)},
     };
