@@ -231,7 +231,7 @@ TEST_P(AnalyticSphereGLTest, GpuMatchesCpuTwin) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lights, AnalyticSphereGLTest, ::testing::ValuesIn(cases()),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& testParam) { return std::string(testParam.param.name); });
 
 class SphereAovGLTest : public GlTest {};
 

@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(Tonemaps, DisplayTransformGLTest,
                                            DisplayCase{"NeutralPlusTwoEv", render::Tonemap::PbrNeutral, 2.0f},
                                            DisplayCase{"Aces", render::Tonemap::Aces, 0.0f},
                                            DisplayCase{"NoneMinusOneEv", render::Tonemap::None, -1.0f}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& testParam) { return std::string(testParam.param.name); });
 
 }  // namespace
 }  // namespace nacre::test
