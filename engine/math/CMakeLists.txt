@@ -6,4 +6,5 @@ nacre_add_library(math
         Frustum.cpp
         Barycentric.cpp
         DoubleTransform.cpp
+        SphericalHarmonics.cpp
     DEPS glm::glm)

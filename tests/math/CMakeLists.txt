@@ -6,4 +6,5 @@ nacre_add_gtest(NAME math_tests
         FrustumTest.cpp
         BarycentricTest.cpp
         DoubleTransformTest.cpp
+        SphericalHarmonicsTest.cpp
     DEPS nacre::math)
