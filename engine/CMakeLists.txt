@@ -9,8 +9,10 @@ function(nacre_add_library name)
     target_compile_definitions(nacre_${name} PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 endfunction()
 
-foreach(module math shading image scene geometry spatial gl render)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+# NACRE_DEV_SKIP_MODULES: modules a developer's build leaves out while they are being written
+# (never set in CI).
+foreach(module math shading image environment scene geometry spatial gl render)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST NACRE_DEV_SKIP_MODULES)
         add_subdirectory(${module})
     endif()
 endforeach()

@@ -7,4 +7,5 @@ nacre_add_library(shading
         NormalEncoding.cpp
         Tonemap.cpp
         Vectors.cpp
+        ShIrradiance.cpp
     DEPS nacre::math glm::glm)

@@ -1,0 +1,2 @@
+nacre_add_gtest(NAME environment_tests SOURCES ShProjectionTest.cpp EnvironmentMapTest.cpp
+    DEPS nacre::environment nacre::shading nacre::math)
