@@ -57,6 +57,40 @@ struct TextureRef {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// The course's procedural texture: Perlin noise (Ken Perlin's improved noise, 2002), summed over
+// octaves (frequency doubling, amplitude halving), evaluated over texture coordinates. Evaluated by
+// geometry/Perlin.h; see docs/displacement.md.
+struct PerlinNoiseParams {
+    float frequency = 4.0f;  // lattice cells per UV unit at the first octave (whole numbers tile)
+    int octaves = 4;         // 1..16
+    std::uint32_t seed = 0;  // permutation seed
+};
+
+// NACRE_materials_displacement (docs/displacement.md): the mesh is subdivided `subdivisions` times,
+// then every vertex moves along its smooth normal by h = factor * t + offset, t in [0, 1] the
+// texture's red channel (linear) or the Perlin noise, in object units.
+struct Displacement {
+    enum class Scheme { Loop, Linear };
+    enum class Normals { Uniform, Angle, Area };  // the course's weightings for the recomputed normals
+    TextureRef texture;                           // red channel, linear; absent when `procedural`
+    std::optional<PerlinNoiseParams> procedural;  // in place of the texture
+    float factor = 1.0f;
+    float offset = 0.0f;
+    int subdivisions = 0;
+    Scheme scheme = Scheme::Loop;
+    Normals normals = Normals::Angle;
+};
+
+// NACRE_texture_procedural: one material input taken from Perlin noise, t in [0, 1] mixing two values.
+// Baked at load into an ordinary texture (geometry::bakeProceduralTextures) of `resolution` squared.
+struct ProceduralTexture {
+    PerlinNoiseParams noise;
+    int texCoord = 0;
+    int resolution = 256;
+    glm::vec4 low{0.0f};   // the value at t = 0 (base color: linear RGBA; roughness: x)
+    glm::vec4 high{1.0f};  // the value at t = 1
+};
+
 struct Material {
     std::string name;
 
@@ -89,6 +123,12 @@ struct Material {
     bool usesSpecularExtension = false;  // KHR_materials_specular or KHR_materials_ior present
 
     glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
+
+    // NACRE_materials_displacement: absent for every material without the extension.
+    std::optional<Displacement> displacement;
+    // NACRE_texture_procedural: baked into baseColorTexture / metallicRoughnessTexture at load.
+    std::optional<ProceduralTexture> proceduralBaseColor;
+    std::optional<ProceduralTexture> proceduralRoughness;
 };
 
 // ---- Geometry -------------------------------------------------------------------------------------

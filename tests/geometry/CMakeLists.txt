@@ -5,4 +5,7 @@ nacre_add_gtest(NAME geometry_tests
         TangentsTest.cpp
         SanitizeTest.cpp
         PrepareForRenderingTest.cpp
+        SubdivisionTest.cpp
+        DisplacementTest.cpp
+        PerlinTest.cpp
     DEPS nacre::geometry nacre::scene)

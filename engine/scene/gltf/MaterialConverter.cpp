@@ -3,6 +3,7 @@
 #include "ExtensionValues.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace nacre::scene::gltf {
 namespace {
@@ -126,6 +127,145 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
     }
 }
 
+// ---- NACRE_materials_displacement and NACRE_texture_procedural (docs/displacement.md) ----------
+
+constexpr int kMaxSubdivisions = 12;    // 4^12 = 16.7 million triangles per input triangle
+constexpr int kMaxOctaves = 16;         // beyond, the octaves are finer than a float UV can tell apart
+constexpr int kMaxBakeResolution = 4096;
+
+std::optional<std::string> optionalString(const tinygltf::Value& object, const std::string& key,
+                                          const LoadContext& context, const std::string& where) {
+    if (!object.IsObject() || !object.Has(key)) return std::nullopt;
+    const tinygltf::Value& value = object.Get(key);
+    if (!value.IsString()) context.fail("'" + key + "' is not a string", where + "." + key);
+    return value.Get<std::string>();
+}
+
+PerlinNoiseParams perlinParams(const tinygltf::Value& object, const LoadContext& context,
+                               const std::string& where) {
+    if (!object.IsObject()) context.fail("procedural is not an object", where);
+    const auto type = optionalString(object, "type", context, where);
+    if (!type) context.fail("procedural has no 'type'", where);
+    if (*type != "perlin") context.fail("procedural type \"" + *type + "\" is not supported (\"perlin\")", where + ".type");
+    PerlinNoiseParams params;
+    const double frequency = optionalNumber(object, "frequency", context, where).value_or(params.frequency);
+    if (!(frequency > 0.0) || frequency > 1e6)
+        context.fail("frequency must be in (0, 1e6]", where + ".frequency");
+    params.frequency = static_cast<float>(frequency);
+    params.octaves = optionalInteger(object, "octaves", context, where).value_or(params.octaves);
+    if (params.octaves < 1 || params.octaves > kMaxOctaves)
+        context.fail("octaves must be 1.." + std::to_string(kMaxOctaves), where + ".octaves");
+    const double seed = optionalNumber(object, "seed", context, where).value_or(0.0);
+    if (!(seed >= 0.0) || seed > 4294967295.0 || seed != std::floor(seed))
+        context.fail("seed must be an integer in [0, 2^32)", where + ".seed");
+    params.seed = static_cast<std::uint32_t>(seed);
+    return params;
+}
+
+Displacement displacementExtension(const tinygltf::Value& extension, const std::vector<Texture>& textures,
+                                   LoadContext& context, const std::string& place) {
+    Displacement displacement;
+    const bool hasTexture = extension.Has("texture");
+    const bool hasProcedural = extension.Has("procedural");
+    if (hasTexture == hasProcedural)
+        context.fail(hasTexture ? "give either 'texture' or 'procedural', not both"
+                                : "needs a height source: 'texture' or 'procedural'",
+                     place);
+    if (hasTexture) {
+        displacement.texture = textureRefFromValue(extension, "texture", textures, context, place);
+        if (!displacement.texture.present())
+            context.warn("the height texture has no image Nacre can read: height = offset", place + ".texture");
+    } else {
+        displacement.procedural = perlinParams(extension.Get("procedural"), context, place + ".procedural");
+        displacement.texture.texCoord =
+            optionalInteger(extension.Get("procedural"), "texCoord", context, place + ".procedural").value_or(0);
+        if (displacement.texture.texCoord < 0) context.fail("negative texCoord", place + ".procedural.texCoord");
+    }
+    const double factor = optionalNumber(extension, "factor", context, place).value_or(1.0);
+    const double offset = optionalNumber(extension, "offset", context, place).value_or(0.0);
+    if (!std::isfinite(static_cast<float>(factor))) context.fail("factor is not a finite float", place + ".factor");
+    if (!std::isfinite(static_cast<float>(offset))) context.fail("offset is not a finite float", place + ".offset");
+    displacement.factor = static_cast<float>(factor);
+    displacement.offset = static_cast<float>(offset);
+    displacement.subdivisions = optionalInteger(extension, "subdivisions", context, place).value_or(0);
+    if (displacement.subdivisions < 0 || displacement.subdivisions > kMaxSubdivisions)
+        context.fail("subdivisions must be 0.." + std::to_string(kMaxSubdivisions), place + ".subdivisions");
+    const std::string scheme = optionalString(extension, "scheme", context, place).value_or("loop");
+    if (scheme == "loop")
+        displacement.scheme = Displacement::Scheme::Loop;
+    else if (scheme == "linear")
+        displacement.scheme = Displacement::Scheme::Linear;
+    else
+        context.fail("scheme \"" + scheme + "\" is neither \"loop\" nor \"linear\"", place + ".scheme");
+    const std::string normals = optionalString(extension, "normals", context, place).value_or("angle");
+    if (normals == "uniform")
+        displacement.normals = Displacement::Normals::Uniform;
+    else if (normals == "angle")
+        displacement.normals = Displacement::Normals::Angle;
+    else if (normals == "area")
+        displacement.normals = Displacement::Normals::Area;
+    else
+        context.fail("normals \"" + normals + "\" is not uniform, angle or area", place + ".normals");
+    return displacement;
+}
+
+float unitInterval(double value, const LoadContext& context, const std::string& where) {
+    if (!(value >= 0.0 && value <= 1.0)) context.fail("value must be in [0, 1]", where);
+    return static_cast<float>(value);
+}
+
+ProceduralTexture proceduralTexture(const tinygltf::Value& object, bool color, const LoadContext& context,
+                                    const std::string& place) {
+    ProceduralTexture texture;
+    texture.noise = perlinParams(object, context, place);
+    texture.texCoord = optionalInteger(object, "texCoord", context, place).value_or(0);
+    if (texture.texCoord < 0) context.fail("negative texCoord", place + ".texCoord");
+    texture.resolution = optionalInteger(object, "resolution", context, place).value_or(256);
+    if (texture.resolution < 1 || texture.resolution > kMaxBakeResolution)
+        context.fail("resolution must be 1.." + std::to_string(kMaxBakeResolution), place + ".resolution");
+    if (color) {
+        const glm::dvec3 low = optionalVector<3>(object, "low", context, place).value_or(glm::dvec3(0.0));
+        const glm::dvec3 high = optionalVector<3>(object, "high", context, place).value_or(glm::dvec3(1.0));
+        for (int i = 0; i < 3; ++i) {
+            unitInterval(low[i], context, place + ".low");
+            unitInterval(high[i], context, place + ".high");
+        }
+        texture.low = glm::vec4(glm::vec3(low), 1.0f);
+        texture.high = glm::vec4(glm::vec3(high), 1.0f);
+    } else {
+        texture.low = glm::vec4(unitInterval(optionalNumber(object, "low", context, place).value_or(0.0), context,
+                                             place + ".low"));
+        texture.high = glm::vec4(unitInterval(optionalNumber(object, "high", context, place).value_or(1.0), context,
+                                              place + ".high"));
+    }
+    return texture;
+}
+
+void convertNacreExtensions(const tinygltf::Material& source, Material& material,
+                            const std::vector<Texture>& textures, LoadContext& context, const std::string& where) {
+    if (const auto* extension = findExtension(source.extensions, "NACRE_materials_displacement", context, where))
+        material.displacement =
+            displacementExtension(*extension, textures, context, where + ".extensions.NACRE_materials_displacement");
+    if (const auto* extension = findExtension(source.extensions, "NACRE_texture_procedural", context, where)) {
+        const std::string place = where + ".extensions.NACRE_texture_procedural";
+        if (!extension->Has("baseColor") && !extension->Has("roughness"))
+            context.fail("needs 'baseColor' or 'roughness'", place);
+        if (extension->Has("baseColor")) {
+            if (material.baseColorTexture.present())
+                context.warn("the procedural base color replaces baseColorTexture", place + ".baseColor");
+            material.proceduralBaseColor =
+                proceduralTexture(extension->Get("baseColor"), true, context, place + ".baseColor");
+        }
+        if (extension->Has("roughness")) {
+            if (material.metallicRoughnessTexture.present())
+                context.warn("the procedural roughness replaces metallicRoughnessTexture (metallic = factor)",
+                             place + ".roughness");
+            material.proceduralRoughness =
+                proceduralTexture(extension->Get("roughness"), false, context, place + ".roughness");
+        }
+    }
+}
+
 Material convertMaterial(const tinygltf::Material& source, std::size_t index,
                          const std::vector<Texture>& textures, LoadContext& context) {
     const std::string where = at("materials", index);
@@ -174,6 +314,7 @@ Material convertMaterial(const tinygltf::Material& source, std::size_t index,
     material.doubleSided = source.doubleSided;
 
     convertExtensions(source, material, textures, context, where);
+    convertNacreExtensions(source, material, textures, context, where);
     return material;
 }
 
