@@ -11,4 +11,5 @@ nacre_add_gtest(NAME scene_tests
         SampleModelsTest.cpp
         UriConfinementTest.cpp
         ValidationTest.cpp
+        DisplacementExtensionTest.cpp
     DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json)
