@@ -5,4 +5,4 @@ nacre_add_library(render
         GpuScene.cpp
         GBuffer.cpp
         Renderer.cpp
-    DEPS nacre::gl nacre::math nacre::scene glm::glm)
+    DEPS nacre::gl nacre::math nacre::scene nacre::spatial glm::glm)

@@ -119,6 +119,14 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, cons
         }
     }
 
+    // The object BVH over the drawables' double world boxes (docs/spatial.md).
+    {
+        std::vector<spatial::BoxD> boxes;
+        boxes.reserve(drawables_.size());
+        for (const Drawable& drawable : drawables_) boxes.push_back({drawable.worldBoundsMin, drawable.worldBoundsMax});
+        objectBvh_.build(boxes);
+    }
+
     // Textures are uploaded only for materials some drawable uses, once per (image, color space).
     materialTextures_.resize(scene.materials.size() + 1);
     for (std::size_t m = 0; m < scene.materials.size(); ++m) {

@@ -6,6 +6,7 @@
 #include "gl/Objects.h"
 #include "math/Aabb.h"
 #include "scene/Scene.h"
+#include "spatial/ObjectBvh.h"
 
 #include <glm/glm.hpp>
 
@@ -70,6 +71,8 @@ public:
 
     const scene::Scene& scene() const { return *scene_; }
     const std::vector<Drawable>& drawables() const { return drawables_; }
+    // Over the drawables' world boxes (item i = drawables()[i]), built at construction: culling and rays.
+    const spatial::ObjectBvh& objectBvh() const { return objectBvh_; }
     const GpuPrimitive& primitive(int mesh, int primitive) const;
     const scene::Material& material(int index) const;  // -1: the glTF default material
     const MaterialTextures& textures(int material) const;
@@ -84,6 +87,7 @@ private:
     const scene::Scene* scene_;
     std::vector<std::vector<GpuPrimitive>> primitives_;  // [mesh][primitive]
     std::vector<Drawable> drawables_;
+    spatial::ObjectBvh objectBvh_;
     std::map<std::pair<int, bool>, gl::Texture> textures_;  // (image, sRGB) -> texture
     std::vector<gl::Sampler> samplers_;                     // per glTF sampler, then the default one
     std::vector<MaterialTextures> materialTextures_;        // per material, then the default material

@@ -49,6 +49,18 @@ void cullBruteForce(std::span<const BoxD> boxes, const math::Frustum& cameraRela
     }
 }
 
+void sortObjectIndices(std::vector<std::uint32_t>& indices, std::size_t objectCount) {
+    if (indices.size() * 16 <= objectCount) {
+        std::sort(indices.begin(), indices.end());
+        return;
+    }
+    std::vector<std::uint8_t> flags(objectCount, 0);
+    for (std::uint32_t i : indices) flags[i] = 1;
+    indices.clear();
+    for (std::size_t i = 0; i < objectCount; ++i)
+        if (flags[i]) indices.push_back(static_cast<std::uint32_t>(i));
+}
+
 ObjectBvh::ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settings) { build(boxes, settings); }
 
 void ObjectBvh::build(std::span<const BoxD> boxes, const BvhBuildSettings& settings) {

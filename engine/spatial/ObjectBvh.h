@@ -35,6 +35,10 @@ math::Aabb cameraRelativeBox(const BoxD& box, const glm::dvec3& eye);
 void cullBruteForce(std::span<const BoxD> boxes, const math::Frustum& cameraRelative, const glm::dvec3& eye,
                     std::vector<std::uint32_t>& visible);
 
+// Puts distinct object indices (each below objectCount), as cull leaves them, in increasing order:
+// std::sort for a few, one pass over a flag per object when they are many (more than objectCount / 16).
+void sortObjectIndices(std::vector<std::uint32_t>& indices, std::size_t objectCount);
+
 // A ray in world space: origin + t * direction, t in [tMin, tMax]; direction has unit length, so t
 // is a distance.
 struct Ray {
