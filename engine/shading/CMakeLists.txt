@@ -8,4 +8,5 @@ nacre_add_library(shading
         Tonemap.cpp
         Vectors.cpp
         ShIrradiance.cpp
+        Ibl.cpp
     DEPS nacre::math glm::glm)

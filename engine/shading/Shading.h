@@ -11,3 +11,5 @@
 #include "shading/NormalEncoding.h"
 #include "shading/Tonemap.h"
 #include "shading/Vectors.h"
+#include "shading/Ibl.h"
+#include "shading/ShIrradiance.h"
