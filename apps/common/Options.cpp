@@ -42,6 +42,8 @@ std::string shotUsage() {
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
            "  --no-default-light      no directional light when the scene has none\n"
+           "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top row);\n"
+           "                          -o is then optional (no image without it); not with --json\n"
            "  --anisotropy N          anisotropic texture filtering, 1 (off, default) to 16\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
 }
@@ -97,6 +99,12 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         } else if (argument == "--anisotropy") {
             options.anisotropy = static_cast<float>(parseInt(argument, value(), 1));
             if (options.anisotropy > 16.0f) throw UsageError("--anisotropy: at most 16");
+        } else if (argument == "--pick") {
+            const std::string& pixel = value();
+            const auto comma = pixel.find(',');
+            if (comma == std::string::npos) throw UsageError("--pick: expected X,Y, got '" + pixel + "'");
+            options.pick = std::make_pair(parseInt("--pick", pixel.substr(0, comma), 0),
+                                          parseInt("--pick", pixel.substr(comma + 1), 0));
         } else if (argument == "--no-default-light") {
             options.defaultLight = false;
         } else if (!argument.empty() && argument[0] == '-') {
@@ -108,6 +116,14 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
     if (options.help) return options;
     if (positional.size() != 1) throw UsageError(positional.empty() ? "no scene file given" : "more than one scene file given");
     options.scene = positional[0];
+    if (options.pick) {
+        if (options.pick->first >= options.width || options.pick->second >= options.height)
+            throw UsageError("--pick: pixel " + std::to_string(options.pick->first) + "," +
+                             std::to_string(options.pick->second) + " is outside the " + std::to_string(options.width) +
+                             "x" + std::to_string(options.height) + " image");
+        if (options.json) throw UsageError("--pick prints its own JSON object: leave out --json");
+        if (options.output.empty()) return options;  // nothing to render
+    }
     if (options.output.empty()) throw UsageError("no output file given (-o OUT.png or OUT.exr)");
     const std::string extension = options.output.extension().string();
     if (extension != ".png" && extension != ".exr")

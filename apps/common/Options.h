@@ -32,6 +32,7 @@ struct ShotOptions {
     bool json = false;
     int repeat = 0;  // 0: one frame; N: one warm-up frame, then N measured frames
     bool defaultLight = true;
+    std::optional<std::pair<int, int>> pick;  // --pick X,Y: print what lies under that pixel (JSON)
     float anisotropy = 1.0f;  // texture anisotropic filtering, 1 = off
     bool help = false;
 };
