@@ -42,7 +42,7 @@ void main() {
         // pdf of l = D(h) N.H / (4 V.H) = D(h) / 4 with N = V; the sample covers 1 / (N pdf) sr.
         float pdf = D_GGX(cosTheta, alpha) * 0.25f;
         float sampleSolidAngle = 1.0f / (float(uSamples) * pdf + 1e-6f);
-        float lod = max(0.5f * log2(sampleSolidAngle / texelSolidAngle) + 1.0f, 0.0f);
+        float lod = max(0.5f * log2(sampleSolidAngle / texelSolidAngle), 0.0f);
         sum += textureLod(uSource, l, lod).rgb * NdotL;
         weight += NdotL;
     }

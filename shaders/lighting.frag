@@ -11,6 +11,10 @@
 #ifdef OUTPUT_DISPLAY
 #include "include/tonemap.glsl"
 #endif
+#ifdef HAS_ENVIRONMENT
+#include "include/sh.glsl"
+#include "include/ibl.glsl"
+#endif
 
 layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
@@ -36,6 +40,19 @@ layout(std430, binding = 0) readonly buffer Lights {
 uniform int uLightCount;
 uniform bool uOrthographic;
 uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
+#ifdef HAS_ENVIRONMENT
+// The environment (docs/environment.md): SH irradiance (sh.glsl's uniform block), the GGX-prefiltered
+// cube (one roughness per level) and the DFG table.
+layout(binding = 5) uniform samplerCube uEnvSpecular;
+layout(binding = 6) uniform sampler2D uDfg;
+uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
+uniform float uEnvIntensity;
+uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1
+#endif
+#ifdef ENV_BACKGROUND
+uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
+uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp)
+#endif
 #ifdef OUTPUT_DISPLAY
 uniform float uExposureEv;
 uniform int uTonemap;  // TONEMAP_NONE (clamp), TONEMAP_PBR_NEUTRAL, TONEMAP_ACES
@@ -59,6 +76,17 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 position = texelFetch(gPosition, pixel, 0);
     if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
+#ifdef ENV_BACKGROUND
+        vec3 direction = uViewForward;
+        if (!uOrthographic) {
+            vec2 ndc = (vec2(pixel) + 0.5f) / vec2(textureSize(gPosition, 0)) * 2.0f - 1.0f;
+            vec4 onNearPlane = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
+            direction = normalize(onNearPlane.xyz / onNearPlane.w);
+        }
+        vec3 sky = textureLod(uEnvSpecular, uEnvFromWorld * direction, uBackgroundLevel).rgb * uEnvIntensity;
+        outColor = display(sky);
+        return;
+#endif
 #ifdef OUTPUT_DISPLAY
         outColor = vec4(0.0, 0.0, 0.0, 1.0);
 #else
@@ -110,5 +138,16 @@ void main() {
         }
         radiance += brdfTimesCosine(material, n, v, l) * light.intensityModel.rgb * attenuation;
     }
+#ifdef HAS_ENVIRONMENT
+    // Ambient occlusion darkens the environment light only (glTF 2.0 §3.9.3: it applies to indirect
+    // lighting); irradiance is clamped at 0 against SH ringing (docs/environment.md).
+    float occlusion = albedo.a;
+    vec3 irradianceOverPi = max(shIrradianceOverPi(uEnvFromWorld * n), vec3(0.0f)) * uEnvIntensity;
+    float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
+    vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
+    vec3 reflected = uEnvFromWorld * reflect(-v, n);
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * uEnvMaxLevel).rgb * uEnvIntensity;
+    radiance += environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
+#endif
     outColor = display(radiance);
 }

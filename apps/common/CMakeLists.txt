@@ -2,5 +2,5 @@
 # file into a renderable state, and the JSON frame report.
 add_library(nacre_app_common STATIC Options.cpp SceneLoading.cpp FrameReport.cpp)
 target_include_directories(nacre_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(nacre_app_common PUBLIC nacre::render nacre::scene nacre::geometry nacre::image
+target_link_libraries(nacre_app_common PUBLIC nacre::render nacre::scene nacre::geometry nacre::image nacre::environment
     PRIVATE nacre_warnings)

@@ -55,6 +55,21 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     report["memory_bytes"] = {{"gbuffer", context.gbufferBytes},
                               {"textures", context.textureBytes},
                               {"buffers", context.bufferBytes}};
+    if (context.environment) {
+        const EnvironmentReport& e = *context.environment;
+        report["environment"] = {{"file", e.file},
+                                 {"size", {e.width, e.height}},
+                                 {"sh_order", e.shOrder},
+                                 {"sh_window", e.window},
+                                 {"sh_window_width", e.windowWidth},
+                                 {"preprocess_ms", e.preprocessMs},
+                                 {"cache", {{"sh", e.shFromCache}, {"prefiltered", e.cubeFromCache}}},
+                                 {"prefiltered_cube", {{"size", e.cubeSize}, {"levels", e.cubeLevels}}},
+                                 {"sanitized_texels", e.sanitizedTexels},
+                                 {"gpu_bytes", e.gpuBytes}};
+    } else {
+        report["environment"] = nullptr;
+    }
     report["load_ms"] = timings.loadMs;
     report["prepare_ms"] = timings.prepareMs;
     report["context_ms"] = timings.contextMs;

@@ -3,6 +3,7 @@
 
 #include "render/FrameStats.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,25 @@ struct RunTimings {
     double uploadMs = 0.0;
 };
 
+struct EnvironmentReport {
+    std::string file;
+    int width = 0, height = 0;
+    int shOrder = 0;
+    std::string window;
+    double windowWidth = 0.0;
+    double preprocessMs = 0.0;
+    bool shFromCache = false, cubeFromCache = false;
+    int cubeSize = 0, cubeLevels = 0;
+    std::size_t sanitizedTexels = 0, gpuBytes = 0;
+};
+
 struct ReportContext {
     std::string scene;
     std::string backend;   // "EGL surfaceless (Mesa)", ...
     std::string renderer;  // GL_RENDERER
     int width = 0, height = 0;
     std::size_t gbufferBytes = 0, textureBytes = 0, bufferBytes = 0;
+    std::optional<EnvironmentReport> environment;  // absent: "environment": null
 };
 
 // With one frame, timings are plain numbers; with several (--repeat), each timing is

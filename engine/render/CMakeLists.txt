@@ -5,4 +5,5 @@ nacre_add_library(render
         GpuScene.cpp
         GBuffer.cpp
         Renderer.cpp
-    DEPS nacre::gl nacre::math nacre::scene nacre::spatial glm::glm)
+        GpuEnvironment.cpp
+    DEPS nacre::gl nacre::math nacre::scene nacre::spatial nacre::environment nacre::shading glm::glm)

@@ -75,7 +75,7 @@ const gl::Program& Renderer::program(const std::string& kind, const std::vector<
 }
 
 FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const LightSet& lights,
-                            const FrameSettings& settings) {
+                            const FrameSettings& settings, const GpuEnvironment* environment) {
     FrameStats stats;
     const double frameStart = nowMs();
     if (!gbuffer_ || gbuffer_->width() != settings.width || gbuffer_->height() != settings.height ||
@@ -104,7 +104,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     if (settings.output == Output::AovImage) {
         aovPass(view, settings.aov, stats);
     } else {
-        lightingPass(view, lights, settings, stats);
+        lightingPass(view, lights, settings, environment, stats);
     }
     lastOutput_ = settings.output;
 
@@ -243,7 +243,7 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
 }
 
 void Renderer::lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
-                            FrameStats& stats) {
+                            const GpuEnvironment* environment, FrameStats& stats) {
     const bool toDisplay = settings.output == Output::Display;
     if (toDisplay) {
         gbuffer_->ensureDisplayTarget();
@@ -264,6 +264,9 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
     addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
     addIf(defines, toDisplay, "OUTPUT_DISPLAY");
+    addIf(defines, environment != nullptr, "HAS_ENVIRONMENT");
+    const bool background = environment && environment->settings().background != EnvironmentBackground::None;
+    addIf(defines, background, "ENV_BACKGROUND");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
@@ -279,6 +282,22 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
     if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());
+    if (environment) {
+        lighting.set("uEnvFromWorld", environment->environmentFromWorld());
+        lighting.set("uEnvIntensity", environment->settings().intensity);
+        lighting.set("uEnvMaxLevel", environment->maxLevel());
+        glBindTextureUnit(5, environment->specularCube());
+        glBindTextureUnit(6, environment->dfgTable());
+        glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment->shBlock());
+    }
+    if (background) {
+        lighting.set("uInverseViewProjection", glm::inverse(view.viewProjection()));
+        // "blur" shows the level of perceptual roughness 0.3: the map's structure stays readable
+        // while its texels (and a cube face's resolution) no longer show.
+        constexpr float BLURRED_BACKGROUND_ROUGHNESS = 0.3f;
+        const bool sharp = environment->settings().background == EnvironmentBackground::Sharp;
+        lighting.set("uBackgroundLevel", sharp ? 0.0f : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
+    }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());

@@ -8,6 +8,7 @@
 #include "render/CameraView.h"
 #include "render/FrameStats.h"
 #include "render/GBuffer.h"
+#include "render/GpuEnvironment.h"
 #include "render/GpuScene.h"
 #include "render/LightData.h"
 
@@ -44,8 +45,9 @@ class Renderer {
 public:
     explicit Renderer(std::filesystem::path shaderRoot);
 
+    // `environment` is optional: without one, the frame has no environment code, texture or pass.
     FrameStats render(const GpuScene& scene, const CameraView& view, const LightSet& lights,
-                      const FrameSettings& settings);
+                      const FrameSettings& settings, const GpuEnvironment* environment = nullptr);
 
     // Results of the last frame, rows top to bottom.
     std::vector<std::uint8_t> readDisplay() const;  // RGBA8
@@ -57,7 +59,7 @@ private:
     void geometryPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
                       FrameStats& stats);
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
-                      FrameStats& stats);
+                      const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
 
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,

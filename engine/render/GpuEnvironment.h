@@ -1,0 +1,68 @@
+#pragma once
+// The environment light on the GPU: SH irradiance coefficients (a uniform block), a GGX-prefiltered
+// cube map with one perceptual roughness per level, and the DFG table. Built once per map and
+// settings: SH and the prefiltered cube come from the preprocessing cache when it has them.
+
+#include "environment/EnvironmentMap.h"
+#include "gl/Objects.h"
+#include "shading/ShIrradiance.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace nacre::render {
+
+enum class EnvironmentBackground { Blur, Sharp, None };
+
+struct EnvironmentSettings {
+    float intensity = 1.0f;
+    float rotationDegrees = 0.0f;  // about +Y
+    int shOrder = 2;
+    std::optional<shading::ShWindowType> window;  // absent: environment::defaultShWindow decides
+    EnvironmentBackground background = EnvironmentBackground::Blur;
+    int prefilterSamples = 64;  // GGX samples per texel of level 1, doubled at each rougher level
+    int cubeSize = 0;           // 0: the map's width / 4, a power of two in [32, 512]
+    bool useCache = true;
+    std::filesystem::path cacheFolder;  // empty: environment::PreprocessCache::defaultFolder()
+};
+
+struct EnvironmentStats {
+    double preprocessMs = 0.0;  // SH projection, window choice, cube, prefilter, DFG (or cache reads)
+    bool shFromCache = false;
+    bool cubeFromCache = false;
+    std::size_t sanitizedTexels = 0;
+    shading::ShWindow window;
+    int cubeSize = 0, cubeLevels = 0;
+    std::size_t gpuBytes = 0;
+};
+
+class GpuEnvironment {
+public:
+    GpuEnvironment(const environment::EnvironmentMap& map, const EnvironmentSettings& settings,
+                   const std::filesystem::path& shaderRoot);
+
+    const EnvironmentSettings& settings() const { return settings_; }
+    const EnvironmentStats& stats() const { return stats_; }
+    const std::vector<glm::vec3>& shRadiance() const { return shRadiance_; }  // L_lm of the map
+
+    GLuint specularCube() const { return specular_.name(); }
+    GLuint dfgTable() const { return dfg_.name(); }
+    GLuint shBlock() const { return shBlock_.name(); }
+    float maxLevel() const { return static_cast<float>(stats_.cubeLevels - 1); }
+    glm::mat3 environmentFromWorld() const;
+
+    // Roughness that every level of the cube represents: level / (levels - 1).
+    static constexpr int DFG_TABLE_SIZE = 32;
+    static constexpr int DFG_SAMPLES = 512;
+
+private:
+    void buildCube(const environment::EnvironmentMap& map, const std::filesystem::path& shaderRoot);
+
+    EnvironmentSettings settings_;
+    EnvironmentStats stats_;
+    std::vector<glm::vec3> shRadiance_;
+    gl::Texture specular_, dfg_;
+    gl::Buffer shBlock_;
+};
+
+}  // namespace nacre::render
