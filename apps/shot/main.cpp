@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 namespace {
 
@@ -24,6 +25,18 @@ enum ExitStatus { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2, EXIT_NO_CO
 
 double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Throws std::out_of_range naming the file when it lacks the camera --camera asks for.
+nacre::render::CameraView chooseCamera(const nacre::app::ShotOptions& options, const nacre::app::LoadedScene& loaded,
+                                       float aspect) {
+    using namespace nacre;
+    if (!options.cameraIndex) return render::defaultCamera(loaded.scene, loaded.flat, aspect);
+    try {
+        return render::cameraFromScene(loaded.scene, loaded.flat, *options.cameraIndex, aspect);
+    } catch (const std::out_of_range& error) {
+        throw std::out_of_range(options.scene.string() + ": " + error.what());
+    }
 }
 
 // --pick X,Y: the nearest surface under the pixel's center, along the ray of the frame's camera
@@ -108,15 +121,15 @@ int run(const nacre::app::ShotOptions& options) {
     app::LoadedScene loaded = app::loadScene(options.scene, options.sceneIndex);
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-shot: warning: " << warning << "\n";
 
+    // The camera is chosen before the GL context is made: a --camera the file lacks is bad input
+    // (exit 2) whether or not a context could be made.
+    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    const render::CameraView view = chooseCamera(options, loaded, aspect);
+
     auto start = std::chrono::steady_clock::now();
     auto context = gl::createHeadlessContext({options.backend, true});
     gl::DebugOutput debug(true);
     const double contextMs = msSince(start);
-
-    const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-    const render::CameraView view = options.cameraIndex
-                                        ? render::cameraFromScene(loaded.scene, loaded.flat, *options.cameraIndex, aspect)
-                                        : render::defaultCamera(loaded.scene, loaded.flat, aspect);
 
     start = std::chrono::steady_clock::now();
     render::GpuScene gpuScene(loaded.scene, loaded.flat, {options.anisotropy});

@@ -1,0 +1,57 @@
+# Tests of nacre-shot as a program: exit statuses, messages, which files it writes (or, on bad
+# input, does not), --json, and what its outputs hold. Each case is one CTest test
+# "apps.<script>.<case>" running tests/apps/<script>.py CASE (Python 3 standard library only; see
+# shotlib.py). They all run nacre-shot, which makes a GL context for everything but rejected input,
+# so they carry the "gl" label.
+if(NOT TARGET nacre-shot)
+    return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+    message(STATUS "nacre-shot program tests off: no Python 3 interpreter")
+    return()
+endif()
+# The interpreter itself rather than a launcher in front of it (a pyenv shim costs 0.2 s a start).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
+    OUTPUT_VARIABLE NACRE_APPS_PYTHON OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE python_result)
+if(NOT python_result EQUAL 0 OR NOT EXISTS "${NACRE_APPS_PYTHON}")
+    set(NACRE_APPS_PYTHON ${Python3_EXECUTABLE})
+endif()
+
+# nacre-pixels IMAGE: every pixel as text, for the scripts (they read PNG and EXR through it).
+add_executable(nacre-pixels PixelsMain.cpp)
+target_link_libraries(nacre-pixels PRIVATE nacre::image nacre_warnings)
+
+set(NACRE_APPS_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/apps")
+
+# nacre_add_shot_tests(<script> <case>...): apps.<script>.<case> for each case.
+function(nacre_add_shot_tests script)
+    string(REPLACE "_" "-" group "${script}")
+    foreach(case IN LISTS ARGN)
+        add_test(NAME apps.${group}.${case}
+            COMMAND ${NACRE_APPS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
+                --shot $<TARGET_FILE:nacre-shot>
+                --pixels $<TARGET_FILE:nacre-pixels>
+                --source ${PROJECT_SOURCE_DIR}
+                --work ${NACRE_APPS_TEST_OUTPUT}/${group}
+                ${case})
+        set_tests_properties(apps.${group}.${case} PROPERTIES LABELS gl TIMEOUT 120)
+    endforeach()
+endfunction()
+
+# Bad input: exit 2, a message naming the file and the fault, no output file.
+nacre_add_shot_tests(bad_input control missing-file malformed-json glb-bad-magic glb-truncated
+    accessor-outside-view index-out-of-range texture-out-of-range required-extension image-decode uri-escape
+    scene-index camera-index camera-index-without-context)
+# Bad command lines: exit 2 with the usage text.
+nacre_add_shot_tests(usage control unknown-option size-zero size-missing-value output-jpg aov-unknown aov-png)
+# Rendered anyway, with a message on stderr.
+nacre_add_shot_tests(warnings clean optional-extension blend default-light no-default-light)
+# No GL context: exit 3 naming every attempt; EGL and OSMesa render the same pixels.
+nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-works osmesa-without-dri
+    backends-agree)
+# --json and --repeat.
+nacre_add_shot_tests(json_report single repeat messages-on-stderr)
+# EXR radiance, the AOVs, and the PNG display options.
+nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
+    aov-depth aov-emissive exposure tonemap size)

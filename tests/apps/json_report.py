@@ -1,0 +1,81 @@
+"""nacre-shot --json (README "nacre-shot"): stdout holds exactly one JSON object with the frame's
+timings and counts; with --repeat N every timing is {"median", "min", "max"}; messages stay on
+stderr."""
+
+import json
+import sys
+
+from shotlib import TestFailure, check, finite_positive, main, quad_gltf, write_json
+
+TIMINGS = ("load_ms", "upload_ms")
+
+
+def report(env, *arguments, scene=None):
+    scene = scene or env.asset("default/default.gltf")
+    output = env.work / "out.png"
+    result = env.shot_ok(scene, "-o", output, "--size", "64x48", "--json", *arguments)
+    check(output.exists(), f"nacre-shot --json wrote no {output}")
+    try:
+        data = json.loads(result.stdout)  # fails on anything but one JSON value
+    except json.JSONDecodeError as error:
+        raise TestFailure(f"stdout is not one JSON object: {error}" + result.describe())
+    check(isinstance(data, dict), "the JSON is not an object" + result.describe())
+    return data, result
+
+
+def check_counts(data):
+    """default.gltf: 15 spheres, the cube and the ground; a sun, a point and a spot light."""
+    check(isinstance(data.get("draw_calls"), int) and data["draw_calls"] > 0, f"draw_calls: {data.get('draw_calls')}")
+    check(isinstance(data.get("triangles"), int) and data["triangles"] > 0, f"triangles: {data.get('triangles')}")
+    objects, lights = data.get("objects", {}), data.get("lights", {})
+    check(objects.get("total") == 17 and 0 < objects.get("visible", 0) <= 17, f"objects: {objects}")
+    check(lights.get("total") == 3 and lights.get("shaded") == 3, f"lights: {lights}")
+    for key in TIMINGS:
+        check(finite_positive(data.get(key)), f"{key} is not a positive finite number: {data.get(key)}")
+    passes = data.get("passes")
+    check(isinstance(passes, list) and passes, f"passes: {passes}")
+    names = [p.get("name") for p in passes]
+    check("gbuffer" in names and "lighting" in names, f"pass names: {names}")
+    return passes
+
+
+def single(env):
+    data, _ = report(env)
+    passes = check_counts(data)
+    check(data.get("frames") == 1, f"frames: {data.get('frames')}, expected 1")
+    for key in ("frame_ms", "cull_ms"):
+        check(finite_positive(data.get(key)), f"{key}: {data.get(key)}")
+    for p in passes:
+        for key in ("gpu_ms", "cpu_ms"):
+            check(finite_positive(p.get(key)), f"pass {p.get('name')}: {key} = {p.get(key)}")
+
+
+def check_summary(where, value):
+    check(isinstance(value, dict) and set(value) == {"median", "min", "max"},
+          f"{where} is not {{median, min, max}}: {value}")
+    check(all(finite_positive(value[k]) for k in value), f"{where} has a value not positive and finite: {value}")
+    check(value["min"] <= value["median"] <= value["max"], f"{where}: not min <= median <= max: {value}")
+
+
+def repeat(env):
+    data, _ = report(env, "--repeat", "3")
+    passes = check_counts(data)
+    check(data.get("frames") == 3, f"frames: {data.get('frames')}, expected 3")
+    check_summary("frame_ms", data.get("frame_ms"))
+    check_summary("cull_ms", data.get("cull_ms"))
+    for p in passes:
+        for key in ("gpu_ms", "cpu_ms"):
+            check_summary(f"pass {p.get('name')} {key}", p.get(key))
+
+
+def messages_on_stderr(env):
+    """A scene without lights: the default-light message goes to stderr, stdout stays pure JSON."""
+    document, _ = quad_gltf()
+    _, result = report(env, scene=write_json(env.work / "quad.gltf", document))
+    check("added one directional light" in result.stderr, "the default-light message is missing" + result.describe())
+
+
+CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr}
+
+if __name__ == "__main__":
+    sys.exit(main(CASES))
