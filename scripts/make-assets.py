@@ -638,7 +638,61 @@ def stiff_scenes():
     return files
 
 
-# ---- main -------------------------------------------------------------------------------------
+# ---- many objects (culling: docs/spatial.md) ------------------------------------------------------
+
+def many_objects_scene():
+    """A city of 100 x 100 towers, each its own mesh primitive instance (10 000 drawables), seen from
+    inside it with a finite far plane: the frame's culling keeps a few percent of them."""
+    g = Gltf("Many objects: 10000 towers (1000 block nodes x 10 primitives), for the object BVH's culling.")
+    towers_x, towers_z, pitch = 100, 100, 1.25
+    block_x, block_z = 5, 2  # towers per block node
+    variants = 8  # distinct block meshes (heights and colors), reused by the 1000 blocks
+    state = [12345]
+
+    def next_unit():  # a small LCG, so that the output never depends on Python's random module
+        state[0] = (state[0] * 1103515245 + 12345) % 2147483648
+        return state[0] / 2147483648.0
+
+    box = cube(1.0)
+    normals = g._float_accessor(box.normals, "VEC3")
+    indices = g._index_accessor(box.indices)
+    palette = [("brick", (0.55, 0.22, 0.15), 0.0, 0.7), ("sand", (0.76, 0.66, 0.46), 0.0, 0.8),
+               ("slate", (0.3, 0.34, 0.4), 0.0, 0.5), ("white", (0.85, 0.85, 0.82), 0.0, 0.6),
+               ("copper", (0.95, 0.64, 0.54), 1.0, 0.35)]
+    materials = [g.material(name, color, metallic, roughness) for name, color, metallic, roughness in palette]
+    meshes = []
+    for v in range(variants):
+        primitives = []
+        for k in range(block_x * block_z):
+            i, j = k % block_x, k // block_x
+            half = 0.3 + 0.12 * next_unit()
+            height = 0.5 + 3.5 * next_unit() ** 2
+            offset = [i * pitch, height / 2.0, j * pitch]
+            positions = [[offset[0] + p[0] * half, offset[1] + p[1] * height / 2.0, offset[2] + p[2] * half]
+                         for p in box.positions]
+            primitives.append({"attributes": {"POSITION": g._float_accessor(positions, "VEC3", with_bounds=True),
+                                              "NORMAL": normals},
+                               "indices": indices, "material": materials[int(next_unit() * len(materials))]})
+        meshes.append(g.mesh("block-%d" % v, primitives))
+    nodes = []
+    x0 = -(towers_x - 1) * pitch / 2.0
+    z0 = -(towers_z - 1) * pitch / 2.0
+    for bz in range(towers_z // block_z):
+        for bx in range(towers_x // block_x):
+            mesh = meshes[int(next_unit() * variants)]
+            nodes.append(g.node("block-%d-%d" % (bx, bz), mesh=mesh,
+                                translation=[x0 + bx * block_x * pitch, 0.0, z0 + bz * block_z * pitch]))
+    ground = g.material("ground", (0.35, 0.36, 0.35), 0.0, 0.9)
+    nodes.append(g.mesh_node("ground", g.geometry(plane_y(70.0)), ground))
+    # From above a street corner near the middle, looking along the city's diagonal and down, to 40 m.
+    nodes.append(g.perspective_camera("camera", eye=(-3.0, 9.0, 4.0), target=(14.0, 0.0, -14.0), yfov_degrees=50.0,
+                                      znear=0.1, zfar=40.0))
+    nodes.append(g.sun("sun", direction=(0.5, -0.75, -0.3), lux=3.0, color=(1.0, 0.96, 0.9)))
+    g.scene("many", nodes)
+    return {"many/" + k: v for k, v in g.files("city.gltf", "city.bin").items()}
+
+
+# ---- main ---------------------------------------------------------------------------------------
 
 SIZE_LIMIT = 300 * 1024  # keep the repository small: every generated file stays under this
 
@@ -647,6 +701,7 @@ def all_files():
     files = {}
     for group in (default_scene(), analytic_scenes(), stiff_scenes()):
         files.update(group)
+    files.update(many_objects_scene())
     for name, data in files.items():
         assert len(data) < SIZE_LIMIT, "%s is %d bytes, over the %d byte limit" % (name, len(data), SIZE_LIMIT)
     return files

@@ -73,3 +73,6 @@ nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene1 ARGS --scene 1
 # --size wins) with nacre-shot's framing camera, the MASK part is x 350..697, y 227..407.
 nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask ARGS --size 800x600
     CROP 350 227 347 180)
+
+# ---- many objects (assets/many; docs/spatial.md): 10 000 towers, a few percent of them drawn ----------
+nacre_add_golden_test(NAME many-city SCENE assets/many/city.gltf)
