@@ -129,3 +129,69 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace nacre::test
+
+namespace nacre::test {
+namespace {
+
+// A light whose intensity does not fit a float: KHR_lights_punctual allows any number >= 0, and the
+// loader turns 1e39 into +Inf (static_cast<float>, engine/scene/gltf/NodeConverter.cpp). Where the
+// light cannot reach (N.L <= 0: the sphere's far half) the radiance must stay exactly 0, and where it
+// does it must saturate at MAX_RADIANCE: never NaN (0 * Inf), never 1e30 on the unlit side.
+class OverflowingLightGLTest : public GlTest {};
+
+TEST_F(OverflowingLightGLTest, InfiniteIntensityLeavesTheUnlitSideBlack) {
+    scene::Material material;
+    material.baseColorFactor = glm::vec4(glm::vec3(BASE_COLOR), 1.0f);
+    material.roughnessFactor = 0.5f;
+    scene::Scene scene = singleObjectScene(uvSphere(1.0f, 96, 48), material, YMAG);
+    scene::Light sun;
+    sun.type = scene::Light::Type::Directional;
+    sun.intensity = static_cast<float>(1e39);  // what the loader makes of "intensity": 1e39
+    addLight(scene, sun, sunFrame(90.0));       // from +X: the left half of the disc is unlit
+    const Frame frame = renderScene(scene, SIZE, SIZE);
+
+    int unlit = 0, unlitWrong = 0, lit = 0, litWrong = 0;
+    std::string example;
+    for (int y = 0; y < SIZE; ++y)
+        for (int x = 0; x < SIZE; ++x) {
+            if (!frame.covered(x, y)) continue;
+            const glm::vec3 unit = shading::brdfTimesCosine(gbufferMaterial(frame, x, y), frame.rgb(frame.normal, x, y),
+                                                            glm::vec3(0, 0, 1), glm::vec3(1, 0, 0));
+            const glm::vec3 measured = frame.rgb(frame.radiance, x, y);
+            if (unit.x == 0.0f) {
+                ++unlit;
+                if (measured != glm::vec3(0.0f)) {
+                    if (unlitWrong++ == 0)
+                        example = "pixel (" + std::to_string(x) + "," + std::to_string(y) + ") shows " +
+                                  std::to_string(measured.x);
+                }
+            } else {
+                ++lit;
+                if (!(measured.x == shading::MAX_RADIANCE)) ++litWrong;
+            }
+        }
+    EXPECT_GT(unlit, 3000);
+    EXPECT_GT(lit, 3000);
+    EXPECT_EQ(unlitWrong, 0) << "of " << unlit << " pixels the light cannot reach; e.g. " << example;
+    EXPECT_EQ(litWrong, 0) << "of " << lit << " lit pixels, not saturated at MAX_RADIANCE";
+}
+
+// The same overflow in an emitter: KHR_materials_emissive_strength 1e39 becomes +Inf, and
+// emissiveFactor (1, 0, 0) * Inf = (Inf, NaN, NaN). A red emitter must stay red, saturated at
+// MAX_EMISSION_GBUFFER in red and exactly 0 in green and blue.
+TEST_F(OverflowingLightGLTest, InfiniteEmissiveStrengthKeepsTheEmitterRed) {
+    scene::Material material;
+    material.baseColorFactor = glm::vec4(glm::vec3(BASE_COLOR), 1.0f);
+    material.emissiveFactor = glm::vec3(1.0f, 0.0f, 0.0f);
+    material.emissiveStrength = static_cast<float>(1e39);  // what the loader makes of 1e39
+    scene::Scene scene = singleObjectScene(uvSphere(1.0f, 96, 48), material, YMAG);
+    const Frame frame = renderScene(scene, SIZE, SIZE);
+    ASSERT_TRUE(frame.covered(CENTER, CENTER));
+    const glm::vec3 measured = frame.rgb(frame.radiance, CENTER, CENTER);
+    EXPECT_EQ(measured.x, shading::MAX_EMISSION_GBUFFER);
+    EXPECT_EQ(measured.y, 0.0f);
+    EXPECT_EQ(measured.z, 0.0f);
+}
+
+}  // namespace
+}  // namespace nacre::test
