@@ -60,6 +60,32 @@ std::vector<glm::vec3> fibonacciDirections(int count) {
     return directions;
 }
 
+namespace {
+float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+}  // namespace
+
+std::vector<float> referenceLuminance(const BruteForceIrradiance& brute, const std::vector<glm::vec3>& normals) {
+    std::vector<float> reference;
+    for (const auto& n : normals) reference.push_back(luminance(brute(n)));
+    return reference;
+}
+
+IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
+                                       const std::vector<glm::vec3>& normals, const std::vector<float>& reference) {
+    double meanReference = 0.0;
+    for (float value : reference) meanReference += value;
+    meanReference /= static_cast<double>(reference.size());
+    const double floor = std::max(IRRADIANCE_ERROR_FLOOR * meanReference, 1e-30);
+    IrradianceError error;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+        const float value = luminance(glm::max(shading::shIrradiance(radiance, order, window, normals[i]), glm::vec3(0.0f)));
+        const double relative = std::abs(value - reference[i]) / std::max(static_cast<double>(reference[i]), floor);
+        error.meanPercent += 100.0 * relative / static_cast<double>(normals.size());
+        error.maxPercent = std::max(error.maxPercent, 100.0 * relative);
+    }
+    return error;
+}
+
 float minimumIrradiance(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
                         const std::vector<glm::vec3>& normals) {
     float minimum = std::numeric_limits<float>::max();

@@ -27,6 +27,17 @@ private:
 // irradiance errors are measured on.
 std::vector<glm::vec3> fibonacciDirections(int count);
 
+// The error of clamped SH irradiance against brute force over `normals`, on luminance, relative to
+// max(E_ref, IRRADIANCE_ERROR_FLOOR x mean E_ref): normals that face a nearly black part of the map
+// (under a studio floor) would otherwise make any absolute error look infinite.
+inline constexpr double IRRADIANCE_ERROR_FLOOR = 0.05;
+struct IrradianceError {
+    double meanPercent = 0.0, maxPercent = 0.0;
+};
+IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
+                                       const std::vector<glm::vec3>& normals, const std::vector<float>& referenceLuminance);
+std::vector<float> referenceLuminance(const BruteForceIrradiance& brute, const std::vector<glm::vec3>& normals);
+
 // Smallest irradiance component over `normals` for these coefficients and window.
 float minimumIrradiance(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
                         const std::vector<glm::vec3>& normals);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 
 namespace nacre::environment {
@@ -164,6 +165,42 @@ TEST(ShProjectionTest, Order2IsCloseToBruteForceOnASmoothMap) {
         const float reference = brute(n).x;
         // A function of bands 0-2 only: order 2 is exact up to quadrature error.
         EXPECT_NEAR(shading::shIrradiance(sh, 2, shading::NO_SH_WINDOW, n).x, reference, 2e-3f * reference);
+    }
+}
+
+}  // namespace
+}  // namespace nacre::environment
+
+namespace nacre::environment {
+namespace {
+
+// The bound measured on the four Poly Haven maps of ../shared/assets/hdr (docs/environment.md has the
+// table): order 2 without a window, 256 normals, error relative to max(E, 5 % of mean E).
+struct MapBound {
+    const char* file;
+    double meanPercent, maxPercent;
+};
+
+TEST(ShProjectionTest, SharedMapsAgainstBruteForceWithinTheStatedBound) {
+    const std::filesystem::path folder = std::filesystem::path(NACRE_SHARED_ASSETS) / "hdr";
+    if (!std::filesystem::exists(folder)) GTEST_SKIP() << folder << " not found (set NACRE_SHARED_ASSETS)";
+    const MapBound bounds[] = {{"empty_warehouse_01_1k.hdr", 3.0, 16.0},
+                               {"potsdamer_platz_1k.hdr", 2.5, 16.0},
+                               // A studio: small, strong softboxes over a dark floor, the hardest case for order 2.
+                               {"studio_small_03_1k.hdr", 30.0, 500.0},
+                               {"venice_sunset_1k.hdr", 2.5, 16.0}};
+    const auto normals = fibonacciDirections(256);
+    for (const auto& bound : bounds) {
+        const auto map = loadEnvironmentMap(folder / bound.file);
+        const auto reference = referenceLuminance(BruteForceIrradiance(map), normals);
+        const auto error = measureIrradianceError(projectSh(map, 2), 2, shading::NO_SH_WINDOW, normals, reference);
+        EXPECT_LT(error.meanPercent, bound.meanPercent) << bound.file;
+        EXPECT_LT(error.maxPercent, bound.maxPercent) << bound.file;
+        // Order 8 is better still: the bound is for the default order.
+        const auto fine = measureIrradianceError(projectSh(map, 8), 8, shading::NO_SH_WINDOW, normals, reference);
+        EXPECT_LT(fine.meanPercent, error.meanPercent) << bound.file;
+        RecordProperty(std::string(bound.file) + "_order2_mean_percent", std::to_string(error.meanPercent));
+        RecordProperty(std::string(bound.file) + "_order2_max_percent", std::to_string(error.maxPercent));
     }
 }
 
