@@ -45,6 +45,13 @@ std::string shotUsage() {
            "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top row);\n"
            "                          -o is then optional (no image without it); not with --json\n"
            "  --anisotropy N          anisotropic texture filtering, 1 (off, default) to 16\n"
+           "  --max-triangles N       refuse a scene whose displacement makes more triangles (default 20000000)\n"
+           "  --env FILE              equirectangular HDR environment (.hdr, .exr), +Y up\n"
+           "  --env-intensity X       environment radiance scale (default 1)\n"
+           "  --env-rotation DEG      environment rotation about +Y (default 0)\n"
+           "  --env-background blur|sharp|none   what shows behind the scene (default blur)\n"
+           "  --sh-order L            SH order of the diffuse environment light, 0 to 8 (default 2)\n"
+           "  --sh-window none|hann|lanczos      SH window (default: one only where it removes negative irradiance)\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
 }
 
@@ -99,6 +106,31 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         } else if (argument == "--anisotropy") {
             options.anisotropy = static_cast<float>(parseInt(argument, value(), 1));
             if (options.anisotropy > 16.0f) throw UsageError("--anisotropy: at most 16");
+        } else if (argument == "--max-triangles") {
+            options.maxTriangles = static_cast<std::uint64_t>(parseInt(argument, value(), 1));
+        } else if (argument == "--env") {
+            options.environment = value();
+        } else if (argument == "--env-intensity") {
+            options.environmentSettings.intensity = parseFloat(argument, value());
+            if (options.environmentSettings.intensity < 0.0f) throw UsageError("--env-intensity: must be >= 0");
+        } else if (argument == "--env-rotation") {
+            options.environmentSettings.rotationDegrees = parseFloat(argument, value());
+        } else if (argument == "--env-background") {
+            const std::string& name = value();
+            if (name == "blur") options.environmentSettings.background = render::EnvironmentBackground::Blur;
+            else if (name == "sharp") options.environmentSettings.background = render::EnvironmentBackground::Sharp;
+            else if (name == "none") options.environmentSettings.background = render::EnvironmentBackground::None;
+            else throw UsageError("--env-background: expected blur, sharp or none, got '" + name + "'");
+        } else if (argument == "--sh-order") {
+            options.environmentSettings.shOrder = parseInt(argument, value(), 0);
+            if (options.environmentSettings.shOrder > 8) throw UsageError("--sh-order: at most 8");
+        } else if (argument == "--sh-window") {
+            const std::string& name = value();
+            try {
+                options.environmentSettings.window = shading::parseShWindow(name);
+            } catch (const std::invalid_argument&) {
+                throw UsageError("--sh-window: expected none, hann or lanczos, got '" + name + "'");
+            }
         } else if (argument == "--pick") {
             const std::string& pixel = value();
             const auto comma = pixel.find(',');

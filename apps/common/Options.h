@@ -34,6 +34,10 @@ struct ShotOptions {
     bool defaultLight = true;
     std::optional<std::pair<int, int>> pick;  // --pick X,Y: print what lies under that pixel (JSON)
     float anisotropy = 1.0f;  // texture anisotropic filtering, 1 = off
+    std::uint64_t maxTriangles = 20'000'000;  // --max-triangles: refuse a displaced scene above (docs/displacement.md)
+    // Environment light (docs/environment.md); none unless --env is given.
+    std::filesystem::path environment;
+    render::EnvironmentSettings environmentSettings;
     bool help = false;
 };
 

@@ -4,6 +4,7 @@
 #include "scene/Gltf.h"
 
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 
 namespace nacre::app {
@@ -13,14 +14,17 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex) {
+LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex, std::uint64_t maxTriangles) {
     LoadedScene loaded;
     auto start = std::chrono::steady_clock::now();
     loaded.scene = scene::loadGltf(file);
     loaded.loadMs = msSince(start);
 
     start = std::chrono::steady_clock::now();
-    geometry::prepareForRendering(loaded.scene);  // its warnings join Scene::warnings
+    geometry::PreparationOptions preparation;
+    preparation.maxTriangles = maxTriangles;
+    preparation.progress = &std::cerr;  // displacement progress, only past a second
+    geometry::prepareForRendering(loaded.scene, preparation);  // its warnings join Scene::warnings
     loaded.warnings = loaded.scene.warnings;
     const int index = sceneIndex.value_or(loaded.scene.defaultScene);
     if (loaded.scene.scenes.empty() && index == 0) {

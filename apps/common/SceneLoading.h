@@ -4,6 +4,7 @@
 
 #include "scene/Scene.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -21,6 +22,9 @@ struct LoadedScene {
 
 // Throws scene::LoadError for an invalid file and std::out_of_range for a scene index the file lacks
 // (both with a message naming the file).
-LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex);
+// Displacement (docs/displacement.md) may make at most `maxTriangles` triangles (else LoadError, before
+// any allocation); its progress goes to stderr when a primitive takes over a second.
+LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
+                      std::uint64_t maxTriangles = 20'000'000);
 
 }  // namespace nacre::app

@@ -118,13 +118,24 @@ std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render:
 
 int run(const nacre::app::ShotOptions& options) {
     using namespace nacre;
-    app::LoadedScene loaded = app::loadScene(options.scene, options.sceneIndex);
+    app::LoadedScene loaded = app::loadScene(options.scene, options.sceneIndex, options.maxTriangles);
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-shot: warning: " << warning << "\n";
 
     // The camera is chosen before the GL context is made: a --camera the file lacks is bad input
     // (exit 2) whether or not a context could be made.
     const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
     const render::CameraView view = chooseCamera(options, loaded, aspect);
+
+    // The environment map is read before the context too: an unreadable map is bad input.
+    std::optional<environment::EnvironmentMap> environmentMap;
+    if (!options.environment.empty()) {
+        environmentMap = environment::loadEnvironmentMap(options.environment);
+        if (environmentMap->sanitized.total() > 0)
+            std::cerr << "nacre-shot: warning: " << options.environment.string() << ": " << environmentMap->sanitized.total()
+                      << " texel channel(s) were NaN, infinite or negative (" << environmentMap->sanitized.nan << " NaN, "
+                      << environmentMap->sanitized.positiveInf << " +Inf, " << environmentMap->sanitized.negativeInf
+                      << " -Inf, " << environmentMap->sanitized.negative << " negative): replaced\n";
+    }
 
     auto start = std::chrono::steady_clock::now();
     auto context = gl::createHeadlessContext({options.backend, true});
@@ -142,7 +153,9 @@ int run(const nacre::app::ShotOptions& options) {
     }
 
     render::LightSet lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
-    if (lights.lights.empty() && options.defaultLight) {
+    // An environment lights the scene by itself; only a scene with neither lights nor an environment
+    // gets the default light.
+    if (lights.lights.empty() && options.defaultLight && !environmentMap) {
         lights.lights.push_back(render::defaultDirectionalLight(view));
         lights.hasDirectional = true;
         lights.isDefault = true;
@@ -158,11 +171,16 @@ int run(const nacre::app::ShotOptions& options) {
     settings.output = options.aov ? render::Output::AovImage : exr ? render::Output::Radiance : render::Output::Display;
     if (options.aov) settings.aov = *options.aov;
 
+    std::unique_ptr<render::GpuEnvironment> gpuEnvironment;
+    if (environmentMap)
+        gpuEnvironment = std::make_unique<render::GpuEnvironment>(*environmentMap, options.environmentSettings,
+                                                                  gl::defaultShaderRoot());
+
     render::Renderer renderer(gl::defaultShaderRoot());
     std::vector<render::FrameStats> frames;
-    if (options.repeat > 0) renderer.render(gpuScene, view, lights, settings);  // warm-up: compiles, first-use costs
+    if (options.repeat > 0) renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get());  // warm-up: compiles, first-use costs
     const int count = options.repeat > 0 ? options.repeat : 1;
-    for (int i = 0; i < count; ++i) frames.push_back(renderer.render(gpuScene, view, lights, settings));
+    for (int i = 0; i < count; ++i) frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
 
     const auto errors = debug.takeErrors();
     for (const auto& error : errors) std::cerr << "nacre-shot: " << error << "\n";
@@ -185,6 +203,25 @@ int run(const nacre::app::ShotOptions& options) {
         report.textureBytes = gpuScene.textureBytes();
         report.bufferBytes = gpuScene.bufferBytes();
         report.gbufferBytes = renderer.gbufferBytes();
+        // RECONSTRUCTED (spatial engineer): the environment part of the report, from EnvironmentReport's fields.
+        if (gpuEnvironment) {
+            const render::EnvironmentStats& stats = gpuEnvironment->stats();
+            app::EnvironmentReport environment;
+            environment.file = options.environment.string();
+            environment.width = environmentMap->width;
+            environment.height = environmentMap->height;
+            environment.shOrder = gpuEnvironment->settings().shOrder;
+            environment.window = shading::shWindowName(stats.window.type);
+            environment.windowWidth = stats.window.effectiveWidth(environment.shOrder);
+            environment.preprocessMs = stats.preprocessMs;
+            environment.shFromCache = stats.shFromCache;
+            environment.cubeFromCache = stats.cubeFromCache;
+            environment.cubeSize = stats.cubeSize;
+            environment.cubeLevels = stats.cubeLevels;
+            environment.sanitizedTexels = stats.sanitizedTexels;
+            environment.gpuBytes = stats.gpuBytes;
+            report.environment = environment;
+        }
         std::cout << app::frameReportJson(report, {loaded.loadMs, loaded.prepareMs, contextMs, uploadMs}, frames) << "\n";
     } else {
         std::cerr << "nacre-shot: wrote " << options.output.string() << "\n";
@@ -213,6 +250,9 @@ int main(int argc, char** argv) {
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
     } catch (const std::out_of_range& error) {
+        std::cerr << "nacre-shot: " << error.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const environment::EnvironmentError& error) {  // RECONSTRUCTED: an unreadable map is bad input
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
     } catch (const gl::ContextError& error) {
