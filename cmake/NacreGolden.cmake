@@ -57,6 +57,8 @@ function(_nacre_golden_test_properties test)
         LABELS image
         SKIP_RETURN_CODE ${NACRE_GOLDEN_SKIP_CODE}
         SKIP_REGULAR_EXPRESSION "SKIPPED: "
+        # Environment preprocessing is cached inside the build tree, never in the user's cache.
+        ENVIRONMENT "NACRE_CACHE_DIR=${CMAKE_BINARY_DIR}/test-output/cache"
         TIMEOUT 300)
 endfunction()
 

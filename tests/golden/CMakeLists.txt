@@ -76,3 +76,11 @@ nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask ARGS --s
 
 # ---- many objects (assets/many; docs/spatial.md): 10 000 towers, a few percent of them drawn ----------
 nacre_add_golden_test(NAME many-city SCENE assets/many/city.gltf)
+
+# Environment lighting (docs/environment.md): two sample models under two of the shared HDR maps.
+set(hdr "${NACRE_SHARED_ASSETS}/hdr")
+foreach(map venice_sunset_1k studio_small_03_1k)
+    nacre_add_sample_golden(DamagedHelmet NAME DamagedHelmet-env-${map} ARGS --env ${hdr}/${map}.hdr)
+    nacre_add_sample_golden(MetalRoughSpheresNoTextures NAME MetalRoughSpheresNoTextures-env-${map}
+        ARGS --env ${hdr}/${map}.hdr)
+endforeach()
