@@ -218,6 +218,7 @@ DisplacementReport displacePrimitive(scene::Primitive& primitive, const scene::D
             heights[welded.weldOf[v]] += h;
             ++counts[welded.weldOf[v]];
         }
+        progress.step("heights sampled at " + grouped(out.positions.size()) + " vertices");
         const std::vector<glm::dvec3> normals = weldedNormals(welded, weighting);
         progress.step("normals before displacement");
         for (std::size_t g = 0; g < welded.positions.size(); ++g) {

@@ -182,17 +182,60 @@ std::uint64_t subdividedTriangleCount(std::uint64_t triangles, int levels) {
 
 WeldedMesh weldByPosition(const scene::Primitive& primitive) {
     WeldedMesh mesh;
-    std::unordered_map<glm::vec3, std::uint32_t, Vec3Hash> groupOf;
-    groupOf.reserve(primitive.positions.size());
-    mesh.weldOf.resize(primitive.positions.size());
-    for (std::size_t v = 0; v < primitive.positions.size(); ++v) {
-        // -0.0 and +0.0 are the same place: weld them (their bits differ).
-        glm::vec3 key = primitive.positions[v];
-        for (int i = 0; i < 3; ++i)
-            if (key[i] == 0.0f) key[i] = 0.0f;
-        const auto [it, inserted] = groupOf.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
-        if (inserted) mesh.positions.push_back(glm::dvec3(primitive.positions[v]));
-        mesh.weldOf[v] = it->second;
+    const std::size_t count = primitive.positions.size();
+    mesh.weldOf.resize(count);
+    glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (const glm::vec3& p : primitive.positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const double tolerance = count > 0 ? kWeldTolerance * glm::length(hi - lo) : 0.0;
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+        // One point, or all at the same place: exact equality (-0.0 and +0.0 are the same place).
+        std::unordered_map<glm::vec3, std::uint32_t, Vec3Hash> groupOf;
+        for (std::size_t v = 0; v < count; ++v) {
+            glm::vec3 key = primitive.positions[v];
+            for (int i = 0; i < 3; ++i)
+                if (key[i] == 0.0f) key[i] = 0.0f;
+            const auto [it, inserted] = groupOf.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+            if (inserted) mesh.positions.push_back(glm::dvec3(primitive.positions[v]));
+            mesh.weldOf[v] = it->second;
+        }
+    } else {
+        // Cells of the tolerance's size; a point joins the first welded vertex within the tolerance in
+        // its own or a neighbouring cell (so that points straddling a cell border still weld).
+        struct CellHash {
+            std::size_t operator()(const glm::i64vec3& c) const {
+                return static_cast<std::size_t>(c.x * 73856093ll ^ c.y * 19349663ll ^ c.z * 83492791ll);
+            }
+        };
+        std::unordered_map<glm::i64vec3, std::vector<std::uint32_t>, CellHash> cells;
+        cells.reserve(count);
+        const double tolerance2 = tolerance * tolerance;
+        for (std::size_t v = 0; v < count; ++v) {
+            const glm::dvec3 p(primitive.positions[v]);
+            const glm::i64vec3 cell(glm::floor((p - lo) / tolerance));
+            std::uint32_t found = kNone;
+            for (int dz = -1; dz <= 1 && found == kNone; ++dz)
+                for (int dy = -1; dy <= 1 && found == kNone; ++dy)
+                    for (int dx = -1; dx <= 1 && found == kNone; ++dx) {
+                        const auto it = cells.find(cell + glm::i64vec3(dx, dy, dz));
+                        if (it == cells.end()) continue;
+                        for (const std::uint32_t w : it->second) {
+                            const glm::dvec3 d = mesh.positions[w] - p;
+                            if (glm::dot(d, d) <= tolerance2) {
+                                found = w;
+                                break;
+                            }
+                        }
+                    }
+            if (found == kNone) {
+                found = static_cast<std::uint32_t>(mesh.positions.size());
+                mesh.positions.push_back(p);
+                cells[cell].push_back(found);
+            }
+            mesh.weldOf[v] = found;
+        }
     }
     mesh.triangles.reserve(primitive.triangleCount() * 3);
     for (std::size_t t = 0; t < primitive.triangleCount(); ++t)

@@ -3,7 +3,7 @@
 // rules, or linear (each triangle split in four, old vertices kept where they are).
 //
 // A glTF primitive splits vertices along UV seams and hard normals. The topology is taken on the
-// vertices welded by exact position, so that both sides of a seam move together (no cracks), while
+// vertices welded by position (within kWeldTolerance of the model's size), so that both sides of a seam move together (no cracks), while
 // the attributes (texture coordinates, colors, tangents) are interpolated per corner on the unwelded
 // vertices, so that seams stay seams in UV. Every level turns F faces into 4F: child 4f+0..3 of face f
 // are (a, m_ab, m_ca), (m_ab, b, m_bc), (m_ca, m_bc, c), (m_ab, m_bc, m_ca).
@@ -53,7 +53,13 @@ SubdivisionResult subdivide(const scene::Primitive& input, SubdivisionScheme sch
 // A square's corners (90 degrees) stay square; a pentagon (72) or a finer polygon is smoothed.
 inline constexpr double kCornerTurnDegrees = 80.0;
 
-// Welds by exact position (exposed for tests): the same rule as computeSmoothNormals.
+// Vertices closer than this fraction of the bounding box diagonal are one welded vertex: exporters
+// write the two sides of a seam from separate computations (sin(2 pi) is not sin(0) in float), and
+// ~16 float ulps of the model's size cover that without joining distinct vertices of any sane mesh.
+inline constexpr double kWeldTolerance = 1e-6;
+
+// Welds by position within kWeldTolerance (exposed for tests); the welded vertex keeps the position of
+// its first vertex, and every vertex of a group later gets that same position (no cracks).
 WeldedMesh weldByPosition(const scene::Primitive& primitive);
 
 } // namespace nacre::geometry

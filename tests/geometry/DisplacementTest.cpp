@@ -11,6 +11,8 @@
 #include "MeshTestSupport.h"
 
 #include <cstring>
+#include <map>
+#include <tuple>
 #include <random>
 #include <sstream>
 
@@ -144,6 +146,23 @@ TEST(Displacement, AClosedMeshStaysClosedAcrossUvSeamsAfterDisplacement) {
             expectAllFinite(mesh);
         }
     }
+}
+
+TEST(Displacement, SeamCopiesAFewUlpsApartAreWeldedToo) {
+    // As exporters write a UV sphere: the u = 1 column from sin(2 pi), which is -2.4e-16, not 0.
+    scene::Primitive sphere = seamSphere(1.0f, 16, 8);
+    for (std::size_t v = 16; v < sphere.positions.size(); v += 17)
+        sphere.positions[v].x = std::nextafter(std::nextafter(sphere.positions[v].x, 1.0f), 1.0f);
+    scene::Displacement d;
+    d.procedural = scene::PerlinNoiseParams{3.0f, 3, 2};
+    d.factor = 0.3f;
+    d.subdivisions = 2;
+    geometry::displacePrimitive(sphere, d, scene::Scene{}, -1);
+    EXPECT_TRUE(topologyOf(sphere).closed());
+    // Exactly shared positions in the output, not merely close ones.
+    std::map<std::tuple<float, float, float>, int> distinct;
+    for (const auto& p : sphere.positions) distinct[{p.x, p.y, p.z}] = 1;
+    EXPECT_EQ(distinct.size(), topologyOf(sphere).vertices);
 }
 
 TEST(Displacement, NormalsAreRecomputedWithTheChosenWeighting) {
