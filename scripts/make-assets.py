@@ -638,6 +638,73 @@ def stiff_scenes():
     return files
 
 
+# ---- displacement (NACRE_materials_displacement, NACRE_texture_procedural; docs/displacement.md) --
+
+def grid_y(half_size, quads):
+    """Square in the XZ plane facing +Y, quads x quads cells; uv (0, 0) at (-s, -s), (1, 1) at (s, s)."""
+    positions, normals, uvs, indices = [], [], [], []
+    for j in range(quads + 1):
+        for i in range(quads + 1):
+            u, v = i / quads, j / quads
+            positions.append([(2 * u - 1) * half_size, 0.0, (2 * v - 1) * half_size])
+            normals.append([0.0, 1.0, 0.0])
+            uvs.append([u, v])
+    for j in range(quads):
+        for i in range(quads):
+            a = j * (quads + 1) + i
+            b, c, d = a + quads + 1, a + 1, a + quads + 2
+            indices += [a, b, c, c, b, d]  # counter-clockwise seen from +Y
+    return Mesh(positions, indices, normals, uvs)
+
+
+def height_stripes_png(width, height):
+    """Red channel 0.5 + 0.5 sin(12 pi u) sin(pi v): 6 ridges around a sphere, flat at both poles, periodic
+    in u so that the sphere's u seam shows no step."""
+    rows = []
+    for y in range(height):
+        row = []
+        for x in range(width):
+            u, v = (x + 0.5) / width, (y + 0.5) / height
+            t = 0.5 + 0.5 * math.sin(12 * math.pi * u) * math.sin(math.pi * v)
+            row += [round(t * 255), round(t * 255), round(t * 255)]
+        rows.append(row)
+    return png_bytes(width, height, rows)
+
+
+def displacement_terrain():
+    g = Gltf("Displacement: a Perlin terrain (procedural height, base color and roughness from the same noise) "
+             "and a sphere displaced by a height texture; subdivided and displaced at load.")
+    noise = {"type": "perlin", "frequency": 3, "octaves": 5, "seed": 7}
+    terrain = g.material("perlin-terrain", (1.0, 1.0, 1.0), 0.0, 1.0)
+    g.doc["materials"][terrain]["extensions"] = {
+        # 32x32 quads = 2048 triangles, 3 Loop levels: 131072 triangles; h = 1.2 t - 0.6 metres.
+        "NACRE_materials_displacement": {"procedural": noise, "factor": 1.2, "offset": -0.6, "subdivisions": 3,
+                                         "scheme": "loop"},
+        "NACRE_texture_procedural": {
+            "baseColor": dict(noise, low=[0.05, 0.16, 0.04], high=[0.62, 0.5, 0.34], resolution=256),
+            "roughness": dict(noise, low=0.45, high=0.95, resolution=256),
+        },
+    }
+    g._use("NACRE_materials_displacement")
+    g._use("NACRE_texture_procedural")
+    g.doc.setdefault("images", []).append({"uri": "height-stripes.png"})
+    g.doc.setdefault("samplers", []).append({"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 33071})
+    g.doc.setdefault("textures", []).append({"source": 0, "sampler": 0})
+    ball = g.material("striped-ball", (0.75, 0.3, 0.2), 0.0, 0.4)
+    # 24x12 sphere, 2 linear levels (each triangle in 16), then h = 0.12 t metres outwards.
+    g.doc["materials"][ball]["extensions"] = {
+        "NACRE_materials_displacement": {"texture": {"index": 0}, "factor": 0.12, "offset": 0.0, "subdivisions": 2,
+                                         "scheme": "linear", "normals": "angle"}}
+    nodes = [g.mesh_node("terrain", g.geometry(grid_y(2.0, 32)), terrain),
+             g.mesh_node("ball", g.geometry(uv_sphere(0.45, 24, 12)), ball, translation=(1.1, 0.75, 0.6))]
+    nodes.append(g.perspective_camera("camera", eye=(0.0, 3.2, 4.6), target=(0.0, -0.1, 0.0), yfov_degrees=40.0))
+    nodes.append(g.sun("sun", direction=(0.6, -0.55, -0.45), lux=3.0, color=(1.0, 0.95, 0.88)))
+    g.scene("displacement", nodes)
+    files = g.files("perlin-terrain.gltf")
+    files["height-stripes.png"] = height_stripes_png(64, 32)
+    return {"displacement/" + k: v for k, v in files.items()}
+
+
 # ---- many objects (culling: docs/spatial.md) ------------------------------------------------------
 
 def many_objects_scene():
@@ -699,7 +766,7 @@ SIZE_LIMIT = 300 * 1024  # keep the repository small: every generated file stays
 
 def all_files():
     files = {}
-    for group in (default_scene(), analytic_scenes(), stiff_scenes()):
+    for group in (default_scene(), analytic_scenes(), stiff_scenes(), displacement_terrain()):
         files.update(group)
     files.update(many_objects_scene())
     for name, data in files.items():
