@@ -74,6 +74,17 @@ nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene1 ARGS --scene 1
 nacre_add_sample_golden(AlphaBlendModeTest NAME AlphaBlendModeTest-mask ARGS --size 800x600
     CROP 350 227 347 180)
 
+# ---- displacement (docs/displacement.md): a Perlin terrain subdivided and displaced at load, its
+# base color and roughness baked from the same noise, and a sphere displaced by a height texture.
+nacre_add_golden_test(NAME displacement-perlin-terrain SCENE assets/displacement/perlin-terrain.gltf)
+nacre_add_finite_test(NAME displacement-perlin-terrain SCENE assets/displacement/perlin-terrain.gltf)
+# Over --max-triangles: refused with the counts (exit 2, no image written).
+add_test(NAME displacement.max-triangles-refused
+    COMMAND nacre-shot ${PROJECT_SOURCE_DIR}/assets/displacement/perlin-terrain.gltf
+        -o ${NACRE_GOLDEN_OUTPUT_DIR}/displacement-refused.png --max-triangles 100000)
+set_tests_properties(displacement.max-triangles-refused PROPERTIES LABELS cpu
+    PASS_REGULAR_EXPRESSION "displacement would make 139,520 triangles, over the limit of 100,000")
+
 # ---- many objects (assets/many; docs/spatial.md): 10 000 towers, a few percent of them drawn ----------
 nacre_add_golden_test(NAME many-city SCENE assets/many/city.gltf)
 
