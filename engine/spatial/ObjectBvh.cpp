@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace nacre::spatial {
 namespace {
@@ -65,8 +66,8 @@ ObjectBvh::ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settin
 
 void ObjectBvh::build(std::span<const BoxD> boxes, const BvhBuildSettings& settings) {
     settings_ = settings;
-    boxes_.assign(boxes.begin(), boxes.end());
     nodes_.clear();
+    unplaced_.clear();
     order_.clear();
     orderedBoxes_.clear();
     alwaysVisible_.clear();
@@ -77,9 +78,10 @@ void ObjectBvh::build(std::span<const BoxD> boxes, const BvhBuildSettings& setti
     placed.reserve(boxes.size());
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
     for (std::size_t i = 0; i < boxes.size(); ++i) {
-        if (!boxes[i].isFinite()) {
-            alwaysVisible_.push_back(static_cast<std::uint32_t>(i));
-        } else if (!boxes[i].isEmpty()) {
+        if (!boxes[i].isFinite() || boxes[i].isEmpty()) {
+            unplaced_.emplace_back(static_cast<std::uint32_t>(i), boxes[i]);
+            if (!boxes[i].isFinite()) alwaysVisible_.push_back(static_cast<std::uint32_t>(i));
+        } else {
             placed.push_back(static_cast<std::uint32_t>(i));
             lo = glm::min(lo, boxes[i].min);
             hi = glm::max(hi, boxes[i].max);
@@ -105,8 +107,16 @@ void ObjectBvh::build(std::span<const BoxD> boxes, const BvhBuildSettings& setti
 
 std::size_t ObjectBvh::memoryBytes() const {
     return nodes_.capacity() * sizeof(BvhNode) + order_.capacity() * sizeof(std::uint32_t) +
-           orderedBoxes_.capacity() * sizeof(BoxD) + boxes_.capacity() * sizeof(BoxD) +
-           position_.capacity() * sizeof(std::uint32_t) + alwaysVisible_.capacity() * sizeof(std::uint32_t);
+           orderedBoxes_.capacity() * sizeof(BoxD) + position_.capacity() * sizeof(std::uint32_t) +
+           alwaysVisible_.capacity() * sizeof(std::uint32_t) + unplaced_.capacity() * sizeof(unplaced_[0]);
+}
+
+const BoxD& ObjectBvh::box(std::uint32_t object) const {
+    const std::uint32_t position = position_.at(object);
+    for (auto entry = unplaced_.rbegin(); entry != unplaced_.rend(); ++entry)  // newest first
+        if (entry->first == object) return entry->second;
+    if (position != NOT_PLACED) return orderedBoxes_[position];
+    throw std::logic_error("ObjectBvh::box: object without a box");
 }
 
 void ObjectBvh::acceptRange(std::uint32_t first, std::uint32_t count, std::vector<std::uint32_t>& visible) const {
@@ -181,14 +191,15 @@ void ObjectBvh::cullInner(const math::Frustum& frustum, const glm::dvec3& shift,
 }
 
 void ObjectBvh::setBox(std::uint32_t object, const BoxD& box) {
-    boxes_.at(object) = box;
     const std::uint32_t position = position_.at(object);
-    // An object that was or becomes empty or non-finite changes which objects the tree holds.
-    if (position == NOT_PLACED || !box.isFinite() || box.isEmpty()) {
-        needsRebuild_ = true;
+    if (position != NOT_PLACED && box.isFinite() && !box.isEmpty()) {
+        orderedBoxes_[position] = box;
         return;
     }
-    orderedBoxes_[position] = box;
+    // An object that was or becomes empty or non-finite changes which objects the tree holds: kept
+    // aside (the newest entry wins) until the rebuild.
+    needsRebuild_ = true;
+    unplaced_.emplace_back(object, box);
 }
 
 void ObjectBvh::writeNodeBoxes() {
@@ -218,7 +229,9 @@ double ObjectBvh::refit() {
 
 bool ObjectBvh::refitOrRebuild() {
     if (refit() <= REBUILD_COST_RATIO) return false;
-    const std::vector<BoxD> boxes = boxes_;
+    std::vector<BoxD> boxes(objectCount());
+    for (std::size_t i = 0; i < order_.size(); ++i) boxes[order_[i]] = orderedBoxes_[i];
+    for (const auto& [index, box] : unplaced_) boxes[index] = box;  // in order: the last setBox wins
     build(boxes, settings_);
     return true;
 }

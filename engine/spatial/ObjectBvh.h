@@ -69,13 +69,18 @@ public:
     // that a scene that only grows or shrinks as a whole does not count as worse).
     static constexpr double REBUILD_COST_RATIO = 1.5;
 
+    // Leaves of up to 8 objects, a node visit costing two object tests: a box-plane test costs the same
+    // for both, but a node adds the stack and its children's loads; fewer, fuller leaves also halve the
+    // tree's memory against leaves of one (docs/spatial.md has the measurements).
+    static BvhBuildSettings defaultSettings() { return {SplitMethod::BinnedSah, 8, 2.0f, 1.0f}; }
+
     ObjectBvh() = default;
-    explicit ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settings = {});
+    explicit ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settings = defaultSettings());
 
-    void build(std::span<const BoxD> boxes, const BvhBuildSettings& settings = {});
+    void build(std::span<const BoxD> boxes, const BvhBuildSettings& settings = defaultSettings());
 
-    std::size_t objectCount() const { return boxes_.size(); }
-    const BoxD& box(std::uint32_t object) const { return boxes_[object]; }
+    std::size_t objectCount() const { return position_.size(); }
+    const BoxD& box(std::uint32_t object) const;
     std::span<const BvhNode> nodes() const { return nodes_; }
     const glm::dvec3& origin() const { return origin_; }
     std::size_t memoryBytes() const;
@@ -111,12 +116,12 @@ private:
 
     BvhBuildSettings settings_;
     glm::dvec3 origin_{0.0};
-    std::vector<BoxD> boxes_;                // per object, by object index
     std::vector<BvhNode> nodes_;
     std::vector<std::uint32_t> order_;       // tree item -> object index
     std::vector<BoxD> orderedBoxes_;         // boxes in tree item order (the leaves' tests read them in a row)
     std::vector<std::uint32_t> position_;    // object index -> tree item (NOT_PLACED: not in the tree)
     std::vector<std::uint32_t> alwaysVisible_;  // non-finite boxes: no place in the tree, always drawn
+    std::vector<std::pair<std::uint32_t, BoxD>> unplaced_;  // boxes of the objects not in the tree
     double builtCost_ = 0.0;
     bool needsRebuild_ = false;  // an object entered or left the tree (became empty, non-finite or valid)
     static constexpr std::uint32_t NOT_PLACED = 0xffffffffu;

@@ -70,7 +70,9 @@ TEST(CullTest, BvhAcceptsWhatBruteForceAccepts) {
     for (const Scenario& scenario : scenarios(rng)) {
         const int nonEmpty = compareWithBruteForce(scenario, {}, 300, rng());
         if (HasFailure()) return;
-        if (!scenario.boxes.empty()) EXPECT_GT(nonEmpty, 10) << scenario.name << ": too few frusta saw anything";
+        if (!scenario.boxes.empty()) {
+            EXPECT_GT(nonEmpty, 10) << scenario.name << ": too few frusta saw anything";
+        }
     }
 }
 

@@ -60,7 +60,11 @@ TEST(RefitTest, ObjectLeavingTheTreeForcesARebuild) {
     ObjectBvh bvh(boxes);
     boxes[5] = BoxD{};  // now empty: never visible
     bvh.setBox(5, boxes[5]);
+    EXPECT_TRUE(bvh.box(5).isEmpty());
+    EXPECT_EQ(bvh.box(6).min, boxes[6].min);
     EXPECT_TRUE(bvh.refitOrRebuild());
+    EXPECT_TRUE(bvh.box(5).isEmpty());
+    EXPECT_EQ(bvh.box(7).max, boxes[7].max);
     expectSameAsBruteForce(bvh, boxes, rng);
 }
 

@@ -70,7 +70,7 @@ TEST(SahTest, DegenerateInputsBuildValidTrees) {
             EXPECT_EQ(bvh.nodes()[0].count, n);
             for (const BvhNode& node : bvh.nodes())
                 if (node.isLeaf()) {
-                    EXPECT_LE(node.count, 4u);
+                    EXPECT_LE(node.count, static_cast<std::uint32_t>(ObjectBvh::defaultSettings().maxLeafSize));
                 }
         }
     }
