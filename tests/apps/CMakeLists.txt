@@ -35,7 +35,8 @@ function(nacre_add_shot_tests script)
                 --source ${PROJECT_SOURCE_DIR}
                 --work ${NACRE_APPS_TEST_OUTPUT}/${group}
                 ${case})
-        set_tests_properties(apps.${group}.${case} PROPERTIES LABELS gl TIMEOUT 120)
+        # 77: a case this machine cannot run (it prints "SKIPPED: <why>"), as in tests/golden.
+        set_tests_properties(apps.${group}.${case} PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
     endforeach()
 endfunction()
 

@@ -6,7 +6,7 @@ import json
 import re
 import sys
 
-from shotlib import EXIT_NO_CONTEXT, check, main, quad_gltf, write_json
+from shotlib import EXIT_NO_CONTEXT, TestSkipped, check, main, quad_gltf, write_json
 
 # Mesa's EGL loads its swrast DRI driver from LIBGL_DRIVERS_PATH; OSMesa has llvmpipe built in.
 NO_DRI = {"LIBGL_DRIVERS_PATH": "/nonexistent"}
@@ -27,7 +27,20 @@ def expect_no_context(env, variables, patterns, *arguments):
     check(not output.exists(), f"{output} was written without a GL context")
 
 
+def renderer(env, backend):
+    """(backend, GL_RENDERER) that `--backend BACKEND` runs on here, from --json."""
+    document, _ = quad_gltf()
+    scene = write_json(env.work / "probe.gltf", document)
+    result = env.shot_ok(scene, "-o", env.work / f"probe-{backend}.png", "--size", "8x8", "--backend", backend, "--json")
+    report = json.loads(result.stdout)
+    return report["backend"], report["renderer"]
+
+
 def egl_without_driver(env):
+    # Only Mesa's EGL loads a DRI driver; a GPU vendor's EGL (device platform) does not care.
+    backend, name = renderer(env, "egl")
+    if "Mesa" not in backend and "llvmpipe" not in name:
+        raise TestSkipped(f"EGL runs on {name} ({backend}), not Mesa: LIBGL_DRIVERS_PATH cannot break it")
     expect_no_context(env, NO_DRI, [r"\(backend egl\)", r"EGL surfaceless.*eglInitialize failed \(EGL_NOT_INITIALIZED\)"],
                       "--backend", "egl")
 
@@ -52,13 +65,17 @@ def osmesa_without_dri(env):
 
 def backends_agree(env):
     scene = env.asset("default/default.gltf")
-    images = {}
+    images, renderers = {}, {}
     for backend, expected in (("egl", "EGL"), ("osmesa", "OSMesa")):
         output = env.work / f"{backend}.png"
         result = env.shot_ok(scene, "-o", output, "--size", "400x300", "--backend", backend, "--json")
-        used = json.loads(result.stdout)["backend"]
-        check(used.startswith(expected), f"--backend {backend} ran on '{used}'")
+        report = json.loads(result.stdout)
+        check(report["backend"].startswith(expected), f"--backend {backend} ran on '{report['backend']}'")
+        renderers[backend] = report["renderer"]
         images[backend] = env.pixels(output)
+    if renderers["egl"] != renderers["osmesa"]:
+        raise TestSkipped(f"EGL runs on {renderers['egl']}, OSMesa on {renderers['osmesa']}: "
+                          "only the same renderer must give the same pixels")
     egl, osmesa = images["egl"], images["osmesa"]
     check(egl[:3] == (400, 300, 4) and osmesa[:3] == (400, 300, 4),
           f"sizes: egl {egl[:3]}, osmesa {osmesa[:3]}, expected 400x300 RGBA")

@@ -42,6 +42,7 @@ def exr_channels(path):
 
 def render(env, name, *arguments, scene=None, size=f"{SIZE}x{SIZE}"):
     output = env.work / name
+    output.unlink(missing_ok=True)  # a case may render twice to the same name
     env.shot_ok(scene or env.asset(SPHERE), "-o", output, "--size", size, *arguments)
     check(output.exists(), f"nacre-shot exited 0 but wrote no {output}")
     return output

@@ -13,10 +13,16 @@ from pathlib import Path
 
 # nacre-shot's exit statuses (apps/shot/main.cpp).
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT, EXIT_NO_CONTEXT = 0, 1, 2, 3
+# What CTest reports as skipped (SKIP_RETURN_CODE in tests/apps/CMakeLists.txt).
+EXIT_SKIP = 77
 
 
 class TestFailure(Exception):
     pass
+
+
+class TestSkipped(Exception):
+    """The machine cannot run the case (said why); CTest shows it as skipped, not passed."""
 
 
 def check(condition, message):
@@ -47,6 +53,9 @@ def main(cases, argv=None):
     except TestFailure as failure:
         print(f"FAIL: {args.case}: {failure}", file=sys.stderr)
         return 1
+    except TestSkipped as reason:
+        print(f"SKIPPED: {args.case}: {reason}")
+        return EXIT_SKIP
     print(f"PASS: {args.case}")
     return 0
 
