@@ -43,7 +43,9 @@ uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view dir
 #ifdef HAS_ENVIRONMENT
 // The environment (docs/environment.md): SH irradiance (sh.glsl's uniform block), the GGX-prefiltered
 // cube (one roughness per level) and the DFG table.
+#ifndef ENV_SPECULAR_SH
 layout(binding = 5) uniform samplerCube uEnvSpecular;
+#endif
 layout(binding = 6) uniform sampler2D uDfg;
 uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
 uniform float uEnvIntensity;
@@ -51,7 +53,7 @@ uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roug
 #endif
 #ifdef ENV_BACKGROUND
 uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
-uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp)
+uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
 #endif
 #ifdef OUTPUT_DISPLAY
 uniform float uExposureEv;
@@ -83,7 +85,11 @@ void main() {
             vec4 onNearPlane = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
             direction = normalize(onNearPlane.xyz / onNearPlane.w);
         }
+#ifdef ENV_SPECULAR_SH
+        vec3 sky = specularFromSh(uEnvFromWorld * direction, uBackgroundLevel) * uEnvIntensity;
+#else
         vec3 sky = textureLod(uEnvSpecular, uEnvFromWorld * direction, uBackgroundLevel).rgb * uEnvIntensity;
+#endif
         outColor = display(sky);
         return;
 #endif
@@ -146,7 +152,11 @@ void main() {
     float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
     vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
     vec3 reflected = uEnvFromWorld * reflect(-v, n);
+#ifdef ENV_SPECULAR_SH
+    vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * uEnvIntensity;
+#else
     vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * uEnvMaxLevel).rgb * uEnvIntensity;
+#endif
     radiance += environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
 #endif
     outColor = display(radiance);

@@ -66,6 +66,11 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
                                  {"cache", {{"sh", e.shFromCache}, {"prefiltered", e.cubeFromCache}}},
                                  {"prefiltered_cube", {{"size", e.cubeSize}, {"levels", e.cubeLevels}}},
                                  {"sanitized_texels", e.sanitizedTexels},
+                                 {"specular", {{"source", e.specularFromSh ? "sh" : "prefiltered"},
+                                               {"scene_min_roughness", e.sceneMinimumRoughness},
+                                               {"sh_roughness_threshold", e.specularShThreshold <= 1.0f
+                                                                              ? nlohmann::ordered_json(e.specularShThreshold)
+                                                                              : nlohmann::ordered_json(nullptr)}}},
                                  {"gpu_bytes", e.gpuBytes}};
     } else {
         report["environment"] = nullptr;

@@ -26,6 +26,9 @@ struct EnvironmentReport {
     bool shFromCache = false, cubeFromCache = false;
     int cubeSize = 0, cubeLevels = 0;
     std::size_t sanitizedTexels = 0, gpuBytes = 0;
+    bool specularFromSh = false;
+    float specularShThreshold = 2.0f;
+    float sceneMinimumRoughness = 0.0f;
 };
 
 struct ReportContext {

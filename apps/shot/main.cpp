@@ -172,9 +172,12 @@ int run(const nacre::app::ShotOptions& options) {
     if (options.aov) settings.aov = *options.aov;
 
     std::unique_ptr<render::GpuEnvironment> gpuEnvironment;
-    if (environmentMap)
-        gpuEnvironment = std::make_unique<render::GpuEnvironment>(*environmentMap, options.environmentSettings,
+    if (environmentMap) {
+        render::EnvironmentSettings environmentSettings = options.environmentSettings;
+        environmentSettings.sceneMinimumRoughness = gpuScene.minimumRoughness();
+        gpuEnvironment = std::make_unique<render::GpuEnvironment>(*environmentMap, environmentSettings,
                                                                   gl::defaultShaderRoot());
+    }
 
     render::Renderer renderer(gl::defaultShaderRoot());
     std::vector<render::FrameStats> frames;
@@ -203,7 +206,6 @@ int run(const nacre::app::ShotOptions& options) {
         report.textureBytes = gpuScene.textureBytes();
         report.bufferBytes = gpuScene.bufferBytes();
         report.gbufferBytes = renderer.gbufferBytes();
-        // RECONSTRUCTED (spatial engineer): the environment part of the report, from EnvironmentReport's fields.
         if (gpuEnvironment) {
             const render::EnvironmentStats& stats = gpuEnvironment->stats();
             app::EnvironmentReport environment;
@@ -212,7 +214,8 @@ int run(const nacre::app::ShotOptions& options) {
             environment.height = environmentMap->height;
             environment.shOrder = gpuEnvironment->settings().shOrder;
             environment.window = shading::shWindowName(stats.window.type);
-            environment.windowWidth = stats.window.effectiveWidth(environment.shOrder);
+            environment.windowWidth =
+                stats.window.type == shading::ShWindowType::None ? 0.0 : stats.window.effectiveWidth(environment.shOrder);
             environment.preprocessMs = stats.preprocessMs;
             environment.shFromCache = stats.shFromCache;
             environment.cubeFromCache = stats.cubeFromCache;
@@ -220,6 +223,9 @@ int run(const nacre::app::ShotOptions& options) {
             environment.cubeLevels = stats.cubeLevels;
             environment.sanitizedTexels = stats.sanitizedTexels;
             environment.gpuBytes = stats.gpuBytes;
+            environment.specularFromSh = stats.specularFromSh;
+            environment.specularShThreshold = stats.specularShThreshold;
+            environment.sceneMinimumRoughness = gpuScene.minimumRoughness();
             report.environment = environment;
         }
         std::cout << app::frameReportJson(report, {loaded.loadMs, loaded.prepareMs, contextMs, uploadMs}, frames) << "\n";

@@ -2,6 +2,7 @@
 
 #include "environment/PreprocessCache.h"
 #include "environment/ShProjection.h"
+#include "environment/SpecularSh.h"
 #include "gl/Program.h"
 #include "math/SphericalHarmonics.h"
 #include "shading/Ibl.h"
@@ -83,6 +84,41 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
     glTextureParameteri(dfg_.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(dfg_.name(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(dfg_.name(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    // Can SH carry the specular term too? Only for rough scenes, and only where measured to be within
+    // the bound on this map (the threshold is cached with the map's other results).
+    constexpr float SPECULAR_SH_MIN_ROUGHNESS = 0.5f;  // below it no map passes (docs/environment.md)
+    if (settings.sceneMinimumRoughness >= SPECULAR_SH_MIN_ROUGHNESS &&
+        settings.background != EnvironmentBackground::Sharp) {
+        const std::string thresholdKey = shKey + "-specular-threshold";
+        float threshold = 2.0f;
+        if (auto cachedThreshold = settings.useCache ? cache.load(thresholdKey) : std::nullopt;
+            cachedThreshold && cachedThreshold->size() == sizeof(float)) {
+            std::memcpy(&threshold, cachedThreshold->data(), sizeof threshold);
+        } else {
+            threshold = environment::specularShRoughnessThreshold(environment::downsampledForReference(map), shRadiance_, order);
+            if (settings.useCache) cache.store(thresholdKey, toBytes(std::vector<float>{threshold}));
+        }
+        stats_.specularShThreshold = threshold;
+        stats_.specularFromSh = settings.sceneMinimumRoughness >= threshold;
+    }
+    if (stats_.specularFromSh) {
+        // The radiance coefficients times the basis normalization, then g_l(r) (sh.glsl).
+        std::vector<float> radianceBlock(81 * 4 + 16 * 9, 0.0f);
+        for (int l = 0; l <= order; ++l)
+            for (int m = -l; m <= l; ++m) {
+                const auto i = static_cast<std::size_t>(math::shIndex(l, m));
+                const double k = math::shNormalization(l, m) * (m == 0 ? 1.0 : std::sqrt(2.0));
+                for (int c = 0; c < 3; ++c) radianceBlock[i * 4 + static_cast<std::size_t>(c)] = static_cast<float>(k * shRadiance_[i][c]);
+            }
+        const auto zonal = environment::ggxZonalTable();
+        std::copy(zonal.begin(), zonal.end(), radianceBlock.begin() + 81 * 4);
+        shRadianceBlock_ = gl::Buffer::create(radianceBlock.size() * sizeof(float), radianceBlock.data());
+        stats_.gpuBytes = table.size() * sizeof(glm::vec2) + (block.size() + radianceBlock.size()) * sizeof(float);
+        glFinish();
+        stats_.preprocessMs = msSince(start);
+        return;
+    }
 
     stats_.cubeSize = settings.cubeSize > 0 ? settings.cubeSize : defaultCubeSize(map.width);
     stats_.cubeLevels = 1 + static_cast<int>(std::log2(stats_.cubeSize / 4));  // down to 4x4 faces

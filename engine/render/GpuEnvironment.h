@@ -23,6 +23,11 @@ struct EnvironmentSettings {
     int prefilterSamples = 64;  // GGX samples per texel of level 1, doubled at each rougher level
     int cubeSize = 0;           // 0: the map's width / 4, a power of two in [32, 512]
     bool useCache = true;
+    // The least perceptual roughness any material of the scene can have (GpuScene::minimumRoughness).
+    // When it is at least the map's measured threshold (environment::specularShRoughnessThreshold), the
+    // specular term comes from SH alone and the prefiltered cube is neither computed nor allocated.
+    // 0: always prefilter. A sharp background always needs the cube.
+    float sceneMinimumRoughness = 0.0f;
     std::filesystem::path cacheFolder;  // empty: environment::PreprocessCache::defaultFolder()
 };
 
@@ -34,6 +39,9 @@ struct EnvironmentStats {
     shading::ShWindow window;
     int cubeSize = 0, cubeLevels = 0;
     std::size_t gpuBytes = 0;
+    bool specularFromSh = false;       // the prefiltered cube was left out
+    float specularShThreshold = 2.0f;  // least roughness where SH specular is within the bound (> 1: none)
+    double specularShErrorPercent = -1.0;  // measured at the scene's minimum roughness (< 0: not measured)
 };
 
 class GpuEnvironment {
@@ -48,6 +56,7 @@ public:
     GLuint specularCube() const { return specular_.name(); }
     GLuint dfgTable() const { return dfg_.name(); }
     GLuint shBlock() const { return shBlock_.name(); }
+    GLuint shRadianceBlock() const { return shRadianceBlock_.name(); }  // ENV_SPECULAR_SH only
     float maxLevel() const { return static_cast<float>(stats_.cubeLevels - 1); }
     glm::mat3 environmentFromWorld() const;
 
@@ -62,7 +71,7 @@ private:
     EnvironmentStats stats_;
     std::vector<glm::vec3> shRadiance_;
     gl::Texture specular_, dfg_;
-    gl::Buffer shBlock_;
+    gl::Buffer shBlock_, shRadianceBlock_;
 };
 
 }  // namespace nacre::render

@@ -127,6 +127,7 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, cons
         objectBvh_.build(boxes);
     }
 
+    // The glTF default material has roughness 1: it never lowers the minimum.
     // Textures are uploaded only for materials some drawable uses, once per (image, color space).
     materialTextures_.resize(scene.materials.size() + 1);
     for (std::size_t m = 0; m < scene.materials.size(); ++m) {
@@ -144,6 +145,17 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, cons
             features_.specularTarget = true;
         }
         if (glm::any(glm::greaterThan(material.emission(), glm::vec3(0.0f)))) features_.emission = true;
+        float leastGreen = 1.0f;
+        if (material.metallicRoughnessTexture.present()) {
+            const int image = scene.textures.at(static_cast<std::size_t>(material.metallicRoughnessTexture.texture)).image;
+            if (image >= 0) {
+                const auto& pixels = scene.images.at(static_cast<std::size_t>(image)).rgba;
+                std::uint8_t least = 255;
+                for (std::size_t i = 1; i < pixels.size(); i += 4) least = std::min(least, pixels[i]);
+                leastGreen = static_cast<float>(least) / 255.0f;
+            }
+        }
+        minimumRoughness_ = std::min(minimumRoughness_, material.roughnessFactor * leastGreen);
     }
 }
 

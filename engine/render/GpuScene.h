@@ -79,6 +79,10 @@ public:
     GLuint sampler(int texture) const;  // the GL sampler of a glTF texture
     const SceneFeatures& features() const { return features_; }
     std::size_t textureBytes() const { return textureBytes_; }
+    // The least perceptual roughness a drawn material can reach: roughnessFactor times the least green
+    // value of its metallic-roughness texture (1 without one). Decides whether SH can carry the
+    // specular environment light (GpuEnvironment).
+    float minimumRoughness() const { return minimumRoughness_; }
     std::size_t bufferBytes() const { return bufferBytes_; }
 
 private:
@@ -94,6 +98,7 @@ private:
     scene::Material defaultMaterial_;
     SceneFeatures features_;
     std::size_t textureBytes_ = 0, bufferBytes_ = 0;
+    float minimumRoughness_ = 1.0f;
 };
 
 }  // namespace nacre::render

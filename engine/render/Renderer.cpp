@@ -267,6 +267,8 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, environment != nullptr, "HAS_ENVIRONMENT");
     const bool background = environment && environment->settings().background != EnvironmentBackground::None;
     addIf(defines, background, "ENV_BACKGROUND");
+    const bool specularFromSh = environment && environment->stats().specularFromSh;
+    addIf(defines, specularFromSh, "ENV_SPECULAR_SH");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
@@ -286,7 +288,8 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         lighting.set("uEnvFromWorld", environment->environmentFromWorld());
         lighting.set("uEnvIntensity", environment->settings().intensity);
         lighting.set("uEnvMaxLevel", environment->maxLevel());
-        glBindTextureUnit(5, environment->specularCube());
+        if (specularFromSh) glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment->shRadianceBlock());
+        else glBindTextureUnit(5, environment->specularCube());
         glBindTextureUnit(6, environment->dfgTable());
         glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment->shBlock());
     }
@@ -296,7 +299,11 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         // while its texels (and a cube face's resolution) no longer show.
         constexpr float BLURRED_BACKGROUND_ROUGHNESS = 0.3f;
         const bool sharp = environment->settings().background == EnvironmentBackground::Sharp;
-        lighting.set("uBackgroundLevel", sharp ? 0.0f : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
+        // Without the cube, the blurred background is the SH radiance seen through a rough lobe.
+        constexpr float SH_BACKGROUND_ROUGHNESS = 0.5f;
+        lighting.set("uBackgroundLevel", specularFromSh ? SH_BACKGROUND_ROUGHNESS
+                                         : sharp        ? 0.0f
+                                                        : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
     }
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
     glUseProgram(lighting.name());
