@@ -258,7 +258,7 @@ int main(int argc, char** argv) {
     } catch (const std::out_of_range& error) {
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
-    } catch (const environment::EnvironmentError& error) {  // RECONSTRUCTED: an unreadable map is bad input
+    } catch (const environment::EnvironmentError& error) {  // an unreadable map is bad input
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
     } catch (const gl::ContextError& error) {

@@ -56,3 +56,4 @@ nacre_add_shot_tests(json_report single repeat messages-on-stderr)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive exposure tonemap size)
+nacre_add_shot_tests(environment unreadable sanitized cache specular-from-sh left-out)
