@@ -29,7 +29,8 @@ function(nacre_add_shot_tests script)
     string(REPLACE "_" "-" group "${script}")
     foreach(case IN LISTS ARGN)
         add_test(NAME apps.${group}.${case}
-            COMMAND ${NACRE_APPS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
+            # -B: no __pycache__ of shotlib.py in the source tree.
+            COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
                 --shot $<TARGET_FILE:nacre-shot>
                 --pixels $<TARGET_FILE:nacre-pixels>
                 --source ${PROJECT_SOURCE_DIR}
