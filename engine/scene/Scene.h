@@ -4,7 +4,9 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -122,7 +124,16 @@ struct Material {
     TextureRef specularColorTexture;  // sRGB, RGB
     bool usesSpecularExtension = false;  // KHR_materials_specular or KHR_materials_ior present
 
-    glm::vec3 emission() const { return emissiveFactor * emissiveStrength; }
+    // emissiveFactor * emissiveStrength, per channel, saturating at the largest float and 0 where the
+    // factor is 0 (an infinite strength must not make 0 * Inf = NaN).
+    glm::vec3 emission() const {
+        glm::vec3 e(0.0f);
+        for (int c = 0; c < 3; ++c)
+            if (emissiveFactor[c] > 0.0f)
+                e[c] = static_cast<float>(std::min(static_cast<double>(emissiveFactor[c]) * emissiveStrength,
+                                                   static_cast<double>(std::numeric_limits<float>::max())));
+        return e;
+    }
 
     // NACRE_materials_displacement: absent for every material without the extension.
     std::optional<Displacement> displacement;

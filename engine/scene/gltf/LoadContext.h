@@ -22,14 +22,15 @@ class LoadContext {
     }
     [[noreturn]] void fail(const std::string& what) const { throw LoadError(file_ + ": " + what); }
 
-    void warn(const std::string& what, const std::string& where) {
+    // Warnings are collected even by conversions that otherwise only read the context.
+    void warn(const std::string& what, const std::string& where) const {
         warnings_.push_back(what + " (" + where + ")");
     }
     std::vector<std::string> takeWarnings() { return std::move(warnings_); }
 
   private:
     std::string file_;
-    std::vector<std::string> warnings_;
+    mutable std::vector<std::string> warnings_;
 };
 
 // "meshes[3]": the JSON path of an array element, as messages name places.

@@ -89,7 +89,11 @@ Light convertLight(const tinygltf::Light& source, std::size_t index, const LoadC
     }
     light.color = glm::vec3(vectorOr<3>(source.color, glm::dvec3(1.0), context, where + ".color"));
     if (!(source.intensity >= 0.0)) context.fail("intensity must be >= 0", where + ".intensity");
-    light.intensity = static_cast<float>(source.intensity);
+    // Beyond the float range the intensity saturates (a double cast to float there is undefined).
+    constexpr double FLOAT_MAX = std::numeric_limits<float>::max();
+    if (source.intensity > FLOAT_MAX)
+        context.warn("intensity " + std::to_string(source.intensity) + " does not fit a float: clamped", where + ".intensity");
+    light.intensity = static_cast<float>(std::min(source.intensity, FLOAT_MAX));
     // tinygltf stores an absent range as 0; the extension requires range > 0 when present.
     if (source.range != 0.0) light.range = positive(source.range, context, where + ".range");
     light.classicAttenuation = classicAttenuation(source.extras, context, where);
