@@ -10,13 +10,23 @@ layout(std140, binding = 1) uniform EnvironmentSh {
     int uShOrder;
 };
 
-vec3 shIrradianceOverPi(vec3 n) {
+#ifdef ENV_SPECULAR_SH
+layout(std140, binding = 2) uniform EnvironmentShRadiance {
+    vec4 uShRadiance[81];        // radiance coefficients times the basis normalization
+    vec4 uGgxZonal[16 * 9 / 4];  // g_l(r) at r = i / 15, [step * 9 + l], packed four to a vec4
+};
+#endif
+
+// sum_lm band[l] c_lm P~_l^m(d.z) Re/Im((d.x + i d.y)^m): the Legendre recurrence of
+// math::evaluateSh, with the normalization folded into the coefficients c. `radiance` selects the
+// specular block's coefficients (ENV_SPECULAR_SH) instead of the irradiance block's.
+vec3 shWeightedSum(vec3 d, float band[9], bool radiance) {
     float cosM = 1.0f, sinM = 0.0f, pmm = 1.0f;
     vec3 sum = vec3(0.0f);
     for (int m = 0; m <= uShOrder; ++m) {
         if (m > 0) {
-            float nextCos = cosM * n.x - sinM * n.y;
-            sinM = cosM * n.y + sinM * n.x;
+            float nextCos = cosM * d.x - sinM * d.y;
+            sinM = cosM * d.y + sinM * d.x;
             cosM = nextCos;
             pmm *= 2.0f * float(m) - 1.0f;
         }
@@ -24,79 +34,50 @@ vec3 shIrradianceOverPi(vec3 n) {
         for (int l = m; l <= uShOrder; ++l) {
             if (l == m + 1) {
                 previous = current;
-                current = n.z * (2.0f * float(m) + 1.0f) * pmm;
+                current = d.z * (2.0f * float(m) + 1.0f) * pmm;
             } else if (l > m + 1) {
-                float next = ((2.0f * float(l) - 1.0f) * n.z * current - (float(l) + float(m) - 1.0f) * previous) /
+                float next = ((2.0f * float(l) - 1.0f) * d.z * current - (float(l) + float(m) - 1.0f) * previous) /
                              float(l - m);
                 previous = current;
                 current = next;
             }
             int base = l * l + l;
-            if (m == 0) {
-                sum += uShIrradiance[base].rgb * current;
-            } else {
-                sum += uShIrradiance[base + m].rgb * (current * cosM);
-                sum += uShIrradiance[base - m].rgb * (current * sinM);
-            }
+            float w = band[l] * current;
+#ifdef ENV_SPECULAR_SH
+            vec3 c0 = radiance ? uShRadiance[base].rgb : uShIrradiance[base].rgb;
+            vec3 cPlus = radiance ? uShRadiance[base + m].rgb : uShIrradiance[base + m].rgb;
+            vec3 cMinus = radiance ? uShRadiance[base - m].rgb : uShIrradiance[base - m].rgb;
+#else
+            vec3 c0 = uShIrradiance[base].rgb, cPlus = uShIrradiance[base + m].rgb, cMinus = uShIrradiance[base - m].rgb;
+#endif
+            if (m == 0) sum += c0 * w;
+            else sum += cPlus * (w * cosM) + cMinus * (w * sinM);
         }
     }
     return sum;
 }
 
-#endif
+// E(n) / pi (not clamped). CPU twin: shading::shIrradianceOverPi.
+vec3 shIrradianceOverPi(vec3 n) {
+    float ones[9] = float[9](1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f);
+    return shWeightedSum(n, ones, false);
+}
 
 #ifdef ENV_SPECULAR_SH
-#ifndef NACRE_SH_SPECULAR_GLSL
-#define NACRE_SH_SPECULAR_GLSL
-// Specular environment light from SH alone (rough scenes; environment/SpecularSh.h): the radiance
-// coefficients with their basis normalization folded in, and g_l(r), the GGX lobe's Legendre
-// moments, tabulated at r = i / 15 for l <= 8.
-layout(std140, binding = 2) uniform EnvironmentShRadiance {
-    vec4 uShRadiance[81];
-    vec4 uGgxZonal[16 * 9 / 4];  // [step * 9 + l], packed four to a vec4
-};
-
 float ggxZonal(int step, int l) {
     int i = step * 9 + l;
     return uGgxZonal[i / 4][i % 4];
 }
 
+// The GGX-prefiltered radiance along r from SH alone (environment::specularFromSh is its CPU twin).
 vec3 specularFromSh(vec3 r, float roughness) {
     float x = clamp(roughness, 0.0f, 1.0f) * 15.0f;
     int step = min(int(x), 14);
     float t = x - float(step);
     float band[9];
-    for (int l = 0; l <= uShOrder; ++l) band[l] = mix(ggxZonal(step, l), ggxZonal(step + 1, l), t);
-    float cosM = 1.0f, sinM = 0.0f, pmm = 1.0f;
-    vec3 sum = vec3(0.0f);
-    for (int m = 0; m <= uShOrder; ++m) {
-        if (m > 0) {
-            float nextCos = cosM * r.x - sinM * r.y;
-            sinM = cosM * r.y + sinM * r.x;
-            cosM = nextCos;
-            pmm *= 2.0f * float(m) - 1.0f;
-        }
-        float previous = 0.0f, current = pmm;
-        for (int l = m; l <= uShOrder; ++l) {
-            if (l == m + 1) {
-                previous = current;
-                current = r.z * (2.0f * float(m) + 1.0f) * pmm;
-            } else if (l > m + 1) {
-                float next = ((2.0f * float(l) - 1.0f) * r.z * current - (float(l) + float(m) - 1.0f) * previous) /
-                             float(l - m);
-                previous = current;
-                current = next;
-            }
-            int base = l * l + l;
-            if (m == 0) {
-                sum += uShRadiance[base].rgb * (band[l] * current);
-            } else {
-                sum += uShRadiance[base + m].rgb * (band[l] * current * cosM);
-                sum += uShRadiance[base - m].rgb * (band[l] * current * sinM);
-            }
-        }
-    }
-    return max(sum, vec3(0.0f));
+    for (int l = 0; l < 9; ++l) band[l] = mix(ggxZonal(step, l), ggxZonal(step + 1, l), t);
+    return max(shWeightedSum(r, band, true), vec3(0.0f));
 }
 #endif
+
 #endif

@@ -7,6 +7,7 @@
 //  - a frame without an environment has no environment variant.
 #include "environment/Prefilter.h"
 #include "environment/ShProjection.h"
+#include "environment/SpecularSh.h"
 #include "render/Renderer.h"
 #include "shading/Shading.h"
 #include "support/GlContext.h"
@@ -213,6 +214,75 @@ TEST_F(EnvironmentGLTest, StiffMapsStayFiniteAndNonNegative) {
             }
         }
     }
+}
+
+}  // namespace
+}  // namespace nacre::test
+
+namespace nacre::test {
+namespace {
+
+// Bilinear lookup of the DFG table at texel centers (i + 0.5) / size, clamped: what the GPU's linear
+// sampler does with GpuEnvironment's table.
+glm::vec2 dfgLookup(const std::vector<glm::vec2>& table, int size, float NdotV, float roughness) {
+    const float x = std::clamp(NdotV * static_cast<float>(size) - 0.5f, 0.0f, static_cast<float>(size - 1));
+    const float y = std::clamp(roughness * static_cast<float>(size) - 0.5f, 0.0f, static_cast<float>(size - 1));
+    const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+    const int x1 = std::min(x0 + 1, size - 1), y1 = std::min(y0 + 1, size - 1);
+    const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
+    auto at = [&](int i, int j) { return table[static_cast<std::size_t>(j * size + i)]; };
+    return glm::mix(glm::mix(at(x0, y0), at(x1, y0), fx), glm::mix(at(x0, y1), at(x1, y1), fx), fy);
+}
+
+TEST_F(EnvironmentGLTest, SpecularFromShMatchesTheCpuTwin) {
+    const auto map = mapOf(128, [](glm::vec3 d) { return glm::vec3(0.6f + 0.3f * d.y, 0.5f + 0.2f * d.x, 0.4f + 0.1f * d.z); });
+    render::EnvironmentSettings settings = settingsWithoutCache();
+    settings.shOrder = 4;
+    settings.sceneMinimumRoughness = 0.8f;  // the sphere below; a smooth map passes the bound from 0.5
+    render::GpuEnvironment environment(map, settings, gl::defaultShaderRoot());
+    ASSERT_TRUE(environment.stats().specularFromSh) << "threshold " << environment.stats().specularShThreshold;
+
+    scene::Material material;
+    material.baseColorFactor = glm::vec4(0.9f, 0.7f, 0.5f, 1.0f);
+    material.metallicFactor = 1.0f;
+    material.roughnessFactor = 0.8f;
+    const Frame frame = renderSphere(material, &environment);
+    for (const auto& variant : frame.variants) {
+        if (variant.rfind("lighting", 0) == 0) {
+            EXPECT_NE(variant.find("ENV_SPECULAR_SH"), std::string::npos) << variant;
+        }
+    }
+
+    const auto table = shading::computeDfgTable(render::GpuEnvironment::DFG_TABLE_SIZE, render::GpuEnvironment::DFG_SAMPLES);
+    const auto irradiance = shading::shaderIrradianceCoefficients(environment.shRadiance(), 4, environment.stats().window);
+    const glm::vec3 stored = shading::srgbToLinear(glm::round(shading::linearToSrgb(glm::vec3(material.baseColorFactor)) * 255.0f) / 255.0f);
+    double worst = 0.0;
+    int compared = 0;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(SIZE * SIZE); ++i) {
+        if (frame.radiance[4 * i + 3] == 0.0f) continue;
+        const glm::vec3 n(frame.normal[4 * i], frame.normal[4 * i + 1], frame.normal[4 * i + 2]);
+        const glm::vec3 v(0.0f, 0.0f, 1.0f);  // orthographic camera on +Z
+        const float NdotV = std::clamp(glm::dot(n, v), shading::MIN_N_DOT_V, 1.0f);
+        if (NdotV < 0.2f) continue;  // the silhouette, where the G-buffer's normal quantization dominates
+        shading::MaterialInputs m;
+        m.baseColor = stored;
+        m.metallic = 1.0f;
+        m.perceptualRoughness = 0.8f;
+        const glm::mat3 envFromWorld = environment.environmentFromWorld();
+        const glm::vec3 expected = shading::environmentTimesBrdf(
+            m, glm::max(shading::shIrradianceOverPi(irradiance, 4, envFromWorld * n), glm::vec3(0.0f)),
+            environment::specularFromSh(environment.shRadiance(), 4, envFromWorld * glm::reflect(-v, n), 0.8f),
+            dfgLookup(table, render::GpuEnvironment::DFG_TABLE_SIZE, NdotV, 0.8f));
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, static_cast<double>(std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - expected[c]) /
+                                                        std::max(expected[c], 1e-2f)));
+        ++compared;
+    }
+    EXPECT_GT(compared, 3000);
+    // Measured 1.3 %: the GPU filters the DFG table with 8-bit weights and reads half-precision-free but
+    // quantized G-buffer normals (16-bit octahedral); 2 % leaves room for neither to hide a formula error.
+    EXPECT_LT(worst, 0.02);
+    RecordProperty("specular_sh_max_relative_error_vs_cpu", std::to_string(worst));
 }
 
 }  // namespace
