@@ -1,6 +1,9 @@
 # Renders SCENE with nacre-shot --json and checks the frame's culling: objects.total >= MIN_TOTAL and
 # 0 < objects.visible < MAX_VISIBLE_PERCENT % of objects.total.
 #   cmake -DSHOT=... -DSCENE=... -DOUTPUT=... -DMIN_TOTAL=N -DMAX_VISIBLE_PERCENT=P -P RunCullCount.cmake
+# The output folder may not exist yet in a fresh build tree (nacre-shot never creates folders).
+get_filename_component(output_folder "${OUTPUT}" DIRECTORY)
+file(MAKE_DIRECTORY "${output_folder}")
 execute_process(COMMAND "${SHOT}" "${SCENE}" -o "${OUTPUT}" --size 400x300 --json
     OUTPUT_VARIABLE report ERROR_VARIABLE errors RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
