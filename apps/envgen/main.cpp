@@ -1,7 +1,7 @@
 // nacre-envgen: the SH coefficients of an environment map (like Filament's cmgen), and the report of
 // their error against run time.
 //   nacre-envgen ENV [--order L] [--window none|hann|lanczos] [--json]
-//   nacre-envgen ENV --report [--plot FILE.svg] [--no-gpu]
+//   nacre-envgen ENV --report [--plot FILE.svg (default: ENV-sh-report.svg)] [--no-gpu]
 #include "Report.h"
 
 #include "environment/ShProjection.h"
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <charconv>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -75,10 +76,10 @@ int main(int argc, char** argv) {
         if (report) {
             const auto rows = envgen::makeReport(map, gpu);
             std::cout << envgen::reportTable(file, rows);
-            if (!plot.empty()) {
-                envgen::writeReportSvg(plot, file, rows);
-                std::cerr << "nacre-envgen: wrote " << plot << "\n";
-            }
+            // The plot goes beside the working folder unless --plot names it: MAP-sh-report.svg.
+            if (plot.empty()) plot = std::filesystem::path(file).stem().string() + "-sh-report.svg";
+            envgen::writeReportSvg(plot, file, rows);
+            std::cerr << "nacre-envgen: wrote " << plot << "\n";
             return 0;
         }
         const auto sh = environment::projectSh(map, order);
