@@ -26,4 +26,11 @@ float classicAttenuation(float distance, vec3 k);
 // pointToLight and spotDirection need not be unit length; a zero one gives cd = 0.
 float spotAttenuation(vec3 pointToLight, vec3 spotDirection, float cosOuter, float cosInner);
 
+// A light's radius of influence (docs/lights.md): range when > 0; else where intensity * attenuation
+// falls below cutoff lux (sqrt(I / cutoff), or the stable root of the classic quadratic).
+float classicRadius(vec3 k, float threshold);
+float lightRadius(float intensity, float range, bool classic, vec3 k, float cutoff);
+// PI * cutoffRadiance * 2^-EV: the illuminance cut-off for a frame's exposure.
+float lightCutoffIlluminance(float cutoffRadiance, float exposureEv);
+
 } // namespace nacre::shading

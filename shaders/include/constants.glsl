@@ -46,6 +46,24 @@ NACRE_CONSTANT(float, MIN_CLASSIC_ATTENUATION_DENOMINATOR, 1e-4)
 NACRE_CONSTANT(float, MIN_SPOT_COS_DIFFERENCE, 0.001)
 // Below this squared length, a direction given to spotAttenuation is taken as zero (cos = 0).
 NACRE_CONSTANT(float, MIN_DIRECTION_LENGTH_SQUARED, 1e-24)
+// A punctual light's radius of influence (lightRadius, docs/lights.md): without a range, the distance
+// where its illuminance falls to LIGHT_CUTOFF_RADIANCE * pi * 2^-EV lux, i.e. where it adds at most
+// LIGHT_CUTOFF_RADIANCE (times 2^-EV) of radiance to a white Lambertian surface. 1/4096 of the radiance
+// that exposure maps to display white: under the default PBR Neutral tone mapper (x - 6.25 x^2 near
+// black) it changes no 8-bit value; without tone mapping it is 0.8 of the darkest sRGB step.
+NACRE_CONSTANT(float, LIGHT_CUTOFF_RADIANCE, 0.000244140625)
+// intensity / cutoff is clamped to this (an infinite intensity, or a cut-off of 0, gives a finite
+// radius); its square root, 1.8e19 m, is as good as infinite.
+NACRE_CONSTANT(float, MAX_LIGHT_THRESHOLD, 3.4e38)
+// The radius of a light that never falls below the cut-off (kl = kq = 0, or a denominator that falls).
+NACRE_CONSTANT(float, MAX_LIGHT_RADIUS, 1e30)
+// Tiled light culling (light_cull.comp): 16 x 16 pixel tiles, each with at most MAX_LIGHTS_PER_TILE
+// lights (a tile that reaches more keeps the first ones and is counted in lights.tiles_overflowed);
+// scenes with more than MAX_CULLED_LIGHTS lights are shaded without culling (the per-tile bit mask is
+// in shared memory: MAX_CULLED_LIGHTS / 32 words).
+NACRE_CONSTANT(int, LIGHT_TILE_SIZE, 16)
+NACRE_CONSTANT(int, MAX_LIGHTS_PER_TILE, 1024)
+NACRE_CONSTANT(int, MAX_CULLED_LIGHTS, 8192)
 
 // ---- Tone mapping and color (tonemap.glsl, engine/shading/Tonemap.h, ColorSpace.h) ---------------
 

@@ -3,6 +3,7 @@ nacre_add_gtest(NAME shading_tests
         BrdfTest.cpp
         WhiteFurnaceTest.cpp
         LightsTest.cpp
+        LightRadiusTest.cpp
         TonemapTest.cpp
         NormalEncodingTest.cpp
         VectorsTest.cpp
