@@ -9,7 +9,7 @@ packages=(
     libegl-dev libegl1-mesa-dev libgl-dev    # EGL (Mesa surfaceless, EGL device platform)
     libosmesa6-dev                           # OSMesa fallback
     libgl1-mesa-dri                          # llvmpipe
-    libglfw3-dev                             # windowed viewer
+    libglfw3-dev libimgui-dev                # windowed viewer (nacre-view)
     libtinygltf-dev nlohmann-json3-dev libstb-dev   # glTF
     libopenimageio-dev openimageio-tools     # images (PNG, JPEG, EXR, HDR); idiff for inspection
     glslang-tools                            # shader validation at build time

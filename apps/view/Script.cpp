@@ -1,0 +1,49 @@
+#include "view/Script.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace nacre::view {
+
+double ScriptEvent::number(std::size_t index) const {
+    const std::string& text = arguments.at(index);
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value))
+        throw ScriptError("line " + std::to_string(line) + ": " + verb + ": expected a number, got '" + text + "'");
+    return value;
+}
+
+std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    if (!in) throw ScriptError(file.string() + ": cannot be read");
+    static const std::map<std::string, std::size_t> ARITY = {{"orbit", 2}, {"pan", 2}, {"zoom", 1}, {"key", 1},
+                                                             {"view", 1}, {"exposure", 1}, {"tonemap", 1}, {"camera", 1}};
+    std::vector<ScriptEvent> events;
+    std::string text;
+    for (int line = 1; std::getline(in, text); ++line) {
+        if (const auto hash = text.find('#'); hash != std::string::npos) text.resize(hash);
+        std::istringstream words(text);
+        ScriptEvent event;
+        event.line = line;
+        if (!(words >> event.verb)) continue;
+        for (std::string word; words >> word;) event.arguments.push_back(word);
+        const auto arity = ARITY.find(event.verb);
+        if (arity == ARITY.end())
+            throw ScriptError(file.string() + ":" + std::to_string(line) + ": unknown event '" + event.verb + "'");
+        if (event.arguments.size() != arity->second)
+            throw ScriptError(file.string() + ":" + std::to_string(line) + ": " + event.verb + " takes " +
+                              std::to_string(arity->second) + " argument(s)");
+        events.push_back(std::move(event));
+    }
+    return events;
+}
+
+}  // namespace nacre::view

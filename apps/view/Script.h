@@ -1,0 +1,34 @@
+#pragma once
+// --script FILE: input events the scripted mode plays before its frames, one a line ('#' starts a
+// comment). They go through the same handlers as the mouse and the keyboard (docs/viewer.md):
+//   orbit DX DY      a left drag of DX, DY pixels
+//   pan DX DY        a middle drag
+//   zoom STEPS       wheel steps (> 0: closer)
+//   key NAME         a key press: F R C P H 1-8 (as in the window)
+//   view NAME        final position normal albedo roughness metallic depth emissive
+//   exposure EV      tonemap neutral|aces|none      camera N (a glTF camera)
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nacre::view {
+
+struct ScriptEvent {
+    std::string verb;
+    std::vector<std::string> arguments;
+    int line = 0;
+    double number(std::size_t index) const;  // throws ScriptError
+};
+
+class ScriptError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Throws ScriptError naming the file and line for an unreadable file, an unknown verb or a wrong
+// argument count.
+std::vector<ScriptEvent> readScript(const std::filesystem::path& file);
+
+}  // namespace nacre::view

@@ -1,0 +1,71 @@
+#include "view/ViewOptions.h"
+
+#include <charconv>
+
+namespace nacre::view {
+
+std::string viewUsage() {
+    return "usage: nacre-view SCENE [options]\n"
+           "  nacre-shot's options apply: --size WxH (window size), --scene N, --camera N, --exposure EV,\n"
+           "  --tonemap neutral|aces|none, --aov NAME (first view), --no-default-light, --anisotropy N,\n"
+           "  --max-triangles N, --env FILE, --env-intensity X, --env-rotation DEG, --env-background B,\n"
+           "  --sh-order L, --sh-window W (see nacre-shot --help); not -o, --json, --repeat, --pick, --backend\n"
+           "  --frames N              scripted mode: render N frames, save --screenshot, exit\n"
+           "  --screenshot FILE.png   with --frames: the window's last frame as PNG (FILE.exr beside it: radiance)\n"
+           "  --script FILE           with --frames: input events played first (docs/viewer.md)\n"
+           "  --no-vsync              swap without waiting for the vertical blank\n"
+           "  --no-panel              no Dear ImGui panel\n"
+           "  --hidden                no visible window (scripted mode)\n"
+           "keys: F frame the scene, R reset the camera, C next glTF camera, 1-8 views (final, position,\n"
+           "  normal, albedo, roughness, metallic, depth, emissive), P screenshot, H panel, Esc quit;\n"
+           "  left drag orbit, middle drag or shift+left drag pan, wheel zoom; drop a glTF on the window\n"
+           "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no window or GL context\n";
+}
+
+ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
+    ViewOptions options;
+    std::vector<std::string> shotArguments;
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+        const std::string& argument = arguments[i];
+        auto value = [&]() -> const std::string& {
+            if (i + 1 >= arguments.size()) throw app::UsageError(argument + ": missing value");
+            return arguments[++i];
+        };
+        if (argument == "-h" || argument == "--help") {
+            options.help = true;
+        } else if (argument == "--frames") {
+            const std::string& text = value();
+            int frames = 0;
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), frames);
+            if (error != std::errc() || end != text.data() + text.size() || frames < 1)
+                throw app::UsageError("--frames: expected an integer >= 1, got '" + text + "'");
+            options.frames = frames;
+        } else if (argument == "--screenshot") {
+            options.screenshot = value();
+            if (options.screenshot.extension() != ".png")
+                throw app::UsageError("--screenshot: the file must end in .png (the .exr is written beside it)");
+        } else if (argument == "--script") {
+            options.script = value();
+        } else if (argument == "--no-vsync") {
+            options.vsync = false;
+        } else if (argument == "--no-panel") {
+            options.panel = false;
+        } else if (argument == "--hidden") {
+            options.hidden = true;
+        } else if (argument == "-o" || argument == "--output" || argument == "--json" || argument == "--repeat" ||
+                   argument == "--pick" || argument == "--backend") {
+            throw app::UsageError(argument + ": a nacre-shot option that does not apply to the viewer");
+        } else {
+            shotArguments.push_back(argument);
+        }
+    }
+    if (options.help) return options;
+    if (options.frames == 0 && (!options.screenshot.empty() || !options.script.empty()))
+        throw app::UsageError("--screenshot and --script belong to scripted mode: give --frames N");
+    // nacre-shot's parser wants an output; the viewer's is the window (an .exr keeps --aov valid).
+    shotArguments.insert(shotArguments.end(), {"-o", "nacre-view.exr"});
+    options.shot = app::parseShotOptions(shotArguments);
+    return options;
+}
+
+}  // namespace nacre::view

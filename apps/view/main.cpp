@@ -1,0 +1,564 @@
+// nacre-view: a window onto a glTF scene, rendered by render::Renderer exactly as nacre-shot renders
+// it (same options, same loading, same camera choice, same frame); the window only presents the
+// Renderer's output (read back, uploaded, blitted). Exit status: 0 ok, 1 internal error, 2 bad input,
+// 3 no window or GL context. See docs/viewer.md.
+
+#include "common/Options.h"
+#include "common/SceneLoading.h"
+#include "environment/EnvironmentMap.h"
+#include "gl/DebugOutput.h"
+#include "gl/GL.h"
+#include "gl/Objects.h"
+#include "gl/ShaderSource.h"
+#include "gl/Window.h"
+#include "image/Image.h"
+#include "render/Renderer.h"
+#include "shading/ShIrradiance.h"
+#include "scene/Gltf.h"
+#include "view/ChannelView.h"
+#include "view/OrbitCamera.h"
+#include "view/Script.h"
+#include "view/ViewOptions.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace {
+
+using namespace nacre;
+enum ExitStatus { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2, EXIT_NO_CONTEXT = 3 };
+
+// View 0 is the final image, view 1 + k the G-buffer channel render::Aov(k).
+constexpr std::array<const char*, 8> VIEW_NAMES = {"final",     "position", "normal", "albedo",
+                                                   "roughness", "metallic", "depth",  "emissive"};
+constexpr std::array<const char*, 3> TONEMAP_NAMES = {"none", "neutral", "aces"};  // render::Tonemap order
+// Frames drawn after an input event, so that the panel settles (Dear ImGui lays out over two frames).
+constexpr int FRAMES_AFTER_EVENT = 3;
+
+std::optional<int> viewFromName(const std::string& name) {
+    for (std::size_t i = 0; i < VIEW_NAMES.size(); ++i)
+        if (name == VIEW_NAMES[i]) return static_cast<int>(i);
+    return std::nullopt;
+}
+
+struct SceneState {
+    std::filesystem::path file;
+    app::LoadedScene loaded;
+    std::unique_ptr<render::GpuScene> gpu;
+};
+
+class Viewer {
+public:
+    Viewer(view::ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap)
+        : options_(std::move(options)), window_(window), environmentMap_(std::move(environmentMap)),
+          renderer_(gl::defaultShaderRoot()) {
+        settings_.exposureEv = options_.shot.exposureEv;
+        settings_.tonemap = options_.shot.tonemap;
+        environmentSettings_ = options_.shot.environmentSettings;
+        if (options_.shot.aov) view_ = 1 + static_cast<int>(*options_.shot.aov);
+        presentFramebuffer_ = gl::Framebuffer::create();
+    }
+
+    // Loads `file` (the scene index and triangle limit of the command line). On failure the
+    // previous scene stays, and the error is kept for the panel, said on stderr and returned.
+    std::optional<std::string> load(const std::filesystem::path& file) {
+        try {
+            adopt(file, app::loadScene(file, options_.shot.sceneIndex, options_.shot.maxTriangles));
+        } catch (const std::exception& error) {
+            error_ = error.what();
+            std::cerr << "nacre-view: " << error_ << "\n";
+            touched();
+            return error_;
+        }
+        return std::nullopt;
+    }
+
+    // Uploads a loaded scene and makes it current. A --camera the file lacks falls back to the
+    // default camera (the command line's own scene was checked before the window opened).
+    void adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
+        for (const auto& warning : loaded.warnings) std::cerr << "nacre-view: warning: " << warning << "\n";
+        auto next = std::make_unique<SceneState>();
+        next->file = file;
+        next->loaded = std::move(loaded);
+        next->gpu = std::make_unique<render::GpuScene>(next->loaded.scene, next->loaded.flat,
+                                                       render::TextureSettings{options_.shot.anisotropy});
+        scene_ = std::move(next);
+        error_.clear();
+        sceneCamera_ = options_.shot.cameraIndex;
+        if (sceneCamera_ && *sceneCamera_ >= static_cast<int>(scene_->loaded.flat.cameras.size())) sceneCamera_.reset();
+        rebuildEnvironment();
+        resetCamera();
+    }
+
+    // --camera as nacre-shot reads it: a camera the file lacks is bad input (std::out_of_range).
+    void resetCamera() {
+        const float aspect = aspectRatio();
+        const auto& loaded = scene_->loaded;
+        render::CameraView chosen;
+        if (!sceneCamera_) {
+            chosen = render::defaultCamera(loaded.scene, loaded.flat, aspect);
+        } else {
+            try {
+                chosen = render::cameraFromScene(loaded.scene, loaded.flat, *sceneCamera_, aspect);
+            } catch (const std::out_of_range& error) {
+                throw std::out_of_range(scene_->file.string() + ": " + error.what());
+            }
+        }
+        camera_.reset(chosen, 0.5 * (loaded.flat.boundsMin + loaded.flat.boundsMax));
+        changed();
+    }
+
+    void nextSceneCamera() {
+        const int count = static_cast<int>(scene_->loaded.flat.cameras.size());
+        if (count == 0) return;
+        sceneCamera_ = sceneCamera_ ? (*sceneCamera_ + 1) % count : (count > 1 ? 1 : 0);
+        resetCamera();
+    }
+
+    void changed() { dirty_ = true; framesToDraw_ = FRAMES_AFTER_EVENT; }
+    void touched() { framesToDraw_ = FRAMES_AFTER_EVENT; }  // the panel may change, not the image
+    bool wantsFrame() const { return framesToDraw_ > 0 || dirty_; }
+
+    // ---- input, from the window or from a script: the same handlers ---------------------------------
+    void orbit(double dx, double dy) { camera_.orbit(dx, dy); changed(); }
+    void pan(double dx, double dy) { camera_.pan(dx, dy, window_.framebufferSize().second); changed(); }
+    void zoom(double steps) { camera_.zoom(steps); changed(); }
+    void key(int glfwKey) {
+        if (glfwKey == GLFW_KEY_F) {
+            const auto& flat = scene_->loaded.flat;
+            camera_.frame(flat.boundsMin, flat.boundsMax, aspectRatio());
+            changed();
+        } else if (glfwKey == GLFW_KEY_R) {
+            sceneCamera_ = options_.shot.cameraIndex;
+            resetCamera();
+        } else if (glfwKey == GLFW_KEY_C) {
+            nextSceneCamera();
+        } else if (glfwKey == GLFW_KEY_P) {
+            screenshotRequested_ = true;
+            changed();
+        } else if (glfwKey == GLFW_KEY_H) {
+            panelVisible_ = !panelVisible_;
+            changed();
+        } else if (glfwKey == GLFW_KEY_ESCAPE) {
+            window_.requestClose();
+        } else if (glfwKey >= GLFW_KEY_1 && glfwKey <= GLFW_KEY_8) {
+            view_ = glfwKey - GLFW_KEY_1;
+            changed();
+        }
+    }
+
+    // Throws view::ScriptError for a bad argument.
+    void play(const view::ScriptEvent& event) {
+        if (event.verb == "orbit") orbit(event.number(0), event.number(1));
+        else if (event.verb == "pan") pan(event.number(0), event.number(1));
+        else if (event.verb == "zoom") zoom(event.number(0));
+        else if (event.verb == "exposure") { settings_.exposureEv = static_cast<float>(event.number(0)); changed(); }
+        else if (event.verb == "camera") { sceneCamera_ = static_cast<int>(event.number(0)); resetCamera(); }
+        else if (event.verb == "view" || event.verb == "tonemap" || event.verb == "key") {
+            const std::string& name = event.arguments[0];
+            if (event.verb == "view") {
+                const auto index = viewFromName(name);
+                if (!index) throw view::ScriptError("line " + std::to_string(event.line) + ": unknown view '" + name + "'");
+                view_ = *index;
+            } else if (event.verb == "tonemap") {
+                const auto tonemap = render::parseTonemap(name);
+                if (!tonemap) throw view::ScriptError("line " + std::to_string(event.line) + ": unknown tone map '" + name + "'");
+                settings_.tonemap = *tonemap;
+            } else {
+                if (name.size() != 1 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '1' && name[0] <= '8')))
+                    throw view::ScriptError("line " + std::to_string(event.line) + ": unknown key '" + name + "'");
+                key(name[0] >= 'A' ? GLFW_KEY_A + (name[0] - 'A') : GLFW_KEY_1 + (name[0] - '1'));
+            }
+            changed();
+        }
+    }
+
+    // ---- one frame --------------------------------------------------------------------------------
+    // Renders when something changed, presents, reads the presented image back when a screenshot is
+    // due (before the panel is drawn over it), draws the panel, swaps.
+    void drawFrame(const std::filesystem::path& screenshotFile = {}) {
+        auto [width, height] = window_.framebufferSize();
+        if (framesToDraw_ > 0) --framesToDraw_;
+        if (width <= 0 || height <= 0) return;  // minimized
+        if (width != imageWidth_ || height != imageHeight_) {
+            camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
+            dirty_ = true;
+        }
+        if (dirty_) renderImage(width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, width, height);
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        // Rows are top to bottom in the image, bottom to top in GL: the blit flips them.
+        glBlitNamedFramebuffer(presentFramebuffer_.name(), 0, 0, 0, imageWidth_, imageHeight_, 0, imageHeight_,
+                               imageWidth_, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (!screenshotFile.empty() || screenshotRequested_) {
+            std::filesystem::path file = screenshotFile;
+            if (file.empty()) file = "nacre-view-" + std::to_string(++screenshotCount_) + ".png";
+            screenshotRequested_ = false;
+            saveScreenshot(file);
+        }
+        if (options_.panel && panelVisible_) drawPanel();
+        window_.swapBuffers();
+        ++framesDrawn_;
+    }
+
+    int framesDrawn() const { return framesDrawn_; }
+    const std::string& error() const { return error_; }
+    std::vector<std::string> takeGlErrors() { return debug_.takeErrors(); }
+
+private:
+    float aspectRatio() const {
+        const auto [width, height] = window_.framebufferSize();
+        return width > 0 && height > 0 ? static_cast<float>(width) / static_cast<float>(height)
+                                        : static_cast<float>(options_.shot.width) / static_cast<float>(options_.shot.height);
+    }
+
+    // The scene's lights as nacre-shot makes them; the default light follows the current camera.
+    render::LightSet lights(const render::CameraView& view) const {
+        render::LightSet set = render::lightsFromScene(scene_->loaded.scene, scene_->loaded.flat, view);
+        if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
+            set.lights.push_back(render::defaultDirectionalLight(view));
+            set.hasDirectional = true;
+            set.isDefault = true;
+        }
+        return set;
+    }
+
+    void rebuildEnvironment() {
+        environment_.reset();
+        if (!environmentMap_ || !environmentOn_ || !scene_) return;
+        render::EnvironmentSettings settings = environmentSettings_;
+        settings.sceneMinimumRoughness = scene_->gpu->minimumRoughness();
+        environment_ = std::make_unique<render::GpuEnvironment>(*environmentMap_, settings, gl::defaultShaderRoot());
+        changed();
+    }
+
+    render::FrameSettings frameSettings(int width, int height, render::Output output) const {
+        render::FrameSettings settings = settings_;
+        settings.width = width;
+        settings.height = height;
+        settings.output = output;
+        return settings;
+    }
+
+    void renderImage(int width, int height) {
+        dirty_ = false;
+        const render::CameraView& view = camera_.view();
+        const bool final = view_ == 0;
+        render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
+        if (!final) settings.aov = static_cast<render::Aov>(view_ - 1);
+        stats_ = renderer_.render(*scene_->gpu, view, lights(view), settings, environment_.get());
+        const std::vector<std::uint8_t> pixels =
+            final ? renderer_.readDisplay() : view::channelToDisplay(settings.aov, renderer_.readLinear(), width, height);
+        if (width != imageWidth_ || height != imageHeight_) {
+            image_ = gl::Texture::create2D(GL_RGBA8, width, height);
+            glNamedFramebufferTexture(presentFramebuffer_.name(), GL_COLOR_ATTACHMENT0, image_.name(), 0);
+            imageWidth_ = width;
+            imageHeight_ = height;
+        }
+        glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        alpha_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+        for (std::size_t i = 0; i < alpha_.size(); ++i) alpha_[i] = pixels[4 * i + 3];
+    }
+
+    // The PNG is the window's back buffer as presented (the panel not yet drawn); where the window has
+    // no alpha channel, alpha is the frame's coverage, as nacre-shot writes it. The EXR beside it is
+    // the frame's linear radiance (or the G-buffer channel's floats), rendered by the same Renderer.
+    void saveScreenshot(const std::filesystem::path& file) {
+        const int width = imageWidth_, height = imageHeight_;
+        std::vector<std::uint8_t> rows(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+        glFinish();
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadBuffer(GL_BACK);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+        std::vector<std::uint8_t> pixels(rows.size());
+        const std::size_t stride = static_cast<std::size_t>(width) * 4;
+        for (int y = 0; y < height; ++y)
+            std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
+                        pixels.data() + static_cast<std::size_t>(y) * stride);
+        if (window_.alphaBits() == 0 || view_ != 0)
+            for (std::size_t i = 0; i < alpha_.size(); ++i) pixels[4 * i + 3] = alpha_[i];
+        image::writePng8(file, width, height, 4, pixels.data());
+
+        const render::CameraView& view = camera_.view();
+        render::FrameSettings settings =
+            frameSettings(width, height, view_ == 0 ? render::Output::Radiance : render::Output::AovImage);
+        if (view_ != 0) settings.aov = static_cast<render::Aov>(view_ - 1);
+        renderer_.render(*scene_->gpu, view, lights(view), settings, environment_.get());
+        std::filesystem::path exr = file;
+        exr.replace_extension(".exr");
+        image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_.readLinear()});
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        std::cerr << "nacre-view: wrote " << file.string() << " and " << exr.string() << "\n";
+        message_ = "wrote " + file.string() + " and " + exr.string();
+    }
+
+    void drawPanel() {
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowBgAlpha(0.8f);
+        ImGui::Begin("nacre-view");
+        ImGui::TextUnformatted(scene_->file.filename().string().c_str());
+        if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
+        if (!message_.empty()) ImGui::TextUnformatted(message_.c_str());
+        ImGui::Text("%dx%d  frame %.2f ms (%.0f fps if every frame rendered)", imageWidth_, imageHeight_, stats_.frameMs,
+                    stats_.frameMs > 0 ? 1000.0 / stats_.frameMs : 0.0);
+        ImGui::Text("cull %.3f ms", stats_.cullMs);
+        if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_SizingFixedFit)) {
+            ImGui::TableSetupColumn("pass");
+            ImGui::TableSetupColumn("GPU ms");
+            ImGui::TableSetupColumn("CPU ms");
+            ImGui::TableHeadersRow();
+            for (const auto& pass : stats_.passes) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn(); ImGui::TextUnformatted(pass.name.c_str());
+                ImGui::TableNextColumn(); ImGui::Text("%.3f", pass.gpuMs);
+                ImGui::TableNextColumn(); ImGui::Text("%.3f", pass.cpuMs);
+            }
+            ImGui::EndTable();
+        }
+        ImGui::Text("objects %zu drawn / %zu (%zu culled)", stats_.objectsVisible, stats_.objectsTotal,
+                    stats_.objectsTotal - stats_.objectsVisible);
+        ImGui::Text("triangles %zu  draw calls %zu  lights %zu", stats_.triangles, stats_.drawCalls, stats_.lightsTotal);
+        int view = view_;
+        if (ImGui::Combo("view", &view, VIEW_NAMES.data(), static_cast<int>(VIEW_NAMES.size()))) { view_ = view; changed(); }
+        if (ImGui::SliderFloat("exposure EV", &settings_.exposureEv, -10.0f, 10.0f)) changed();
+        int tonemap = static_cast<int>(settings_.tonemap);
+        if (ImGui::Combo("tone map", &tonemap, TONEMAP_NAMES.data(), static_cast<int>(TONEMAP_NAMES.size()))) {
+            settings_.tonemap = static_cast<render::Tonemap>(tonemap);
+            changed();
+        }
+        if (environmentMap_) {
+            bool rebuild = ImGui::Checkbox("environment", &environmentOn_);
+            ImGui::SliderFloat("env intensity", &environmentSettings_.intensity, 0.0f, 10.0f);
+            rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+            ImGui::SliderFloat("env rotation", &environmentSettings_.rotationDegrees, -180.0f, 180.0f);
+            rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+            ImGui::SliderInt("SH order", &environmentSettings_.shOrder, 0, 8);
+            rebuild |= ImGui::IsItemDeactivatedAfterEdit();
+            if (environment_)
+                ImGui::Text("SH window %s", shading::shWindowName(environment_->stats().window.type));
+            if (rebuild) {
+                rebuildEnvironment();
+                changed();
+            }
+        } else {
+            ImGui::TextUnformatted("no environment (--env FILE)");
+        }
+        const auto& target = camera_.target();
+        ImGui::Text("target %.3g %.3g %.3g  distance %.3g", target.x, target.y, target.z, camera_.distance());
+        ImGui::TextUnformatted("F frame  R reset  C camera  1-8 view  P screenshot  H panel");
+        ImGui::End();
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (ImGui::GetIO().WantCaptureMouse) touched();
+    }
+
+    view::ViewOptions options_;
+    gl::Window& window_;
+    gl::DebugOutput debug_{true};
+    std::optional<environment::EnvironmentMap> environmentMap_;
+    std::unique_ptr<render::GpuEnvironment> environment_;
+    render::EnvironmentSettings environmentSettings_;
+    bool environmentOn_ = true;
+    render::Renderer renderer_;
+    std::unique_ptr<SceneState> scene_;
+    std::optional<int> sceneCamera_;
+    view::OrbitCamera camera_;
+    render::FrameSettings settings_;
+    render::FrameStats stats_;
+    int view_ = 0;
+    bool dirty_ = true;
+    int framesToDraw_ = FRAMES_AFTER_EVENT;
+    bool panelVisible_ = true;
+    bool screenshotRequested_ = false;
+    int screenshotCount_ = 0;
+    int framesDrawn_ = 0;
+    std::string error_, message_;
+    gl::Texture image_;
+    gl::Framebuffer presentFramebuffer_;
+    int imageWidth_ = 0, imageHeight_ = 0;
+    std::vector<std::uint8_t> alpha_;
+};
+
+// ---- the window's input, routed to the viewer's handlers --------------------------------------------
+struct Input {
+    Viewer* viewer = nullptr;
+    double lastX = 0.0, lastY = 0.0;
+    bool orbiting = false, panning = false;
+    std::vector<std::filesystem::path> dropped;
+};
+
+Input* inputOf(GLFWwindow* window) { return static_cast<Input*>(glfwGetWindowUserPointer(window)); }
+
+void installCallbacks(GLFWwindow* window) {
+    // Installed before ImGui_ImplGlfw_InitForOpenGL(window, true), which chains to these.
+    glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
+        Input* input = inputOf(w);
+        const double dx = x - input->lastX, dy = y - input->lastY;
+        input->lastX = x;
+        input->lastY = y;
+        if (input->orbiting) input->viewer->orbit(dx, dy);
+        else if (input->panning) input->viewer->pan(dx, dy);
+        else input->viewer->touched();
+    });
+    glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+        Input* input = inputOf(w);
+        input->viewer->touched();
+        const bool press = action == GLFW_PRESS;
+        if (press && ImGui::GetIO().WantCaptureMouse) return;
+        if (button == GLFW_MOUSE_BUTTON_LEFT) {
+            const bool pan = (mods & GLFW_MOD_SHIFT) != 0;
+            input->orbiting = press && !pan;
+            input->panning = press && pan;
+        } else if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
+            input->panning = press;
+            input->orbiting = false;
+        }
+        glfwGetCursorPos(w, &input->lastX, &input->lastY);
+    });
+    glfwSetScrollCallback(window, [](GLFWwindow* w, double, double y) {
+        if (ImGui::GetIO().WantCaptureMouse) return inputOf(w)->viewer->touched();
+        inputOf(w)->viewer->zoom(y);
+    });
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+        inputOf(w)->viewer->touched();
+        if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+        inputOf(w)->viewer->key(key);
+    });
+    glfwSetDropCallback(window, [](GLFWwindow* w, int count, const char** paths) {
+        for (int i = 0; i < count; ++i) inputOf(w)->dropped.emplace_back(paths[i]);
+        inputOf(w)->viewer->touched();
+    });
+    glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { inputOf(w)->viewer->changed(); });
+    glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { inputOf(w)->viewer->touched(); });
+    glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { inputOf(w)->viewer->touched(); });
+}
+
+int run(const view::ViewOptions& options) {
+    // Everything that is bad input is found before the window opens, as nacre-shot does.
+    std::vector<view::ScriptEvent> script;
+    if (!options.script.empty()) script = view::readScript(options.script);
+    app::LoadedScene loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
+    if (options.shot.cameraIndex) {  // a camera the file lacks: std::out_of_range naming the file, exit 2
+        try {
+            render::cameraFromScene(loaded.scene, loaded.flat, *options.shot.cameraIndex, 1.0f);
+        } catch (const std::out_of_range& error) {
+            throw std::out_of_range(options.shot.scene.string() + ": " + error.what());
+        }
+    }
+    std::optional<environment::EnvironmentMap> environmentMap;
+    if (!options.shot.environment.empty()) {
+        environmentMap = environment::loadEnvironmentMap(options.shot.environment);
+        if (environmentMap->sanitized.total() > 0)
+            std::cerr << "nacre-view: warning: " << options.shot.environment.string() << ": "
+                      << environmentMap->sanitized.total() << " texel channel(s) were NaN, infinite or negative: replaced\n";
+    }
+
+    gl::Window window({options.shot.width, options.shot.height, "nacre-view " + options.shot.scene.filename().string(),
+                       !options.hidden, options.vsync, true});
+    const auto [fbWidth, fbHeight] = window.framebufferSize();
+    if (fbWidth != options.shot.width || fbHeight != options.shot.height)
+        std::cerr << "nacre-view: the window's framebuffer is " << fbWidth << "x" << fbHeight << " (asked "
+                  << options.shot.width << "x" << options.shot.height << "): frames are rendered at its size\n";
+
+    Viewer viewer(options, window, std::move(environmentMap));
+    viewer.adopt(options.shot.scene, std::move(loaded));
+
+    Input input;
+    input.viewer = &viewer;
+    glfwSetWindowUserPointer(window.handle(), &input);
+    installCallbacks(window.handle());
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
+    const auto [scaleX, scaleY] = window.contentScale();
+    ImGui::GetStyle().ScaleAllSizes(scaleY);
+    ImGui::GetIO().FontGlobalScale = scaleY;
+    ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
+    ImGui_ImplOpenGL3_Init("#version 450");
+    struct ImGuiShutdown {
+        ~ImGuiShutdown() {
+            ImGui_ImplOpenGL3_Shutdown();
+            ImGui_ImplGlfw_Shutdown();
+            ImGui::DestroyContext();
+        }
+    } imguiShutdown;
+
+    int status = EXIT_OK;
+    if (options.frames > 0) {
+        for (const auto& event : script) viewer.play(event);
+        for (int frame = 0; frame < options.frames; ++frame) {
+            glfwPollEvents();
+            viewer.changed();  // scripted frames are all drawn
+            viewer.drawFrame(frame + 1 == options.frames ? options.screenshot : std::filesystem::path());
+        }
+    } else {
+        while (!window.shouldClose()) {
+            // No busy loop: sleep until an event when nothing is to be drawn.
+            if (viewer.wantsFrame()) glfwPollEvents();
+            else glfwWaitEvents();
+            for (const auto& file : input.dropped) viewer.load(file);
+            input.dropped.clear();
+            if (viewer.wantsFrame()) viewer.drawFrame();
+        }
+    }
+    for (const auto& error : viewer.takeGlErrors()) {
+        std::cerr << "nacre-view: " << error << "\n";
+        status = EXIT_INTERNAL;
+    }
+    std::cerr << "nacre-view: " << viewer.framesDrawn() << " frame(s) drawn\n";
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    view::ViewOptions options;
+    try {
+        options = view::parseViewOptions(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const app::UsageError& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n" << view::viewUsage();
+        return EXIT_BAD_INPUT;
+    }
+    if (options.help) {
+        std::cout << view::viewUsage();
+        return EXIT_OK;
+    }
+    try {
+        return run(options);
+    } catch (const view::ScriptError& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const scene::LoadError& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const std::out_of_range& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const environment::EnvironmentError& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n";
+        return EXIT_BAD_INPUT;
+    } catch (const gl::ContextError& error) {
+        std::cerr << "nacre-view: " << error.what() << "\n";
+        return EXIT_NO_CONTEXT;
+    } catch (const std::exception& error) {
+        std::cerr << "nacre-view: error: " << error.what() << "\n";
+        return EXIT_INTERNAL;
+    }
+}
