@@ -3,6 +3,53 @@
 nacre_add_gtest(NAME stiff_tests GL SOURCES StiffFrames.cpp StiffScenesGLTest.cpp MaterialExtremesGLTest.cpp
     DEPS nacre::render nacre::shading nacre::image nacre_app_common nacre_test_support)
 
+# Issue 8, the stability suite (`ctest -R '^stability\.'`): the extreme case of every stage. The new
+# cases (StabilityGLTest.cpp, StabilityLoaderGLTest.cpp) are the `stability` binary (stability.<suite>.<test>);
+# the cases that already lived in other binaries run through stability.* wrappers; the stiff image tests
+# of this directory (finite.stiff-*, stiff.bright-*) carry the label `stability` as well (a discovered
+# gtest can carry one label only). docs/numerics.md §4 lists every case, its assertion and its figure.
+find_package(nlohmann_json REQUIRED)
+add_executable(stability StiffFrames.cpp StabilityGLTest.cpp StabilityLoaderGLTest.cpp ../scene/GltfWriter.cpp)
+target_link_libraries(stability PRIVATE nacre::render nacre::shading nacre::geometry nacre::image nacre_app_common
+    nacre_test_support nacre_tinygltf nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main nacre_warnings)
+target_compile_definitions(stability PRIVATE
+    NACRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    NACRE_SHARED_ASSETS="${NACRE_SHARED_ASSETS}"
+    NACRE_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+gtest_discover_tests(stability DISCOVERY_MODE PRE_TEST TEST_PREFIX "stability." PROPERTIES LABELS gl)
+
+# stability.<name>: a test binary of another directory run on the stability cases it holds.
+function(stability_gtest name target filter)
+    if(TARGET ${target})
+        add_test(NAME stability.${name} COMMAND ${target} --gtest_filter=${filter})
+        set_tests_properties(stability.${name} PROPERTIES LABELS "stability")
+    endif()
+endfunction()
+# Roughness 0/1 x metallic 0/1 against the CPU BRDF, the stiff scenes (light on a surface, 1e5 lux, 1e6 cd,
+# degenerate triangles, zero-length normals and tangents, grazing plane), float-overflowing lights.
+stability_gtest(stiff-scenes stiff_tests "*")
+# Environment: a map black but for a 1e6 texel, an all-black map (NaN texels: apps.environment.sanitized).
+stability_gtest(environment-stiff-maps render_tests "EnvironmentGLTest.StiffMapsStayFiniteAndNonNegative")
+stability_gtest(loader-index-out-of-range scene_tests "Validation.IndexValueAtOrPastTheVertexCount:Validation.IndexOutOfRangeForEveryKindOfReference")
+stability_gtest(geometry-degenerate geometry_tests
+    "FlatNormals.ZeroAreaTrianglesGetAStableFiniteNormal:Sanitize.*:Tangents.DegenerateUvs*:Tangents.ZeroAreaTriangles*:SmoothNormals.IsolatedAndDegenerateVerticesStayFinite")
+stability_gtest(look-at-parallel-up math_tests "LookAtTest.UpParallelToViewDirectionStaysOrthonormal")
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET nacre-shot AND TARGET nacre-pixels AND Python3_Interpreter_FOUND)
+    foreach(case index-out-of-range)
+        add_test(NAME stability.bad-input.${case}
+            COMMAND ${Python3_EXECUTABLE} -B ${PROJECT_SOURCE_DIR}/tests/apps/bad_input.py --shot $<TARGET_FILE:nacre-shot>
+                --pixels $<TARGET_FILE:nacre-pixels> --source ${PROJECT_SOURCE_DIR}
+                --work ${PROJECT_BINARY_DIR}/test-output/stability/bad-input ${case})
+        set_tests_properties(stability.bad-input.${case} PROPERTIES LABELS "gl;stability" TIMEOUT 120 SKIP_RETURN_CODE 77)
+    endforeach()
+    add_test(NAME stability.environment-nan-texels
+        COMMAND ${Python3_EXECUTABLE} -B ${PROJECT_SOURCE_DIR}/tests/apps/environment.py --shot $<TARGET_FILE:nacre-shot>
+            --pixels $<TARGET_FILE:nacre-pixels> --source ${PROJECT_SOURCE_DIR}
+            --work ${PROJECT_BINARY_DIR}/test-output/stability/environment sanitized)
+    set_tests_properties(stability.environment-nan-texels PROPERTIES LABELS "gl;stability" TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
+
 if(NOT TARGET nacre-shot OR NOT TARGET nacre-imgstats OR NOT TARGET nacre-imgcrop)
     message(STATUS "Stiff image tests off: no nacre-shot, nacre-imgstats or nacre-imgcrop target")
     return()
@@ -47,3 +94,11 @@ stiff_bright_test(sun-100000-lux assets/stiff/sun-100000-lux.gltf 26750)
 stiff_bright_test(sun-100000-lux-no-default-light assets/stiff/sun-100000-lux.gltf 26750 --no-default-light)
 stiff_bright_test(point-1e6-cd assets/stiff/point-1e6-cd.gltf 4.8e7)
 stiff_bright_test(light-on-surface assets/stiff/light-on-surface.gltf 10)
+
+# The finite and bright image tests above are stability cases too.
+get_property(stiff_image_tests DIRECTORY PROPERTY TESTS)
+foreach(test IN LISTS stiff_image_tests)
+    if(test MATCHES "^(finite\\.stiff-|stiff\\.bright-)")
+        set_property(TEST ${test} APPEND PROPERTY LABELS stability)
+    endif()
+endforeach()

@@ -117,7 +117,10 @@ TwinComparison compareWithCpuTwin(const Frame& frame, double tolerance) {
             if (std::isfinite(maxOf(gpu))) c.maxMeasured = std::max(c.maxMeasured, maxOf(gpu));
             if (!(maxOf(cpu) > 0.0f)) continue;
             ++c.lit;
-            if (!(maxOf(gpu) > 0.0f)) ++c.blackHoles;
+            if (!(maxOf(gpu) > 0.0f)) {
+                ++c.blackHoles;
+                c.blackHoleMaxExpected = std::max(c.blackHoleMaxExpected, maxOf(cpu));
+            }
             // Relative to the brightest channel, with a floor: a pixel near black differs by float
             // noise alone (1e-4 is far below one 8-bit step of the display at exposure 0).
             const float scale = std::max(maxOf(cpu), 1e-4f);

@@ -57,6 +57,7 @@ struct TwinComparison {
     int nonFinite = 0;          // NaN or infinite radiance anywhere (covered or not)
     int negative = 0;           // radiance below 0 anywhere
     int blackHoles = 0;         // lit pixels whose GPU radiance is 0 (or below)
+    float blackHoleMaxExpected = 0.0f;  // the largest CPU radiance among them
     int outliers = 0;           // lit pixels off by more than `tolerance` (relative)
     int wild = 0;               // lit pixels off by more than a factor 2 either way
     double maxRelative = 0.0;   // largest relative difference over the lit pixels

@@ -58,10 +58,19 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     const std::string positionPlace = where + ".attributes.POSITION";
     primitive.positions = toVectors<glm::vec3>(reader.readFloats(position->second, {3}, positionPlace), 3);
     const std::size_t vertexCount = primitive.positions.size();
+    // A NaN or infinite position has no place in space: the primitive is dropped (with a warning that
+    // names the first such vertex), the rest of the scene is drawn (docs/numerics.md).
     for (std::size_t i = 0; i < vertexCount; ++i)
         if (!std::isfinite(primitive.positions[i].x) || !std::isfinite(primitive.positions[i].y) ||
-            !std::isfinite(primitive.positions[i].z))
-            context.fail("POSITION " + std::to_string(i) + " is not finite", positionPlace);
+            !std::isfinite(primitive.positions[i].z)) {
+            std::size_t bad = 0;
+            for (const auto& p : primitive.positions)
+                bad += (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ? 0 : 1;
+            context.warn("POSITION " + std::to_string(i) + " is not finite (" + std::to_string(bad) + " of " +
+                             std::to_string(vertexCount) + " vertices): primitive skipped",
+                         positionPlace);
+            return std::nullopt;
+        }
 
     // Every attribute of a primitive has the same count (§3.7.2.1).
     auto readAttribute = [&](const std::string& name, std::initializer_list<int> components,
