@@ -759,9 +759,62 @@ def many_objects_scene():
     return {"many/" + k: v for k, v in g.files("city.gltf", "city.bin").items()}
 
 
+# ---- light benchmark (nacre-bench: docs/lights.md) -------------------------------------------------
+
+BENCH_LIGHT_COUNTS = (1, 8, 64, 512, 4096)
+
+
+def bench_light_scene(count):
+    """One object (a 40 m white-ish ground plane, one primitive) seen from above at a slant, lit by
+    `count` point lights scattered by an LCG over the visible 18 m x 14 m, each with a range of 1.5
+    times their mean spacing (one light: a range covering the whole view). Intensity keeps about 2 lux
+    under each light. Written compact (no indentation): 4096 lights fit under the size limit."""
+    g = Gltf("Light benchmark: one plane, %d point light(s) of small range (nacre-bench)." % count)
+    ground = g.material("ground", (0.8, 0.8, 0.8), 0.0, 0.6)
+    nodes = [g.mesh_node("ground", g.geometry(plane_y(20.0)), ground)]
+    nodes.append(g.perspective_camera("camera", eye=(0.0, 8.0, 3.0), target=(0.0, 0.0, 0.0), yfov_degrees=50.0,
+                                      aspect=16.0 / 9.0, znear=0.1, zfar=60.0))
+    width, depth = 18.0, 14.0
+    spacing = math.sqrt(width * depth / count)
+    height = 3.0 if count == 1 else 0.5 * spacing
+    light_range = 30.0 if count == 1 else 1.5 * spacing
+    palette = [(1.0, 0.9, 0.8), (0.8, 0.9, 1.0), (1.0, 0.75, 0.6), (0.7, 1.0, 0.8)]
+    for c, color in enumerate(palette):
+        g._light({"type": "point", "color": list(color), "intensity": round(2.0 * height * height, 6),
+                  "range": round(light_range, 4)})
+    state = [2024 + count]
+
+    def next_unit():
+        state[0] = (state[0] * 1103515245 + 12345) % 2147483648
+        return state[0] / 2147483648.0
+
+    for i in range(count):
+        if count == 1:
+            x, z = 0.0, 0.0
+        else:
+            x, z = (next_unit() - 0.5) * width, (next_unit() - 0.6) * depth
+        node = {"translation": [round(x, 3), round(height, 3), round(z, 3)],
+                "extensions": {"KHR_lights_punctual": {"light": i % len(palette)}}}
+        g.doc["nodes"].append(node)
+        nodes.append(len(g.doc["nodes"]) - 1)
+    g.scene("lights-%d" % count, nodes)
+    name = "lights-%d.gltf" % count
+    files = g.files(name)
+    files[name] = (json.dumps(json.loads(files[name]), separators=(",", ":")) + "\n").encode("utf-8")
+    return {"bench/" + k: v for k, v in files.items()}
+
+
+def bench_scenes():
+    files = {}
+    for count in BENCH_LIGHT_COUNTS:
+        files.update(bench_light_scene(count))
+    return files
+
+
 # ---- main ---------------------------------------------------------------------------------------
 
 SIZE_LIMIT = 300 * 1024  # keep the repository small: every generated file stays under this
+BENCH_SIZE_LIMIT = 512 * 1024  # except bench/lights-4096.gltf: 4096 light nodes in compact JSON
 
 
 def all_files():
@@ -769,8 +822,10 @@ def all_files():
     for group in (default_scene(), analytic_scenes(), stiff_scenes(), displacement_terrain()):
         files.update(group)
     files.update(many_objects_scene())
+    files.update(bench_scenes())
     for name, data in files.items():
-        assert len(data) < SIZE_LIMIT, "%s is %d bytes, over the %d byte limit" % (name, len(data), SIZE_LIMIT)
+        limit = BENCH_SIZE_LIMIT if name.startswith("bench/") else SIZE_LIMIT
+        assert len(data) < limit, "%s is %d bytes, over the %d byte limit" % (name, len(data), limit)
     return files
 
 

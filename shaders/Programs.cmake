@@ -2,7 +2,10 @@
 # Keep in step with engine/render/Renderer.cpp, which chooses the defines per draw and per frame.
 set(NACRE_SHADER_PROGRAMS
     "gbuffer|gbuffer.vert gbuffer.frag|HAS_TANGENTS HAS_UV0 HAS_UV1 HAS_COLOR0 BASECOLOR_MAP METALROUGH_MAP NORMAL_MAP OCCLUSION_MAP EMISSIVE_MAP ALPHA_MASK DOUBLE_SIDED WRITE_SPECULAR SPECULAR_MAP SPECULAR_COLOR_MAP WRITE_EMISSION"
-    "lighting|fullscreen.vert lighting.frag|HAS_SPECULAR_TARGET HAS_EMISSION_TARGET OUTPUT_DISPLAY HAS_ENVIRONMENT ENV_BACKGROUND ENV_SPECULAR_SH"
+    "lighting|fullscreen.vert lighting.frag|HAS_SPECULAR_TARGET HAS_EMISSION_TARGET OUTPUT_DISPLAY HAS_ENVIRONMENT ENV_BACKGROUND ENV_SPECULAR_SH HAS_DIRECTIONAL HAS_POINT HAS_SPOT HAS_CLASSIC TILED_CULLING"
+    "light_cull|light_cull.comp|"
+    "floor_write|fullscreen.vert floor_write.frag|"
+    "floor_read|fullscreen.vert floor_read.frag|"
     "aov|fullscreen.vert aov.frag|HAS_EMISSION_TARGET"
     "env_to_cube|env_to_cube.comp|"
     "env_prefilter|env_prefilter.comp|"

@@ -8,6 +8,7 @@
 #include "include/normal_encoding.glsl"
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
+#include "include/light_loop.glsl"
 #ifdef OUTPUT_DISPLAY
 #include "include/tonemap.glsl"
 #endif
@@ -26,18 +27,15 @@ layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;
 layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #endif
 
-// One punctual light, camera-relative (engine/render/LightData.h is the C++ side, std430).
-struct GpuLight {
-    vec4 positionRange;     // xyz: camera-relative position, w: range (<= 0: infinite)
-    vec4 directionType;     // xyz: direction the light points to (unit), w: 0 directional, 1 point, 2 spot
-    vec4 intensityModel;    // rgb: color * intensity (lux or candela), w: 0 inverse square, 1 classic
-    vec4 spotCones;         // x: cos(outer), y: cos(inner)
-    vec4 classic;           // xyz: kc, kl, kq of 1 / (kc + kl d + kq d^2)
+#ifdef TILED_CULLING
+// The tile's light list (light_cull.comp): per 16 x 16 tile, uTileStride uints: count, covered pixels,
+// then the indices of the lights whose sphere of influence meets the tile's box, in ascending order.
+layout(std430, binding = 1) readonly buffer TileLights {
+    uint tileLights[];
 };
-layout(std430, binding = 0) readonly buffer Lights {
-    GpuLight lights[];
-};
-uniform int uLightCount;
+uniform int uTileCountX;
+uniform int uTileStride;
+#endif
 uniform bool uOrthographic;
 uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
 #ifdef HAS_ENVIRONMENT
@@ -124,26 +122,16 @@ void main() {
 #ifdef HAS_EMISSION_TARGET
     radiance += texelFetch(gEmission, pixel, 0).rgb;
 #endif
-    for (int i = 0; i < uLightCount; ++i) {
-        GpuLight light = lights[i];
-        int type = int(light.directionType.w);
-        vec3 l;
-        float attenuation = 1.0;
-        if (type == LIGHT_DIRECTIONAL) {
-            l = -light.directionType.xyz;
-        } else {
-            vec3 toLight = light.positionRange.xyz - position.xyz;
-            float distance = length(toLight);
-            // A light on the surface (distance 0) has no direction: any is as good, n keeps it lit.
-            l = distance > 0.0 ? toLight / distance : n;
-            attenuation = light.intensityModel.w > 0.5 ? classicAttenuation(distance, light.classic.xyz)
-                                                        : inverseSquareAttenuation(distance, light.positionRange.w);
-            if (light.intensityModel.w > 0.5) attenuation *= rangeWindow(distance, light.positionRange.w);
-            if (type == LIGHT_SPOT)
-                attenuation *= spotAttenuation(toLight, light.directionType.xyz, light.spotCones.x, light.spotCones.y);
-        }
-        radiance += brdfTimesCosine(material, n, v, l) * light.intensityModel.rgb * attenuation;
-    }
+#ifdef TILED_CULLING
+    // Only the lights that reach this pixel's tile, in the order of the unculled loop.
+    int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * uTileCountX + pixel.x / LIGHT_TILE_SIZE) * uTileStride;
+    int tileCount = int(tileLights[tileBase]);
+    for (int k = 0; k < tileCount; ++k)
+        radiance += lightContribution(lights[tileLights[tileBase + 2 + k]], material, position.xyz, n, v);
+#else
+    for (int i = 0; i < uLightCount; ++i)
+        radiance += lightContribution(lights[i], material, position.xyz, n, v);
+#endif
 #ifdef HAS_ENVIRONMENT
     // Ambient occlusion darkens the environment light only (glTF 2.0 §3.9.3: it applies to indirect
     // lighting); irradiance is clamped at 0 against SH ringing (docs/environment.md).

@@ -50,7 +50,12 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     report["draw_calls"] = last.drawCalls;
     report["triangles"] = last.triangles;
     report["objects"] = {{"total", last.objectsTotal}, {"visible", last.objectsVisible}};
-    report["lights"] = {{"total", last.lightsTotal}, {"shaded", last.lightsShaded}};
+    report["lights"] = {{"total", last.lightsTotal},
+                        {"shaded", last.lightsShaded},
+                        {"culling", last.lightCulling},
+                        {"per_pixel", {{"mean", last.lightsPerPixelMean}, {"max", last.lightsPerPixelMax}}},
+                        {"tiles_overflowed", last.tilesOverflowed}};
+    report["path"] = last.path;
     report["variants"] = last.variants;
     report["memory_bytes"] = {{"gbuffer", context.gbufferBytes},
                               {"textures", context.textureBytes},

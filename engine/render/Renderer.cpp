@@ -1,6 +1,7 @@
 #include "render/Renderer.h"
 
 #include "math/Frustum.h"
+#include "shading/Lights.h"
 
 #include <algorithm>
 #include <chrono>
@@ -109,6 +110,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     lastOutput_ = settings.output;
 
     glFinish();
+    collectTileStats(stats);
     const auto gpuTimes = timer_.collect();
     for (std::size_t i = 0; i < gpuTimes.size() && i < stats.passes.size(); ++i)
         stats.passes[i].gpuMs = gpuTimes[i].second;
@@ -242,9 +244,119 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     endPass(stats);
 }
 
+std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, const FrameSettings& settings,
+                                                     FrameStats& stats) {
+    // Each light's radius of influence (classic.w) for this frame's exposure and cut-off; the types
+    // present choose the light-type variant (derived from the lights themselves, not the set's flags).
+    std::vector<GpuLight> upload = lights.lights;
+    const float cutoff = settings.lightCutoff > 0.0f
+                             ? shading::lightCutoffIlluminance(settings.lightCutoff, settings.exposureEv)
+                             : 0.0f;
+    bool types[3] = {false, false, false};
+    bool classic = false;
+    for (GpuLight& light : upload) {
+        const int type = static_cast<int>(light.directionType.w);
+        if (type >= 0 && type < 3) types[type] = true;
+        const bool isClassic = light.intensityModel.w > 0.5f;
+        classic |= isClassic && type != static_cast<int>(LightType::Directional);
+        const float intensity = std::max({light.intensityModel.x, light.intensityModel.y, light.intensityModel.z});
+        light.classic.w = type == static_cast<int>(LightType::Directional)
+                              ? shading::MAX_LIGHT_RADIUS
+                              : shading::lightRadius(intensity, light.positionRange.w, isClassic,
+                                                     glm::vec3(light.classic), cutoff);
+    }
+    if (!lightBuffer_ || lightBuffer_.size() < upload.size() * sizeof(GpuLight))
+        lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
+                                          GL_DYNAMIC_STORAGE_BIT);
+    if (!upload.empty())
+        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
+                             upload.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
+    stats.lightsTotal = lights.lights.size();
+    stats.lightsShaded = lights.lights.size();
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, types[static_cast<int>(LightType::Directional)], "HAS_DIRECTIONAL");
+    addIf(defines, types[static_cast<int>(LightType::Point)], "HAS_POINT");
+    addIf(defines, types[static_cast<int>(LightType::Spot)], "HAS_SPOT");
+    addIf(defines, classic, "HAS_CLASSIC");
+    return defines;
+}
+
+bool Renderer::lightCullPass(const LightSet& lights, const FrameSettings& settings, FrameStats& stats) {
+    std::size_t local = 0;
+    for (const GpuLight& light : lights.lights)
+        local += static_cast<int>(light.directionType.w) != static_cast<int>(LightType::Directional);
+    const bool tiled = lights.lights.size() <= static_cast<std::size_t>(shading::MAX_CULLED_LIGHTS) && local > 0 &&
+                       (settings.lightCulling == LightCulling::Tiled ||
+                        (settings.lightCulling == LightCulling::Auto && local >= AUTO_TILED_CULLING_MIN_LIGHTS));
+    if (!tiled) return false;
+    const int tile = shading::LIGHT_TILE_SIZE;
+    tileCountX_ = (settings.width + tile - 1) / tile;
+    tileCountY_ = (settings.height + tile - 1) / tile;
+    const std::size_t tiles = static_cast<std::size_t>(tileCountX_) * static_cast<std::size_t>(tileCountY_);
+    const int capacity = static_cast<int>(std::min<std::size_t>(lights.lights.size(),
+                                                                static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
+    const int stride = capacity + 2;
+    const std::size_t listBytes = tiles * static_cast<std::size_t>(stride) * sizeof(std::uint32_t);
+    if (!tileLightBuffer_ || tileLightBuffer_.size() < listBytes)
+        tileLightBuffer_ = gl::Buffer::create(listBytes, nullptr, 0);
+    if (!tileStatsBuffer_ || tileStatsBuffer_.size() < tiles * 2 * sizeof(std::uint32_t))
+        tileStatsBuffer_ = gl::Buffer::create(tiles * 2 * sizeof(std::uint32_t), nullptr, 0);
+
+    // The G-buffer's framebuffer stays bound: changing it would lose the timer query's start (llvmpipe).
+    beginPass("light_cull");
+    const gl::Program& cull = program("light_cull", {{GL_COMPUTE_SHADER, "light_cull.comp"}}, {}, stats);
+    cull.set("uLightCount", static_cast<int>(lights.lights.size()));
+    cull.set("uTileCountX", tileCountX_);
+    cull.set("uTileStride", stride);
+    cull.set("uTileCapacity", capacity);
+    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, tileStatsBuffer_.name());
+    glUseProgram(cull.name());
+    glDispatchCompute(static_cast<GLuint>(tileCountX_), static_cast<GLuint>(tileCountY_), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    endPass(stats);
+    tileStatsPending_ = true;
+    stats.lightCulling = "tiled";
+    return true;
+}
+
+void Renderer::collectTileStats(FrameStats& stats) {
+    if (!tileStatsPending_) return;
+    tileStatsPending_ = false;
+    const std::size_t tiles = static_cast<std::size_t>(tileCountX_) * static_cast<std::size_t>(tileCountY_);
+    std::vector<std::uint32_t> values(tiles * 2);
+    glGetNamedBufferSubData(tileStatsBuffer_.name(), 0, static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)),
+                            values.data());
+    double weighted = 0.0, covered = 0.0;
+    std::size_t maxCount = 0, overflowed = 0, shaded = 0;
+    const auto capacity = static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE);
+    for (std::size_t t = 0; t < tiles; ++t) {
+        const std::size_t reached = values[2 * t], pixels = values[2 * t + 1];
+        if (pixels == 0) continue;
+        const std::size_t evaluated = std::min(reached, capacity);
+        weighted += static_cast<double>(evaluated) * static_cast<double>(pixels);
+        covered += static_cast<double>(pixels);
+        maxCount = std::max(maxCount, evaluated);
+        overflowed += reached > capacity;
+        shaded = std::max(shaded, reached);
+    }
+    stats.lightsPerPixelMean = covered > 0.0 ? weighted / covered : 0.0;
+    stats.lightsPerPixelMax = maxCount;
+    stats.tilesOverflowed = overflowed;
+}
+
 void Renderer::lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                             const GpuEnvironment* environment, FrameStats& stats) {
     const bool toDisplay = settings.output == Output::Display;
+    std::vector<gl::ShaderDefine> lightDefines = uploadLights(lights, settings, stats);
+    const bool tiled = lightCullPass(lights, settings, stats);
+    if (!tiled) {
+        // Every light is evaluated at every covered pixel.
+        stats.lightsPerPixelMean = static_cast<double>(lights.lights.size());
+        stats.lightsPerPixelMax = lights.lights.size();
+    }
     if (toDisplay) {
         gbuffer_->ensureDisplayTarget();
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
@@ -253,12 +365,6 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->radiancePass.name());
     }
     beginPass("lighting");
-    if (!lightBuffer_ || lightBuffer_.size() < lights.lights.size() * sizeof(GpuLight))
-        lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(lights.lights.size(), 1) * sizeof(GpuLight), nullptr,
-                                          GL_DYNAMIC_STORAGE_BIT);
-    if (!lights.lights.empty())
-        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(lights.lights.size() * sizeof(GpuLight)),
-                             lights.lights.data());
 
     std::vector<gl::ShaderDefine> defines;
     addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
@@ -269,9 +375,18 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, background, "ENV_BACKGROUND");
     const bool specularFromSh = environment && environment->stats().specularFromSh;
     addIf(defines, specularFromSh, "ENV_SPECULAR_SH");
+    defines.insert(defines.end(), lightDefines.begin(), lightDefines.end());
+    addIf(defines, tiled, "TILED_CULLING");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
+    if (tiled) {
+        lighting.set("uTileCountX", tileCountX_);
+        lighting.set("uTileStride",
+                     static_cast<int>(std::min<std::size_t>(lights.lights.size(),
+                                                            static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE))) + 2);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
+    }
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
     lighting.set("uViewForward", view.forward());
     if (toDisplay) {
@@ -305,13 +420,10 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
                                          : sharp        ? 0.0f
                                                         : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
     }
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++stats.drawCalls;
-    stats.lightsTotal = lights.lights.size();
-    stats.lightsShaded = lights.lights.size();  // every light reaches the lighting loop (no light culling yet)
     endPass(stats);
 }
 

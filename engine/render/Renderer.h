@@ -11,6 +11,7 @@
 #include "render/GpuEnvironment.h"
 #include "render/GpuScene.h"
 #include "render/LightData.h"
+#include "shading/Constants.h"
 
 #include <filesystem>
 #include <map>
@@ -32,6 +33,11 @@ enum class Output {
     AovImage,  // one G-buffer channel, 32-bit float RGBA
 };
 
+// Tiled light culling (light_cull.comp, docs/lights.md). Auto: tiled when the frame has at least
+// AUTO_TILED_CULLING_MIN_LIGHTS point or spot lights (and at most MAX_CULLED_LIGHTS lights).
+enum class LightCulling { Auto, Tiled, None };
+inline constexpr std::size_t AUTO_TILED_CULLING_MIN_LIGHTS = 8;
+
 struct FrameSettings {
     int width = 1280;
     int height = 720;
@@ -39,6 +45,11 @@ struct FrameSettings {
     Aov aov = Aov::Position;
     float exposureEv = 0.0f;
     Tonemap tonemap = Tonemap::PbrNeutral;
+    LightCulling lightCulling = LightCulling::Auto;
+    // The radius-of-influence cut-off, as the radiance a dropped light may add to a white Lambertian
+    // surface at exposure 0 (scaled by 2^-EV); 0: no cut-off. Used only with tiled culling.
+    float lightCutoff = shading::LIGHT_CUTOFF_RADIANCE;
+    bool forward = false;  // forward path: shade in the G-buffer program (FORWARD), no G-buffer pass
 };
 
 class Renderer {
@@ -61,6 +72,10 @@ private:
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
+    // Uploads the lights (with their radius of influence) and returns the light-type defines.
+    std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
+    bool lightCullPass(const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
+    void collectTileStats(FrameStats& stats);
 
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
                                const std::vector<gl::ShaderDefine>& defines, FrameStats& stats);
@@ -73,6 +88,9 @@ private:
     const GpuScene* gbufferScene_ = nullptr;
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
+    gl::Buffer tileLightBuffer_, tileStatsBuffer_;
+    int tileCountX_ = 0, tileCountY_ = 0;
+    bool tileStatsPending_ = false;
     gl::GpuTimer timer_;
     std::string currentPass_;
     double passStartMs_ = 0.0;

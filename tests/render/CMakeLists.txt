@@ -1,2 +1,2 @@
-nacre_add_gtest(NAME render_tests GL SOURCES AnalyticSphereGLTest.cpp DisplayTransformGLTest.cpp EnvironmentGLTest.cpp
+nacre_add_gtest(NAME render_tests GL SOURCES AnalyticSphereGLTest.cpp DisplayTransformGLTest.cpp EnvironmentGLTest.cpp LightCullingGLTest.cpp
     DEPS nacre::render nacre::shading nacre::environment nacre_test_support)

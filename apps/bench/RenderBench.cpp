@@ -1,0 +1,286 @@
+// nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] [--backend egl|osmesa]
+// Renders each scene N frames after a warm-up and prints per-pass medians (min, max) beside this
+// machine's floor (a G-buffer of the same size written and read back with trivial shaders), the lights
+// evaluated per pixel, and the light cut-off's error against frame time (docs/lights.md). With no scene,
+// the project's benchmark set: assets/bench/lights-{1,8,64,512,4096}.gltf, DamagedHelmet with 3 lights
+// (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf.
+#include "common/SceneLoading.h"
+#include "gl/Context.h"
+#include "gl/Program.h"
+#include "render/Renderer.h"
+#include "shading/Constants.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace nacre;
+
+struct Summary {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Summary summarize(std::vector<double> v) {
+    if (v.empty()) return {};
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return {n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), v.front(), v.back()};
+}
+
+double nowMs() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The floor: write position (RGBA32F), surface (RGBA16), albedo (SRGB8_ALPHA8) and depth with constants,
+// then read the three back into an RGBA8 target: full-screen triangles, glFinish'd wall time.
+Summary measureFloor(int width, int height, int frames) {
+    gl::Texture position = gl::Texture::create2D(render::POSITION_FORMAT, width, height);
+    gl::Texture surface = gl::Texture::create2D(render::SURFACE_FORMAT, width, height);
+    gl::Texture albedo = gl::Texture::create2D(render::ALBEDO_FORMAT, width, height);
+    gl::Texture depth = gl::Texture::create2D(render::DEPTH_FORMAT, width, height);
+    gl::Texture display = gl::Texture::create2D(render::DISPLAY_FORMAT, width, height);
+    gl::Framebuffer write = gl::Framebuffer::create(), read = gl::Framebuffer::create();
+    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT0, position.name(), 0);
+    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT1, surface.name(), 0);
+    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT2, albedo.name(), 0);
+    glNamedFramebufferTexture(write.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+    glNamedFramebufferDrawBuffers(write.name(), 3, buffers);
+    glNamedFramebufferTexture(read.name(), GL_COLOR_ATTACHMENT0, display.name(), 0);
+    const auto root = gl::defaultShaderRoot();
+    const auto writer = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
+    const auto reader = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
+    gl::VertexArray empty = gl::VertexArray::create();
+    glBindVertexArray(empty.name());
+    glViewport(0, 0, width, height);
+    std::vector<double> times;
+    for (int i = 0; i <= frames; ++i) {
+        const double start = nowMs();
+        glBindFramebuffer(GL_FRAMEBUFFER, write.name());
+        const float zero[4] = {0, 0, 0, 0};
+        glClearNamedFramebufferfv(write.name(), GL_COLOR, 0, zero);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glUseProgram(writer.name());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_DEPTH_TEST);
+        glBindFramebuffer(GL_FRAMEBUFFER, read.name());
+        glBindTextureUnit(0, position.name());
+        glBindTextureUnit(1, surface.name());
+        glBindTextureUnit(2, albedo.name());
+        glUseProgram(reader.name());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glFinish();
+        if (i > 0) times.push_back(nowMs() - start);  // frame 0 is the warm-up
+    }
+    return summarize(times);
+}
+
+struct Run {
+    std::vector<render::FrameStats> frames;
+    std::vector<float> image;  // radiance of the last frame, when asked
+};
+
+struct Loaded {
+    std::string name;
+    app::LoadedScene scene;
+};
+
+Run renderScene(const app::LoadedScene& loaded, const render::FrameSettings& settings, int frames, bool keepImage,
+                bool dropRanges = false) {
+    render::GpuScene gpu(loaded.scene, loaded.flat);
+    const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+    const render::CameraView view = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
+                                                                : render::cameraFromScene(loaded.scene, loaded.flat, 0, aspect);
+    render::LightSet lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
+    if (dropRanges)
+        for (auto& light : lights.lights) light.positionRange.w = 0.0f;
+    if (lights.lights.empty()) lights.lights.push_back(render::defaultDirectionalLight(view));
+    render::Renderer renderer(gl::defaultShaderRoot());
+    Run run;
+    renderer.render(gpu, view, lights, settings);  // warm-up: compiles, first-use costs
+    for (int i = 0; i < frames; ++i) run.frames.push_back(renderer.render(gpu, view, lights, settings));
+    if (keepImage) run.image = renderer.readLinear();
+    return run;
+}
+
+Summary passTime(const std::vector<render::FrameStats>& frames, const std::string& name) {
+    std::vector<double> v;
+    for (const auto& f : frames)
+        for (const auto& p : f.passes)
+            if (p.name == name) v.push_back(p.gpuMs);
+    return summarize(v);
+}
+
+std::string cell(const Summary& s) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.1f (%.1f-%.1f)", s.median, s.min, s.max);
+    return text;
+}
+
+int usage(const char* message) {
+    std::cerr << "nacre-bench: " << message
+              << "\nusage: nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] "
+                 "[--backend egl|osmesa]\n";
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> scenes;
+    int width = 1280, height = 720, frames = 5;
+    std::string csvFile, plotFile;
+    gl::Backend backend = gl::Backend::Auto;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+            return argv[++i];
+        };
+        try {
+            if (a == "--size") {
+                const std::string v = value();
+                if (std::sscanf(v.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
+                    return usage("--size takes WxH");
+            } else if (a == "--frames") {
+                frames = std::stoi(value());
+                if (frames < 1) return usage("--frames takes N >= 1");
+            } else if (a == "--csv") csvFile = value();
+            else if (a == "--plot") plotFile = value();
+            else if (a == "--backend") backend = gl::parseBackend(value());
+            else if (a == "--help") return usage("renders scenes and prints their per-pass times"), 0;
+            else if (!a.empty() && a[0] == '-') return usage(("unknown option " + a).c_str());
+            else scenes.push_back(a);
+        } catch (const std::exception& e) {
+            return usage(e.what());
+        }
+    }
+    const std::filesystem::path source = NACRE_SOURCE_DIR;
+    bool defaultSet = scenes.empty();
+    if (defaultSet) {
+        for (int n : {1, 8, 64, 512, 4096}) scenes.push_back((source / "assets/bench" / ("lights-" + std::to_string(n) + ".gltf")).string());
+        const std::filesystem::path helmet = std::filesystem::path(NACRE_SHARED_ASSETS) / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+        if (std::filesystem::exists(helmet)) scenes.push_back(helmet.string());
+        else std::cerr << "nacre-bench: " << helmet.string() << " is absent: DamagedHelmet skipped\n";
+        scenes.push_back((source / "assets/many/city.gltf").string());
+    }
+    try {
+        auto context = gl::createHeadlessContext({backend, false});
+        std::cout << "nacre-bench: " << context->renderer() << ", " << width << "x" << height << ", " << frames
+                  << " frames after a warm-up; times in ms: median (min-max)\n";
+        const Summary floor = measureFloor(width, height, frames);
+        std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "\n\n";
+        std::ofstream csv;
+        if (!csvFile.empty()) {
+            csv.open(csvFile);
+            csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,lighting_median,"
+                   "floor_median,ratio_to_floor,lights_per_pixel_mean,lights_per_pixel_max\n";
+        }
+        std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
+                    "gbuffer", "light_cull", "lighting", "/floor", "lpp mean", "max");
+        render::FrameSettings settings;
+        settings.width = width;
+        settings.height = height;
+        for (const std::string& file : scenes) {
+            app::LoadedScene loaded = app::loadScene(file, std::nullopt);
+            const bool helmet = file.find("DamagedHelmet") != std::string::npos && defaultSet;
+            if (helmet) {  // DamagedHelmet with 3 lights: a key sun, a warm point and a cool point
+                const auto add = [&](scene::Light light, glm::dvec3 at) {
+                    loaded.scene.lights.push_back(light);
+                    scene::LightInstance instance;
+                    instance.light = static_cast<int>(loaded.scene.lights.size()) - 1;
+                    instance.world = glm::dmat4(1.0);
+                    instance.world[3] = glm::dvec4(at, 1.0);
+                    loaded.flat.lights.push_back(instance);
+                };
+                scene::Light sun;
+                sun.type = scene::Light::Type::Directional;
+                sun.intensity = 2.0f;
+                add(sun, {0, 0, 0});
+                scene::Light warm;
+                warm.intensity = 4.0f;
+                warm.color = {1.0f, 0.8f, 0.6f};
+                add(warm, {1.5, 1.0, 2.0});
+                scene::Light cool = warm;
+                cool.color = {0.6f, 0.8f, 1.0f};
+                add(cool, {-1.5, 0.5, 2.0});
+            }
+            const Run run = renderScene(loaded, settings, frames, false);
+            std::vector<double> frameTimes;
+            for (const auto& f : run.frames) frameTimes.push_back(f.frameMs);
+            const Summary frame = summarize(frameTimes);
+            const auto& last = run.frames.back();
+            const std::string name = std::filesystem::path(file).filename().string();
+            std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %9.2f %5zu\n", name.c_str(), last.lightsTotal,
+                        last.lightCulling.c_str(), cell(frame).c_str(), cell(passTime(run.frames, "gbuffer")).c_str(),
+                        cell(passTime(run.frames, "light_cull")).c_str(), cell(passTime(run.frames, "lighting")).c_str(),
+                        frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
+            if (csv)
+                csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
+                    << "," << frame.max << "," << passTime(run.frames, "gbuffer").median << ","
+                    << passTime(run.frames, "light_cull").median << "," << passTime(run.frames, "lighting").median << ","
+                    << floor.median << "," << frame.median / floor.median << "," << last.lightsPerPixelMean << ","
+                    << last.lightsPerPixelMax << "\n";
+        }
+
+        // The light cut-off knob: lights-64 with its ranges removed (so the cut-off decides each radius),
+        // tiled culling, radiance output; error against no cut-off (the exact sum).
+        const std::filesystem::path knobScene = source / "assets/bench/lights-64.gltf";
+        if (std::filesystem::exists(knobScene)) {
+            std::cout << "\nknob: light cut-off (lights-64 without ranges, tiled culling; error in radiance against "
+                         "cut-off 0, the exact sum)\n";
+            std::printf("%-12s %-22s %9s %12s %12s\n", "cutoff", "frame", "lpp mean", "max error", "mean error");
+            const app::LoadedScene loaded = app::loadScene(knobScene, std::nullopt);
+            render::FrameSettings knob = settings;
+            knob.output = render::Output::Radiance;
+            knob.lightCulling = render::LightCulling::Tiled;
+            knob.lightCutoff = 0.0f;
+            const Run reference = renderScene(loaded, knob, frames, true, true);
+            std::vector<std::pair<double, double>> points;  // (frame ms, max error)
+            for (float cutoff : {1.0f / 16.0f, 1.0f / 64.0f, 1.0f / 256.0f, 1.0f / 1024.0f, 1.0f / 4096.0f, 1.0f / 16384.0f, 0.0f}) {
+                knob.lightCutoff = cutoff;
+                const Run run = renderScene(loaded, knob, frames, true, true);
+                double worst = 0.0, sum = 0.0;
+                for (std::size_t i = 0; i < run.image.size(); i += 4)
+                    for (int c = 0; c < 3; ++c) {
+                        const double d = std::abs(static_cast<double>(run.image[i + c]) - reference.image[i + c]);
+                        worst = std::max(worst, d);
+                        sum += d;
+                    }
+                std::vector<double> t;
+                for (const auto& f : run.frames) t.push_back(f.frameMs);
+                const Summary s = summarize(t);
+                std::printf("%-12.6g %-22s %9.2f %12.3g %12.3g\n", cutoff, cell(s).c_str(), run.frames.back().lightsPerPixelMean,
+                            worst, sum / (3.0 * static_cast<double>(run.image.size() / 4)));
+                if (csv) csv << "knob:light_cutoff=" << cutoff << ",64,tiled," << s.median << "," << s.min << "," << s.max
+                             << ",,,,,," << run.frames.back().lightsPerPixelMean << "," << worst << "\n";
+                points.push_back({s.median, worst});
+            }
+            if (!plotFile.empty()) {  // error (log) against frame time, one point per cut-off
+                std::ofstream svg(plotFile);
+                double tMax = 1.0;
+                for (const auto& p : points) tMax = std::max(tMax, p.first);
+                svg << "<svg xmlns='http://www.w3.org/2000/svg' width='480' height='320'><rect width='480' height='320' "
+                       "fill='white'/><text x='10' y='20'>light cut-off: max radiance error (log) vs frame ms</text>\n";
+                for (const auto& [t, e] : points) {
+                    const double x = 40.0 + 420.0 * t / (1.1 * tMax);
+                    const double y = e > 0.0 ? 300.0 - 260.0 * (std::log10(e) + 8.0) / 8.0 : 300.0;
+                    svg << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='steelblue'/>\n";
+                }
+                svg << "</svg>\n";
+            }
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "nacre-bench: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

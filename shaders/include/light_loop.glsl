@@ -1,0 +1,53 @@
+// The punctual lights of a frame and one light's contribution, shared by the deferred lighting pass
+// (lighting.frag) and the forward path (gbuffer.frag with FORWARD), so that both evaluate the same code.
+// Light-type variants: HAS_DIRECTIONAL, HAS_POINT, HAS_SPOT and HAS_CLASSIC (some light uses
+// 1 / (kc + kl d + kq d^2)) compile only the branches for the light types the frame has.
+#ifndef NACRE_LIGHT_LOOP_GLSL
+#define NACRE_LIGHT_LOOP_GLSL
+
+// One punctual light, camera-relative (engine/render/LightData.h is the C++ side, std430).
+struct GpuLight {
+    vec4 positionRange;     // xyz: camera-relative position, w: range (<= 0: infinite)
+    vec4 directionType;     // xyz: direction the light points to (unit), w: 0 directional, 1 point, 2 spot
+    vec4 intensityModel;    // rgb: color * intensity (lux or candela), w: 0 inverse square, 1 classic
+    vec4 spotCones;         // x: cos(outer), y: cos(inner)
+    vec4 classic;           // xyz: kc, kl, kq of 1 / (kc + kl d + kq d^2); w: radius of influence
+};
+layout(std430, binding = 0) readonly buffer Lights {
+    GpuLight lights[];
+};
+uniform int uLightCount;
+
+// f(v, l) (n . l) E for one light at a camera-relative position.
+vec3 lightContribution(GpuLight light, MaterialInputs material, vec3 position, vec3 n, vec3 v) {
+    int type = int(light.directionType.w);
+    vec3 l = n;
+    float attenuation = 1.0;
+#ifdef HAS_DIRECTIONAL
+    if (type == LIGHT_DIRECTIONAL) {
+        l = -light.directionType.xyz;
+    } else
+#endif
+    {
+#if defined(HAS_POINT) || defined(HAS_SPOT)
+        vec3 toLight = light.positionRange.xyz - position;
+        float distance = length(toLight);
+        // A light on the surface (distance 0) has no direction: any is as good, n keeps it lit.
+        l = distance > 0.0 ? toLight / distance : n;
+#ifdef HAS_CLASSIC
+        attenuation = light.intensityModel.w > 0.5 ? classicAttenuation(distance, light.classic.xyz)
+                                                    : inverseSquareAttenuation(distance, light.positionRange.w);
+        if (light.intensityModel.w > 0.5) attenuation *= rangeWindow(distance, light.positionRange.w);
+#else
+        attenuation = inverseSquareAttenuation(distance, light.positionRange.w);
+#endif
+#ifdef HAS_SPOT
+        if (type == LIGHT_SPOT)
+            attenuation *= spotAttenuation(toLight, light.directionType.xyz, light.spotCones.x, light.spotCones.y);
+#endif
+#endif
+    }
+    return brdfTimesCosine(material, n, v, l) * light.intensityModel.rgb * attenuation;
+}
+
+#endif  // NACRE_LIGHT_LOOP_GLSL

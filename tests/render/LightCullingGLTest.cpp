@@ -1,0 +1,103 @@
+// Tiled light culling (light_cull.comp, docs/lights.md) held to the unculled loop: a sphere under 64
+// point, spot and classic lights scattered around it. With ranges, or with no cut-off, the culled image
+// is the unculled one exactly (same lights in the same order wherever a light reaches); with the
+// default cut-off, each pixel differs by at most (lights dropped) x cut-off x the BRDF's peak.
+#include "render/Renderer.h"
+#include "shading/Constants.h"
+#include "support/GlContext.h"
+#include "support/Shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace nacre::test {
+namespace {
+
+constexpr int SIZE = 160;
+constexpr int LIGHTS = 64;
+
+class LightCullingGLTest : public GlTest {};
+
+struct Culled {
+    std::vector<float> unculled, tiled;
+    render::FrameStats tiledStats;
+};
+
+Culled renderBoth(bool withRange, float cutoff) {
+    scene::Material material;
+    material.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+    material.roughnessFactor = 0.5f;
+    material.metallicFactor = 0.0f;
+    scene::Scene scene = singleObjectScene(uvSphere(1.0f, 96, 48), material, 1.25f);
+    std::uint32_t state = 7;
+    const auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+    };
+    for (int i = 0; i < LIGHTS; ++i) {
+        scene::Light light;
+        light.type = i % 5 == 4 ? scene::Light::Type::Spot : scene::Light::Type::Point;
+        light.color = glm::vec3(0.5f + 0.5f * next(), 0.5f + 0.5f * next(), 0.5f + 0.5f * next());
+        light.intensity = 0.002f + 0.02f * next();
+        if (withRange) light.range = 0.3f + 0.5f * next();
+        if (i % 7 == 3) light.classicAttenuation = glm::vec3(0.2f, 0.5f, 1.0f);
+        const glm::vec3 direction = glm::normalize(glm::vec3(next() - 0.5f, next() - 0.5f, next()));
+        const float distance = 1.05f + 0.4f * next();
+        glm::dmat4 world(1.0);
+        world[3] = glm::dvec4(glm::dvec3(direction * distance), 1.0);
+        addLight(scene, light, world);  // spots point down -Z of their node: toward the camera's far side
+    }
+    const scene::FlatScene flat = scene::flatten(scene, 0);
+    render::GpuScene gpu(scene, flat);
+    const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
+    const render::LightSet lights = render::lightsFromScene(scene, flat, view);
+    render::Renderer renderer(gl::defaultShaderRoot());
+    render::FrameSettings settings;
+    settings.width = settings.height = SIZE;
+    settings.output = render::Output::Radiance;
+    settings.lightCutoff = cutoff;
+    Culled out;
+    settings.lightCulling = render::LightCulling::None;
+    renderer.render(gpu, view, lights, settings);
+    out.unculled = renderer.readLinear();
+    settings.lightCulling = render::LightCulling::Tiled;
+    out.tiledStats = renderer.render(gpu, view, lights, settings);
+    out.tiled = renderer.readLinear();
+    return out;
+}
+
+double maxDifference(const Culled& c) {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < c.unculled.size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(c.unculled[i] - c.tiled[i])));
+    return worst;
+}
+
+TEST_F(LightCullingGLTest, WithRangesTheCulledImageIsTheUnculledOne) {
+    const Culled c = renderBoth(true, shading::LIGHT_CUTOFF_RADIANCE);
+    EXPECT_EQ(c.tiledStats.lightCulling, "tiled");
+    EXPECT_LT(c.tiledStats.lightsPerPixelMean, 0.5 * LIGHTS);  // it culls
+    EXPECT_GT(c.tiledStats.lightsPerPixelMax, 0u);
+    EXPECT_EQ(maxDifference(c), 0.0);
+}
+
+TEST_F(LightCullingGLTest, WithoutCutoffNothingIsDropped) {
+    const Culled c = renderBoth(false, 0.0f);
+    EXPECT_EQ(c.tiledStats.lightsPerPixelMax, static_cast<std::size_t>(LIGHTS));
+    EXPECT_EQ(maxDifference(c), 0.0);
+}
+
+TEST_F(LightCullingGLTest, CutoffErrorIsWithinItsBound) {
+    const Culled c = renderBoth(false, shading::LIGHT_CUTOFF_RADIANCE);
+    EXPECT_LT(c.tiledStats.lightsPerPixelMean, static_cast<double>(LIGHTS));  // the cut-off drops lights
+    // Each dropped light's illuminance is below pi * cutoff; the BRDF times cosine of this material
+    // (white, roughness 0.5, F0 0.04) is below 1 / pi + D_max V F90 ~ 0.32 + 5.1 x 0.5 x 1 < 3.
+    const double bound = LIGHTS * shading::PI * shading::LIGHT_CUTOFF_RADIANCE * 3.0;
+    const double worst = maxDifference(c);
+    EXPECT_LE(worst, bound);
+    RecordProperty("max_difference", std::to_string(worst));
+}
+
+}  // namespace
+}  // namespace nacre::test
