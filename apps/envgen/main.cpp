@@ -3,15 +3,13 @@
 //   nacre-envgen ENV [--order L] [--window none|hann|lanczos] [--json]
 //   nacre-envgen ENV --report [--plot FILE.svg (default: ENV-sh-report.svg)] [--no-gpu]
 #include "Report.h"
-
 #include "environment/ShProjection.h"
 #include "math/SphericalHarmonics.h"
-
-#include <nlohmann/json.hpp>
 
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -20,12 +18,13 @@ constexpr int EXIT_BAD_INPUT = 2;
 
 int usage(const std::string& message) {
     std::cerr << "nacre-envgen: " << message << "\n"
-              << "usage: nacre-envgen ENV.hdr|ENV.exr [--order L (0-8, default 2)] [--window none|hann|lanczos] [--json]\n"
+              << "usage: nacre-envgen ENV.hdr|ENV.exr [--order L (0-8, default 2)] [--window "
+                 "none|hann|lanczos] [--json]\n"
               << "       nacre-envgen ENV --report [--plot FILE.svg] [--no-gpu]\n";
     return EXIT_BAD_INPUT;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace nacre;
@@ -43,7 +42,8 @@ int main(int argc, char** argv) {
             if (argument == "--order") {
                 const std::string text = value();
                 const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), order);
-                if (error != std::errc() || end != text.data() + text.size() || order < 0 || order > math::MAX_SH_ORDER)
+                if (error != std::errc() || end != text.data() + text.size() || order < 0 ||
+                    order > math::MAX_SH_ORDER)
                     return usage("--order: expected 0 to 8, got '" + text + "'");
             } else if (argument == "--window") {
                 window = shading::parseShWindow(value());
@@ -83,22 +83,25 @@ int main(int argc, char** argv) {
             return 0;
         }
         const auto sh = environment::projectSh(map, order);
-        const shading::ShWindow chosen = window ? shading::ShWindow{*window} : environment::defaultShWindow(sh, order);
+        const shading::ShWindow chosen =
+            window ? shading::ShWindow{*window} : environment::defaultShWindow(sh, order);
         if (json) {
             nlohmann::ordered_json out;
             out["order"] = order;
             out["window"] = shading::shWindowName(chosen.type);
-            if (chosen.type != shading::ShWindowType::None) out["window_width"] = chosen.effectiveWidth(order);
+            if (chosen.type != shading::ShWindowType::None)
+                out["window_width"] = chosen.effectiveWidth(order);
             out["sh"] = nlohmann::json::array();
             for (const auto& c : sh) out["sh"].push_back({c.x, c.y, c.z});
             std::cout << out.dump(2) << "\n";
         } else {
-            std::cout << "# " << file << ": SH radiance coefficients L_lm, order " << order << " (window for irradiance: "
-                      << shading::shWindowName(chosen.type) << ")\n";
+            std::cout << "# " << file << ": SH radiance coefficients L_lm, order " << order
+                      << " (window for irradiance: " << shading::shWindowName(chosen.type) << ")\n";
             for (int l = 0; l <= order; ++l)
                 for (int m = -l; m <= l; ++m) {
                     const auto& c = sh[static_cast<std::size_t>(math::shIndex(l, m))];
-                    std::cout << "L" << l << (m < 0 ? "" : "+") << m << "  " << c.x << " " << c.y << " " << c.z << "\n";
+                    std::cout << "L" << l << (m < 0 ? "" : "+") << m << "  " << c.x << " " << c.y << " "
+                              << c.z << "\n";
                 }
         }
     } catch (const environment::EnvironmentError& error) {

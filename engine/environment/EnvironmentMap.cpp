@@ -32,7 +32,7 @@ void sanitize(EnvironmentMap& map) {
         }
     }
 }
-}  // namespace
+} // namespace
 
 std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t seed) {
     std::uint64_t hash = seed;
@@ -58,9 +58,10 @@ EnvironmentMap loadEnvironmentMap(const std::filesystem::path& file) {
         throw EnvironmentError(file.string() + ": an environment map needs RGB texels, got " +
                                std::to_string(image.channels) + " channel(s)");
     if (std::abs(image.width - 2 * image.height) > 1)
-        throw EnvironmentError(file.string() + ": not an equirectangular (2:1) map: " + std::to_string(image.width) +
-                               "x" + std::to_string(image.height));
-    std::vector<glm::vec3> texels(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+        throw EnvironmentError(file.string() + ": not an equirectangular (2:1) map: " +
+                               std::to_string(image.width) + "x" + std::to_string(image.height));
+    std::vector<glm::vec3> texels(static_cast<std::size_t>(image.width) *
+                                  static_cast<std::size_t>(image.height));
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
             texels[static_cast<std::size_t>(y * image.width + x)] =
@@ -110,4 +111,4 @@ glm::mat3 environmentRotation(float degrees) {
     return glm::mat3(glm::vec3(c, 0.0f, -s), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(s, 0.0f, c));
 }
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

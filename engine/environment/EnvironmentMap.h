@@ -2,15 +2,15 @@
 // Distant lighting from an equirectangular HDR map (.hdr, .exr), the course's "Carte d'Environnement
 // HDR". Direction convention (docs/environment.md), +Y up:
 //   texel (x, y) of a W x H map, row 0 at the top, has center (u, v) = ((x + 0.5) / W, (y + 0.5) / H);
-//   theta = pi v (from +Y), phi = 2 pi (u - 0.5);  direction = (sin theta cos phi, cos theta, sin theta sin phi).
+//   theta = pi v (from +Y), phi = 2 pi (u - 0.5);  direction = (sin theta cos phi, cos theta, sin theta sin
+//   phi).
 // So the image's center column looks down +X, u = 0.75 looks down +Z, u = 0.25 down -Z, its top row is up.
 // This is the glTF Sample Viewer's panorama convention (u = 0.5 + atan2(z, x) / 2 pi, v = acos(y) / pi).
-
-#include <glm/glm.hpp>
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,7 +18,7 @@
 namespace nacre::environment {
 
 class EnvironmentError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -30,11 +30,14 @@ struct SanitizeReport {
 struct EnvironmentMap {
     std::string source;
     int width = 0, height = 0;
-    std::vector<glm::vec3> texels;  // linear radiance, row 0 at the top
-    std::uint64_t contentHash = 0;  // of the file's bytes (or of the texels for a map made in code)
+    std::vector<glm::vec3> texels; // linear radiance, row 0 at the top
+    std::uint64_t contentHash = 0; // of the file's bytes (or of the texels for a map made in code)
     SanitizeReport sanitized;
 
-    const glm::vec3& at(int x, int y) const { return texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
+    const glm::vec3& at(int x, int y) const {
+        return texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                      static_cast<std::size_t>(x)];
+    }
 };
 
 // Reads an equirectangular map through OpenImageIO. NaN, -Inf and negative texels become 0 and +Inf
@@ -58,4 +61,4 @@ std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t seed = 
 // Rotation of the environment about +Y by `degrees` (the map turns counter-clockwise seen from above).
 glm::mat3 environmentRotation(float degrees);
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

@@ -10,7 +10,8 @@ namespace nacre::environment {
 
 glm::vec3 sampleEnvironment(const EnvironmentMap& map, const glm::vec3& direction) {
     const glm::vec2 uv = uvFromDirection(direction);
-    const float x = uv.x * static_cast<float>(map.width) - 0.5f, y = uv.y * static_cast<float>(map.height) - 0.5f;
+    const float x = uv.x * static_cast<float>(map.width) - 0.5f,
+                y = uv.y * static_cast<float>(map.height) - 0.5f;
     const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
     const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
     auto texel = [&](int tx, int ty) {
@@ -18,14 +19,15 @@ glm::vec3 sampleEnvironment(const EnvironmentMap& map, const glm::vec3& directio
         ty = std::clamp(ty, 0, map.height - 1);
         return map.at(tx, ty);
     };
-    return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx), glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx),
-                    fy);
+    return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx),
+                    glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
 }
 
 glm::vec3 prefilteredRadianceReference(const EnvironmentMap& map, const glm::vec3& reflected,
                                        float perceptualRoughness, int samples) {
     const glm::vec3 n = glm::normalize(reflected);
-    const glm::vec3 tangent = std::abs(n.z) < 0.999f ? glm::normalize(glm::cross(glm::vec3(0, 0, 1), n)) : glm::vec3(1, 0, 0);
+    const glm::vec3 tangent =
+        std::abs(n.z) < 0.999f ? glm::normalize(glm::cross(glm::vec3(0, 0, 1), n)) : glm::vec3(1, 0, 0);
     const glm::vec3 bitangent = glm::cross(n, tangent);
     const float alpha = shading::alphaFromPerceptualRoughness(perceptualRoughness);
     glm::dvec3 sum(0.0);
@@ -43,4 +45,4 @@ glm::vec3 prefilteredRadianceReference(const EnvironmentMap& map, const glm::vec
     return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
 }
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

@@ -13,4 +13,4 @@ glm::vec3 sampleEnvironment(const EnvironmentMap& map, const glm::vec3& directio
 glm::vec3 prefilteredRadianceReference(const EnvironmentMap& map, const glm::vec3& reflected,
                                        float perceptualRoughness, int samples);
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

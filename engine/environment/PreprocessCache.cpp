@@ -21,12 +21,16 @@ PreprocessCache::PreprocessCache(std::filesystem::path folder) : folder_(std::mo
 
 std::filesystem::path PreprocessCache::defaultFolder() {
     if (const char* dir = std::getenv("NACRE_CACHE_DIR"); dir && *dir) return dir;
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "nacre";
-    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "nacre";
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return std::filesystem::path(xdg) / "nacre";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".cache" / "nacre";
     return std::filesystem::temp_directory_path() / "nacre-cache";
 }
 
-std::filesystem::path PreprocessCache::pathFor(const std::string& key) const { return folder_ / (key + ".bin"); }
+std::filesystem::path PreprocessCache::pathFor(const std::string& key) const {
+    return folder_ / (key + ".bin");
+}
 
 std::optional<std::vector<std::uint8_t>> PreprocessCache::load(const std::string& key) const {
     std::ifstream in(pathFor(key), std::ios::binary);
@@ -38,7 +42,8 @@ std::optional<std::vector<std::uint8_t>> PreprocessCache::load(const std::string
     constexpr std::uint64_t MAX_ENTRY_BYTES = 1ull << 32;
     if (size > MAX_ENTRY_BYTES) return std::nullopt;
     std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) return std::nullopt;
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size)))
+        return std::nullopt;
     if (in.peek() != std::char_traits<char>::eof()) return std::nullopt;
     return bytes;
 }
@@ -65,4 +70,4 @@ bool PreprocessCache::store(const std::string& key, const std::vector<std::uint8
     return !error;
 }
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

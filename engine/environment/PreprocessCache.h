@@ -14,7 +14,7 @@
 namespace nacre::environment {
 
 class PreprocessCache {
-public:
+  public:
     explicit PreprocessCache(std::filesystem::path folder);
     static std::filesystem::path defaultFolder();
 
@@ -23,11 +23,11 @@ public:
     bool store(const std::string& key, const std::vector<std::uint8_t>& bytes) const;
     const std::filesystem::path& folder() const { return folder_; }
 
-private:
+  private:
     std::filesystem::path pathFor(const std::string& key) const;
     std::filesystem::path folder_;
 };
 
 std::string hexHash(std::uint64_t hash);
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

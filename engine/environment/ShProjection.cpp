@@ -18,7 +18,9 @@ std::vector<glm::vec3> projectSh(const EnvironmentMap& map, int order) {
             const glm::dvec3 radiance = glm::dvec3(map.at(x, row)) * solidAngle;
             if (radiance == glm::dvec3(0.0)) continue;
             math::evaluateSh(texelDirection(x, row, map.width, map.height), order, y.data());
-            for (int i = 0; i < count; ++i) sum[static_cast<std::size_t>(i)] += radiance * static_cast<double>(y[static_cast<std::size_t>(i)]);
+            for (int i = 0; i < count; ++i)
+                sum[static_cast<std::size_t>(i)] +=
+                    radiance * static_cast<double>(y[static_cast<std::size_t>(i)]);
         }
     }
     std::vector<glm::vec3> coefficients(sum.size());
@@ -61,25 +63,31 @@ std::vector<glm::vec3> fibonacciDirections(int count) {
 }
 
 namespace {
-float luminance(const glm::vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
-}  // namespace
+float luminance(const glm::vec3& c) {
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+} // namespace
 
-std::vector<float> referenceLuminance(const BruteForceIrradiance& brute, const std::vector<glm::vec3>& normals) {
+std::vector<float> referenceLuminance(const BruteForceIrradiance& brute,
+                                      const std::vector<glm::vec3>& normals) {
     std::vector<float> reference;
     for (const auto& n : normals) reference.push_back(luminance(brute(n)));
     return reference;
 }
 
-IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
-                                       const std::vector<glm::vec3>& normals, const std::vector<float>& reference) {
+IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order,
+                                       const shading::ShWindow& window, const std::vector<glm::vec3>& normals,
+                                       const std::vector<float>& reference) {
     double meanReference = 0.0;
     for (float value : reference) meanReference += value;
     meanReference /= static_cast<double>(reference.size());
     const double floor = std::max(IRRADIANCE_ERROR_FLOOR * meanReference, 1e-30);
     IrradianceError error;
     for (std::size_t i = 0; i < normals.size(); ++i) {
-        const float value = luminance(glm::max(shading::shIrradiance(radiance, order, window, normals[i]), glm::vec3(0.0f)));
-        const double relative = std::abs(value - reference[i]) / std::max(static_cast<double>(reference[i]), floor);
+        const float value =
+            luminance(glm::max(shading::shIrradiance(radiance, order, window, normals[i]), glm::vec3(0.0f)));
+        const double relative =
+            std::abs(value - reference[i]) / std::max(static_cast<double>(reference[i]), floor);
         error.meanPercent += 100.0 * relative / static_cast<double>(normals.size());
         error.maxPercent = std::max(error.maxPercent, 100.0 * relative);
     }
@@ -107,9 +115,10 @@ double nonNegativeWindowWidth(const std::vector<glm::vec3>& radiance, int order,
 
 shading::ShWindow defaultShWindow(const std::vector<glm::vec3>& radiance, int order) {
     const auto normals = fibonacciDirections(1024);
-    if (minimumIrradiance(radiance, order, shading::NO_SH_WINDOW, normals) >= 0.0f) return shading::NO_SH_WINDOW;
+    if (minimumIrradiance(radiance, order, shading::NO_SH_WINDOW, normals) >= 0.0f)
+        return shading::NO_SH_WINDOW;
     const shading::ShWindowType type = shading::ShWindowType::Hann;
     return {type, nonNegativeWindowWidth(radiance, order, type, normals)};
 }
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

@@ -14,13 +14,13 @@ std::vector<glm::vec3> projectSh(const EnvironmentMap& map, int order);
 
 // E(n) = sum over texels of L(w) max(0, n . w) dOmega: the reference irradiance for a normal.
 class BruteForceIrradiance {
-public:
+  public:
     explicit BruteForceIrradiance(const EnvironmentMap& map);
     glm::vec3 operator()(const glm::vec3& n) const;
 
-private:
+  private:
     std::vector<glm::vec3> directions_;
-    std::vector<glm::vec3> weightedRadiance_;  // L dOmega
+    std::vector<glm::vec3> weightedRadiance_; // L dOmega
 };
 
 // `count` directions spread evenly over the sphere (Fibonacci lattice): the fixed set of normals
@@ -34,9 +34,11 @@ inline constexpr double IRRADIANCE_ERROR_FLOOR = 0.05;
 struct IrradianceError {
     double meanPercent = 0.0, maxPercent = 0.0;
 };
-IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
-                                       const std::vector<glm::vec3>& normals, const std::vector<float>& referenceLuminance);
-std::vector<float> referenceLuminance(const BruteForceIrradiance& brute, const std::vector<glm::vec3>& normals);
+IrradianceError measureIrradianceError(const std::vector<glm::vec3>& radiance, int order,
+                                       const shading::ShWindow& window, const std::vector<glm::vec3>& normals,
+                                       const std::vector<float>& referenceLuminance);
+std::vector<float> referenceLuminance(const BruteForceIrradiance& brute,
+                                      const std::vector<glm::vec3>& normals);
 
 // Smallest irradiance component over `normals` for these coefficients and window.
 float minimumIrradiance(const std::vector<glm::vec3>& radiance, int order, const shading::ShWindow& window,
@@ -54,4 +56,4 @@ shading::ShWindow defaultShWindow(const std::vector<glm::vec3>& radiance, int or
 double nonNegativeWindowWidth(const std::vector<glm::vec3>& radiance, int order, shading::ShWindowType type,
                               const std::vector<glm::vec3>& normals);
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

@@ -18,10 +18,11 @@ std::vector<double> ggxZonalMoments(float perceptualRoughness, int order) {
     const double pi = 3.14159265358979323846;
     for (int i = 0; i < STEPS; ++i) {
         const double theta = (i + 0.5) * (pi / 2.0) / STEPS;
-        const double w = shading::D_GGX(static_cast<float>(std::cos(theta / 2.0)), alpha) * std::cos(theta) * std::sin(theta);
+        const double w = shading::D_GGX(static_cast<float>(std::cos(theta / 2.0)), alpha) * std::cos(theta) *
+                         std::sin(theta);
         total += w;
         const double x = std::cos(theta);
-        double previous = 1.0, current = x;  // P_0, P_1
+        double previous = 1.0, current = x; // P_0, P_1
         moments[0] += w;
         if (order >= 1) moments[1] += w * x;
         for (int l = 2; l <= order; ++l) {
@@ -38,8 +39,8 @@ std::vector<double> ggxZonalMoments(float perceptualRoughness, int order) {
 std::vector<float> ggxZonalTable() {
     std::vector<float> table;
     for (int step = 0; step < GGX_ZONAL_ROUGHNESS_STEPS; ++step) {
-        const auto moments =
-            ggxZonalMoments(static_cast<float>(step) / static_cast<float>(GGX_ZONAL_ROUGHNESS_STEPS - 1), math::MAX_SH_ORDER);
+        const auto moments = ggxZonalMoments(
+            static_cast<float>(step) / static_cast<float>(GGX_ZONAL_ROUGHNESS_STEPS - 1), math::MAX_SH_ORDER);
         for (double m : moments) table.push_back(static_cast<float>(m));
     }
     return table;
@@ -62,7 +63,8 @@ namespace {
 // The prefiltered radiance by brute force over every texel of the map, with the same lobe weight w:
 // exact (no sampling noise, which a few small bright lights would make large) and fast enough for the
 // 64 directions and 6 roughness steps of a threshold search.
-glm::vec3 prefilteredBruteForce(const EnvironmentMap& map, const glm::vec3& reflected, float perceptualRoughness) {
+glm::vec3 prefilteredBruteForce(const EnvironmentMap& map, const glm::vec3& reflected,
+                                float perceptualRoughness) {
     const float alpha = shading::alphaFromPerceptualRoughness(perceptualRoughness);
     glm::dvec3 sum(0.0);
     double weight = 0.0;
@@ -71,7 +73,7 @@ glm::vec3 prefilteredBruteForce(const EnvironmentMap& map, const glm::vec3& refl
         for (int x = 0; x < map.width; ++x) {
             const float cosine = glm::dot(texelDirection(x, y, map.width, map.height), reflected);
             if (cosine <= 0.0f) continue;
-            const float halfCosine = std::sqrt(0.5f * (1.0f + cosine));  // cos(theta / 2)
+            const float halfCosine = std::sqrt(0.5f * (1.0f + cosine)); // cos(theta / 2)
             const double w = shading::D_GGX(halfCosine, alpha) * cosine * solidAngle;
             sum += w * glm::dvec3(map.at(x, y));
             weight += w;
@@ -79,7 +81,7 @@ glm::vec3 prefilteredBruteForce(const EnvironmentMap& map, const glm::vec3& refl
     }
     return weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.0f);
 }
-}  // namespace
+} // namespace
 
 double specularShErrorPercent(const EnvironmentMap& map, const std::vector<glm::vec3>& radiance, int order,
                               float perceptualRoughness) {
@@ -109,9 +111,12 @@ EnvironmentMap downsampledForReference(const EnvironmentMap& map) {
                 // Area-weighted by the rows' solid angles, so the poles do not gain weight.
                 const double a0 = texelSolidAngle(2 * y, result.width, result.height);
                 const double a1 = texelSolidAngle(2 * y + 1, result.width, result.height);
-                const glm::dvec3 top = glm::dvec3(result.at(2 * x, 2 * y)) + glm::dvec3(result.at(2 * x + 1, 2 * y));
-                const glm::dvec3 bottom = glm::dvec3(result.at(2 * x, 2 * y + 1)) + glm::dvec3(result.at(2 * x + 1, 2 * y + 1));
-                texels[static_cast<std::size_t>(y * w + x)] = glm::vec3((top * a0 + bottom * a1) / (2.0 * (a0 + a1)));
+                const glm::dvec3 top =
+                    glm::dvec3(result.at(2 * x, 2 * y)) + glm::dvec3(result.at(2 * x + 1, 2 * y));
+                const glm::dvec3 bottom =
+                    glm::dvec3(result.at(2 * x, 2 * y + 1)) + glm::dvec3(result.at(2 * x + 1, 2 * y + 1));
+                texels[static_cast<std::size_t>(y * w + x)] =
+                    glm::vec3((top * a0 + bottom * a1) / (2.0 * (a0 + a1)));
             }
         result.width = w;
         result.height = h;
@@ -120,9 +125,10 @@ EnvironmentMap downsampledForReference(const EnvironmentMap& map) {
     return result;
 }
 
-float specularShRoughnessThreshold(const EnvironmentMap& map, const std::vector<glm::vec3>& radiance, int order) {
+float specularShRoughnessThreshold(const EnvironmentMap& map, const std::vector<glm::vec3>& radiance,
+                                   int order) {
     float threshold = 2.0f;
-    for (int step = 10; step >= 5; --step) {  // r = 1.0 down to 0.5
+    for (int step = 10; step >= 5; --step) { // r = 1.0 down to 0.5
         const float roughness = static_cast<float>(step) / 10.0f;
         if (specularShErrorPercent(map, radiance, order, roughness) > SPECULAR_SH_MAX_ERROR_PERCENT) break;
         threshold = roughness;
@@ -130,4 +136,4 @@ float specularShRoughnessThreshold(const EnvironmentMap& map, const std::vector<
     return threshold;
 }
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

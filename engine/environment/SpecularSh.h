@@ -14,7 +14,7 @@
 
 namespace nacre::environment {
 
-inline constexpr int GGX_ZONAL_ROUGHNESS_STEPS = 16;  // g_l tabulated at r = i / 15, linearly interpolated
+inline constexpr int GGX_ZONAL_ROUGHNESS_STEPS = 16; // g_l tabulated at r = i / 15, linearly interpolated
 
 // g_l(r) for l <= order.
 std::vector<double> ggxZonalMoments(float perceptualRoughness, int order);
@@ -40,6 +40,7 @@ EnvironmentMap downsampledForReference(const EnvironmentMap& map);
 
 // Smallest roughness among 0.5, 0.55, ..., 1 whose error (and that of every rougher step) is within
 // the bound; > 1 when none is.
-float specularShRoughnessThreshold(const EnvironmentMap& map, const std::vector<glm::vec3>& radiance, int order);
+float specularShRoughnessThreshold(const EnvironmentMap& map, const std::vector<glm::vec3>& radiance,
+                                   int order);
 
-}  // namespace nacre::environment
+} // namespace nacre::environment

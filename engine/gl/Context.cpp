@@ -8,9 +8,12 @@ namespace nacre::gl {
 
 const char* backendName(Backend backend) {
     switch (backend) {
-    case Backend::Auto: return "auto";
-    case Backend::Egl: return "egl";
-    case Backend::Osmesa: return "osmesa";
+    case Backend::Auto:
+        return "auto";
+    case Backend::Egl:
+        return "egl";
+    case Backend::Osmesa:
+        return "osmesa";
     }
     return "?";
 }
@@ -37,14 +40,15 @@ void loadGlFunctions(void* (*getProcAddress)(const char*), const char* who) {
     // glad wants GLADapiproc (*)(const char*); every loader's getProcAddress has that shape.
     int version = gladLoadGL(reinterpret_cast<GLADloadfunc>(getProcAddress));
     if (version == 0) throw ContextError(std::string(who) + ": the GL functions could not be loaded");
-    if (GLAD_VERSION_MAJOR(version) < 4 || (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5)) {
+    if (GLAD_VERSION_MAJOR(version) < 4 ||
+        (GLAD_VERSION_MAJOR(version) == 4 && GLAD_VERSION_MINOR(version) < 5)) {
         std::ostringstream message;
         message << who << ": got OpenGL " << GLAD_VERSION_MAJOR(version) << "." << GLAD_VERSION_MINOR(version)
                 << ", Nacre needs 4.5 core";
         throw ContextError(message.str());
     }
 }
-}  // namespace detail
+} // namespace detail
 
 std::unique_ptr<HeadlessContext> createHeadlessContext(const ContextOptions& options) {
     std::vector<std::string> attempts;
@@ -60,4 +64,4 @@ std::unique_ptr<HeadlessContext> createHeadlessContext(const ContextOptions& opt
     throw ContextError(message.str());
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

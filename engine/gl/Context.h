@@ -11,30 +11,30 @@ namespace nacre::gl {
 
 enum class Backend { Auto, Egl, Osmesa };
 const char* backendName(Backend backend);
-Backend parseBackend(const std::string& name);  // "egl", "osmesa", "auto"; throws std::invalid_argument
+Backend parseBackend(const std::string& name); // "egl", "osmesa", "auto"; throws std::invalid_argument
 
 // Thrown when no context could be made: says what was tried, and what each attempt answered.
 class ContextError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 struct ContextOptions {
     Backend backend = Backend::Auto;
-    bool debug = true;  // a KHR_debug context, so that DebugOutput gets every message
+    bool debug = true; // a KHR_debug context, so that DebugOutput gets every message
 };
 
 // A current GL context for the lifetime of the object, with GL functions loaded.
 class HeadlessContext {
-public:
+  public:
     virtual ~HeadlessContext() = default;
     HeadlessContext() = default;
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-    virtual std::string description() const = 0;  // "EGL surfaceless (Mesa)", "OSMesa", ...
-    std::string renderer() const;                  // GL_RENDERER
-    std::string version() const;                   // GL_VERSION
+    virtual std::string description() const = 0; // "EGL surfaceless (Mesa)", "OSMesa", ...
+    std::string renderer() const;                // GL_RENDERER
+    std::string version() const;                 // GL_VERSION
 };
 
 // Makes a context as asked. Backend::Auto tries EGL, then OSMesa. Throws ContextError listing
@@ -46,6 +46,6 @@ namespace detail {
 std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::string>& attempts);
 std::unique_ptr<HeadlessContext> createOsmesaContext(bool debug, std::vector<std::string>& attempts);
 void loadGlFunctions(void* (*getProcAddress)(const char*), const char* who);
-}  // namespace detail
+} // namespace detail
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

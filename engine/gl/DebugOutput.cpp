@@ -7,7 +7,9 @@
 
 namespace nacre::gl {
 
-bool DebugMessage::isError() const { return type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH; }
+bool DebugMessage::isError() const {
+    return type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH;
+}
 
 std::string DebugMessage::describe() const {
     const char* severityName = severity == GL_DEBUG_SEVERITY_HIGH     ? "high"
@@ -41,7 +43,8 @@ void DebugOutput::callback(unsigned source, unsigned type, unsigned id, unsigned
                            const char* message, const void* user) {
     auto* self = static_cast<DebugOutput*>(const_cast<void*>(user));
     DebugMessage entry{source, type, id, severity,
-                       length >= 0 ? std::string(message, static_cast<std::size_t>(length)) : std::string(message)};
+                       length >= 0 ? std::string(message, static_cast<std::size_t>(length))
+                                   : std::string(message)};
     // Notifications (buffer placement hints and the like) are kept but never printed.
     if (self->print_ && severity != GL_DEBUG_SEVERITY_NOTIFICATION)
         std::fprintf(stderr, "nacre: %s\n", entry.describe().c_str());
@@ -66,4 +69,4 @@ std::vector<std::string> DebugOutput::takeErrors() {
     return errors;
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

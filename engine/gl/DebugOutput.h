@@ -11,14 +11,14 @@ namespace nacre::gl {
 struct DebugMessage {
     unsigned source = 0, type = 0, id = 0, severity = 0;
     std::string text;
-    bool isError() const;  // GL_DEBUG_TYPE_ERROR or GL_DEBUG_SEVERITY_HIGH
+    bool isError() const; // GL_DEBUG_TYPE_ERROR or GL_DEBUG_SEVERITY_HIGH
     std::string describe() const;
 };
 
 // Installs itself as the context's debug callback for its lifetime (synchronous output, so a
 // message arrives inside the call that caused it).
 class DebugOutput {
-public:
+  public:
     explicit DebugOutput(bool printToStderr);
     ~DebugOutput();
     DebugOutput(const DebugOutput&) = delete;
@@ -29,7 +29,7 @@ public:
     // Also polls glGetError, which reports errors a driver may not send through KHR_debug.
     std::vector<std::string> takeErrors();
 
-private:
+  private:
     static void callback(unsigned source, unsigned type, unsigned id, unsigned severity, int length,
                          const char* message, const void* user);
     std::vector<DebugMessage> messages_;
@@ -37,4 +37,4 @@ private:
     bool print_;
 };
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

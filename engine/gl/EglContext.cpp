@@ -10,7 +10,6 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-
 #include <cstring>
 #include <sstream>
 
@@ -19,21 +18,36 @@ namespace {
 
 std::string eglErrorName(EGLint error) {
     switch (error) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_CURRENT_SURFACE: return "EGL_BAD_CURRENT_SURFACE";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_NATIVE_PIXMAP: return "EGL_BAD_NATIVE_PIXMAP";
-    case EGL_BAD_NATIVE_WINDOW: return "EGL_BAD_NATIVE_WINDOW";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-    case EGL_CONTEXT_LOST: return "EGL_CONTEXT_LOST";
+    case EGL_SUCCESS:
+        return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+        return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+        return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+        return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+        return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+        return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+        return "EGL_BAD_CONTEXT";
+    case EGL_BAD_CURRENT_SURFACE:
+        return "EGL_BAD_CURRENT_SURFACE";
+    case EGL_BAD_DISPLAY:
+        return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+        return "EGL_BAD_MATCH";
+    case EGL_BAD_NATIVE_PIXMAP:
+        return "EGL_BAD_NATIVE_PIXMAP";
+    case EGL_BAD_NATIVE_WINDOW:
+        return "EGL_BAD_NATIVE_WINDOW";
+    case EGL_BAD_PARAMETER:
+        return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+        return "EGL_BAD_SURFACE";
+    case EGL_CONTEXT_LOST:
+        return "EGL_CONTEXT_LOST";
     default: {
         std::ostringstream text;
         text << "EGL error 0x" << std::hex << error;
@@ -54,7 +68,7 @@ bool hasExtension(const char* list, const char* name) {
 }
 
 class EglContext final : public HeadlessContext {
-public:
+  public:
     EglContext(EGLDisplay display, EGLContext context, std::string description)
         : display_(display), context_(context), description_(std::move(description)) {}
     ~EglContext() override {
@@ -64,7 +78,7 @@ public:
     }
     std::string description() const override { return description_; }
 
-private:
+  private:
     EGLDisplay display_;
     EGLContext context_;
     std::string description_;
@@ -117,7 +131,7 @@ std::unique_ptr<HeadlessContext> tryDisplay(EGLDisplay display, const std::strin
     return result;
 }
 
-}  // namespace
+} // namespace
 
 std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::string>& attempts) {
     auto getPlatformDisplay =
@@ -126,7 +140,8 @@ std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::s
     auto queryDeviceString =
         reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
     if (!getPlatformDisplay) {
-        attempts.push_back("EGL: eglGetPlatformDisplayEXT is not available (" + eglErrorName(eglGetError()) + ")");
+        attempts.push_back("EGL: eglGetPlatformDisplayEXT is not available (" + eglErrorName(eglGetError()) +
+                           ")");
         return nullptr;
     }
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
@@ -142,8 +157,8 @@ std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::s
                     .push_back(devices[i]);
             }
         } else {
-            attempts.push_back("EGL device platform: eglQueryDevicesEXT failed (" + eglErrorName(eglGetError()) +
-                               ")");
+            attempts.push_back("EGL device platform: eglQueryDevicesEXT failed (" +
+                               eglErrorName(eglGetError()) + ")");
         }
     } else {
         attempts.push_back("EGL device platform: EGL_EXT_platform_device is not offered");
@@ -151,7 +166,8 @@ std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::s
 
     for (std::size_t i = 0; i < hardware.size(); ++i) {
         EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, hardware[i], nullptr);
-        if (auto context = tryDisplay(display, "device " + std::to_string(i), debug, attempts)) return context;
+        if (auto context = tryDisplay(display, "device " + std::to_string(i), debug, attempts))
+            return context;
     }
     if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
         EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -164,9 +180,10 @@ std::unique_ptr<HeadlessContext> createEglContext(bool debug, std::vector<std::s
         if (auto context = tryDisplay(display, "software device " + std::to_string(i), debug, attempts))
             return context;
     }
-    if (hardware.empty() && software.empty() && !hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
+    if (hardware.empty() && software.empty() &&
+        !hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
         attempts.push_back("EGL: no display to try");
     return nullptr;
 }
 
-}  // namespace nacre::gl::detail
+} // namespace nacre::gl::detail

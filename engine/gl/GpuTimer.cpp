@@ -35,4 +35,4 @@ std::vector<std::pair<std::string, double>> GpuTimer::collect() {
     return results;
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

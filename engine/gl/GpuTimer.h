@@ -10,14 +10,14 @@
 namespace nacre::gl {
 
 class GpuTimer {
-public:
+  public:
     // Starts timing the named pass; ends the pass before it, if any (passes do not nest).
     void begin(const std::string& pass);
     void end();
     // Waits for the results; returns (pass, milliseconds) in the order begun, and resets.
     std::vector<std::pair<std::string, double>> collect();
 
-private:
+  private:
     struct Entry {
         std::string pass;
         Query query;
@@ -27,4 +27,4 @@ private:
     bool open_ = false;
 };
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

@@ -56,4 +56,4 @@ Query Query::create(GLenum target) {
     return Query(name);
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

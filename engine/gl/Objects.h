@@ -11,9 +11,8 @@
 
 namespace nacre::gl {
 
-template <typename Traits>
-class Object {
-public:
+template <typename Traits> class Object {
+  public:
     Object() = default;
     explicit Object(GLuint name) : name_(name) {}
     ~Object() { reset(); }
@@ -35,7 +34,7 @@ public:
         name_ = 0;
     }
 
-private:
+  private:
     GLuint name_ = 0;
 };
 
@@ -64,39 +63,38 @@ struct Shader {
 struct Program {
     static void destroy(GLuint n) { glDeleteProgram(n); }
 };
-}  // namespace traits
+} // namespace traits
 
 class Buffer : public Object<traits::Buffer> {
-public:
+  public:
     Buffer() = default;
     // Immutable storage (glNamedBufferStorage) holding `bytes`, or zeros when data is null.
     static Buffer create(std::size_t bytes, const void* data, GLbitfield flags = 0);
-    template <typename T>
-    static Buffer fromSpan(std::span<const T> values, GLbitfield flags = 0) {
+    template <typename T> static Buffer fromSpan(std::span<const T> values, GLbitfield flags = 0) {
         return create(values.size_bytes(), values.data(), flags);
     }
     std::size_t size() const { return size_; }
 
-private:
+  private:
     using Object::Object;
     std::size_t size_ = 0;
 };
 
 class Texture : public Object<traits::Texture> {
-public:
+  public:
     using Object::Object;
     // Immutable 2D storage of `levels` mip levels.
     static Texture create2D(GLenum internalFormat, int width, int height, int levels = 1);
 };
 
 class Sampler : public Object<traits::Sampler> {
-public:
+  public:
     using Object::Object;
     static Sampler create();
 };
 
 class Framebuffer : public Object<traits::Framebuffer> {
-public:
+  public:
     using Object::Object;
     static Framebuffer create();
     // Throws std::runtime_error naming the status when the framebuffer is not complete.
@@ -104,15 +102,15 @@ public:
 };
 
 class VertexArray : public Object<traits::VertexArray> {
-public:
+  public:
     using Object::Object;
     static VertexArray create();
 };
 
 class Query : public Object<traits::Query> {
-public:
+  public:
     using Object::Object;
     static Query create(GLenum target);
 };
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

@@ -4,14 +4,13 @@
 #include "gl/Context.h"
 
 #include <GL/osmesa.h>
-
 #include <vector>
 
 namespace nacre::gl::detail {
 namespace {
 
 class OsmesaContext final : public HeadlessContext {
-public:
+  public:
     explicit OsmesaContext(OSMesaContext context) : context_(context) {}
     ~OsmesaContext() override { OSMesaDestroyContext(context_); }
     bool makeCurrent() {
@@ -21,14 +20,16 @@ public:
     }
     std::string description() const override { return "OSMesa"; }
 
-private:
+  private:
     OSMesaContext context_;
     std::vector<unsigned char> pixel_ = std::vector<unsigned char>(4);
 };
 
-void* osmesaProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
+void* osmesaProc(const char* name) {
+    return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
 
-}  // namespace
+} // namespace
 
 std::unique_ptr<HeadlessContext> createOsmesaContext(bool /*debug: OSMesa has no debug flag*/,
                                                      std::vector<std::string>& attempts) {
@@ -57,4 +58,4 @@ std::unique_ptr<HeadlessContext> createOsmesaContext(bool /*debug: OSMesa has no
     return context;
 }
 
-}  // namespace nacre::gl::detail
+} // namespace nacre::gl::detail

@@ -27,7 +27,7 @@ std::string defineList(const std::vector<ShaderDefine>& defines) {
     return text.empty() ? "(no defines)" : text;
 }
 
-}  // namespace
+} // namespace
 
 Program Program::build(const std::filesystem::path& shaderRoot, const std::vector<ShaderStage>& stages,
                        const std::vector<ShaderDefine>& defines) {
@@ -44,7 +44,8 @@ Program Program::build(const std::filesystem::path& shaderRoot, const std::vecto
         glGetShaderiv(shader.name(), GL_COMPILE_STATUS, &ok);
         if (ok != GL_TRUE)
             throw ShaderCompileError((shaderRoot / stage.file).string() + ": compile failed with " +
-                                     defineList(defines) + ":\n" + source.describeLocation(shaderLog(shader.name())));
+                                     defineList(defines) + ":\n" +
+                                     source.describeLocation(shaderLog(shader.name())));
         glAttachShader(result.name(), shader.name());
         shaders.push_back(std::move(shader));
     }
@@ -69,4 +70,4 @@ GLint Program::uniform(const char* uniformName) const {
     return location;
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

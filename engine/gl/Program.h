@@ -6,7 +6,6 @@
 #include "gl/ShaderSource.h"
 
 #include <glm/glm.hpp>
-
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -15,17 +14,17 @@
 namespace nacre::gl {
 
 class ShaderCompileError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 struct ShaderStage {
-    GLenum type;  // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, GL_COMPUTE_SHADER
+    GLenum type; // GL_VERTEX_SHADER, GL_FRAGMENT_SHADER, GL_COMPUTE_SHADER
     std::filesystem::path file;
 };
 
 class Program {
-public:
+  public:
     Program() = default;
     // Assembles, compiles and links; throws ShaderCompileError with the compiler's message.
     static Program build(const std::filesystem::path& shaderRoot, const std::vector<ShaderStage>& stages,
@@ -33,7 +32,7 @@ public:
 
     GLuint name() const { return program_.name(); }
     explicit operator bool() const { return static_cast<bool>(program_); }
-    GLint uniform(const char* uniformName) const;  // -1 when the uniform was optimized away
+    GLint uniform(const char* uniformName) const; // -1 when the uniform was optimized away
 
     void set(const char* n, int v) const { glProgramUniform1i(name(), uniform(n), v); }
     void set(const char* n, float v) const { glProgramUniform1f(name(), uniform(n), v); }
@@ -47,9 +46,9 @@ public:
         glProgramUniformMatrix4fv(name(), uniform(n), 1, GL_FALSE, &v[0][0]);
     }
 
-private:
+  private:
     Object<traits::Program> program_;
     mutable std::unordered_map<std::string, GLint> locations_;
 };
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

@@ -29,7 +29,8 @@ struct Assembler {
     void append(const std::filesystem::path& file, int depth) {
         // 32 levels is far beyond any real nesting: a deeper chain is a cycle the guards missed.
         constexpr int MAX_INCLUDE_DEPTH = 32;
-        if (depth > MAX_INCLUDE_DEPTH) throw ShaderSourceError(file.string() + ": includes nested too deeply");
+        if (depth > MAX_INCLUDE_DEPTH)
+            throw ShaderSourceError(file.string() + ": includes nested too deeply");
         const auto canonical = std::filesystem::weakly_canonical(file);
         if (!included.insert(canonical).second) return;
         const int fileNumber = static_cast<int>(out.files.size());
@@ -44,7 +45,8 @@ struct Assembler {
             std::smatch match;
             if (std::regex_match(line, match, includeLine)) {
                 append(root / match[1].str(), depth + 1);
-                out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+                out.text +=
+                    "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
             } else {
                 out.text += line;
                 out.text += '\n';
@@ -53,13 +55,14 @@ struct Assembler {
     }
 };
 
-}  // namespace
+} // namespace
 
 AssembledSource assembleShader(const std::filesystem::path& shaderRoot, const std::filesystem::path& file,
                                const std::vector<ShaderDefine>& defines) {
     Assembler assembler{shaderRoot, {}, {}};
     assembler.out.text = "#version 450 core\n";
-    for (const auto& define : defines) assembler.out.text += "#define " + define.name + " " + define.value + "\n";
+    for (const auto& define : defines)
+        assembler.out.text += "#define " + define.name + " " + define.value + "\n";
     // The single list of constants shared with C++ (shaders/include/constants.glsl) is written as
     // NACRE_CONSTANT(type, name, value) lines; in GLSL each becomes a const declaration.
     assembler.out.text += "#define NACRE_CONSTANT(type, name, value) const type name = value;\n";
@@ -78,7 +81,8 @@ std::string AssembledSource::describeLocation(const std::string& compilerLog) co
         if (std::regex_search(line, match, location)) {
             const auto fileNumber = static_cast<std::size_t>(std::stoul(match[1].str()));
             if (fileNumber < files.size())
-                line = match.prefix().str() + files[fileNumber].string() + ":" + match[2].str() + match.suffix().str();
+                line = match.prefix().str() + files[fileNumber].string() + ":" + match[2].str() +
+                       match.suffix().str();
         }
         result += line + "\n";
     }
@@ -90,4 +94,4 @@ std::filesystem::path defaultShaderRoot() {
     return NACRE_SHADER_SOURCE_DIR;
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

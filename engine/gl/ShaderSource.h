@@ -12,7 +12,7 @@
 namespace nacre::gl {
 
 class ShaderSourceError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -27,8 +27,8 @@ struct ShaderDefine {
 // right file (GLSL #line takes a source-string number; the mapping is in `files`).
 struct AssembledSource {
     std::string text;
-    std::vector<std::filesystem::path> files;  // source-string number -> file, for messages
-    std::string describeLocation(const std::string& compilerLog) const;  // replaces "0:12" by "file:12"
+    std::vector<std::filesystem::path> files; // source-string number -> file, for messages
+    std::string describeLocation(const std::string& compilerLog) const; // replaces "0:12" by "file:12"
 };
 
 AssembledSource assembleShader(const std::filesystem::path& shaderRoot, const std::filesystem::path& file,
@@ -37,4 +37,4 @@ AssembledSource assembleShader(const std::filesystem::path& shaderRoot, const st
 // The folder holding Nacre's shaders: $NACRE_SHADER_DIR when set, else the source tree's shaders/.
 std::filesystem::path defaultShaderRoot();
 
-}  // namespace nacre::gl
+} // namespace nacre::gl

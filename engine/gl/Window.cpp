@@ -2,9 +2,8 @@
 
 #include "gl/GL.h"
 
-#define GLFW_INCLUDE_NONE  // GL comes from glad (gl/GL.h), never GL/gl.h
+#define GLFW_INCLUDE_NONE // GL comes from glad (gl/GL.h), never GL/gl.h
 #include <GLFW/glfw3.h>
-
 #include <cstdlib>
 #include <string>
 
@@ -17,16 +16,19 @@ void recordGlfwError(int code, const char* description) {
     lastGlfwError = "GLFW error " + std::to_string(code) + ": " + (description ? description : "?");
 }
 
-void* getProcAddress(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* getProcAddress(const char* name) {
+    return reinterpret_cast<void*>(glfwGetProcAddress(name));
+}
 
-}  // namespace
+} // namespace
 
 Window::Window(const WindowOptions& options) : vsync_(options.vsync) {
     glfwSetErrorCallback(recordGlfwError);
     lastGlfwError.clear();
     if (!glfwInit())
         throw ContextError("window: GLFW could not start (is there a display? DISPLAY='" +
-                           std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") + "'): " + lastGlfwError);
+                           std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
+                           "'): " + lastGlfwError);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -35,13 +37,14 @@ Window::Window(const WindowOptions& options) : vsync_(options.vsync) {
     glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
     glfwWindowHint(GLFW_ALPHA_BITS, 8);
-    glfwWindowHint(GLFW_DEPTH_BITS, 0);  // every pass renders into the engine's own framebuffers
-    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);  // the display image is already sRGB-encoded
+    glfwWindowHint(GLFW_DEPTH_BITS, 0);            // every pass renders into the engine's own framebuffers
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE); // the display image is already sRGB-encoded
     window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
     if (!window_) {
         const std::string error = lastGlfwError;
         glfwTerminate();
-        throw ContextError("window: no " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+        throw ContextError("window: no " + std::to_string(options.width) + "x" +
+                           std::to_string(options.height) +
                            " window with an OpenGL 4.5 core context: " + error);
     }
     glfwMakeContextCurrent(window_);
@@ -78,9 +81,15 @@ std::pair<float, float> Window::contentScale() const {
     return {x, y};
 }
 
-bool Window::shouldClose() const { return glfwWindowShouldClose(window_) != 0; }
-void Window::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void Window::swapBuffers() { glfwSwapBuffers(window_); }
+bool Window::shouldClose() const {
+    return glfwWindowShouldClose(window_) != 0;
+}
+void Window::requestClose() {
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
+void Window::swapBuffers() {
+    glfwSwapBuffers(window_);
+}
 
 void Window::setVsync(bool on) {
     vsync_ = on;
@@ -97,12 +106,17 @@ std::string Window::description() const {
     const char* platform = "";
 #if GLFW_VERSION_MAJOR > 3 || (GLFW_VERSION_MAJOR == 3 && GLFW_VERSION_MINOR >= 4)
     switch (glfwGetPlatform()) {
-    case GLFW_PLATFORM_WAYLAND: platform = " Wayland"; break;
-    case GLFW_PLATFORM_X11: platform = " X11"; break;
-    default: break;
+    case GLFW_PLATFORM_WAYLAND:
+        platform = " Wayland";
+        break;
+    case GLFW_PLATFORM_X11:
+        platform = " X11";
+        break;
+    default:
+        break;
     }
 #endif
     return std::string("GLFW ") + glfwGetVersionString() + platform;
 }
 
-}  // namespace nacre::gl
+} // namespace nacre::gl
