@@ -4,13 +4,12 @@
 #include "common/FrameReport.h"
 #include "common/Options.h"
 #include "common/SceneLoading.h"
+#include "common/ScenePick.h"
 #include "gl/Context.h"
 #include "gl/DebugOutput.h"
 #include "image/Image.h"
 #include "render/Renderer.h"
 #include "scene/Gltf.h"
-#include "spatial/PixelRay.h"
-#include "spatial/RayScene.h"
 
 #include <nlohmann/json.hpp>
 
@@ -40,34 +39,17 @@ nacre::render::CameraView chooseCamera(const nacre::app::ShotOptions& options, c
 }
 
 // --pick X,Y: the nearest surface under the pixel's center, along the ray of the frame's camera
-// (spatial::pixelRay), through the object BVH and one triangle BVH per mesh primitive; as one JSON
-// object. Single-sided materials are hit from their front only, as the frame draws them.
+// (app::ScenePicker, shared with nacre-view), as one JSON object.
 std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render::GpuScene& gpuScene,
                      const nacre::render::CameraView& view, const nacre::app::ShotOptions& options) {
     using namespace nacre;
     using Json = nlohmann::ordered_json;
     const auto vec = [](const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); };
-    const auto& drawables = gpuScene.drawables();
-    std::map<std::pair<int, int>, std::uint32_t> shapeOf;  // (mesh, primitive) -> its triangle BVH
-    std::vector<spatial::TriangleBvh> shapes;
-    std::vector<spatial::RayInstance> instances;
-    for (const auto& drawable : drawables) {
-        const scene::Primitive& primitive = loaded.scene.meshes.at(static_cast<std::size_t>(drawable.mesh))
-                                                .primitives.at(static_cast<std::size_t>(drawable.primitive));
-        auto found = shapeOf.find({drawable.mesh, drawable.primitive});
-        if (found == shapeOf.end()) {
-            found = shapeOf.emplace(std::make_pair(drawable.mesh, drawable.primitive), static_cast<std::uint32_t>(shapes.size())).first;
-            shapes.emplace_back(primitive.positions, primitive.indices);
-        }
-        const bool doubleSided = gpuScene.material(primitive.material).doubleSided;
-        instances.push_back({drawable.world, found->second,
-                             doubleSided ? spatial::FaceCulling::None : spatial::FaceCulling::BackFaces});
-    }
-    const spatial::RayScene rays(gpuScene.objectBvh(), instances, shapes);
+    const app::ScenePicker picker(loaded, gpuScene);
     const auto [x, y] = *options.pick;
-    const spatial::Ray ray = spatial::pixelRay(view.eye, view.worldFromCamera, view.projection, view.orthographic,
-                                               options.width, options.height, x, y);
-    const spatial::RayHit hit = rays.intersect(ray);
+    const app::PickResult picked = picker.pick(view, options.width, options.height, x, y);
+    const spatial::Ray& ray = picked.ray;
+    const spatial::RayHit& hit = picked.hit;
 
     Json out;
     out["scene"] = options.scene.string();
@@ -80,39 +62,18 @@ std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render:
         out["message"] = "nothing under pixel " + std::to_string(x) + "," + std::to_string(y);
         return out.dump(2);
     }
-    const render::Drawable& drawable = drawables[hit.object];
-    const scene::MeshInstance& instance = loaded.flat.meshes.at(static_cast<std::size_t>(drawable.meshInstance));
-    const scene::Mesh& mesh = loaded.scene.meshes.at(static_cast<std::size_t>(drawable.mesh));
-    const scene::Primitive& primitive = mesh.primitives.at(static_cast<std::size_t>(drawable.primitive));
-    const scene::Material& material = gpuScene.material(primitive.material);
-    std::size_t corner[3];
-    for (std::size_t k = 0; k < 3; ++k)
-        corner[k] = primitive.indices.empty() ? 3 * hit.triangle + k : primitive.indices[3 * hit.triangle + k];
-    const glm::dvec3 weights(hit.barycentric);
-    glm::dvec3 local(0.0), localNormal(0.0);
-    for (int k = 0; k < 3; ++k) {
-        local += weights[k] * glm::dvec3(primitive.positions[corner[k]]);
-        if (!primitive.normals.empty()) localNormal += weights[k] * glm::dvec3(primitive.normals[corner[k]]);
-    }
-    const glm::dvec3 p0(primitive.positions[corner[0]]), p1(primitive.positions[corner[1]]), p2(primitive.positions[corner[2]]);
-    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(drawable.world)));
-    // Facing the viewer on a double-sided material's back face, as the G-buffer's normal.
-    const double side = hit.frontFace ? 1.0 : -1.0;
-    const glm::dvec3 geometric = side * glm::normalize(normalMatrix * glm::cross(p1 - p0, p2 - p0));
-    const glm::dvec3 shading = glm::length(localNormal) > 0.0 ? side * glm::normalize(normalMatrix * localNormal) : geometric;
-    const std::string& nodeName = loaded.scene.nodes.at(static_cast<std::size_t>(instance.node)).name;
     out["object"] = hit.object;
-    out["node"] = {{"index", instance.node}, {"name", nodeName}};
-    out["mesh"] = {{"index", drawable.mesh}, {"name", mesh.name}, {"primitive", drawable.primitive}};
-    out["material"] = {{"index", primitive.material}, {"name", primitive.material < 0 ? "(default)" : material.name},
-                       {"double_sided", material.doubleSided}};
+    out["node"] = {{"index", picked.node}, {"name", picked.nodeName}};
+    out["mesh"] = {{"index", picked.mesh}, {"name", picked.meshName}, {"primitive", picked.primitive}};
+    out["material"] = {{"index", picked.material}, {"name", picked.materialName},
+                       {"double_sided", picked.materialData->doubleSided}};
     out["triangle"] = hit.triangle;
-    out["barycentric"] = vec(weights);
+    out["barycentric"] = vec(glm::dvec3(hit.barycentric));
     out["front_face"] = hit.frontFace;
     out["distance"] = hit.distance;
-    out["position"] = vec(glm::dvec3(drawable.world * glm::dvec4(local, 1.0)));
-    out["normal"] = vec(shading);
-    out["geometric_normal"] = vec(geometric);
+    out["position"] = vec(picked.position);
+    out["normal"] = vec(picked.normal);
+    out["geometric_normal"] = vec(picked.geometricNormal);
     return out.dump(2);
 }
 
@@ -167,6 +128,7 @@ int run(const nacre::app::ShotOptions& options) {
     settings.height = options.height;
     settings.exposureEv = options.exposureEv;
     settings.tonemap = options.tonemap;
+    settings.path = options.path;
     const bool exr = options.output.extension() == ".exr";
     settings.output = options.aov ? render::Output::AovImage : exr ? render::Output::Radiance : render::Output::Display;
     if (options.aov) settings.aov = *options.aov;

@@ -73,6 +73,22 @@ void OrbitCamera::frame(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax
     placeEye();
 }
 
+void OrbitCamera::fly(double forward, double right, double up) {
+    const glm::dvec3 move = -forward * view_.worldFromCamera[2] + right * view_.worldFromCamera[0] +
+                            up * view_.worldFromCamera[1];
+    view_.eye += move;
+    target_ += move;
+}
+
+void OrbitCamera::look(double dxPixels, double dyPixels) {
+    const glm::dvec3 up(0.0, 1.0, 0.0);
+    glm::dmat3 frame = rotation(-dxPixels * ORBIT_RADIANS_PER_PIXEL, up) * view_.worldFromCamera;
+    const glm::dmat3 pitched = rotation(-dyPixels * ORBIT_RADIANS_PER_PIXEL, frame[0]) * frame;
+    if (std::abs(glm::dot(pitched[2], up)) < MAX_ABS_UP_DOT_BACK) frame = pitched;
+    view_.worldFromCamera = orthonormalize(frame);
+    target_ = view_.eye - view_.worldFromCamera[2] * distance_;
+}
+
 void OrbitCamera::setAspect(float aspect) {
     if (!(aspect > 0.0f)) return;
     view_.projection[0][0] = view_.projection[1][1] / aspect;

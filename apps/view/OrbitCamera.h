@@ -22,6 +22,10 @@ public:
     // Keeps the orientation, moves to see the whole box (as render::cameraFramingBounds fits it).
     void frame(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax, float aspect);
     void setAspect(float aspect);  // keeps the vertical field of view (or ymag)
+    // Fly mode: move the eye (and the target with it) along the camera's axes, in world units;
+    // look turns the camera about its eye (a drag of dx, dy pixels, as orbit turns it about the target).
+    void fly(double forward, double right, double up);
+    void look(double dxPixels, double dyPixels);
 
     const render::CameraView& view() const { return view_; }
     const glm::dvec3& target() const { return target_; }

@@ -24,8 +24,11 @@ double ScriptEvent::number(std::size_t index) const {
 std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
     std::ifstream in(file);
     if (!in) throw ScriptError(file.string() + ": cannot be read");
-    static const std::map<std::string, std::size_t> ARITY = {{"orbit", 2}, {"pan", 2}, {"zoom", 1}, {"key", 1},
-                                                             {"view", 1}, {"exposure", 1}, {"tonemap", 1}, {"camera", 1}};
+    // verb -> (least, most) arguments
+    static const std::map<std::string, std::pair<std::size_t, std::size_t>> ARITY = {
+        {"orbit", {2, 2}},    {"pan", {2, 2}},    {"zoom", {1, 1}},   {"key", {1, 1}},    {"view", {1, 1}},
+        {"exposure", {1, 1}}, {"tonemap", {1, 1}}, {"camera", {1, 1}}, {"cursor", {2, 2}}, {"light", {3, 5}},
+        {"fly", {3, 3}},      {"frame", {0, 0}},  {"wait-shaders", {1, 1}}};
     std::vector<ScriptEvent> events;
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
@@ -38,9 +41,11 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
         const auto arity = ARITY.find(event.verb);
         if (arity == ARITY.end())
             throw ScriptError(file.string() + ":" + std::to_string(line) + ": unknown event '" + event.verb + "'");
-        if (event.arguments.size() != arity->second)
+        const auto [least, most] = arity->second;
+        if (event.arguments.size() < least || event.arguments.size() > most)
             throw ScriptError(file.string() + ":" + std::to_string(line) + ": " + event.verb + " takes " +
-                              std::to_string(arity->second) + " argument(s)");
+                              (least == most ? std::to_string(least) : std::to_string(least) + " to " + std::to_string(most)) +
+                              " argument(s)");
         events.push_back(std::move(event));
     }
     return events;

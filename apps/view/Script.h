@@ -7,6 +7,12 @@
 //   key NAME         a key press: F R C P H 1-8 (as in the window)
 //   view NAME        final position normal albedo roughness metallic depth emissive
 //   exposure EV      tonemap neutral|aces|none      camera N (a glTF camera)
+//   cursor X Y       the cursor at framebuffer pixel X, Y (what is under it: the panel, --print-pick)
+//   light I intensity V | light I color R G B | light I range R   edit light I (the panel's list)
+//   fly F R U        fly mode's move: F forward, R right, U up, in world units
+//   frame            draw one frame now
+//   wait-shaders S   draw a frame, then wait up to S seconds for a file of the shader folder to change
+//                    and reload the shaders (the tests' hook into the change poll)
 
 #include <filesystem>
 #include <stdexcept>

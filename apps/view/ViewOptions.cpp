@@ -5,7 +5,7 @@
 namespace nacre::view {
 
 std::string viewUsage() {
-    return "usage: nacre-view SCENE [options]\n"
+    return "usage: nacre-view [SCENE] [options]   (no SCENE: an empty window; drop a glTF on it)\n"
            "  nacre-shot's options apply: --size WxH (window size), --scene N, --camera N, --exposure EV,\n"
            "  --tonemap neutral|aces|none, --aov NAME (first view), --no-default-light, --anisotropy N,\n"
            "  --max-triangles N, --env FILE, --env-intensity X, --env-rotation DEG, --env-background B,\n"
@@ -16,6 +16,8 @@ std::string viewUsage() {
            "  --no-vsync              swap without waiting for the vertical blank\n"
            "  --no-panel              no Dear ImGui panel\n"
            "  --hidden                no visible window (scripted mode)\n"
+           "  --print-pick            with --frames: print what is under the cursor (script 'cursor X Y') on stdout\n"
+           "fly mode (G): W/S forward and back, A/D sideways, E/Q up and down, left drag looks\n"
            "keys: F frame the scene, R reset the camera, C next glTF camera, 1-8 views (final, position,\n"
            "  normal, albedo, roughness, metallic, depth, emissive), P screenshot, H panel, Esc quit;\n"
            "  left drag orbit, middle drag or shift+left drag pan, wheel zoom; drop a glTF on the window\n"
@@ -52,6 +54,8 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
             options.panel = false;
         } else if (argument == "--hidden") {
             options.hidden = true;
+        } else if (argument == "--print-pick") {
+            options.printPick = true;
         } else if (argument == "-o" || argument == "--output" || argument == "--json" || argument == "--repeat" ||
                    argument == "--pick" || argument == "--backend") {
             throw app::UsageError(argument + ": a nacre-shot option that does not apply to the viewer");
@@ -60,11 +64,20 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
         }
     }
     if (options.help) return options;
-    if (options.frames == 0 && (!options.screenshot.empty() || !options.script.empty()))
+    if (options.frames == 0 && (!options.screenshot.empty() || !options.script.empty() || options.printPick))
         throw app::UsageError("--screenshot and --script belong to scripted mode: give --frames N");
     // nacre-shot's parser wants an output; the viewer's is the window (an .exr keeps --aov valid).
     shotArguments.insert(shotArguments.end(), {"-o", "nacre-view.exr"});
-    options.shot = app::parseShotOptions(shotArguments);
+    try {
+        options.shot = app::parseShotOptions(shotArguments);
+    } catch (const app::UsageError& error) {
+        if (std::string(error.what()) != "no scene file given") throw;
+        // No scene: an empty window (a placeholder name satisfies nacre-shot's parser).
+        shotArguments.push_back("nacre-view-no-scene.gltf");
+        options.shot = app::parseShotOptions(shotArguments);
+        options.shot.scene.clear();
+        options.noScene = true;
+    }
     return options;
 }
 

@@ -18,6 +18,8 @@ struct ViewOptions {
     bool vsync = true;                  // --no-vsync
     bool panel = true;                  // --no-panel
     bool hidden = false;                // --hidden: no visible window (scripted runs)
+    bool printPick = false;             // --print-pick: with --frames, what is under the cursor on stdout
+    bool noScene = false;               // no SCENE: an empty window, waiting for a dropped glTF
     bool help = false;
 };
 

@@ -5,6 +5,7 @@
 
 #include "common/Options.h"
 #include "common/SceneLoading.h"
+#include "common/ScenePick.h"
 #include "environment/EnvironmentMap.h"
 #include "gl/DebugOutput.h"
 #include "gl/GL.h"
@@ -28,6 +29,9 @@
 
 #include <array>
 #include <chrono>
+#include <limits>
+#include <map>
+#include <thread>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -52,17 +56,57 @@ std::optional<int> viewFromName(const std::string& name) {
     return std::nullopt;
 }
 
+// A light of the scene as the panel edits it (per light instance, FlatScene::lights order, which is
+// the LightSet's order). Unedited, it gives the LightSet nacre-shot makes, bit for bit.
+struct LightEdit {
+    std::string name;
+    scene::Light::Type type = scene::Light::Type::Point;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f;  // <= 0: infinite
+};
+
 struct SceneState {
     std::filesystem::path file;
     app::LoadedScene loaded;
     std::unique_ptr<render::GpuScene> gpu;
+    std::unique_ptr<app::ScenePicker> picker;  // reads `loaded` and `gpu`
+    std::vector<LightEdit> lights;
 };
+
+// color * intensity as render::lightsFromScene makes it (saturating, 0 where the color is 0).
+glm::vec3 radiantIntensity(const glm::vec3& color, float intensity) {
+    glm::vec3 result(0.0f);
+    for (int c = 0; c < 3; ++c)
+        if (color[c] > 0.0f && intensity > 0.0f)
+            result[c] = static_cast<float>(std::min(static_cast<double>(color[c]) * intensity,
+                                                    static_cast<double>(std::numeric_limits<float>::max())));
+    return result;
+}
+
+const char* lightTypeName(scene::Light::Type type) {
+    return type == scene::Light::Type::Directional ? "directional" : type == scene::Light::Type::Spot ? "spot" : "point";
+}
+
+// Every file under the shader folder and its modification time (the reload's change test).
+std::map<std::filesystem::path, std::filesystem::file_time_type> shaderTimes(const std::filesystem::path& root) {
+    std::map<std::filesystem::path, std::filesystem::file_time_type> times;
+    std::error_code error;
+    for (auto it = std::filesystem::recursive_directory_iterator(root, error);
+         !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+        std::error_code timeError;
+        if (it->is_regular_file(timeError)) times[it->path()] = it->last_write_time(timeError);
+    }
+    return times;
+}
 
 class Viewer {
 public:
     Viewer(view::ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap)
         : options_(std::move(options)), window_(window), environmentMap_(std::move(environmentMap)),
-          renderer_(gl::defaultShaderRoot()) {
+          shaderRoot_(gl::defaultShaderRoot()), renderer_(std::make_unique<render::Renderer>(shaderRoot_)) {
+        shaderTimes_ = shaderTimes(shaderRoot_);
+        lastShaderPoll_ = std::chrono::steady_clock::now();
         settings_.exposureEv = options_.shot.exposureEv;
         settings_.tonemap = options_.shot.tonemap;
         environmentSettings_ = options_.shot.environmentSettings;
@@ -93,6 +137,11 @@ public:
         next->loaded = std::move(loaded);
         next->gpu = std::make_unique<render::GpuScene>(next->loaded.scene, next->loaded.flat,
                                                        render::TextureSettings{options_.shot.anisotropy});
+        next->picker = std::make_unique<app::ScenePicker>(next->loaded, *next->gpu);
+        for (const auto& instance : next->loaded.flat.lights) {
+            const scene::Light& light = next->loaded.scene.lights.at(static_cast<std::size_t>(instance.light));
+            next->lights.push_back({light.name, light.type, light.color, light.intensity, light.range.value_or(0.0f)});
+        }
         scene_ = std::move(next);
         error_.clear();
         sceneCamera_ = options_.shot.cameraIndex;
@@ -103,6 +152,7 @@ public:
 
     // --camera as nacre-shot reads it: a camera the file lacks is bad input (std::out_of_range).
     void resetCamera() {
+        if (!scene_) return;
         const float aspect = aspectRatio();
         const auto& loaded = scene_->loaded;
         render::CameraView chosen;
@@ -120,22 +170,42 @@ public:
     }
 
     void nextSceneCamera() {
+        if (!scene_) return;
         const int count = static_cast<int>(scene_->loaded.flat.cameras.size());
         if (count == 0) return;
         sceneCamera_ = sceneCamera_ ? (*sceneCamera_ + 1) % count : (count > 1 ? 1 : 0);
         resetCamera();
     }
 
-    void changed() { dirty_ = true; framesToDraw_ = FRAMES_AFTER_EVENT; }
+    void changed() { dirty_ = true; pickStale_ = true; framesToDraw_ = FRAMES_AFTER_EVENT; }
     void touched() { framesToDraw_ = FRAMES_AFTER_EVENT; }  // the panel may change, not the image
     bool wantsFrame() const { return framesToDraw_ > 0 || dirty_; }
 
     // ---- input, from the window or from a script: the same handlers ---------------------------------
-    void orbit(double dx, double dy) { camera_.orbit(dx, dy); changed(); }
+    // In fly mode a drag looks about the eye instead of orbiting the target.
+    void orbit(double dx, double dy) {
+        if (flyMode_) camera_.look(dx, dy);
+        else camera_.orbit(dx, dy);
+        changed();
+    }
+    void fly(double forward, double right, double up) { camera_.fly(forward, right, up); changed(); }
+    // The cursor in framebuffer pixels (y down): what is under it shows in the panel.
+    void setCursor(double x, double y) {
+        cursor_ = {x, y};
+        pickStale_ = true;
+        touched();
+    }
     void pan(double dx, double dy) { camera_.pan(dx, dy, window_.framebufferSize().second); changed(); }
     void zoom(double steps) { camera_.zoom(steps); changed(); }
     void key(int glfwKey) {
-        if (glfwKey == GLFW_KEY_F) {
+        if (flyMode_ && flyDirection(glfwKey)) {
+            const glm::dvec3 d = *flyDirection(glfwKey) * flyStep();
+            fly(d.x, d.y, d.z);
+        } else if (glfwKey == GLFW_KEY_G) {
+            flyMode_ = !flyMode_;
+            touched();
+        } else if (glfwKey == GLFW_KEY_F) {
+            if (!scene_) return;
             const auto& flat = scene_->loaded.flat;
             camera_.frame(flat.boundsMin, flat.boundsMax, aspectRatio());
             changed();
@@ -165,6 +235,11 @@ public:
         else if (event.verb == "zoom") zoom(event.number(0));
         else if (event.verb == "exposure") { settings_.exposureEv = static_cast<float>(event.number(0)); changed(); }
         else if (event.verb == "camera") { sceneCamera_ = static_cast<int>(event.number(0)); resetCamera(); }
+        else if (event.verb == "cursor") setCursor(event.number(0), event.number(1));
+        else if (event.verb == "fly") fly(event.number(0), event.number(1), event.number(2));
+        else if (event.verb == "frame") { changed(); drawFrame(); }
+        else if (event.verb == "wait-shaders") waitForShaders(event.number(0));
+        else if (event.verb == "light") playLight(event);
         else if (event.verb == "view" || event.verb == "tonemap" || event.verb == "key") {
             const std::string& name = event.arguments[0];
             if (event.verb == "view") {
@@ -188,6 +263,7 @@ public:
     // Renders when something changed, presents, reads the presented image back when a screenshot is
     // due (before the panel is drawn over it), draws the panel, swaps.
     void drawFrame(const std::filesystem::path& screenshotFile = {}) {
+        flyHeldKeys();
         auto [width, height] = window_.framebufferSize();
         if (framesToDraw_ > 0) --framesToDraw_;
         if (width <= 0 || height <= 0) return;  // minimized
@@ -217,9 +293,147 @@ public:
 
     int framesDrawn() const { return framesDrawn_; }
     const std::string& error() const { return error_; }
-    std::vector<std::string> takeGlErrors() { return debug_.takeErrors(); }
+    std::vector<std::string> takeGlErrors() {
+        std::vector<std::string> errors = std::move(glErrors_);
+        glErrors_.clear();
+        for (auto& error : debug_.takeErrors()) errors.push_back(std::move(error));
+        return errors;
+    }
+
+    // ---- what is under the cursor ---------------------------------------------------------------------
+    const app::PickResult* picked() {
+        if (!scene_ || !cursor_) return nullptr;
+        if (pickStale_) {
+            const auto [width, height] = window_.framebufferSize();
+            pick_ = scene_->picker->pick(camera_.view(), std::max(width, 1), std::max(height, 1), cursor_->x, cursor_->y);
+            pickStale_ = false;
+        }
+        return &pick_;
+    }
+
+    // --print-pick: the node, mesh and material under the cursor, one item a line.
+    void printPick(std::ostream& out) {
+        const app::PickResult* pick = picked();
+        if (!pick) {
+            out << "pick: no cursor (script event 'cursor X Y') or no scene\n";
+            return;
+        }
+        out << "pick " << cursor_->x << " " << cursor_->y << ": " << (*pick ? "hit" : "nothing") << "\n";
+        if (!*pick) return;
+        out << "node " << pick->node << " " << pick->nodeName << "\n";
+        out << "mesh " << pick->mesh << " " << pick->meshName << " primitive " << pick->primitive << "\n";
+        out << "material " << pick->material << " " << pick->materialName << "\n";
+        for (const auto& line : app::describeMaterial(*pick->materialData)) out << line << "\n";
+        out << "position " << pick->position.x << " " << pick->position.y << " " << pick->position.z << "\n";
+    }
+
+    // ---- shader reload ------------------------------------------------------------------------------
+    // At most once a second (the idle loop wakes up for it): a changed shader file makes a new Renderer.
+    void pollShaders() {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - lastShaderPoll_ < std::chrono::seconds(1)) return;
+        lastShaderPoll_ = now;
+        if (shadersChanged()) reloadShaders();
+    }
+
+    // A new render::Renderer (its programs compile on first use) renders the current frame; when a
+    // shader fails to compile or link, the previous Renderer stays and the message is shown.
+    void reloadShaders() {
+        for (auto& error : debug_.takeErrors()) glErrors_.push_back(std::move(error));
+        auto previous = std::move(renderer_);
+        renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
+        try {
+            const auto [width, height] = window_.framebufferSize();
+            if (width > 0 && height > 0) renderImage(width, height);
+            shaderError_.clear();
+            message_ = "shaders reloaded from " + shaderRoot_.string();
+            std::cerr << "nacre-view: " << message_ << "\n";
+        } catch (const std::exception& error) {
+            renderer_ = std::move(previous);
+            shaderError_ = std::string("shader reload failed, the previous shaders stay: ") + error.what();
+            std::cerr << "nacre-view: " << shaderError_ << "\n";
+            debug_.takeErrors();  // the compiler's message, said above: not an internal error
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glUseProgram(0);
+        }
+        changed();
+    }
 
 private:
+    // Fly mode's keys: (forward, right, up) of one press.
+    static std::optional<glm::dvec3> flyDirection(int glfwKey) {
+        switch (glfwKey) {
+        case GLFW_KEY_W: return glm::dvec3(1, 0, 0);
+        case GLFW_KEY_S: return glm::dvec3(-1, 0, 0);
+        case GLFW_KEY_D: return glm::dvec3(0, 1, 0);
+        case GLFW_KEY_A: return glm::dvec3(0, -1, 0);
+        case GLFW_KEY_E: return glm::dvec3(0, 0, 1);
+        case GLFW_KEY_Q: return glm::dvec3(0, 0, -1);
+        default: return std::nullopt;
+        }
+    }
+    // One key press moves 2 % of the scene's diagonal (held keys: 25 % a second).
+    double flyStep() const {
+        if (!scene_) return 0.1;
+        const auto& flat = scene_->loaded.flat;
+        const double diagonal = flat.boundsMin.x <= flat.boundsMax.x ? glm::length(flat.boundsMax - flat.boundsMin) : 1.0;
+        return std::max(diagonal, 1e-3) * 0.02;
+    }
+
+    // Held fly keys move the camera continuously (interactive mode).
+    void flyHeldKeys() {
+        const auto now = std::chrono::steady_clock::now();
+        const double seconds = std::min(std::chrono::duration<double>(now - lastFlyTime_).count(), 0.1);
+        lastFlyTime_ = now;
+        if (!flyMode_ || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantCaptureKeyboard) return;
+        glm::dvec3 move(0.0);
+        for (int key : {GLFW_KEY_W, GLFW_KEY_S, GLFW_KEY_A, GLFW_KEY_D, GLFW_KEY_E, GLFW_KEY_Q})
+            if (glfwGetKey(window_.handle(), key) == GLFW_PRESS) move += *flyDirection(key);
+        if (move == glm::dvec3(0.0)) return;
+        move *= flyStep() * 12.5 * seconds;
+        fly(move.x, move.y, move.z);
+    }
+
+    void playLight(const view::ScriptEvent& event) {
+        const std::string where = "line " + std::to_string(event.line) + ": light: ";
+        const double index = event.number(0);
+        if (!scene_ || index < 0 || index >= static_cast<double>(scene_->lights.size()) || index != std::floor(index))
+            throw view::ScriptError(where + "no light " + event.arguments[0] + " (the scene has " +
+                                    std::to_string(scene_ ? scene_->lights.size() : 0) + ")");
+        LightEdit& light = scene_->lights[static_cast<std::size_t>(index)];
+        const std::string& what = event.arguments[1];
+        const std::size_t count = event.arguments.size();
+        if (what == "intensity" && count == 3) light.intensity = static_cast<float>(event.number(2));
+        else if (what == "range" && count == 3) light.range = static_cast<float>(event.number(2));
+        else if (what == "color" && count == 5)
+            light.color = glm::vec3(static_cast<float>(event.number(2)), static_cast<float>(event.number(3)),
+                                    static_cast<float>(event.number(4)));
+        else throw view::ScriptError(where + "expected 'light I intensity V', 'light I range R' or 'light I color R G B'");
+        changed();
+    }
+
+    bool shadersChanged() {
+        auto times = shaderTimes(shaderRoot_);
+        if (times == shaderTimes_) return false;
+        shaderTimes_ = std::move(times);
+        return true;
+    }
+
+    void waitForShaders(double seconds) {
+        changed();
+        drawFrame();
+        std::cerr << "nacre-view: waiting for a change under " << shaderRoot_.string() << std::endl;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        while (std::chrono::steady_clock::now() < deadline) {
+            if (shadersChanged()) {
+                reloadShaders();
+                return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        std::cerr << "nacre-view: no shader changed in " << seconds << " s\n";
+    }
+
     float aspectRatio() const {
         const auto [width, height] = window_.framebufferSize();
         return width > 0 && height > 0 ? static_cast<float>(width) / static_cast<float>(height)
@@ -229,6 +443,11 @@ private:
     // The scene's lights as nacre-shot makes them; the default light follows the current camera.
     render::LightSet lights(const render::CameraView& view) const {
         render::LightSet set = render::lightsFromScene(scene_->loaded.scene, scene_->loaded.flat, view);
+        for (std::size_t i = 0; i < set.lights.size() && i < scene_->lights.size(); ++i) {  // the panel's edits
+            const LightEdit& edit = scene_->lights[i];
+            set.lights[i].intensityModel = glm::vec4(radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
+            set.lights[i].positionRange.w = edit.range;
+        }
         if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
             set.lights.push_back(render::defaultDirectionalLight(view));
             set.hasDirectional = true;
@@ -256,19 +475,27 @@ private:
 
     void renderImage(int width, int height) {
         dirty_ = false;
-        const render::CameraView& view = camera_.view();
-        const bool final = view_ == 0;
-        render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
-        if (!final) settings.aov = static_cast<render::Aov>(view_ - 1);
-        stats_ = renderer_.render(*scene_->gpu, view, lights(view), settings, environment_.get());
-        const std::vector<std::uint8_t> pixels =
-            final ? renderer_.readDisplay() : view::channelToDisplay(settings.aov, renderer_.readLinear(), width, height);
         if (width != imageWidth_ || height != imageHeight_) {
             image_ = gl::Texture::create2D(GL_RGBA8, width, height);
             glNamedFramebufferTexture(presentFramebuffer_.name(), GL_COLOR_ATTACHMENT0, image_.name(), 0);
             imageWidth_ = width;
             imageHeight_ = height;
         }
+        const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        if (!scene_) {  // no scene yet: the G-buffer views' dark grey, uncovered
+            std::vector<std::uint8_t> pixels(count * 4, 32);
+            for (std::size_t i = 0; i < count; ++i) pixels[4 * i + 3] = 255;
+            glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+            alpha_.assign(count, 0);
+            return;
+        }
+        const render::CameraView& view = camera_.view();
+        const bool final = view_ == 0;
+        render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
+        if (!final) settings.aov = static_cast<render::Aov>(view_ - 1);
+        stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+        const std::vector<std::uint8_t> pixels =
+            final ? renderer_->readDisplay() : view::channelToDisplay(settings.aov, renderer_->readLinear(), width, height);
         glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
         alpha_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
         for (std::size_t i = 0; i < alpha_.size(); ++i) alpha_[i] = pixels[4 * i + 3];
@@ -293,14 +520,18 @@ private:
             for (std::size_t i = 0; i < alpha_.size(); ++i) pixels[4 * i + 3] = alpha_[i];
         image::writePng8(file, width, height, 4, pixels.data());
 
-        const render::CameraView& view = camera_.view();
-        render::FrameSettings settings =
-            frameSettings(width, height, view_ == 0 ? render::Output::Radiance : render::Output::AovImage);
-        if (view_ != 0) settings.aov = static_cast<render::Aov>(view_ - 1);
-        renderer_.render(*scene_->gpu, view, lights(view), settings, environment_.get());
         std::filesystem::path exr = file;
         exr.replace_extension(".exr");
-        image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_.readLinear()});
+        if (scene_) {
+            const render::CameraView& view = camera_.view();
+            render::FrameSettings settings =
+                frameSettings(width, height, view_ == 0 ? render::Output::Radiance : render::Output::AovImage);
+            if (view_ != 0) settings.aov = static_cast<render::Aov>(view_ - 1);
+            renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+            image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_->readLinear()});
+        } else {
+            image::writeExrFloat(exr, image::ImageF{width, height, 4, std::vector<float>(alpha_.size() * 4, 0.0f)});
+        }
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         std::cerr << "nacre-view: wrote " << file.string() << " and " << exr.string() << "\n";
         message_ = "wrote " + file.string() + " and " + exr.string();
@@ -313,8 +544,10 @@ private:
         ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowBgAlpha(0.8f);
         ImGui::Begin("nacre-view");
-        ImGui::TextUnformatted(scene_->file.filename().string().c_str());
+        if (scene_) ImGui::TextUnformatted(scene_->file.filename().string().c_str());
+        else ImGui::TextColored(ImVec4(1, 0.9f, 0.4f, 1), "no scene: drop a glTF file (.gltf, .glb) on this window");
         if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
+        if (!shaderError_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", shaderError_.c_str());
         if (!message_.empty()) ImGui::TextUnformatted(message_.c_str());
         ImGui::Text("%dx%d  frame %.2f ms (%.0f fps if every frame rendered)", imageWidth_, imageHeight_, stats_.frameMs,
                     stats_.frameMs > 0 ? 1000.0 / stats_.frameMs : 0.0);
@@ -360,13 +593,53 @@ private:
         } else {
             ImGui::TextUnformatted("no environment (--env FILE)");
         }
+        drawPickPanel();
+        drawLightsPanel();
         const auto& target = camera_.target();
         ImGui::Text("target %.3g %.3g %.3g  distance %.3g", target.x, target.y, target.z, camera_.distance());
-        ImGui::TextUnformatted("F frame  R reset  C camera  1-8 view  P screenshot  H panel");
+        if (flyMode_) ImGui::TextUnformatted("fly mode (G): WASD move, E/Q up/down, drag looks");
+        ImGui::TextUnformatted("F frame  R reset  C camera  G fly  1-8 view  P screenshot  H panel");
         ImGui::End();
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (ImGui::GetIO().WantCaptureMouse) touched();
+    }
+
+    void drawPickPanel() {
+        if (!ImGui::CollapsingHeader("under the cursor", ImGuiTreeNodeFlags_DefaultOpen)) return;
+        const app::PickResult* pick = picked();
+        if (!pick) return ImGui::TextUnformatted(scene_ ? "(move the cursor over the image)" : "-");
+        if (!*pick) return ImGui::TextUnformatted("nothing");
+        ImGui::Text("node %d %s", pick->node, pick->nodeName.c_str());
+        ImGui::Text("mesh %d %s, primitive %d", pick->mesh, pick->meshName.c_str(), pick->primitive);
+        ImGui::Text("material %d %s", pick->material, pick->materialName.c_str());
+        for (const auto& line : app::describeMaterial(*pick->materialData)) ImGui::BulletText("%s", line.c_str());
+        ImGui::Text("at %.4g %.4g %.4g, %.4g away", pick->position.x, pick->position.y, pick->position.z, pick->hit.distance);
+    }
+
+    void drawLightsPanel() {
+        if (!scene_ || !ImGui::CollapsingHeader("lights")) return;
+        if (scene_->lights.empty()) ImGui::TextUnformatted(lightsTotalText().c_str());
+        for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
+            LightEdit& light = scene_->lights[i];
+            ImGui::PushID(static_cast<int>(i));
+            ImGui::Text("%zu %s (%s)", i, light.name.empty() ? "(unnamed)" : light.name.c_str(), lightTypeName(light.type));
+            bool edited = ImGui::ColorEdit3("color", &light.color.x);
+            edited |= ImGui::DragFloat("intensity", &light.intensity, 0.01f * std::max(light.intensity, 1.0f), 0.0f, 1e9f);
+            if (light.type != scene::Light::Type::Directional)
+                edited |= ImGui::DragFloat("range (0: infinite)", &light.range, 0.05f, 0.0f, 1e9f);
+            if (edited) {
+                light.intensity = std::max(light.intensity, 0.0f);
+                light.range = std::max(light.range, 0.0f);
+                changed();
+            }
+            ImGui::PopID();
+        }
+    }
+
+    std::string lightsTotalText() const {
+        return options_.shot.defaultLight && !environment_ ? "no glTF light: the default light follows the camera"
+                                                           : "no lights";
     }
 
     view::ViewOptions options_;
@@ -376,7 +649,16 @@ private:
     std::unique_ptr<render::GpuEnvironment> environment_;
     render::EnvironmentSettings environmentSettings_;
     bool environmentOn_ = true;
-    render::Renderer renderer_;
+    std::filesystem::path shaderRoot_;
+    std::unique_ptr<render::Renderer> renderer_;
+    std::map<std::filesystem::path, std::filesystem::file_time_type> shaderTimes_;
+    std::chrono::steady_clock::time_point lastShaderPoll_, lastFlyTime_;
+    std::string shaderError_;
+    std::vector<std::string> glErrors_;
+    std::optional<glm::dvec2> cursor_;
+    app::PickResult pick_;
+    bool pickStale_ = true;
+    bool flyMode_ = false;
     std::unique_ptr<SceneState> scene_;
     std::optional<int> sceneCamera_;
     view::OrbitCamera camera_;
@@ -415,7 +697,11 @@ void installCallbacks(GLFWwindow* window) {
         input->lastY = y;
         if (input->orbiting) input->viewer->orbit(dx, dy);
         else if (input->panning) input->viewer->pan(dx, dy);
-        else input->viewer->touched();
+        int windowWidth = 0, windowHeight = 0, fbWidth = 0, fbHeight = 0;
+        glfwGetWindowSize(w, &windowWidth, &windowHeight);
+        glfwGetFramebufferSize(w, &fbWidth, &fbHeight);
+        if (windowWidth > 0 && windowHeight > 0)  // window coordinates to framebuffer pixels (HiDPI)
+            input->viewer->setCursor(x * fbWidth / windowWidth, y * fbHeight / windowHeight);
     });
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
         Input* input = inputOf(w);
@@ -454,8 +740,9 @@ int run(const view::ViewOptions& options) {
     // Everything that is bad input is found before the window opens, as nacre-shot does.
     std::vector<view::ScriptEvent> script;
     if (!options.script.empty()) script = view::readScript(options.script);
-    app::LoadedScene loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
-    if (options.shot.cameraIndex) {  // a camera the file lacks: std::out_of_range naming the file, exit 2
+    app::LoadedScene loaded;
+    if (!options.noScene) loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
+    if (options.shot.cameraIndex && !options.noScene) {  // a camera the file lacks: std::out_of_range naming the file, exit 2
         try {
             render::cameraFromScene(loaded.scene, loaded.flat, *options.shot.cameraIndex, 1.0f);
         } catch (const std::out_of_range& error) {
@@ -470,7 +757,7 @@ int run(const view::ViewOptions& options) {
                       << environmentMap->sanitized.total() << " texel channel(s) were NaN, infinite or negative: replaced\n";
     }
 
-    gl::Window window({options.shot.width, options.shot.height, "nacre-view " + options.shot.scene.filename().string(),
+    gl::Window window({options.shot.width, options.shot.height, options.noScene ? std::string("nacre-view (drop a glTF)") : "nacre-view " + options.shot.scene.filename().string(),
                        !options.hidden, options.vsync, true});
     const auto [fbWidth, fbHeight] = window.framebufferSize();
     if (fbWidth != options.shot.width || fbHeight != options.shot.height)
@@ -478,7 +765,8 @@ int run(const view::ViewOptions& options) {
                   << options.shot.width << "x" << options.shot.height << "): frames are rendered at its size\n";
 
     Viewer viewer(options, window, std::move(environmentMap));
-    viewer.adopt(options.shot.scene, std::move(loaded));
+    if (options.noScene) std::cerr << "nacre-view: no scene: drop a glTF file (.gltf, .glb) on the window\n";
+    else viewer.adopt(options.shot.scene, std::move(loaded));
 
     Input input;
     input.viewer = &viewer;
@@ -508,11 +796,13 @@ int run(const view::ViewOptions& options) {
             viewer.changed();  // scripted frames are all drawn
             viewer.drawFrame(frame + 1 == options.frames ? options.screenshot : std::filesystem::path());
         }
+        if (options.printPick) viewer.printPick(std::cout);
     } else {
         while (!window.shouldClose()) {
             // No busy loop: sleep until an event when nothing is to be drawn.
             if (viewer.wantsFrame()) glfwPollEvents();
-            else glfwWaitEvents();
+            else glfwWaitEventsTimeout(1.0);  // wakes up once a second to look for shader changes
+            viewer.pollShaders();
             for (const auto& file : input.dropped) viewer.load(file);
             input.dropped.clear();
             if (viewer.wantsFrame()) viewer.drawFrame();

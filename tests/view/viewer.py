@@ -175,6 +175,161 @@ def case_no_display(env):
     check("GLFW" in result.stderr, "the message does not give GLFW's reason" + result.describe())
 
 
+def read_gltf(path):
+    import json
+    return json.loads(Path(path).read_text())
+
+
+def case_pick_material(env):
+    """'cursor X Y' and --print-pick: the node, mesh and material under the cursor are those nacre-shot
+    --pick X,Y finds (the same ray query, apps/common/ScenePick), with the glTF's material values; the
+    background shows nothing."""
+    import json
+    scene = env.asset(DEFAULT)
+    document = read_gltf(scene)
+    hits = 0
+    for x, y in ((48, 32), (20, 40), (70, 20), (0, 0)):
+        result = env.view(scene, "--size", SIZE, "--frames", 1, "--hidden", "--print-pick", "--script",
+                          write_script(env, f"pick-{x}-{y}", f"cursor {x} {y}\n"))
+        check(result.returncode == EXIT_OK, "nacre-view failed" + result.describe())
+        lines = result.stdout.splitlines()
+        shot = json.loads(env.shot_ok(scene, "--size", SIZE, "--pick", f"{x},{y}").stdout)
+        print(f"{x},{y}: viewer {lines[:4]}; nacre-shot hit {shot['hit']}")
+        check(lines and lines[0] == f"pick {x} {y}: " + ("hit" if shot["hit"] else "nothing"),
+              f"pick {x},{y}: first line {lines[:1]}, nacre-shot hit {shot['hit']}" + result.describe())
+        if not shot["hit"]:
+            continue
+        hits += 1
+        fields = {line.split(" ", 1)[0]: line for line in lines[1:]}
+        material = shot["material"]
+        check(fields.get("node") == f"node {shot['node']['index']} {shot['node']['name']}", f"node: {lines}")
+        check(fields.get("material") == f"material {material['index']} {material['name']}", f"material: {lines}")
+        pbr = document["materials"][material["index"]].get("pbrMetallicRoughness", {})
+        color = " ".join(f"{c:.4g}" for c in pbr.get("baseColorFactor", [1, 1, 1, 1]))
+        check(f"base color {color}" in lines, f"no 'base color {color}' in {lines}")
+        check(f"metallic {pbr.get('metallicFactor', 1):.4g}" in lines, f"metallic: {lines}")
+        check(f"roughness {pbr.get('roughnessFactor', 1):.4g}" in lines, f"roughness: {lines}")
+        check(any(line.startswith("textures ") for line in lines), f"no textures line: {lines}")
+    check(hits >= 2, f"only {hits} of the picked pixels hit something: the test picks too little")
+
+
+def write_script(env, name, text):
+    script = env.work / (name + ".script")
+    script.write_text(text)
+    return script
+
+
+def quad_with_light(env):
+    document, _ = quad_gltf(camera=False, lights=[{"type": "point", "intensity": 0.6, "color": [1, 0.9, 0.8]}])
+    return write_json(env.work / "quad.gltf", document)
+
+
+def case_light_edit(env):
+    """'light I intensity V' (the panel's light list) changes the LightSet of the next frame: the glTF's
+    own values give nacre-shot's image exactly, doubled intensity a brighter one, intensity 0 black."""
+    scene = quad_with_light(env)
+    shot = env.shot_image("shot.png", scene, "--tonemap", "none")
+    same = env.screenshot("same.png", scene, "--tonemap", "none", script="light 0 intensity 0.6\nlight 0 color 1 0.9 0.8\n")
+    largest, _ = difference(env, same, shot)
+    check(largest == 0.0, f"the glTF's own intensity and color differ from nacre-shot's image by {largest}")
+    brighter = env.screenshot("brighter.png", scene, "--tonemap", "none", script="light 0 intensity 1.2\n")
+    largest, fraction = difference(env, brighter, shot)
+    check(fraction > 0.2, f"doubling the intensity changed only {100 * fraction:.1f}% of the pixels")
+    _, _, _, rows_b = env.pixels(brighter)
+    _, _, _, rows_s = env.pixels(shot)
+    center_b, center_s = rows_b[32][48], rows_s[32][48]
+    check(center_b[0] > center_s[0], f"doubled intensity: center {center_b[:3]} not brighter than {center_s[:3]}")
+    dark = env.screenshot("dark.png", scene, "--tonemap", "none", script="light 0 intensity 0\n")
+    _, _, _, rows = env.pixels(dark)
+    check(max(rows[32][48][:3]) == 0.0, f"intensity 0: center {rows[32][48][:3]}, expected black")
+    result = env.view(scene, "--frames", 1, "--hidden", "--script", write_script(env, "bad-light", "light 3 intensity 1\n"))
+    check(result.returncode == EXIT_BAD_INPUT and "no light 3" in result.stderr, "light 3 of 1: expected exit 2" + result.describe())
+
+
+def case_fly_moves(env):
+    """Fly mode: G toggles it, W moves the camera forward (the image changes); without G, W does nothing."""
+    scene = env.asset(DEFAULT)
+    shot = env.shot_image("shot.png", scene)
+    still = env.screenshot("still.png", scene, script="key W\nkey A\n")
+    largest, _ = difference(env, still, shot)
+    check(largest == 0.0, f"W and A outside fly mode changed the image by {largest}")
+    for name, script in (("forward.png", "key G\nkey W\nkey W\n"), ("side.png", "key G\nkey D\nkey D\n"),
+                         ("look.png", "key G\norbit 20 0\n"), ("move.png", "fly 0.3 0 0\n")):
+        moved = env.screenshot(name, scene, script=script)
+        largest, fraction = difference(env, moved, shot)
+        print(f"{script.strip()!r}: {100 * fraction:.1f}% of the pixels changed")
+        check(fraction > 0.05, f"after {script.strip()!r} only {100 * fraction:.1f}% of the pixels changed")
+    orbit = env.screenshot("orbit.png", scene, script="orbit 20 0\n")
+    look = env.work / "look.png"
+    largest, _ = difference(env, orbit, look)
+    check(largest > 0.0, "a drag in fly mode (look about the eye) gave the same image as an orbit")
+
+
+def case_shader_reload(env):
+    """A shader file that changes makes a new Renderer: a broken one keeps the previous shaders (the
+    viewer keeps rendering, nacre-shot's image) and says the compiler's message; fixed, it reloads."""
+    shaders = env.work / "shaders"
+    shutil.copytree(env.source / "shaders", shaders)
+    lighting = shaders / "lighting.frag"
+    original = lighting.read_text()
+    scene = env.asset(DEFAULT)
+    shot = env.shot_image("shot.png", scene)
+    output = env.work / "view.png"
+    script = write_script(env, "reload", "wait-shaders 60\nwait-shaders 60\n")
+    run_env = dict(os.environ, NACRE_SHADER_DIR=str(shaders))
+    command = [env.view_path, str(scene), "--size", SIZE, "--frames", "2", "--screenshot", str(output), "--hidden",
+               "--script", str(script)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=run_env)
+    said = []
+
+    def wait_for(text):
+        while True:
+            line = process.stderr.readline()
+            if not line:
+                process.kill()
+                raise TestFailure(f"nacre-view ended before saying {text!r}; stderr: {''.join(said)}")
+            said.append(line)
+            if text in line:
+                return line
+
+    def replace(text):
+        temporary = lighting.with_suffix(".tmp")
+        temporary.write_text(text)
+        os.replace(temporary, lighting)
+
+    try:
+        wait_for("waiting for a change")
+        replace(original + "\nthis is not GLSL;\n")
+        failed = wait_for("shader reload failed")
+        check("lighting.frag" in failed and "compile failed" in failed, f"the message names no file: {failed}")
+        wait_for("waiting for a change")
+        replace(original + "\n// an edit that compiles\n")
+        wait_for("shaders reloaded")
+        _, rest = process.communicate(timeout=120)
+        said.append(rest)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    stderr = "".join(said)
+    print(stderr)
+    check(process.returncode == EXIT_OK, f"nacre-view exited {process.returncode}: {stderr}")
+    check("error" in stderr.split("shader reload failed", 1)[1].split("waiting for a change", 1)[0].lower(),
+          f"no compiler message in stderr: {stderr}")
+    largest, _ = difference(env, output, shot)
+    check(largest == 0.0, f"after the reloads the image differs from nacre-shot's by {largest}")
+
+
+def case_no_scene(env):
+    """No SCENE: an empty window (dark grey) with the hint to drop a glTF; exit 0."""
+    output = env.work / "empty.png"
+    result = env.view("--size", SIZE, "--frames", 2, "--screenshot", output, "--hidden")
+    check(result.returncode == EXIT_OK, "nacre-view without a scene failed" + result.describe())
+    check("drop a glTF" in result.stderr, "no hint to drop a glTF" + result.describe())
+    _, _, _, rows = env.pixels(output)
+    values = {tuple(p[:3]) for row in rows for p in row}
+    check(all(abs(c - 32 / 255) <= 0.5 / 255 for value in values for c in value), f"the empty window is not uniformly dark grey: {sorted(values)[:4]}")
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 
