@@ -1,5 +1,7 @@
 // G-buffer pass, fragment stage: evaluate the material's textures and factors once per pixel and
 // store what the lighting pass needs (glTF 2.0 §3.9 materials; the layout in gbuffer_layout.glsl).
+// FORWARD: the forward path instead shades the fragment here (forward_shading.glsl) with the same
+// material values, clamped as the G-buffer stores them but not quantized.
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
 #include "include/normal_encoding.glsl"
@@ -43,6 +45,9 @@ layout(binding = 6) uniform sampler2D uSpecularColorTexture;
 uniform int uTexCoord[7];
 uniform mat3 uUvTransform[7];
 
+#ifdef FORWARD
+#include "include/forward_shading.glsl"
+#else
 layout(location = GBUFFER_POSITION) out vec4 outPosition;
 layout(location = GBUFFER_SURFACE) out vec4 outSurface;
 layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
@@ -52,6 +57,7 @@ layout(location = GBUFFER_SPECULAR) out vec4 outSpecular;
 #ifdef WRITE_EMISSION
 layout(location = GBUFFER_EMISSION) out vec4 outEmission;
 #endif
+#endif  // FORWARD
 
 vec2 uvFor(int slot) {
     vec2 uv = vec2(0.0);
@@ -118,9 +124,11 @@ void main() {
     occlusion = 1.0 + uOcclusionStrength * (texture(uOcclusionTexture, uvFor(3)).r - 1.0);
 #endif
 
+#ifndef FORWARD
     outPosition = vec4(vPosition, 1.0);
     outSurface = vec4(octEncode(n) * 0.5 + 0.5, clamp(roughness, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
     outAlbedo = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
+#endif
 
 #ifdef WRITE_SPECULAR
     // KHR_materials_specular: dielectric F0 = min(F0(ior) * specularColor, 1), F90 = specular weight.
@@ -133,7 +141,9 @@ void main() {
 #ifdef SPECULAR_MAP
     weight *= texture(uSpecularTexture, uvFor(5)).a;
 #endif
+#ifndef FORWARD
     outSpecular = vec4(clamp(f0, 0.0, 1.0), clamp(weight, 0.0, 1.0));
+#endif
 #endif
 
 #ifdef WRITE_EMISSION
@@ -141,6 +151,28 @@ void main() {
 #ifdef EMISSIVE_MAP
     emission *= texture(uEmissiveTexture, uvFor(4)).rgb;
 #endif
+#ifndef FORWARD
     outEmission = vec4(min(emission, vec3(MAX_EMISSION_GBUFFER)), 1.0);
+#endif
+#endif
+
+#ifdef FORWARD
+    // What the lighting pass would read back from the G-buffer, before its quantization.
+    MaterialInputs material;
+    material.baseColor = clamp(baseColor.rgb, 0.0, 1.0);
+    material.perceptualRoughness = clamp(roughness, 0.0, 1.0);
+    material.metallic = clamp(metallic, 0.0, 1.0);
+#ifdef WRITE_SPECULAR
+    material.dielectricF0 = clamp(f0, 0.0, 1.0);
+    material.specularWeight = clamp(weight, 0.0, 1.0);
+#else
+    material.dielectricF0 = vec3(DEFAULT_DIELECTRIC_F0);
+    material.specularWeight = 1.0;
+#endif
+    vec3 emitted = vec3(0.0);
+#ifdef WRITE_EMISSION
+    emitted = min(emission, vec3(MAX_EMISSION_GBUFFER));
+#endif
+    shadeForward(vPosition, n, material, emitted);
 #endif
 }

@@ -9,9 +9,7 @@
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
-#ifdef OUTPUT_DISPLAY
-#include "include/tonemap.glsl"
-#endif
+#include "include/display.glsl"
 #ifdef HAS_ENVIRONMENT
 #include "include/sh.glsl"
 #include "include/ibl.glsl"
@@ -53,24 +51,8 @@ uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roug
 uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
 uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
 #endif
-#ifdef OUTPUT_DISPLAY
-uniform float uExposureEv;
-uniform int uTonemap;  // TONEMAP_NONE (clamp), TONEMAP_PBR_NEUTRAL, TONEMAP_ACES
-#endif
 
 layout(location = 0) out vec4 outColor;
-
-// Linear radiance -> display: exposure 2^EV, tone mapping, then the sRGB transfer function.
-vec4 display(vec3 radiance) {
-#ifdef OUTPUT_DISPLAY
-    vec3 color = applyExposure(radiance, uExposureEv);
-    if (uTonemap == TONEMAP_PBR_NEUTRAL) color = tonemapPbrNeutral(color);
-    else if (uTonemap == TONEMAP_ACES) color = tonemapAces(color);
-    return vec4(linearToSrgb(clamp(color, 0.0, 1.0)), 1.0);
-#else
-    return vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0);
-#endif
-}
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);

@@ -39,6 +39,8 @@ std::string shotUsage() {
            "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive\n"
+           "  --forward               render forward (one pass, every light at every fragment) instead of\n"
+           "                          deferred; not with --env or --aov\n"
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
            "  --no-default-light      no directional light when the scene has none\n"
@@ -99,6 +101,8 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             if (!options.aov)
                 throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth or emissive, got '" +
                                  name + "'");
+        } else if (argument == "--forward") {
+            options.path = render::RenderPath::Forward;
         } else if (argument == "--json") {
             options.json = true;
         } else if (argument == "--repeat") {
@@ -161,6 +165,10 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
     if (extension != ".png" && extension != ".exr")
         throw UsageError("-o: the output must end in .png or .exr, got '" + options.output.string() + "'");
     if (options.aov && extension != ".exr") throw UsageError("--aov writes linear floats: the output must be .exr");
+    if (options.path == render::RenderPath::Forward && !options.environment.empty())
+        throw UsageError("--forward has no environment term: leave out --env (or render deferred)");
+    if (options.path == render::RenderPath::Forward && options.aov)
+        throw UsageError("--aov reads the G-buffer, which --forward does not write: leave out one of them");
     return options;
 }
 

@@ -38,6 +38,7 @@ struct ShotOptions {
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;
+    render::RenderPath path = render::RenderPath::Deferred;  // --forward: the forward path
     bool help = false;
 };
 

@@ -5,5 +5,6 @@ nacre_add_library(render
         GpuScene.cpp
         GBuffer.cpp
         Renderer.cpp
+        ForwardPass.cpp
         GpuEnvironment.cpp
     DEPS nacre::gl nacre::math nacre::scene nacre::spatial nacre::environment nacre::shading glm::glm)

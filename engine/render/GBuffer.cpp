@@ -72,6 +72,19 @@ void GBuffer::ensureRadianceTarget() {
     radiancePass = singleTarget(radiance, "radiance target");
 }
 
+GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
+    if (toDisplay) ensureDisplayTarget();
+    else ensureRadianceTarget();
+    gl::Framebuffer& framebuffer = toDisplay ? forwardDisplayPass : forwardRadiancePass;
+    if (!framebuffer) {
+        framebuffer = gl::Framebuffer::create();
+        glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0, (toDisplay ? display : radiance).name(), 0);
+        glNamedFramebufferTexture(framebuffer.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
+        framebuffer.checkComplete(toDisplay ? "forward display target" : "forward radiance target");
+    }
+    return framebuffer.name();
+}
+
 void GBuffer::ensureLinearTarget() {
     if (linearOutput) return;
     linearOutput = gl::Texture::create2D(RADIANCE_FORMAT, width_, height_, 1);

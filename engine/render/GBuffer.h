@@ -42,12 +42,15 @@ public:
     void ensureDisplayTarget();
     void ensureRadianceTarget();
     void ensureLinearTarget();
+    // The forward path's target: display (RGBA8) or radiance (RGBA32F) with the depth buffer.
+    GLuint ensureForwardTarget(bool toDisplay);
 
     gl::Texture position, surface, albedo, specular, emission, radiance, display, linearOutput, depth;
     gl::Framebuffer geometryPass;  // position, surface, albedo, [specular], [emission], depth
     gl::Framebuffer radiancePass;  // radiance (RGBA32F)
     gl::Framebuffer displayPass;   // display (RGBA8)
     gl::Framebuffer linearPass;    // linearOutput (RGBA32F): AOVs
+    gl::Framebuffer forwardDisplayPass, forwardRadiancePass;  // display or radiance, depth (forward path)
 
 private:
     gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);

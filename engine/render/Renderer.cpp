@@ -101,11 +101,15 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     glViewport(0, 0, settings.width, settings.height);
 
     const auto visible = cull(scene, view, stats);
+    if (settings.path == RenderPath::Forward && settings.output != Output::AovImage) {
+        forwardPass(scene, view, visible, lights, settings, environment, stats);
+    } else {
     geometryPass(scene, view, visible, stats);
     if (settings.output == Output::AovImage) {
         aovPass(view, settings.aov, stats);
     } else {
         lightingPass(view, lights, settings, environment, stats);
+    }
     }
     lastOutput_ = settings.output;
 
@@ -137,13 +141,17 @@ std::vector<const Drawable*> Renderer::cull(const GpuScene& scene, const CameraV
 }
 
 void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
-                            const std::vector<const Drawable*>& visible, FrameStats& stats) {
+                            const std::vector<const Drawable*>& visible, FrameStats& stats,
+                            const ForwardInputs* forward, const FrameSettings* settings) {
     // The framebuffer is bound before the pass's timer query begins: llvmpipe loses the start time of
     // a query begun before a framebuffer change (it then reports the time since context creation).
-    glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->geometryPass.name());
-    beginPass("gbuffer");
-    // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats.
-    glEnable(GL_FRAMEBUFFER_SRGB);
+    const GLuint framebuffer = forward ? forward->framebuffer : gbuffer_->geometryPass.name();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    beginPass(forward ? "forward" : "gbuffer");
+    // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats
+    // (the forward path's display target is RGBA8: the shader encodes).
+    if (forward) glDisable(GL_FRAMEBUFFER_SRGB);
+    else glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
@@ -151,9 +159,12 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     // Only the position target is cleared: its w = 0 marks the background, and every later pass reads
     // the other targets only where w = 1, so clearing them would be bandwidth for nothing.
-    glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, 0, zero);
+    // The forward path's background is what the lighting pass writes there: opaque black for display,
+    // zero radiance and coverage for EXR.
+    const float opaqueBlack[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, forward && forward->toDisplay ? opaqueBlack : zero);
     const float farDepth = 0.0f;
-    glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_DEPTH, 0, &farDepth);
+    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
 
     const glm::mat4 viewProjection = view.viewProjection();
     const gl::ShaderStage stages[] = {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
@@ -180,7 +191,8 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specular, "SPECULAR_MAP");
         addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specularColor, "SPECULAR_COLOR_MAP");
         addIf(defines, gbuffer_->hasEmission(), "WRITE_EMISSION");
-        const gl::Program& gbuffer = program("gbuffer", {stages[0], stages[1]}, defines, stats);
+        if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
+        const gl::Program& gbuffer = program(forward ? "forward" : "gbuffer", {stages[0], stages[1]}, defines, stats);
 
         // Model matrix relative to the eye, composed in double before the cast to float.
         glm::dmat4 relative = drawable->world;
@@ -201,6 +213,15 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         gbuffer.set("uIorF0", iorRatio * iorRatio);
         gbuffer.set("uSpecularColorFactor", material.specularColorFactor);
         gbuffer.set("uSpecularWeight", material.specularFactor);
+        if (forward) {
+            gbuffer.set("uLightCount", forward->lightCount);
+            gbuffer.set("uOrthographic", view.orthographic ? 1 : 0);
+            gbuffer.set("uViewForward", view.forward());
+            if (forward->toDisplay && settings) {
+                gbuffer.set("uExposureEv", settings->exposureEv);
+                gbuffer.set("uTonemap", static_cast<int>(settings->tonemap));
+            }
+        }
 
         const scene::TextureRef* refs[SLOT_COUNT] = {
             &material.baseColorTexture, &material.metallicRoughnessTexture, &material.normalTexture,

@@ -33,6 +33,11 @@ enum class Output {
     AovImage,  // one G-buffer channel, 32-bit float RGBA
 };
 
+// Deferred: G-buffer pass, then one lighting pass (the default). Forward: one pass over the geometry
+// shading every fragment with every light (gbuffer.frag with FORWARD; ForwardPass.cpp), no G-buffer
+// read, no tiled culling, no environment term; AOVs always come from the G-buffer.
+enum class RenderPath { Deferred, Forward };
+
 // Tiled light culling (light_cull.comp, docs/lights.md). Auto: tiled when the frame has at least
 // AUTO_TILED_CULLING_MIN_LIGHTS point or spot lights (and at most MAX_CULLED_LIGHTS lights).
 enum class LightCulling { Auto, Tiled, None };
@@ -49,7 +54,7 @@ struct FrameSettings {
     // The radius-of-influence cut-off, as the radiance a dropped light may add to a white Lambertian
     // surface at exposure 0 (scaled by 2^-EV); 0: no cut-off. Used only with tiled culling.
     float lightCutoff = shading::LIGHT_CUTOFF_RADIANCE;
-    bool forward = false;  // forward path: shade in the G-buffer program (FORWARD), no G-buffer pass
+    RenderPath path = RenderPath::Deferred;
 };
 
 class Renderer {
@@ -67,8 +72,18 @@ public:
 
 private:
     std::vector<const Drawable*> cull(const GpuScene& scene, const CameraView& view, FrameStats& stats) const;
+    // The forward path's per-frame inputs to geometryPass (ForwardPass.cpp); null: the G-buffer pass.
+    struct ForwardInputs {
+        GLuint framebuffer = 0;  // display or radiance target, with the G-buffer's depth
+        std::vector<gl::ShaderDefine> defines;
+        int lightCount = 0;
+        bool toDisplay = true;
+    };
     void geometryPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
-                      FrameStats& stats);
+                      FrameStats& stats, const ForwardInputs* forward = nullptr, const FrameSettings* settings = nullptr);
+    void forwardPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
+                     const LightSet& lights, const FrameSettings& settings, const GpuEnvironment* environment,
+                     FrameStats& stats);
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);

@@ -1,2 +1,3 @@
 nacre_add_gtest(NAME render_tests GL SOURCES AnalyticSphereGLTest.cpp DisplayTransformGLTest.cpp EnvironmentGLTest.cpp LightCullingGLTest.cpp
-    DEPS nacre::render nacre::shading nacre::environment nacre_test_support)
+    ForwardGLTest.cpp
+    DEPS nacre::render nacre::shading nacre::environment nacre::geometry nacre_test_support)

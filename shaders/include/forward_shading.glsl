@@ -1,0 +1,28 @@
+// The forward path's shading (gbuffer.frag with FORWARD): the material gbuffer.frag evaluated, lit
+// at once by the same light loop (light_loop.glsl) and display transform (display.glsl) as the
+// deferred lighting pass, in the same order (emission, then every light in index order). No tiled
+// culling and no environment term: every light is evaluated at every shaded fragment.
+#ifndef NACRE_FORWARD_SHADING_GLSL
+#define NACRE_FORWARD_SHADING_GLSL
+
+#include "include/brdf.glsl"
+#include "include/lights.glsl"
+#include "include/light_loop.glsl"
+#include "include/display.glsl"
+
+uniform bool uOrthographic;
+uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
+
+layout(location = 0) out vec4 outColor;
+
+void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission) {
+    // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
+    vec3 v = uOrthographic ? -uViewForward : normalize(-position);
+    vec3 radiance = vec3(0.0);
+    radiance += emission;
+    for (int i = 0; i < uLightCount; ++i)
+        radiance += lightContribution(lights[i], material, position, n, v);
+    outColor = display(radiance);
+}
+
+#endif  // NACRE_FORWARD_SHADING_GLSL
