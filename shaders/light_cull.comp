@@ -1,7 +1,8 @@
 // Tiled light culling (docs/lights.md): one work group per 16 x 16 pixel tile. The group takes the box
 // of its covered pixels' camera-relative positions (the G-buffer's position target; tighter than the
 // tile's frustum between its depth bounds, and it holds every shaded point), tests every light's
-// sphere of influence (GpuLight.classic.w, lightRadius) against it, and writes the tile's list of the
+// sphere of influence (GpuLight.classic.w, lightRadius) against it (only the lights the CPU binned to
+// the tile by their projected screen rectangle: the cost follows the lights' footprint), and writes the tile's list of the
 // lights that reach it, in ascending order, so that the lighting pass adds them in the order of the
 // unculled loop. Directional lights reach every tile.
 #include "include/constants.glsl"
@@ -24,6 +25,15 @@ layout(std430, binding = 1) writeonly buffer TileLights {
 layout(std430, binding = 2) writeonly buffer TileStats {
     uint tileStats[];
 };
+// The CPU's binning (LightBins, binLightsToTiles): [0] the number of global candidates (tested in
+// every tile), then their indices, then per tile the CSR offsets (from uOffsetsBase, tiles + 1 of
+// them) into the tiles' candidate indices (from uIndicesBase).
+layout(std430, binding = 3) readonly buffer LightBinsBuffer {
+    uint lightBins[];
+};
+uniform int uGlobalCount;
+uniform int uOffsetsBase;
+uniform int uIndicesBase;
 uniform int uTileCountX;
 uniform int uTileStride;
 uniform int uTileCapacity;
@@ -81,7 +91,13 @@ void main() {
     if (sCovered > 0u) {
         lo = vec3(fromOrderedBits(sBoundsMin[0]), fromOrderedBits(sBoundsMin[1]), fromOrderedBits(sBoundsMin[2]));
         hi = vec3(fromOrderedBits(sBoundsMax[0]), fromOrderedBits(sBoundsMax[1]), fromOrderedBits(sBoundsMax[2]));
-        for (int i = int(local); i < uLightCount; i += GROUP_SIZE) {
+        // Only the candidates the CPU binned to this tile (the global ones, then the tile's own).
+        int tile = int(gl_WorkGroupID.y) * uTileCountX + int(gl_WorkGroupID.x);
+        int first = int(lightBins[uOffsetsBase + tile]);
+        int tileCandidates = int(lightBins[uOffsetsBase + tile + 1]) - first;
+        int candidates = uGlobalCount + tileCandidates;
+        for (int k = int(local); k < candidates; k += GROUP_SIZE) {
+            int i = k < uGlobalCount ? int(lightBins[1 + k]) : int(lightBins[uIndicesBase + first + k - uGlobalCount]);
             bool reaches = true;
             if (int(lights[i].directionType.w) != LIGHT_DIRECTIONAL) {
                 vec3 center = lights[i].positionRange.xyz;

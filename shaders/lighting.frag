@@ -108,8 +108,15 @@ void main() {
     // Only the lights that reach this pixel's tile, in the order of the unculled loop.
     int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * uTileCountX + pixel.x / LIGHT_TILE_SIZE) * uTileStride;
     int tileCount = int(tileLights[tileBase]);
-    for (int k = 0; k < tileCount; ++k)
-        radiance += lightContribution(lights[tileLights[tileBase + 2 + k]], material, position.xyz, n, v);
+    // A light whose sphere of influence misses this pixel adds 0 (range window) or less than the
+    // cut-off: skipped per pixel too (llvmpipe then skips the BRDF for whole blocks of pixels).
+    for (int k = 0; k < tileCount; ++k) {
+        int index = int(tileLights[tileBase + 2 + k]);
+        vec3 toLight = lights[index].positionRange.xyz - position.xyz;
+        float radius = lights[index].classic.w;
+        if (dot(toLight, toLight) <= radius * radius)
+            radiance += lightContribution(lights[index], material, position.xyz, n, v);
+    }
 #else
     for (int i = 0; i < uLightCount; ++i)
         radiance += lightContribution(lights[i], material, position.xyz, n, v);

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace nacre::render {
@@ -30,6 +31,22 @@ struct LightSet {
 
 // The scene's lights, relative to the view's eye (world positions composed in double).
 LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat, const CameraView& view);
+
+// Lights binned to screen tiles on the CPU (docs/lights.md, "CPU binning"): each light's sphere of
+// influence (positionRange.xyz, classic.w) is projected to a conservative screen rectangle with the
+// view; `global` holds the lights that must be tested in every tile (directional lights, spheres that
+// cross the eye plane, rectangles covering at least half the tiles), `offsets` / `indices` a CSR list
+// per tile (tile = y * tilesX + x, y from the bottom row as gl_FragCoord), ascending light order.
+// Lights whose sphere is wholly behind the eye plane or off screen are in no list.
+struct LightBins {
+    int tilesX = 0, tilesY = 0;
+    std::vector<std::uint32_t> global;
+    std::vector<std::uint32_t> offsets;  // tilesX * tilesY + 1
+    std::vector<std::uint32_t> indices;
+};
+// `lights` with their radius already in classic.w; tileSize in pixels.
+LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView& view, int width, int height,
+                           int tileSize);
 
 // The light a scene without lights gets: one directional light of DEFAULT_LIGHT_LUX, coming from
 // above and to the right of the camera.

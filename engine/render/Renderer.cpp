@@ -293,6 +293,7 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
         glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
                              upload.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
+    uploaded_ = std::move(upload);
     stats.lightsTotal = lights.lights.size();
     stats.lightsShaded = lights.lights.size();
     std::vector<gl::ShaderDefine> defines;
@@ -303,7 +304,8 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
     return defines;
 }
 
-bool Renderer::lightCullPass(const LightSet& lights, const FrameSettings& settings, FrameStats& stats) {
+bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
+                             FrameStats& stats) {
     std::size_t local = 0;
     for (const GpuLight& light : lights.lights)
         local += static_cast<int>(light.directionType.w) != static_cast<int>(LightType::Directional);
@@ -324,6 +326,22 @@ bool Renderer::lightCullPass(const LightSet& lights, const FrameSettings& settin
     if (!tileStatsBuffer_ || tileStatsBuffer_.size() < tiles * 2 * sizeof(std::uint32_t))
         tileStatsBuffer_ = gl::Buffer::create(tiles * 2 * sizeof(std::uint32_t), nullptr, 0);
 
+    // Candidates per tile from the lights' projected spheres (CPU; docs/lights.md), one SSBO:
+    // global count, global indices, tile offsets, tile indices.
+    const LightBins bins = binLightsToTiles(uploaded_, view, settings.width, settings.height, tile);
+    std::vector<std::uint32_t> binData;
+    binData.reserve(1 + bins.global.size() + bins.offsets.size() + bins.indices.size());
+    binData.push_back(static_cast<std::uint32_t>(bins.global.size()));
+    binData.insert(binData.end(), bins.global.begin(), bins.global.end());
+    const int offsetsBase = static_cast<int>(binData.size());
+    binData.insert(binData.end(), bins.offsets.begin(), bins.offsets.end());
+    const int indicesBase = static_cast<int>(binData.size());
+    binData.insert(binData.end(), bins.indices.begin(), bins.indices.end());
+    const std::size_t binBytes = binData.size() * sizeof(std::uint32_t);
+    if (!lightBinBuffer_ || lightBinBuffer_.size() < binBytes)
+        lightBinBuffer_ = gl::Buffer::create(binBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+    glNamedBufferSubData(lightBinBuffer_.name(), 0, static_cast<GLsizeiptr>(binBytes), binData.data());
+
     // The G-buffer's framebuffer stays bound: changing it would lose the timer query's start (llvmpipe).
     beginPass("light_cull");
     const gl::Program& cull = program("light_cull", {{GL_COMPUTE_SHADER, "light_cull.comp"}}, {}, stats);
@@ -331,6 +349,10 @@ bool Renderer::lightCullPass(const LightSet& lights, const FrameSettings& settin
     cull.set("uTileCountX", tileCountX_);
     cull.set("uTileStride", stride);
     cull.set("uTileCapacity", capacity);
+    cull.set("uGlobalCount", static_cast<int>(bins.global.size()));
+    cull.set("uOffsetsBase", offsetsBase);
+    cull.set("uIndicesBase", indicesBase);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, lightBinBuffer_.name());
     glBindTextureUnit(0, gbuffer_->position.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, tileStatsBuffer_.name());
@@ -372,7 +394,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
                             const GpuEnvironment* environment, FrameStats& stats) {
     const bool toDisplay = settings.output == Output::Display;
     std::vector<gl::ShaderDefine> lightDefines = uploadLights(lights, settings, stats);
-    const bool tiled = lightCullPass(lights, settings, stats);
+    const bool tiled = lightCullPass(view, lights, settings, stats);
     if (!tiled) {
         // Every light is evaluated at every covered pixel.
         stats.lightsPerPixelMean = static_cast<double>(lights.lights.size());

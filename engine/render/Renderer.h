@@ -89,7 +89,7 @@ private:
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
     // Uploads the lights (with their radius of influence) and returns the light-type defines.
     std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
-    bool lightCullPass(const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
+    bool lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
     void collectTileStats(FrameStats& stats);
 
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
@@ -104,6 +104,8 @@ private:
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
+    gl::Buffer lightBinBuffer_;         // binLightsToTiles's candidates, for light_cull.comp
+    std::vector<GpuLight> uploaded_;   // the last upload (with radii), for the binning
     int tileCountX_ = 0, tileCountY_ = 0;
     bool tileStatsPending_ = false;
     gl::GpuTimer timer_;

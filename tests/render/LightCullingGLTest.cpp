@@ -2,6 +2,7 @@
 // point, spot and classic lights scattered around it. With ranges, or with no cut-off, the culled image
 // is the unculled one exactly (same lights in the same order wherever a light reaches); with the
 // default cut-off, each pixel differs by at most (lights dropped) x cut-off x the BRDF's peak.
+#include "math/Projection.h"
 #include "render/Renderer.h"
 #include "shading/Constants.h"
 #include "support/GlContext.h"
@@ -24,7 +25,10 @@ struct Culled {
     render::FrameStats tiledStats;
 };
 
-Culled renderBoth(bool withRange, float cutoff) {
+// perspective: a perspective camera close to the sphere instead of the scene's orthographic one, so
+// that lights straddle the screen's edges, plus lights the CPU binning must treat specially: one
+// wholly behind the camera, one containing the eye (it reaches the sphere), one crossing the eye plane.
+Culled renderBoth(bool withRange, float cutoff, bool perspective = false) {
     scene::Material material;
     material.baseColorFactor = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
     material.roughnessFactor = 0.5f;
@@ -48,9 +52,29 @@ Culled renderBoth(bool withRange, float cutoff) {
         world[3] = glm::dvec4(glm::dvec3(direction * distance), 1.0);
         addLight(scene, light, world);  // spots point down -Z of their node: toward the camera's far side
     }
+    if (perspective) {
+        const glm::dvec3 positions[] = {{0.0, 0.0, 3.6}, {0.0, 0.2, 2.8}, {1.2, 0.0, 3.05}};
+        const float ranges[] = {0.5f, 4.5f, 1.5f};
+        for (int i = 0; i < 3; ++i) {
+            scene::Light light;
+            light.type = scene::Light::Type::Point;
+            light.intensity = 0.01f;
+            if (withRange || i == 0) light.range = ranges[i];
+            glm::dmat4 world(1.0);
+            world[3] = glm::dvec4(positions[i], 1.0);
+            addLight(scene, light, world);
+        }
+    }
     const scene::FlatScene flat = scene::flatten(scene, 0);
     render::GpuScene gpu(scene, flat);
-    const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
+    render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
+    if (perspective) {
+        view.eye = glm::dvec3(0.0, 0.0, 3.0);
+        view.orthographic = false;
+        view.znear = 0.05f;
+        view.zfar.reset();
+        view.projection = math::perspectiveReversedZ(0.9f, 1.0f, 0.05f, std::nullopt);
+    }
     const render::LightSet lights = render::lightsFromScene(scene, flat, view);
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
@@ -97,6 +121,24 @@ TEST_F(LightCullingGLTest, CutoffErrorIsWithinItsBound) {
     const double worst = maxDifference(c);
     EXPECT_LE(worst, bound);
     RecordProperty("max_difference", std::to_string(worst));
+}
+
+TEST_F(LightCullingGLTest, PerspectiveEdgesEyeAndBehindStayExact) {
+    const Culled c = renderBoth(true, shading::LIGHT_CUTOFF_RADIANCE, true);
+    EXPECT_EQ(c.tiledStats.lightCulling, "tiled");
+    EXPECT_LT(c.tiledStats.lightsPerPixelMean, 0.5 * (LIGHTS + 3));
+    EXPECT_EQ(maxDifference(c), 0.0);
+}
+
+TEST_F(LightCullingGLTest, PerspectiveWithoutCutoffNothingIsDropped) {
+    const Culled c = renderBoth(false, 0.0f, true);
+    EXPECT_EQ(maxDifference(c), 0.0);
+}
+
+TEST_F(LightCullingGLTest, PerspectiveCutoffErrorIsWithinItsBound) {
+    const Culled c = renderBoth(false, shading::LIGHT_CUTOFF_RADIANCE, true);
+    const double bound = (LIGHTS + 3) * shading::PI * shading::LIGHT_CUTOFF_RADIANCE * 3.0;
+    EXPECT_LE(maxDifference(c), bound);
 }
 
 }  // namespace
