@@ -3,7 +3,8 @@
 // machine's floor (a G-buffer of the same size written and read back with trivial shaders), the lights
 // evaluated per pixel, and the light cut-off's error against frame time (docs/lights.md). With no scene,
 // the project's benchmark set: assets/bench/lights-{1,8,64,512,4096}.gltf, DamagedHelmet with 3 lights
-// (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf.
+// (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf. The light scenes of at most
+// FORWARD_MAX_LIGHTS lights are rendered forward too, and the forward/deferred frame-time ratio printed.
 #include "common/SceneLoading.h"
 #include "gl/Context.h"
 #include "gl/Program.h"
@@ -125,6 +126,15 @@ std::string cell(const Summary& s) {
     return text;
 }
 
+// Forward at 4096 lights costs about 20 s a frame on llvmpipe at 1280x720: the comparison stops at 512.
+constexpr std::size_t FORWARD_MAX_LIGHTS = 512;
+
+struct ForwardRow {
+    std::string name;
+    std::size_t lights = 0;
+    Summary deferred, forward;
+};
+
 int usage(const char* message) {
     std::cerr << "nacre-bench: " << message
               << "\nusage: nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] "
@@ -189,6 +199,7 @@ int main(int argc, char** argv) {
         render::FrameSettings settings;
         settings.width = width;
         settings.height = height;
+        std::vector<ForwardRow> forwardRows;
         for (const std::string& file : scenes) {
             app::LoadedScene loaded = app::loadScene(file, std::nullopt);
             const bool helmet = file.find("DamagedHelmet") != std::string::npos && defaultSet;
@@ -229,6 +240,27 @@ int main(int argc, char** argv) {
                     << passTime(run.frames, "light_cull").median << "," << passTime(run.frames, "lighting").median << ","
                     << floor.median << "," << frame.median / floor.median << "," << last.lightsPerPixelMean << ","
                     << last.lightsPerPixelMax << "\n";
+            if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
+                render::FrameSettings forward = settings;
+                forward.path = render::RenderPath::Forward;
+                const Run forwardRun = renderScene(loaded, forward, frames, false);
+                std::vector<double> forwardTimes;
+                for (const auto& f : forwardRun.frames) forwardTimes.push_back(f.frameMs);
+                forwardRows.push_back({name, last.lightsTotal, frame, summarize(forwardTimes)});
+                if (csv)
+                    csv << "forward:" << name << "," << last.lightsTotal << ",none," << forwardRows.back().forward.median
+                        << "," << forwardRows.back().forward.min << "," << forwardRows.back().forward.max << ",,,,"
+                        << floor.median << "," << forwardRows.back().forward.median / floor.median << ","
+                        << last.lightsTotal << "," << last.lightsTotal << "\n";
+            }
+        }
+        if (!forwardRows.empty()) {
+            // Forward: one pass, every light at every shaded fragment (overdraw included), no culling.
+            std::cout << "\nforward vs deferred (frame ms; forward: one pass, every light at every fragment)\n";
+            std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward", "fwd/def");
+            for (const ForwardRow& row : forwardRows)
+                std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights, cell(row.deferred).c_str(),
+                            cell(row.forward).c_str(), row.forward.median / row.deferred.median);
         }
 
         // The light cut-off knob: lights-64 with its ranges removed (so the cut-off decides each radius),

@@ -75,7 +75,18 @@ def messages_on_stderr(env):
     check("added one directional light" in result.stderr, "the default-light message is missing" + result.describe())
 
 
-CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr}
+def forward(env):
+    """--forward: "path" says so, one "forward" pass draws (no G-buffer, no lighting pass)."""
+    data, _ = report(env, "--forward")
+    check(data.get("path") == "forward", f"path: {data.get('path')}, expected forward")
+    names = [p.get("name") for p in data.get("passes", [])]
+    check(names == ["forward"], f"pass names: {names}, expected ['forward']")
+    check(data.get("lights", {}).get("per_pixel", {}).get("max") == 3, f"lights: {data.get('lights')}")
+    deferred, _ = report(env)
+    check(deferred.get("path") == "deferred", f"path without --forward: {deferred.get('path')}")
+
+
+CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr, "forward": forward}
 
 if __name__ == "__main__":
     sys.exit(main(CASES))
