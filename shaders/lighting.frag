@@ -3,6 +3,7 @@
 // point sources, the course's slide "Equation du rendu"; BRDF of glTF 2.0 Appendix B in brdf.glsl).
 // OUTPUT_DISPLAY: the display transform (exposure, tone mapping, sRGB) is applied here, in the same
 // pass, and an 8-bit image is written; otherwise linear radiance goes to a 32-bit float target (EXR).
+// LIGHT_COUNT (--aov light-count): instead of radiance, the number of lights evaluated at the pixel.
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
 #include "include/normal_encoding.glsl"
@@ -101,6 +102,7 @@ void main() {
     vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
 
     vec3 radiance = vec3(0.0);
+    int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
     radiance += texelFetch(gEmission, pixel, 0).rgb;
 #endif
@@ -114,12 +116,19 @@ void main() {
         int index = int(tileLights[tileBase + 2 + k]);
         vec3 toLight = lights[index].positionRange.xyz - position.xyz;
         float radius = lights[index].classic.w;
-        if (dot(toLight, toLight) <= radius * radius)
+        if (dot(toLight, toLight) <= radius * radius) {
             radiance += lightContribution(lights[index], material, position.xyz, n, v);
+            ++evaluated;
+        }
     }
 #else
     for (int i = 0; i < uLightCount; ++i)
         radiance += lightContribution(lights[i], material, position.xyz, n, v);
+    evaluated = uLightCount;
+#endif
+#ifdef LIGHT_COUNT
+    outColor = vec4(vec3(float(evaluated)), 1.0);
+    return;
 #endif
 #ifdef HAS_ENVIRONMENT
     // Ambient occlusion darkens the environment light only (glTF 2.0 §3.9.3: it applies to indirect

@@ -38,7 +38,7 @@ std::string shotUsage() {
            "  --exposure EV           exposure in stops (PNG only, default 0)\n"
            "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
-           "                          metallic depth emissive\n"
+           "                          metallic depth emissive light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --env or --aov\n"
            "  --json                  print frame statistics as one JSON object on stdout\n"
@@ -99,7 +99,7 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             const std::string& name = value();
             options.aov = render::parseAov(name);
             if (!options.aov)
-                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth or emissive, got '" +
+                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, emissive or light-count, got '" +
                                  name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;

@@ -36,7 +36,7 @@ std::optional<Aov> parseAov(const std::string& name) {
     static const std::pair<const char*, Aov> names[] = {
         {"position", Aov::Position}, {"normal", Aov::Normal},     {"albedo", Aov::Albedo},
         {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic}, {"depth", Aov::Depth},
-        {"emissive", Aov::Emissive}};
+        {"emissive", Aov::Emissive}, {"light-count", Aov::LightCount}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;
@@ -105,7 +105,9 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
         forwardPass(scene, view, visible, lights, settings, environment, stats);
     } else {
     geometryPass(scene, view, visible, stats);
-    if (settings.output == Output::AovImage) {
+    if (settings.output == Output::AovImage && settings.aov == Aov::LightCount) {
+        lightingPass(view, lights, settings, nullptr, stats);  // LIGHT_COUNT, into the AOV target
+    } else if (settings.output == Output::AovImage) {
         aovPass(view, settings.aov, stats);
     } else {
         lightingPass(view, lights, settings, environment, stats);
@@ -400,9 +402,13 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         stats.lightsPerPixelMean = static_cast<double>(lights.lights.size());
         stats.lightsPerPixelMax = lights.lights.size();
     }
+    const bool lightCount = settings.output == Output::AovImage;  // the light-count AOV
     if (toDisplay) {
         gbuffer_->ensureDisplayTarget();
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
+    } else if (lightCount) {
+        gbuffer_->ensureLinearTarget();
+        glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->linearPass.name());
     } else {
         gbuffer_->ensureRadianceTarget();
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->radiancePass.name());
@@ -420,6 +426,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, specularFromSh, "ENV_SPECULAR_SH");
     defines.insert(defines.end(), lightDefines.begin(), lightDefines.end());
     addIf(defines, tiled, "TILED_CULLING");
+    addIf(defines, lightCount, "LIGHT_COUNT");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));

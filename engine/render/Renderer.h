@@ -23,7 +23,9 @@
 namespace nacre::render {
 
 enum class Tonemap { None = 0, PbrNeutral = 1, Aces = 2 };
-enum class Aov { Position = 0, Normal = 1, Albedo = 2, Roughness = 3, Metallic = 4, Depth = 5, Emissive = 6 };
+// LightCount: the lights the lighting pass evaluates at each pixel (the tile's list, less the lights
+// whose sphere misses the pixel, with tiled culling; every light without), as a float.
+enum class Aov { Position = 0, Normal = 1, Albedo = 2, Roughness = 3, Metallic = 4, Depth = 5, Emissive = 6, LightCount = 7 };
 std::optional<Aov> parseAov(const std::string& name);          // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name);  // "neutral", "aces", "none"
 
