@@ -206,6 +206,8 @@ CASES = {
     "aov-metallic": aov_constant("metallic", (SPHERE_METALLIC,) * 3, 1e-3),
     "aov-depth": aov_depth,
     "aov-emissive": aov_emissive,
+    # The sphere has no light: the default directional one, evaluated at every covered pixel.
+    "aov-light-count": aov_constant("light-count", (1.0, 1.0, 1.0), 0.0),
     "exposure": exposure,
     "tonemap": tonemap,
     "size": size,
