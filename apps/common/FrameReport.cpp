@@ -1,9 +1,8 @@
 #include "common/FrameReport.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <functional>
+#include <nlohmann/json.hpp>
 
 namespace nacre::app {
 namespace {
@@ -19,13 +18,14 @@ Json summarize(std::vector<double> values, bool several) {
     return Json{{"median", median}, {"min", values.front()}, {"max", values.back()}};
 }
 
-Json timing(const std::vector<render::FrameStats>& frames, const std::function<double(const render::FrameStats&)>& get) {
+Json timing(const std::vector<render::FrameStats>& frames,
+            const std::function<double(const render::FrameStats&)>& get) {
     std::vector<double> values;
     for (const auto& frame : frames) values.push_back(get(frame));
     return summarize(std::move(values), frames.size() > 1);
 }
 
-}  // namespace
+} // namespace
 
 std::string frameReportJson(const ReportContext& context, const RunTimings& timings,
                             const std::vector<render::FrameStats>& frames) {
@@ -41,8 +41,10 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     for (std::size_t p = 0; p < last.passes.size(); ++p) {
         Json pass;
         pass["name"] = last.passes[p].name;
-        pass["gpu_ms"] = timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].gpuMs : 0.0; });
-        pass["cpu_ms"] = timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].cpuMs : 0.0; });
+        pass["gpu_ms"] =
+            timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].gpuMs : 0.0; });
+        pass["cpu_ms"] =
+            timing(frames, [p](const auto& f) { return p < f.passes.size() ? f.passes[p].cpuMs : 0.0; });
         passes.push_back(pass);
     }
     report["passes"] = passes;
@@ -62,21 +64,23 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
                               {"buffers", context.bufferBytes}};
     if (context.environment) {
         const EnvironmentReport& e = *context.environment;
-        report["environment"] = {{"file", e.file},
-                                 {"size", {e.width, e.height}},
-                                 {"sh_order", e.shOrder},
-                                 {"sh_window", e.window},
-                                 {"sh_window_width", e.windowWidth},
-                                 {"preprocess_ms", e.preprocessMs},
-                                 {"cache", {{"sh", e.shFromCache}, {"prefiltered", e.cubeFromCache}}},
-                                 {"prefiltered_cube", {{"size", e.cubeSize}, {"levels", e.cubeLevels}}},
-                                 {"sanitized_texels", e.sanitizedTexels},
-                                 {"specular", {{"source", e.specularFromSh ? "sh" : "prefiltered"},
-                                               {"scene_min_roughness", e.sceneMinimumRoughness},
-                                               {"sh_roughness_threshold", e.specularShThreshold <= 1.0f
-                                                                              ? nlohmann::ordered_json(e.specularShThreshold)
-                                                                              : nlohmann::ordered_json(nullptr)}}},
-                                 {"gpu_bytes", e.gpuBytes}};
+        report["environment"] = {
+            {"file", e.file},
+            {"size", {e.width, e.height}},
+            {"sh_order", e.shOrder},
+            {"sh_window", e.window},
+            {"sh_window_width", e.windowWidth},
+            {"preprocess_ms", e.preprocessMs},
+            {"cache", {{"sh", e.shFromCache}, {"prefiltered", e.cubeFromCache}}},
+            {"prefiltered_cube", {{"size", e.cubeSize}, {"levels", e.cubeLevels}}},
+            {"sanitized_texels", e.sanitizedTexels},
+            {"specular",
+             {{"source", e.specularFromSh ? "sh" : "prefiltered"},
+              {"scene_min_roughness", e.sceneMinimumRoughness},
+              {"sh_roughness_threshold", e.specularShThreshold <= 1.0f
+                                             ? nlohmann::ordered_json(e.specularShThreshold)
+                                             : nlohmann::ordered_json(nullptr)}}},
+            {"gpu_bytes", e.gpuBytes}};
     } else {
         report["environment"] = nullptr;
     }
@@ -87,4 +91,4 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     return report.dump(2);
 }
 
-}  // namespace nacre::app
+} // namespace nacre::app

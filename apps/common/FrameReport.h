@@ -33,11 +33,11 @@ struct EnvironmentReport {
 
 struct ReportContext {
     std::string scene;
-    std::string backend;   // "EGL surfaceless (Mesa)", ...
-    std::string renderer;  // GL_RENDERER
+    std::string backend;  // "EGL surfaceless (Mesa)", ...
+    std::string renderer; // GL_RENDERER
     int width = 0, height = 0;
     std::size_t gbufferBytes = 0, textureBytes = 0, bufferBytes = 0;
-    std::optional<EnvironmentReport> environment;  // absent: "environment": null
+    std::optional<EnvironmentReport> environment; // absent: "environment": null
 };
 
 // With one frame, timings are plain numbers; with several (--repeat), each timing is
@@ -45,4 +45,4 @@ struct ReportContext {
 std::string frameReportJson(const ReportContext& context, const RunTimings& timings,
                             const std::vector<render::FrameStats>& frames);
 
-}  // namespace nacre::app
+} // namespace nacre::app

@@ -10,7 +10,8 @@ int parseInt(const std::string& option, const std::string& text, int minimum) {
     int value = 0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (error != std::errc() || end != text.data() + text.size() || value < minimum)
-        throw UsageError(option + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'");
+        throw UsageError(option + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text +
+                         "'");
     return value;
 }
 
@@ -27,7 +28,7 @@ float parseFloat(const std::string& option, const std::string& text) {
     return value;
 }
 
-}  // namespace
+} // namespace
 
 std::string shotUsage() {
     return "usage: nacre-shot SCENE -o OUT.png|OUT.exr [options]\n"
@@ -36,7 +37,8 @@ std::string shotUsage() {
            "  --camera N              glTF camera (default: the first; none: a camera framing the scene)\n"
            "  --backend egl|osmesa    headless GL context (default: EGL, then OSMesa)\n"
            "  --exposure EV           exposure in stops (PNG only, default 0)\n"
-           "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR Neutral)\n"
+           "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR "
+           "Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
@@ -44,16 +46,19 @@ std::string shotUsage() {
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
            "  --no-default-light      no directional light when the scene has none\n"
-           "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top row);\n"
+           "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top "
+           "row);\n"
            "                          -o is then optional (no image without it); not with --json\n"
            "  --anisotropy N          anisotropic texture filtering, 1 (off, default) to 16\n"
-           "  --max-triangles N       refuse a scene whose displacement makes more triangles (default 20000000)\n"
+           "  --max-triangles N       refuse a scene whose displacement makes more triangles (default "
+           "20000000)\n"
            "  --env FILE              equirectangular HDR environment (.hdr, .exr), +Y up\n"
            "  --env-intensity X       environment radiance scale (default 1)\n"
            "  --env-rotation DEG      environment rotation about +Y (default 0)\n"
            "  --env-background blur|sharp|none   what shows behind the scene (default blur)\n"
            "  --sh-order L            SH order of the diffuse environment light, 0 to 8 (default 2)\n"
-           "  --sh-window none|hann|lanczos      SH window (default: one only where it removes negative irradiance)\n"
+           "  --sh-window none|hann|lanczos      SH window (default: one only where it removes negative "
+           "irradiance)\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
 }
 
@@ -86,7 +91,8 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.cameraIndex = parseInt(argument, value(), 0);
         } else if (argument == "--backend") {
             const std::string& name = value();
-            if (name != "egl" && name != "osmesa") throw UsageError("--backend: expected egl or osmesa, got '" + name + "'");
+            if (name != "egl" && name != "osmesa")
+                throw UsageError("--backend: expected egl or osmesa, got '" + name + "'");
             options.backend = gl::parseBackend(name);
         } else if (argument == "--exposure") {
             options.exposureEv = parseFloat(argument, value());
@@ -99,7 +105,8 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             const std::string& name = value();
             options.aov = render::parseAov(name);
             if (!options.aov)
-                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, emissive or light-count, got '" +
+                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, "
+                                 "emissive or light-count, got '" +
                                  name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;
@@ -116,15 +123,20 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.environment = value();
         } else if (argument == "--env-intensity") {
             options.environmentSettings.intensity = parseFloat(argument, value());
-            if (options.environmentSettings.intensity < 0.0f) throw UsageError("--env-intensity: must be >= 0");
+            if (options.environmentSettings.intensity < 0.0f)
+                throw UsageError("--env-intensity: must be >= 0");
         } else if (argument == "--env-rotation") {
             options.environmentSettings.rotationDegrees = parseFloat(argument, value());
         } else if (argument == "--env-background") {
             const std::string& name = value();
-            if (name == "blur") options.environmentSettings.background = render::EnvironmentBackground::Blur;
-            else if (name == "sharp") options.environmentSettings.background = render::EnvironmentBackground::Sharp;
-            else if (name == "none") options.environmentSettings.background = render::EnvironmentBackground::None;
-            else throw UsageError("--env-background: expected blur, sharp or none, got '" + name + "'");
+            if (name == "blur")
+                options.environmentSettings.background = render::EnvironmentBackground::Blur;
+            else if (name == "sharp")
+                options.environmentSettings.background = render::EnvironmentBackground::Sharp;
+            else if (name == "none")
+                options.environmentSettings.background = render::EnvironmentBackground::None;
+            else
+                throw UsageError("--env-background: expected blur, sharp or none, got '" + name + "'");
         } else if (argument == "--sh-order") {
             options.environmentSettings.shOrder = parseInt(argument, value(), 0);
             if (options.environmentSettings.shOrder > 8) throw UsageError("--sh-order: at most 8");
@@ -150,21 +162,23 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         }
     }
     if (options.help) return options;
-    if (positional.size() != 1) throw UsageError(positional.empty() ? "no scene file given" : "more than one scene file given");
+    if (positional.size() != 1)
+        throw UsageError(positional.empty() ? "no scene file given" : "more than one scene file given");
     options.scene = positional[0];
     if (options.pick) {
         if (options.pick->first >= options.width || options.pick->second >= options.height)
             throw UsageError("--pick: pixel " + std::to_string(options.pick->first) + "," +
-                             std::to_string(options.pick->second) + " is outside the " + std::to_string(options.width) +
-                             "x" + std::to_string(options.height) + " image");
+                             std::to_string(options.pick->second) + " is outside the " +
+                             std::to_string(options.width) + "x" + std::to_string(options.height) + " image");
         if (options.json) throw UsageError("--pick prints its own JSON object: leave out --json");
-        if (options.output.empty()) return options;  // nothing to render
+        if (options.output.empty()) return options; // nothing to render
     }
     if (options.output.empty()) throw UsageError("no output file given (-o OUT.png or OUT.exr)");
     const std::string extension = options.output.extension().string();
     if (extension != ".png" && extension != ".exr")
         throw UsageError("-o: the output must end in .png or .exr, got '" + options.output.string() + "'");
-    if (options.aov && extension != ".exr") throw UsageError("--aov writes linear floats: the output must be .exr");
+    if (options.aov && extension != ".exr")
+        throw UsageError("--aov writes linear floats: the output must be .exr");
     if (options.path == render::RenderPath::Forward && !options.environment.empty())
         throw UsageError("--forward has no environment term: leave out --env (or render deferred)");
     if (options.path == render::RenderPath::Forward && options.aov)
@@ -172,4 +186,4 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
     return options;
 }
 
-}  // namespace nacre::app
+} // namespace nacre::app

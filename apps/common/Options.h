@@ -14,7 +14,7 @@ namespace nacre::app {
 
 // A command line that cannot be understood: the message says which option and why.
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -23,22 +23,23 @@ struct ShotOptions {
     std::filesystem::path output;
     int width = 1280;
     int height = 720;
-    std::optional<int> sceneIndex;   // default: the file's default scene
-    std::optional<int> cameraIndex;  // default: the first camera, else a framing camera
+    std::optional<int> sceneIndex;  // default: the file's default scene
+    std::optional<int> cameraIndex; // default: the first camera, else a framing camera
     gl::Backend backend = gl::Backend::Auto;
     float exposureEv = 0.0f;
     render::Tonemap tonemap = render::Tonemap::PbrNeutral;
     std::optional<render::Aov> aov;
     bool json = false;
-    int repeat = 0;  // 0: one frame; N: one warm-up frame, then N measured frames
+    int repeat = 0; // 0: one frame; N: one warm-up frame, then N measured frames
     bool defaultLight = true;
-    std::optional<std::pair<int, int>> pick;  // --pick X,Y: print what lies under that pixel (JSON)
-    float anisotropy = 1.0f;  // texture anisotropic filtering, 1 = off
-    std::uint64_t maxTriangles = 20'000'000;  // --max-triangles: refuse a displaced scene above (docs/displacement.md)
+    std::optional<std::pair<int, int>> pick; // --pick X,Y: print what lies under that pixel (JSON)
+    float anisotropy = 1.0f;                 // texture anisotropic filtering, 1 = off
+    std::uint64_t maxTriangles =
+        20'000'000; // --max-triangles: refuse a displaced scene above (docs/displacement.md)
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;
-    render::RenderPath path = render::RenderPath::Deferred;  // --forward: the forward path
+    render::RenderPath path = render::RenderPath::Deferred; // --forward: the forward path
     bool help = false;
 };
 
@@ -46,4 +47,4 @@ struct ShotOptions {
 ShotOptions parseShotOptions(const std::vector<std::string>& arguments);
 std::string shotUsage();
 
-}  // namespace nacre::app
+} // namespace nacre::app

@@ -12,9 +12,10 @@ namespace {
 double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
-}  // namespace
+} // namespace
 
-LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex, std::uint64_t maxTriangles) {
+LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
+                      std::uint64_t maxTriangles) {
     LoadedScene loaded;
     auto start = std::chrono::steady_clock::now();
     loaded.scene = scene::loadGltf(file);
@@ -23,8 +24,8 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
     start = std::chrono::steady_clock::now();
     geometry::PreparationOptions preparation;
     preparation.maxTriangles = maxTriangles;
-    preparation.progress = &std::cerr;  // displacement progress, only past a second
-    geometry::prepareForRendering(loaded.scene, preparation);  // its warnings join Scene::warnings
+    preparation.progress = &std::cerr;                        // displacement progress, only past a second
+    geometry::prepareForRendering(loaded.scene, preparation); // its warnings join Scene::warnings
     loaded.warnings = loaded.scene.warnings;
     const int index = sceneIndex.value_or(loaded.scene.defaultScene);
     if (loaded.scene.scenes.empty() && index == 0) {
@@ -43,4 +44,4 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
     return loaded;
 }
 
-}  // namespace nacre::app
+} // namespace nacre::app

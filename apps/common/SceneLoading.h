@@ -15,8 +15,8 @@ namespace nacre::app {
 struct LoadedScene {
     scene::Scene scene;
     scene::FlatScene flat;
-    double loadMs = 0.0;     // parsing, buffers and image decoding
-    double prepareMs = 0.0;  // normals, tangents, flattening
+    double loadMs = 0.0;    // parsing, buffers and image decoding
+    double prepareMs = 0.0; // normals, tangents, flattening
     std::vector<std::string> warnings;
 };
 
@@ -27,4 +27,4 @@ struct LoadedScene {
 LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
                       std::uint64_t maxTriangles = 20'000'000);
 
-}  // namespace nacre::app
+} // namespace nacre::app

@@ -10,13 +10,16 @@ namespace nacre::app {
 
 ScenePicker::ScenePicker(const LoadedScene& loaded, const render::GpuScene& gpuScene)
     : loaded_(&loaded), gpuScene_(&gpuScene) {
-    std::map<std::pair<int, int>, std::uint32_t> shapeOf;  // (mesh, primitive) -> its triangle BVH
+    std::map<std::pair<int, int>, std::uint32_t> shapeOf; // (mesh, primitive) -> its triangle BVH
     for (const auto& drawable : gpuScene.drawables()) {
         const scene::Primitive& primitive = loaded.scene.meshes.at(static_cast<std::size_t>(drawable.mesh))
                                                 .primitives.at(static_cast<std::size_t>(drawable.primitive));
         auto found = shapeOf.find({drawable.mesh, drawable.primitive});
         if (found == shapeOf.end()) {
-            found = shapeOf.emplace(std::make_pair(drawable.mesh, drawable.primitive), static_cast<std::uint32_t>(shapes_.size())).first;
+            found = shapeOf
+                        .emplace(std::make_pair(drawable.mesh, drawable.primitive),
+                                 static_cast<std::uint32_t>(shapes_.size()))
+                        .first;
             shapes_.emplace_back(primitive.positions, primitive.indices);
         }
         const bool doubleSided = gpuScene.material(primitive.material).doubleSided;
@@ -26,33 +29,39 @@ ScenePicker::ScenePicker(const LoadedScene& loaded, const render::GpuScene& gpuS
     rays_ = std::make_unique<spatial::RayScene>(gpuScene.objectBvh(), instances_, shapes_);
 }
 
-PickResult ScenePicker::pick(const render::CameraView& view, int width, int height, double x, double y) const {
+PickResult ScenePicker::pick(const render::CameraView& view, int width, int height, double x,
+                             double y) const {
     PickResult out;
-    out.ray = spatial::pixelRay(view.eye, view.worldFromCamera, view.projection, view.orthographic, width, height, x, y);
+    out.ray = spatial::pixelRay(view.eye, view.worldFromCamera, view.projection, view.orthographic, width,
+                                height, x, y);
     out.hit = rays_->intersect(out.ray);
     if (!out.hit) return out;
     const auto& loaded = *loaded_;
     const spatial::RayHit& hit = out.hit;
     const render::Drawable& drawable = gpuScene_->drawables()[hit.object];
-    const scene::MeshInstance& instance = loaded.flat.meshes.at(static_cast<std::size_t>(drawable.meshInstance));
+    const scene::MeshInstance& instance =
+        loaded.flat.meshes.at(static_cast<std::size_t>(drawable.meshInstance));
     const scene::Mesh& mesh = loaded.scene.meshes.at(static_cast<std::size_t>(drawable.mesh));
     const scene::Primitive& primitive = mesh.primitives.at(static_cast<std::size_t>(drawable.primitive));
     const scene::Material& material = gpuScene_->material(primitive.material);
     std::size_t corner[3];
     for (std::size_t k = 0; k < 3; ++k)
-        corner[k] = primitive.indices.empty() ? 3 * hit.triangle + k : primitive.indices[3 * hit.triangle + k];
+        corner[k] =
+            primitive.indices.empty() ? 3 * hit.triangle + k : primitive.indices[3 * hit.triangle + k];
     const glm::dvec3 weights(hit.barycentric);
     glm::dvec3 local(0.0), localNormal(0.0);
     for (int k = 0; k < 3; ++k) {
         local += weights[k] * glm::dvec3(primitive.positions[corner[k]]);
         if (!primitive.normals.empty()) localNormal += weights[k] * glm::dvec3(primitive.normals[corner[k]]);
     }
-    const glm::dvec3 p0(primitive.positions[corner[0]]), p1(primitive.positions[corner[1]]), p2(primitive.positions[corner[2]]);
+    const glm::dvec3 p0(primitive.positions[corner[0]]), p1(primitive.positions[corner[1]]),
+        p2(primitive.positions[corner[2]]);
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(drawable.world)));
     // Facing the viewer on a double-sided material's back face, as the G-buffer's normal.
     const double side = hit.frontFace ? 1.0 : -1.0;
     out.geometricNormal = side * glm::normalize(normalMatrix * glm::cross(p1 - p0, p2 - p0));
-    out.normal = glm::length(localNormal) > 0.0 ? side * glm::normalize(normalMatrix * localNormal) : out.geometricNormal;
+    out.normal = glm::length(localNormal) > 0.0 ? side * glm::normalize(normalMatrix * localNormal)
+                                                : out.geometricNormal;
     out.position = glm::dvec3(drawable.world * glm::dvec4(local, 1.0));
     out.node = instance.node;
     out.nodeName = loaded.scene.nodes.at(static_cast<std::size_t>(instance.node)).name;
@@ -96,4 +105,4 @@ std::vector<std::string> describeMaterial(const scene::Material& material) {
     return out;
 }
 
-}  // namespace nacre::app
+} // namespace nacre::app

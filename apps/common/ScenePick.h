@@ -11,9 +11,8 @@
 #include "spatial/RayScene.h"
 #include "spatial/TriangleBvh.h"
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,23 +21,23 @@ namespace nacre::app {
 
 struct PickResult {
     spatial::Ray ray;
-    spatial::RayHit hit;       // hit.object indexes GpuScene::drawables()
+    spatial::RayHit hit; // hit.object indexes GpuScene::drawables()
     // Set only when hit:
     int node = -1;
     std::string nodeName;
     int mesh = -1, primitive = -1;
     std::string meshName;
-    int material = -1;          // -1: the glTF default material
-    std::string materialName;   // "(default)" for -1
-    const scene::Material* materialData = nullptr;  // GpuScene::material(material)
-    glm::dvec3 position{0.0};   // world
-    glm::dvec3 normal{0.0};     // shading normal, facing the viewer on a double-sided back face
+    int material = -1;                             // -1: the glTF default material
+    std::string materialName;                      // "(default)" for -1
+    const scene::Material* materialData = nullptr; // GpuScene::material(material)
+    glm::dvec3 position{0.0};                      // world
+    glm::dvec3 normal{0.0}; // shading normal, facing the viewer on a double-sided back face
     glm::dvec3 geometricNormal{0.0};
     explicit operator bool() const { return static_cast<bool>(hit); }
 };
 
 class ScenePicker {
-public:
+  public:
     // Both must outlive the picker.
     ScenePicker(const LoadedScene& loaded, const render::GpuScene& gpuScene);
 
@@ -46,7 +45,7 @@ public:
     // integers, as spatial::pixelRay).
     PickResult pick(const render::CameraView& view, int width, int height, double x, double y) const;
 
-private:
+  private:
     const LoadedScene* loaded_;
     const render::GpuScene* gpuScene_;
     std::vector<spatial::TriangleBvh> shapes_;
@@ -58,4 +57,4 @@ private:
 // "textures base color, normal" or "textures none"), for the panel and --print-pick.
 std::vector<std::string> describeMaterial(const scene::Material& material);
 
-}  // namespace nacre::app
+} // namespace nacre::app

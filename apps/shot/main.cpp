@@ -11,11 +11,10 @@
 #include "render/Renderer.h"
 #include "scene/Gltf.h"
 
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 namespace {
@@ -27,8 +26,8 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 
 // Throws std::out_of_range naming the file when it lacks the camera --camera asks for.
-nacre::render::CameraView chooseCamera(const nacre::app::ShotOptions& options, const nacre::app::LoadedScene& loaded,
-                                       float aspect) {
+nacre::render::CameraView chooseCamera(const nacre::app::ShotOptions& options,
+                                       const nacre::app::LoadedScene& loaded, float aspect) {
     using namespace nacre;
     if (!options.cameraIndex) return render::defaultCamera(loaded.scene, loaded.flat, aspect);
     try {
@@ -55,7 +54,9 @@ std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render:
     out["scene"] = options.scene.string();
     out["pixel"] = {x, y};
     out["size"] = {options.width, options.height};
-    out["ray"] = {{"origin", vec(ray.origin)}, {"direction", vec(ray.direction)}, {"t_min", ray.tMin},
+    out["ray"] = {{"origin", vec(ray.origin)},
+                  {"direction", vec(ray.direction)},
+                  {"t_min", ray.tMin},
                   {"t_max", std::isfinite(ray.tMax) ? Json(ray.tMax) : Json("inf")}};
     out["hit"] = static_cast<bool>(hit);
     if (!hit) {
@@ -65,7 +66,8 @@ std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render:
     out["object"] = hit.object;
     out["node"] = {{"index", picked.node}, {"name", picked.nodeName}};
     out["mesh"] = {{"index", picked.mesh}, {"name", picked.meshName}, {"primitive", picked.primitive}};
-    out["material"] = {{"index", picked.material}, {"name", picked.materialName},
+    out["material"] = {{"index", picked.material},
+                       {"name", picked.materialName},
                        {"double_sided", picked.materialData->doubleSided}};
     out["triangle"] = hit.triangle;
     out["barycentric"] = vec(glm::dvec3(hit.barycentric));
@@ -92,10 +94,12 @@ int run(const nacre::app::ShotOptions& options) {
     if (!options.environment.empty()) {
         environmentMap = environment::loadEnvironmentMap(options.environment);
         if (environmentMap->sanitized.total() > 0)
-            std::cerr << "nacre-shot: warning: " << options.environment.string() << ": " << environmentMap->sanitized.total()
-                      << " texel channel(s) were NaN, infinite or negative (" << environmentMap->sanitized.nan << " NaN, "
-                      << environmentMap->sanitized.positiveInf << " +Inf, " << environmentMap->sanitized.negativeInf
-                      << " -Inf, " << environmentMap->sanitized.negative << " negative): replaced\n";
+            std::cerr << "nacre-shot: warning: " << options.environment.string() << ": "
+                      << environmentMap->sanitized.total()
+                      << " texel channel(s) were NaN, infinite or negative (" << environmentMap->sanitized.nan
+                      << " NaN, " << environmentMap->sanitized.positiveInf << " +Inf, "
+                      << environmentMap->sanitized.negativeInf << " -Inf, "
+                      << environmentMap->sanitized.negative << " negative): replaced\n";
     }
 
     auto start = std::chrono::steady_clock::now();
@@ -120,7 +124,8 @@ int run(const nacre::app::ShotOptions& options) {
         lights.lights.push_back(render::defaultDirectionalLight(view));
         lights.hasDirectional = true;
         lights.isDefault = true;
-        std::cerr << "nacre-shot: the scene has no lights: added one directional light (--no-default-light: none)\n";
+        std::cerr << "nacre-shot: the scene has no lights: added one directional light (--no-default-light: "
+                     "none)\n";
     }
 
     render::FrameSettings settings;
@@ -130,7 +135,9 @@ int run(const nacre::app::ShotOptions& options) {
     settings.tonemap = options.tonemap;
     settings.path = options.path;
     const bool exr = options.output.extension() == ".exr";
-    settings.output = options.aov ? render::Output::AovImage : exr ? render::Output::Radiance : render::Output::Display;
+    settings.output = options.aov ? render::Output::AovImage
+                      : exr       ? render::Output::Radiance
+                                  : render::Output::Display;
     if (options.aov) settings.aov = *options.aov;
 
     std::unique_ptr<render::GpuEnvironment> gpuEnvironment;
@@ -143,9 +150,12 @@ int run(const nacre::app::ShotOptions& options) {
 
     render::Renderer renderer(gl::defaultShaderRoot());
     std::vector<render::FrameStats> frames;
-    if (options.repeat > 0) renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get());  // warm-up: compiles, first-use costs
+    if (options.repeat > 0)
+        renderer.render(gpuScene, view, lights, settings,
+                        gpuEnvironment.get()); // warm-up: compiles, first-use costs
     const int count = options.repeat > 0 ? options.repeat : 1;
-    for (int i = 0; i < count; ++i) frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+    for (int i = 0; i < count; ++i)
+        frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
 
     const auto errors = debug.takeErrors();
     for (const auto& error : errors) std::cerr << "nacre-shot: " << error << "\n";
@@ -176,8 +186,9 @@ int run(const nacre::app::ShotOptions& options) {
             environment.height = environmentMap->height;
             environment.shOrder = gpuEnvironment->settings().shOrder;
             environment.window = shading::shWindowName(stats.window.type);
-            environment.windowWidth =
-                stats.window.type == shading::ShWindowType::None ? 0.0 : stats.window.effectiveWidth(environment.shOrder);
+            environment.windowWidth = stats.window.type == shading::ShWindowType::None
+                                          ? 0.0
+                                          : stats.window.effectiveWidth(environment.shOrder);
             environment.preprocessMs = stats.preprocessMs;
             environment.shFromCache = stats.shFromCache;
             environment.cubeFromCache = stats.cubeFromCache;
@@ -190,14 +201,16 @@ int run(const nacre::app::ShotOptions& options) {
             environment.sceneMinimumRoughness = gpuScene.minimumRoughness();
             report.environment = environment;
         }
-        std::cout << app::frameReportJson(report, {loaded.loadMs, loaded.prepareMs, contextMs, uploadMs}, frames) << "\n";
+        std::cout << app::frameReportJson(report, {loaded.loadMs, loaded.prepareMs, contextMs, uploadMs},
+                                          frames)
+                  << "\n";
     } else {
         std::cerr << "nacre-shot: wrote " << options.output.string() << "\n";
     }
     return errors.empty() ? EXIT_OK : EXIT_INTERNAL;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace nacre;
@@ -220,7 +233,7 @@ int main(int argc, char** argv) {
     } catch (const std::out_of_range& error) {
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
-    } catch (const environment::EnvironmentError& error) {  // an unreadable map is bad input
+    } catch (const environment::EnvironmentError& error) { // an unreadable map is bad input
         std::cerr << "nacre-shot: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
     } catch (const gl::ContextError& error) {

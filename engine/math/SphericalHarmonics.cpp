@@ -6,7 +6,7 @@ namespace nacre::math {
 
 double shNormalization(int l, int m) {
     const int am = m < 0 ? -m : m;
-    double ratio = 1.0;  // (l - |m|)! / (l + |m|)!
+    double ratio = 1.0; // (l - |m|)! / (l + |m|)!
     for (int k = l - am + 1; k <= l + am; ++k) ratio /= k;
     constexpr double FOUR_PI = 12.566370614359172;
     return std::sqrt((2.0 * l + 1.0) / FOUR_PI * ratio);
@@ -16,7 +16,7 @@ void evaluateSh(const glm::vec3& direction, int order, float* out) {
     const double x = direction.x, y = direction.y, z = direction.z;
     // cosM + i sinM = (x + i y)^m: sin^m(theta) e^(i m phi), the factor the Legendre functions lack.
     double cosM = 1.0, sinM = 0.0;
-    double pmm = 1.0;  // P~_m^m = (2m - 1)!!, the associated Legendre function without sin^m(theta)
+    double pmm = 1.0; // P~_m^m = (2m - 1)!!, the associated Legendre function without sin^m(theta)
     for (int m = 0; m <= order; ++m) {
         if (m > 0) {
             const double nextCos = cosM * x - sinM * y;
@@ -24,7 +24,7 @@ void evaluateSh(const glm::vec3& direction, int order, float* out) {
             cosM = nextCos;
             pmm *= 2.0 * m - 1.0;
         }
-        double previous = 0.0, current = pmm;  // P~_{l-1}^m, P~_l^m starting at l = m
+        double previous = 0.0, current = pmm; // P~_{l-1}^m, P~_l^m starting at l = m
         for (int l = m; l <= order; ++l) {
             if (l == m + 1) {
                 previous = current;
@@ -52,4 +52,4 @@ std::vector<float> evaluateSh(const glm::vec3& direction, int order) {
     return values;
 }
 
-}  // namespace nacre::math
+} // namespace nacre::math

@@ -6,14 +6,17 @@
 // fonction sphérique" is why: few coefficients capture the low frequencies of distant lighting.
 
 #include <glm/glm.hpp>
-
 #include <vector>
 
 namespace nacre::math {
 
 inline constexpr int MAX_SH_ORDER = 8;
-inline constexpr int shCoefficientCount(int order) { return (order + 1) * (order + 1); }
-inline constexpr int shIndex(int l, int m) { return l * l + l + m; }
+inline constexpr int shCoefficientCount(int order) {
+    return (order + 1) * (order + 1);
+}
+inline constexpr int shIndex(int l, int m) {
+    return l * l + l + m;
+}
 
 // Every Y_lm(direction) for l <= order into `out` (size shCoefficientCount(order)). `direction` must
 // be unit length. Evaluated with the associated Legendre recurrence on z and the real and imaginary
@@ -24,4 +27,4 @@ std::vector<float> evaluateSh(const glm::vec3& direction, int order);
 // The normalization K_lm = sqrt((2l + 1) / (4 pi) * (l - |m|)! / (l + |m|)!).
 double shNormalization(int l, int m);
 
-}  // namespace nacre::math
+} // namespace nacre::math

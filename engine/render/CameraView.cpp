@@ -23,7 +23,7 @@ glm::dmat3 orthonormalRotation(const glm::dmat4& world) {
     return glm::dmat3(right, up, back);
 }
 
-}  // namespace
+} // namespace
 
 glm::mat4 CameraView::viewProjection() const {
     const glm::mat3 cameraFromWorld = glm::mat3(glm::transpose(worldFromCamera));
@@ -33,8 +33,8 @@ glm::mat4 CameraView::viewProjection() const {
 CameraView cameraFromScene(const scene::Scene& scene, const scene::FlatScene& flat, int index, float aspect) {
     if (index < 0 || index >= static_cast<int>(flat.cameras.size()))
         throw std::out_of_range("camera " + std::to_string(index) + " does not exist: scene " +
-                                std::to_string(flat.sceneIndex) + " has " + std::to_string(flat.cameras.size()) +
-                                " camera(s)");
+                                std::to_string(flat.sceneIndex) + " has " +
+                                std::to_string(flat.cameras.size()) + " camera(s)");
     const auto& instance = flat.cameras[static_cast<std::size_t>(index)];
     const auto& camera = scene.cameras.at(static_cast<std::size_t>(instance.camera));
     CameraView view;
@@ -57,8 +57,9 @@ CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& bo
     const glm::dvec3 center = empty ? glm::dvec3(0.0) : 0.5 * (boundsMin + boundsMax);
     // A point-sized scene still gets a camera at a finite distance.
     constexpr double MIN_FRAMING_EXTENT = 1e-6;
-    const glm::dvec3 half = empty ? glm::dvec3(1.0) : glm::max(0.5 * (boundsMax - boundsMin), glm::dvec3(MIN_FRAMING_EXTENT));
-    constexpr float FRAMING_YFOV = 0.7853981633974483f;  // 45 degrees, the Sample Viewer's default
+    const glm::dvec3 half =
+        empty ? glm::dvec3(1.0) : glm::max(0.5 * (boundsMax - boundsMin), glm::dvec3(MIN_FRAMING_EXTENT));
+    constexpr float FRAMING_YFOV = 0.7853981633974483f; // 45 degrees, the Sample Viewer's default
     // Fit the box's front face in both fields of view, as the glTF Sample Viewer's fitViewToScene does,
     // with a margin so that the silhouette does not touch the image border.
     constexpr double FRAMING_MARGIN = 1.1;
@@ -82,4 +83,4 @@ CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat
     return cameraFramingBounds(flat.boundsMin, flat.boundsMax, aspect);
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

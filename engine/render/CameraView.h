@@ -5,15 +5,14 @@
 #include "scene/Scene.h"
 
 #include <glm/glm.hpp>
-
 #include <optional>
 
 namespace nacre::render {
 
 struct CameraView {
     glm::dvec3 eye{0.0};
-    glm::dmat3 worldFromCamera{1.0};  // columns: right (+X), up (+Y), back (+Z); the view looks down -Z
-    glm::mat4 projection{1.0};        // reversed-Z (depth 1 at near, 0 at far), glClipControl ZERO_TO_ONE
+    glm::dmat3 worldFromCamera{1.0}; // columns: right (+X), up (+Y), back (+Z); the view looks down -Z
+    glm::mat4 projection{1.0};       // reversed-Z (depth 1 at near, 0 at far), glClipControl ZERO_TO_ONE
     bool orthographic = false;
     float znear = 0.01f;
     std::optional<float> zfar;
@@ -35,4 +34,4 @@ CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& bo
 // The default when the scene has a camera: its first; otherwise the framing camera.
 CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect);
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -9,8 +9,9 @@
 
 namespace nacre::render {
 
-void Renderer::forwardPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
-                           const LightSet& lights, const FrameSettings& settings, const GpuEnvironment* environment,
+void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
+                           const std::vector<const Drawable*>& visible, const LightSet& lights,
+                           const FrameSettings& settings, const GpuEnvironment* environment,
                            FrameStats& stats) {
     if (environment)
         throw std::invalid_argument("the forward path has no environment term: render it deferred");
@@ -30,4 +31,4 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view, const 
     geometryPass(scene, view, visible, stats, &forward, &settings);
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

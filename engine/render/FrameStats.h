@@ -9,12 +9,12 @@ namespace nacre::render {
 
 struct PassTiming {
     std::string name;
-    double gpuMs = 0.0;  // GL_TIME_ELAPSED
-    double cpuMs = 0.0;  // wall time spent issuing the pass on the CPU
+    double gpuMs = 0.0; // GL_TIME_ELAPSED
+    double cpuMs = 0.0; // wall time spent issuing the pass on the CPU
 };
 
 struct FrameStats {
-    double frameMs = 0.0;  // CPU wall time of the whole frame, GPU work finished (glFinish) included
+    double frameMs = 0.0; // CPU wall time of the whole frame, GPU work finished (glFinish) included
     double cullMs = 0.0;
     std::vector<PassTiming> passes;
     std::size_t drawCalls = 0;
@@ -26,10 +26,10 @@ struct FrameStats {
     // Lights evaluated per covered pixel (the tile's list with tiled culling, every light without).
     double lightsPerPixelMean = 0.0;
     std::size_t lightsPerPixelMax = 0;
-    std::size_t tilesOverflowed = 0;  // tiles that reached more than MAX_LIGHTS_PER_TILE lights
-    std::string lightCulling = "none";  // "tiled" or "none"
-    std::string path = "deferred";      // "deferred" or "forward"
-    std::vector<std::string> variants;  // program variants the frame used
+    std::size_t tilesOverflowed = 0;   // tiles that reached more than MAX_LIGHTS_PER_TILE lights
+    std::string lightCulling = "none"; // "tiled" or "none"
+    std::string path = "deferred";     // "deferred" or "forward"
+    std::vector<std::string> variants; // program variants the frame used
 };
 
-}  // namespace nacre::render
+} // namespace nacre::render

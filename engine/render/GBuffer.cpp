@@ -13,16 +13,20 @@ constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT4;
 
 std::size_t bytesPerPixel(GLenum format) {
     switch (format) {
-    case GL_RGBA32F: return 16;
+    case GL_RGBA32F:
+        return 16;
     case GL_RGBA16:
-    case GL_RGBA16F: return 8;
+    case GL_RGBA16F:
+        return 8;
     case GL_DEPTH_COMPONENT32F:
     case GL_SRGB8_ALPHA8:
-    case GL_RGBA8: return 4;
-    default: return 16;
+    case GL_RGBA8:
+        return 4;
+    default:
+        return 16;
     }
 }
-}  // namespace
+} // namespace
 
 GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(width), height_(height) {
     auto make = [&](GLenum format) {
@@ -44,11 +48,9 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     glNamedFramebufferTexture(geometryPass.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
     const GLenum drawBuffers[] = {ATTACH_POSITION, ATTACH_SURFACE, ATTACH_ALBEDO,
-                                  specular ? ATTACH_SPECULAR : GL_NONE,
-                                  emission ? ATTACH_EMISSION : GL_NONE};
+                                  specular ? ATTACH_SPECULAR : GL_NONE, emission ? ATTACH_EMISSION : GL_NONE};
     glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
     geometryPass.checkComplete("G-buffer");
-
 }
 
 gl::Framebuffer GBuffer::singleTarget(const gl::Texture& texture, const char* what) {
@@ -61,24 +63,29 @@ gl::Framebuffer GBuffer::singleTarget(const gl::Texture& texture, const char* wh
 void GBuffer::ensureDisplayTarget() {
     if (display) return;
     display = gl::Texture::create2D(DISPLAY_FORMAT, width_, height_, 1);
-    bytes_ += bytesPerPixel(DISPLAY_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    bytes_ +=
+        bytesPerPixel(DISPLAY_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
     displayPass = singleTarget(display, "display target");
 }
 
 void GBuffer::ensureRadianceTarget() {
     if (radiance) return;
     radiance = gl::Texture::create2D(RADIANCE_FORMAT, width_, height_, 1);
-    bytes_ += bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    bytes_ +=
+        bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
     radiancePass = singleTarget(radiance, "radiance target");
 }
 
 GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
-    if (toDisplay) ensureDisplayTarget();
-    else ensureRadianceTarget();
+    if (toDisplay)
+        ensureDisplayTarget();
+    else
+        ensureRadianceTarget();
     gl::Framebuffer& framebuffer = toDisplay ? forwardDisplayPass : forwardRadiancePass;
     if (!framebuffer) {
         framebuffer = gl::Framebuffer::create();
-        glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0, (toDisplay ? display : radiance).name(), 0);
+        glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0,
+                                  (toDisplay ? display : radiance).name(), 0);
         glNamedFramebufferTexture(framebuffer.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
         framebuffer.checkComplete(toDisplay ? "forward display target" : "forward radiance target");
     }
@@ -88,8 +95,9 @@ GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
 void GBuffer::ensureLinearTarget() {
     if (linearOutput) return;
     linearOutput = gl::Texture::create2D(RADIANCE_FORMAT, width_, height_, 1);
-    bytes_ += bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    bytes_ +=
+        bytesPerPixel(RADIANCE_FORMAT) * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
     linearPass = singleTarget(linearOutput, "AOV target");
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

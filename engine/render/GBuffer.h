@@ -30,7 +30,7 @@ constexpr GLenum DISPLAY_FORMAT = GL_RGBA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
 
 class GBuffer {
-public:
+  public:
     GBuffer(int width, int height, const SceneFeatures& features);
 
     int width() const { return width_; }
@@ -46,16 +46,16 @@ public:
     GLuint ensureForwardTarget(bool toDisplay);
 
     gl::Texture position, surface, albedo, specular, emission, radiance, display, linearOutput, depth;
-    gl::Framebuffer geometryPass;  // position, surface, albedo, [specular], [emission], depth
-    gl::Framebuffer radiancePass;  // radiance (RGBA32F)
-    gl::Framebuffer displayPass;   // display (RGBA8)
-    gl::Framebuffer linearPass;    // linearOutput (RGBA32F): AOVs
-    gl::Framebuffer forwardDisplayPass, forwardRadiancePass;  // display or radiance, depth (forward path)
+    gl::Framebuffer geometryPass; // position, surface, albedo, [specular], [emission], depth
+    gl::Framebuffer radiancePass; // radiance (RGBA32F)
+    gl::Framebuffer displayPass;  // display (RGBA8)
+    gl::Framebuffer linearPass;   // linearOutput (RGBA32F): AOVs
+    gl::Framebuffer forwardDisplayPass, forwardRadiancePass; // display or radiance, depth (forward path)
 
-private:
+  private:
     gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);
     int width_, height_;
     std::size_t bytes_ = 0;
 };
 
-}  // namespace nacre::render
+} // namespace nacre::render

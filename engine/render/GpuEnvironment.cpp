@@ -22,8 +22,7 @@ double msSince(std::chrono::steady_clock::time_point start) {
 // Bump when the preprocessing changes, so old cache entries are not used.
 constexpr int PREPROCESS_VERSION = 2;
 
-template <typename T>
-std::vector<std::uint8_t> toBytes(const std::vector<T>& values) {
+template <typename T> std::vector<std::uint8_t> toBytes(const std::vector<T>& values) {
     std::vector<std::uint8_t> bytes(values.size() * sizeof(T));
     std::memcpy(bytes.data(), values.data(), bytes.size());
     return bytes;
@@ -37,7 +36,7 @@ int defaultCubeSize(int mapWidth) {
     return size;
 }
 
-}  // namespace
+} // namespace
 
 glm::mat3 GpuEnvironment::environmentFromWorld() const {
     return glm::transpose(environment::environmentRotation(settings_.rotationDegrees));
@@ -48,10 +47,10 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
     : settings_(settings) {
     const auto start = std::chrono::steady_clock::now();
     stats_.sanitizedTexels = map.sanitized.total();
-    const environment::PreprocessCache cache(settings.cacheFolder.empty()
-                                                 ? environment::PreprocessCache::defaultFolder()
-                                                 : settings.cacheFolder);
-    const std::string mapKey = environment::hexHash(map.contentHash) + "-v" + std::to_string(PREPROCESS_VERSION);
+    const environment::PreprocessCache cache(
+        settings.cacheFolder.empty() ? environment::PreprocessCache::defaultFolder() : settings.cacheFolder);
+    const std::string mapKey =
+        environment::hexHash(map.contentHash) + "-v" + std::to_string(PREPROCESS_VERSION);
 
     // SH radiance coefficients of the map.
     const int order = std::clamp(settings.shOrder, 0, math::MAX_SH_ORDER);
@@ -66,7 +65,8 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
         shRadiance_ = environment::projectSh(map, order);
         if (settings.useCache) cache.store(shKey, toBytes(shRadiance_));
     }
-    stats_.window = settings.window ? shading::ShWindow{*settings.window} : environment::defaultShWindow(shRadiance_, order);
+    stats_.window = settings.window ? shading::ShWindow{*settings.window}
+                                    : environment::defaultShWindow(shRadiance_, order);
 
     // The uniform block of sh.glsl: vec4 coefficients[81], then int order (std140).
     const auto coefficients = shading::shaderIrradianceCoefficients(shRadiance_, order, stats_.window);
@@ -87,7 +87,7 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
 
     // Can SH carry the specular term too? Only for rough scenes, and only where measured to be within
     // the bound on this map (the threshold is cached with the map's other results).
-    constexpr float SPECULAR_SH_MIN_ROUGHNESS = 0.5f;  // below it no map passes (docs/environment.md)
+    constexpr float SPECULAR_SH_MIN_ROUGHNESS = 0.5f; // below it no map passes (docs/environment.md)
     if (settings.sceneMinimumRoughness >= SPECULAR_SH_MIN_ROUGHNESS &&
         settings.background != EnvironmentBackground::Sharp) {
         const std::string thresholdKey = shKey + "-specular-threshold";
@@ -96,7 +96,8 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
             cachedThreshold && cachedThreshold->size() == sizeof(float)) {
             std::memcpy(&threshold, cachedThreshold->data(), sizeof threshold);
         } else {
-            threshold = environment::specularShRoughnessThreshold(environment::downsampledForReference(map), shRadiance_, order);
+            threshold = environment::specularShRoughnessThreshold(environment::downsampledForReference(map),
+                                                                  shRadiance_, order);
             if (settings.useCache) cache.store(thresholdKey, toBytes(std::vector<float>{threshold}));
         }
         stats_.specularShThreshold = threshold;
@@ -109,21 +110,24 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
             for (int m = -l; m <= l; ++m) {
                 const auto i = static_cast<std::size_t>(math::shIndex(l, m));
                 const double k = math::shNormalization(l, m) * (m == 0 ? 1.0 : std::sqrt(2.0));
-                for (int c = 0; c < 3; ++c) radianceBlock[i * 4 + static_cast<std::size_t>(c)] = static_cast<float>(k * shRadiance_[i][c]);
+                for (int c = 0; c < 3; ++c)
+                    radianceBlock[i * 4 + static_cast<std::size_t>(c)] =
+                        static_cast<float>(k * shRadiance_[i][c]);
             }
         const auto zonal = environment::ggxZonalTable();
         std::copy(zonal.begin(), zonal.end(), radianceBlock.begin() + 81 * 4);
         shRadianceBlock_ = gl::Buffer::create(radianceBlock.size() * sizeof(float), radianceBlock.data());
-        stats_.gpuBytes = table.size() * sizeof(glm::vec2) + (block.size() + radianceBlock.size()) * sizeof(float);
+        stats_.gpuBytes =
+            table.size() * sizeof(glm::vec2) + (block.size() + radianceBlock.size()) * sizeof(float);
         glFinish();
         stats_.preprocessMs = msSince(start);
         return;
     }
 
     stats_.cubeSize = settings.cubeSize > 0 ? settings.cubeSize : defaultCubeSize(map.width);
-    stats_.cubeLevels = 1 + static_cast<int>(std::log2(stats_.cubeSize / 4));  // down to 4x4 faces
-    const std::string cubeKey = mapKey + "-cube" + std::to_string(stats_.cubeSize) + "-s" +
-                                std::to_string(settings.prefilterSamples);
+    stats_.cubeLevels = 1 + static_cast<int>(std::log2(stats_.cubeSize / 4)); // down to 4x4 faces
+    const std::string cubeKey =
+        mapKey + "-cube" + std::to_string(stats_.cubeSize) + "-s" + std::to_string(settings.prefilterSamples);
     specular_ = gl::Texture();
     GLuint cube = 0;
     glCreateTextures(GL_TEXTURE_CUBE_MAP, 1, &cube);
@@ -146,7 +150,8 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
         for (int level = 0; level < stats_.cubeLevels; ++level) {
             const int size = stats_.cubeSize >> level;
             const std::size_t bytes = 6 * static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 8;
-            glTextureSubImage3D(cube, level, 0, 0, 0, size, size, 6, GL_RGBA, GL_HALF_FLOAT, cached->data() + offset);
+            glTextureSubImage3D(cube, level, 0, 0, 0, size, size, 6, GL_RGBA, GL_HALF_FLOAT,
+                                cached->data() + offset);
             offset += bytes;
         }
         stats_.cubeFromCache = true;
@@ -158,8 +163,10 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             for (int level = 0; level < stats_.cubeLevels; ++level) {
                 const int size = stats_.cubeSize >> level;
-                const std::size_t levelBytes = 6 * static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 8;
-                glGetTextureImage(cube, level, GL_RGBA, GL_HALF_FLOAT, static_cast<GLsizei>(levelBytes), bytes.data() + offset);
+                const std::size_t levelBytes =
+                    6 * static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 8;
+                glGetTextureImage(cube, level, GL_RGBA, GL_HALF_FLOAT, static_cast<GLsizei>(levelBytes),
+                                  bytes.data() + offset);
                 offset += levelBytes;
             }
             cache.store(cubeKey, bytes);
@@ -169,7 +176,8 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
     stats_.preprocessMs = msSince(start);
 }
 
-void GpuEnvironment::buildCube(const environment::EnvironmentMap& map, const std::filesystem::path& shaderRoot) {
+void GpuEnvironment::buildCube(const environment::EnvironmentMap& map,
+                               const std::filesystem::path& shaderRoot) {
     // The map as a float texture.
     gl::Texture equirect = gl::Texture::create2D(GL_RGB32F, map.width, map.height, 1);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -202,8 +210,8 @@ void GpuEnvironment::buildCube(const environment::EnvironmentMap& map, const std
 
     // Each level of the output: perceptual roughness level / (levels - 1); level 0 is a copy (r = 0).
     const auto prefilter = gl::Program::build(shaderRoot, {{GL_COMPUTE_SHADER, "env_prefilter.comp"}}, {});
-    glCopyImageSubData(sourceName, GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, specular_.name(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0,
-                       size, size, 6);
+    glCopyImageSubData(sourceName, GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, specular_.name(), GL_TEXTURE_CUBE_MAP, 0,
+                       0, 0, 0, size, size, 6);
     glUseProgram(prefilter.name());
     glBindTextureUnit(0, sourceName);
     prefilter.set("uSourceSize", size);
@@ -222,4 +230,4 @@ void GpuEnvironment::buildCube(const environment::EnvironmentMap& map, const std
     glUseProgram(0);
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -16,47 +16,47 @@ enum class EnvironmentBackground { Blur, Sharp, None };
 
 struct EnvironmentSettings {
     float intensity = 1.0f;
-    float rotationDegrees = 0.0f;  // about +Y
+    float rotationDegrees = 0.0f; // about +Y
     int shOrder = 2;
-    std::optional<shading::ShWindowType> window;  // absent: environment::defaultShWindow decides
+    std::optional<shading::ShWindowType> window; // absent: environment::defaultShWindow decides
     EnvironmentBackground background = EnvironmentBackground::Blur;
-    int prefilterSamples = 64;  // GGX samples per texel of level 1, doubled at each rougher level
-    int cubeSize = 0;           // 0: the map's width / 4, a power of two in [32, 512]
+    int prefilterSamples = 64; // GGX samples per texel of level 1, doubled at each rougher level
+    int cubeSize = 0;          // 0: the map's width / 4, a power of two in [32, 512]
     bool useCache = true;
     // The least perceptual roughness any material of the scene can have (GpuScene::minimumRoughness).
     // When it is at least the map's measured threshold (environment::specularShRoughnessThreshold), the
     // specular term comes from SH alone and the prefiltered cube is neither computed nor allocated.
     // 0: always prefilter. A sharp background always needs the cube.
     float sceneMinimumRoughness = 0.0f;
-    std::filesystem::path cacheFolder;  // empty: environment::PreprocessCache::defaultFolder()
+    std::filesystem::path cacheFolder; // empty: environment::PreprocessCache::defaultFolder()
 };
 
 struct EnvironmentStats {
-    double preprocessMs = 0.0;  // SH projection, window choice, cube, prefilter, DFG (or cache reads)
+    double preprocessMs = 0.0; // SH projection, window choice, cube, prefilter, DFG (or cache reads)
     bool shFromCache = false;
     bool cubeFromCache = false;
     std::size_t sanitizedTexels = 0;
     shading::ShWindow window;
     int cubeSize = 0, cubeLevels = 0;
     std::size_t gpuBytes = 0;
-    bool specularFromSh = false;       // the prefiltered cube was left out
-    float specularShThreshold = 2.0f;  // least roughness where SH specular is within the bound (> 1: none)
-    double specularShErrorPercent = -1.0;  // measured at the scene's minimum roughness (< 0: not measured)
+    bool specularFromSh = false;          // the prefiltered cube was left out
+    float specularShThreshold = 2.0f;     // least roughness where SH specular is within the bound (> 1: none)
+    double specularShErrorPercent = -1.0; // measured at the scene's minimum roughness (< 0: not measured)
 };
 
 class GpuEnvironment {
-public:
+  public:
     GpuEnvironment(const environment::EnvironmentMap& map, const EnvironmentSettings& settings,
                    const std::filesystem::path& shaderRoot);
 
     const EnvironmentSettings& settings() const { return settings_; }
     const EnvironmentStats& stats() const { return stats_; }
-    const std::vector<glm::vec3>& shRadiance() const { return shRadiance_; }  // L_lm of the map
+    const std::vector<glm::vec3>& shRadiance() const { return shRadiance_; } // L_lm of the map
 
     GLuint specularCube() const { return specular_.name(); }
     GLuint dfgTable() const { return dfg_.name(); }
     GLuint shBlock() const { return shBlock_.name(); }
-    GLuint shRadianceBlock() const { return shRadianceBlock_.name(); }  // ENV_SPECULAR_SH only
+    GLuint shRadianceBlock() const { return shRadianceBlock_.name(); } // ENV_SPECULAR_SH only
     float maxLevel() const { return static_cast<float>(stats_.cubeLevels - 1); }
     glm::mat3 environmentFromWorld() const;
 
@@ -64,7 +64,7 @@ public:
     static constexpr int DFG_TABLE_SIZE = 32;
     static constexpr int DFG_SAMPLES = 512;
 
-private:
+  private:
     void buildCube(const environment::EnvironmentMap& map, const std::filesystem::path& shaderRoot);
 
     EnvironmentSettings settings_;
@@ -74,4 +74,4 @@ private:
     gl::Buffer shBlock_, shRadianceBlock_;
 };
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -7,8 +7,7 @@
 namespace nacre::render {
 namespace {
 
-template <typename T>
-gl::Buffer uploadArray(const std::vector<T>& values, std::size_t& bytes) {
+template <typename T> gl::Buffer uploadArray(const std::vector<T>& values, std::size_t& bytes) {
     bytes += values.size() * sizeof(T);
     return gl::Buffer::fromSpan(std::span<const T>(values));
 }
@@ -16,7 +15,8 @@ gl::Buffer uploadArray(const std::vector<T>& values, std::size_t& bytes) {
 // Attribute locations of gbuffer.vert.
 enum AttributeLocation : GLuint { POSITION = 0, NORMAL = 1, TANGENT = 2, UV0 = 3, UV1 = 4, COLOR0 = 5 };
 
-void attach(GpuPrimitive& gpu, AttributeLocation location, gl::Buffer buffer, GLint components, GLsizei stride) {
+void attach(GpuPrimitive& gpu, AttributeLocation location, gl::Buffer buffer, GLint components,
+            GLsizei stride) {
     const GLuint binding = location;
     glVertexArrayVertexBuffer(gpu.vertexArray.name(), binding, buffer.name(), 0, stride);
     glVertexArrayAttribFormat(gpu.vertexArray.name(), location, components, GL_FLOAT, GL_FALSE, 0);
@@ -70,20 +70,24 @@ gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) 
         (GLAD_GL_EXT_texture_filter_anisotropic || GLAD_GL_ARB_texture_filter_anisotropic)) {
         float driverMax = 1.0f;
         glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &driverMax);
-        glSamplerParameterf(sampler.name(), GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(maxAnisotropy, driverMax));
+        glSamplerParameterf(sampler.name(), GL_TEXTURE_MAX_ANISOTROPY_EXT,
+                            std::min(maxAnisotropy, driverMax));
     }
     return sampler;
 }
 
-}  // namespace
+} // namespace
 
-GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, const TextureSettings& textureSettings)
+GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
+                   const TextureSettings& textureSettings)
     : scene_(&scene) {
     for (const auto& mesh : scene.meshes) {
         auto& uploaded = primitives_.emplace_back();
-        for (const auto& primitive : mesh.primitives) uploaded.push_back(uploadPrimitive(primitive, bufferBytes_));
+        for (const auto& primitive : mesh.primitives)
+            uploaded.push_back(uploadPrimitive(primitive, bufferBytes_));
     }
-    for (const auto& sampler : scene.samplers) samplers_.push_back(makeSampler(sampler, textureSettings.maxAnisotropy));
+    for (const auto& sampler : scene.samplers)
+        samplers_.push_back(makeSampler(sampler, textureSettings.maxAnisotropy));
     samplers_.push_back(makeSampler(scene::Sampler{}, textureSettings.maxAnisotropy));
 
     std::vector<bool> materialUsed(scene.materials.size() + 1, false);
@@ -123,7 +127,8 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, cons
     {
         std::vector<spatial::BoxD> boxes;
         boxes.reserve(drawables_.size());
-        for (const Drawable& drawable : drawables_) boxes.push_back({drawable.worldBoundsMin, drawable.worldBoundsMax});
+        for (const Drawable& drawable : drawables_)
+            boxes.push_back({drawable.worldBoundsMin, drawable.worldBoundsMax});
         objectBvh_.build(boxes);
     }
 
@@ -147,7 +152,8 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, cons
         if (glm::any(glm::greaterThan(material.emission(), glm::vec3(0.0f)))) features_.emission = true;
         float leastGreen = 1.0f;
         if (material.metallicRoughnessTexture.present()) {
-            const int image = scene.textures.at(static_cast<std::size_t>(material.metallicRoughnessTexture.texture)).image;
+            const int image =
+                scene.textures.at(static_cast<std::size_t>(material.metallicRoughnessTexture.texture)).image;
             if (image >= 0) {
                 const auto& pixels = scene.images.at(static_cast<std::size_t>(image)).rgba;
                 std::uint8_t least = 255;
@@ -169,14 +175,16 @@ GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
     const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
     // Color textures (base color, emissive, specular color) are sRGB-encoded (glTF 2.0 §3.9.2);
     // sampling an SRGB8_ALPHA8 texture decodes before filtering, as the spec expects.
-    gl::Texture uploaded = gl::Texture::create2D(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, levels);
+    gl::Texture uploaded =
+        gl::Texture::create2D(srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height, levels);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     // Rows go up in file order: texture coordinate (0,0) is the image's first (top-left) pixel, as
     // glTF's UV convention wants, with no flip.
     glTextureSubImage2D(uploaded.name(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
                         image.rgba.data());
     glGenerateTextureMipmap(uploaded.name());
-    textureBytes_ += static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
+    textureBytes_ +=
+        static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;
     const GLuint name = uploaded.name();
     textures_.emplace(key, std::move(uploaded));
     return name;
@@ -199,4 +207,4 @@ GLuint GpuScene::sampler(int texture) const {
     return samplers_.at(index < 0 ? samplers_.size() - 1 : static_cast<std::size_t>(index)).name();
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

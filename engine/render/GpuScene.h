@@ -8,9 +8,8 @@
 #include "scene/Scene.h"
 #include "spatial/ObjectBvh.h"
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,7 +29,7 @@ struct GpuPrimitive {
     gl::VertexArray vertexArray;
     std::vector<gl::Buffer> buffers;
     gl::Buffer indexBuffer;
-    GLsizei elementCount = 0;  // indices, or vertices when not indexed
+    GLsizei elementCount = 0; // indices, or vertices when not indexed
     bool indexed = false;
     std::uint32_t vertexFeatures = 0;
     int material = -1;
@@ -38,19 +37,19 @@ struct GpuPrimitive {
 };
 
 struct Drawable {
-    int meshInstance = -1;  // index into FlatScene::meshes
+    int meshInstance = -1; // index into FlatScene::meshes
     int mesh = -1;
     int primitive = -1;
     glm::dmat4 world{1.0};
-    math::Aabb worldBounds;  // conservative, float (culling compares against the camera-relative box)
+    math::Aabb worldBounds; // conservative, float (culling compares against the camera-relative box)
     glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0};
-    bool mirrored = false;  // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
+    bool mirrored = false; // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
 };
 
 // What the scene's materials use, which decides the G-buffer targets and lighting variant.
 struct SceneFeatures {
-    bool specularTarget = false;  // any material with KHR_materials_ior/specular away from defaults
-    bool emission = false;        // any material that emits
+    bool specularTarget = false; // any material with KHR_materials_ior/specular away from defaults
+    bool emission = false;       // any material that emits
 };
 
 struct MaterialTextures {
@@ -66,17 +65,18 @@ struct TextureSettings {
 };
 
 class GpuScene {
-public:
-    GpuScene(const scene::Scene& scene, const scene::FlatScene& flat, const TextureSettings& textureSettings = {});
+  public:
+    GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
+             const TextureSettings& textureSettings = {});
 
     const scene::Scene& scene() const { return *scene_; }
     const std::vector<Drawable>& drawables() const { return drawables_; }
     // Over the drawables' world boxes (item i = drawables()[i]), built at construction: culling and rays.
     const spatial::ObjectBvh& objectBvh() const { return objectBvh_; }
     const GpuPrimitive& primitive(int mesh, int primitive) const;
-    const scene::Material& material(int index) const;  // -1: the glTF default material
+    const scene::Material& material(int index) const; // -1: the glTF default material
     const MaterialTextures& textures(int material) const;
-    GLuint sampler(int texture) const;  // the GL sampler of a glTF texture
+    GLuint sampler(int texture) const; // the GL sampler of a glTF texture
     const SceneFeatures& features() const { return features_; }
     std::size_t textureBytes() const { return textureBytes_; }
     // The least perceptual roughness a drawn material can reach: roughnessFactor times the least green
@@ -85,20 +85,20 @@ public:
     float minimumRoughness() const { return minimumRoughness_; }
     std::size_t bufferBytes() const { return bufferBytes_; }
 
-private:
+  private:
     GLuint textureFor(const scene::TextureRef& ref, bool srgb);
 
     const scene::Scene* scene_;
-    std::vector<std::vector<GpuPrimitive>> primitives_;  // [mesh][primitive]
+    std::vector<std::vector<GpuPrimitive>> primitives_; // [mesh][primitive]
     std::vector<Drawable> drawables_;
     spatial::ObjectBvh objectBvh_;
-    std::map<std::pair<int, bool>, gl::Texture> textures_;  // (image, sRGB) -> texture
-    std::vector<gl::Sampler> samplers_;                     // per glTF sampler, then the default one
-    std::vector<MaterialTextures> materialTextures_;        // per material, then the default material
+    std::map<std::pair<int, bool>, gl::Texture> textures_; // (image, sRGB) -> texture
+    std::vector<gl::Sampler> samplers_;                    // per glTF sampler, then the default one
+    std::vector<MaterialTextures> materialTextures_;       // per material, then the default material
     scene::Material defaultMaterial_;
     SceneFeatures features_;
     std::size_t textureBytes_ = 0, bufferBytes_ = 0;
     float minimumRoughness_ = 1.0f;
 };
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -29,7 +29,7 @@ void noteType(LightSet& set, LightType type) {
     set.hasSpot |= type == LightType::Spot;
 }
 
-}  // namespace
+} // namespace
 
 GpuLight defaultDirectionalLight(const CameraView& view) {
     // In camera space the light travels forward (-Z), down and to the left: it comes from the upper
@@ -57,7 +57,8 @@ LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat
                                                                        : LightType::Point;
         gpu.positionRange = glm::vec4(glm::vec3(worldPosition - view.eye), light.range.value_or(0.0f));
         gpu.directionType = glm::vec4(glm::vec3(direction), static_cast<float>(type));
-        gpu.intensityModel = glm::vec4(radiantIntensity(light.color, light.intensity), light.classicAttenuation ? 1.0f : 0.0f);
+        gpu.intensityModel =
+            glm::vec4(radiantIntensity(light.color, light.intensity), light.classicAttenuation ? 1.0f : 0.0f);
         gpu.spotCones = glm::vec4(std::cos(light.outerConeAngle), std::cos(light.innerConeAngle), 0.0f, 0.0f);
         gpu.classic = glm::vec4(light.classicAttenuation.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
         set.hasClassic |= light.classicAttenuation.has_value();
@@ -74,7 +75,9 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
     bins.tilesY = (height + tileSize - 1) / tileSize;
     const std::size_t tiles = static_cast<std::size_t>(bins.tilesX) * static_cast<std::size_t>(bins.tilesY);
     // Per light: its tile rectangle (x0, y0, x1, y1 inclusive), or x0 > x1 for none.
-    struct Rect { int x0, y0, x1, y1; };
+    struct Rect {
+        int x0, y0, x1, y1;
+    };
     std::vector<Rect> rects(lights.size(), Rect{1, 1, 0, 0});
     const glm::dmat3 cameraFromWorld = glm::transpose(view.worldFromCamera);
     const glm::dmat4 projection = glm::dmat4(view.projection);
@@ -86,7 +89,8 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
         const GpuLight& light = lights[i];
         const double radius = light.classic.w;
         if (static_cast<int>(light.directionType.w) == static_cast<int>(LightType::Directional) ||
-            !(radius < 1e15) || !std::isfinite(light.positionRange.x + light.positionRange.y + light.positionRange.z)) {
+            !(radius < 1e15) ||
+            !std::isfinite(light.positionRange.x + light.positionRange.y + light.positionRange.z)) {
             bins.global.push_back(static_cast<std::uint32_t>(i));
             continue;
         }
@@ -95,7 +99,8 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
         double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
         double wMin = 1e300, wMax = -1e300;
         for (int corner = 0; corner < 8; ++corner) {
-            const glm::dvec4 p(center.x + ((corner & 1) ? radius : -radius), center.y + ((corner & 2) ? radius : -radius),
+            const glm::dvec4 p(center.x + ((corner & 1) ? radius : -radius),
+                               center.y + ((corner & 2) ? radius : -radius),
                                center.z + ((corner & 4) ? radius : -radius), 1.0);
             const glm::dvec4 clip = projection * p;
             wMin = std::min(wMin, clip.w);
@@ -107,8 +112,8 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
                 }
         }
         // Visible points have w >= znear > 0 (perspective); orthographic w is 1 everywhere.
-        if (wMax <= 0.0) continue;  // wholly behind the eye plane: reaches nothing visible
-        if (wMin <= 1e-9) {         // crosses the eye plane (or contains the eye): every tile
+        if (wMax <= 0.0) continue; // wholly behind the eye plane: reaches nothing visible
+        if (wMin <= 1e-9) {        // crosses the eye plane (or contains the eye): every tile
             bins.global.push_back(static_cast<std::uint32_t>(i));
             continue;
         }
@@ -120,11 +125,14 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
             const double p0 = (lo[a] * 0.5 + 0.5) * size[a] - MARGIN_PIXELS;
             const double p1 = (hi[a] * 0.5 + 0.5) * size[a] + MARGIN_PIXELS;
             if (p1 < 0.0 || p0 >= size[a]) empty = true;
-            first[a] = static_cast<int>(std::clamp(std::floor(p0 / tileSize), 0.0, static_cast<double>(limit[a])));
-            last[a] = static_cast<int>(std::clamp(std::floor(p1 / tileSize), 0.0, static_cast<double>(limit[a])));
+            first[a] =
+                static_cast<int>(std::clamp(std::floor(p0 / tileSize), 0.0, static_cast<double>(limit[a])));
+            last[a] =
+                static_cast<int>(std::clamp(std::floor(p1 / tileSize), 0.0, static_cast<double>(limit[a])));
         }
         if (empty) continue;
-        const std::size_t area = static_cast<std::size_t>(last[0] - first[0] + 1) * static_cast<std::size_t>(last[1] - first[1] + 1);
+        const std::size_t area = static_cast<std::size_t>(last[0] - first[0] + 1) *
+                                 static_cast<std::size_t>(last[1] - first[1] + 1);
         if (2 * area >= tiles) {
             bins.global.push_back(static_cast<std::uint32_t>(i));
             continue;
@@ -141,9 +149,10 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
         const Rect& r = rects[i];
         for (int y = r.y0; y <= r.y1; ++y)
             for (int x = r.x0; x <= r.x1; ++x)
-                bins.indices[cursor[static_cast<std::size_t>(y) * bins.tilesX + x]++] = static_cast<std::uint32_t>(i);
+                bins.indices[cursor[static_cast<std::size_t>(y) * bins.tilesX + x]++] =
+                    static_cast<std::uint32_t>(i);
     }
     return bins;
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

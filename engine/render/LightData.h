@@ -5,19 +5,18 @@
 #include "render/CameraView.h"
 #include "scene/Scene.h"
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 namespace nacre::render {
 
 struct GpuLight {
-    glm::vec4 positionRange;   // camera-relative position, range (<= 0: infinite)
-    glm::vec4 directionType;   // direction the light points to, type (0 directional, 1 point, 2 spot)
-    glm::vec4 intensityModel;  // color * intensity, attenuation model (0 inverse square, 1 classic)
-    glm::vec4 spotCones;       // cos(outer), cos(inner)
-    glm::vec4 classic;         // kc, kl, kq
+    glm::vec4 positionRange;  // camera-relative position, range (<= 0: infinite)
+    glm::vec4 directionType;  // direction the light points to, type (0 directional, 1 point, 2 spot)
+    glm::vec4 intensityModel; // color * intensity, attenuation model (0 inverse square, 1 classic)
+    glm::vec4 spotCones;      // cos(outer), cos(inner)
+    glm::vec4 classic;        // kc, kl, kq
 };
 static_assert(sizeof(GpuLight) == 80, "GpuLight must match the std430 layout of lighting.frag");
 
@@ -26,7 +25,7 @@ enum class LightType { Directional = 0, Point = 1, Spot = 2 };
 struct LightSet {
     std::vector<GpuLight> lights;
     bool hasDirectional = false, hasPoint = false, hasSpot = false, hasClassic = false;
-    bool isDefault = false;  // the scene had none and the default light was added
+    bool isDefault = false; // the scene had none and the default light was added
 };
 
 // The scene's lights, relative to the view's eye (world positions composed in double).
@@ -41,7 +40,7 @@ LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat
 struct LightBins {
     int tilesX = 0, tilesY = 0;
     std::vector<std::uint32_t> global;
-    std::vector<std::uint32_t> offsets;  // tilesX * tilesY + 1
+    std::vector<std::uint32_t> offsets; // tilesX * tilesY + 1
     std::vector<std::uint32_t> indices;
 };
 // `lights` with their radius already in classic.w; tileSize in pixels.
@@ -52,4 +51,4 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
 // above and to the right of the camera.
 GpuLight defaultDirectionalLight(const CameraView& view);
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -24,19 +24,29 @@ void addIf(std::vector<gl::ShaderDefine>& defines, bool condition, const char* n
     if (condition) defines.push_back({name});
 }
 
-glm::mat3 uvMatrix(const scene::TextureRef& ref) { return ref.transform ? ref.transform->matrix() : glm::mat3(1.0f); }
+glm::mat3 uvMatrix(const scene::TextureRef& ref) {
+    return ref.transform ? ref.transform->matrix() : glm::mat3(1.0f);
+}
 
 // Texture units of gbuffer.frag's samplers, in the order of its uTexCoord[] / uUvTransform[] slots.
-enum TextureSlot { SLOT_BASE_COLOR, SLOT_METAL_ROUGH, SLOT_NORMAL, SLOT_OCCLUSION, SLOT_EMISSIVE, SLOT_SPECULAR,
-                   SLOT_SPECULAR_COLOR, SLOT_COUNT };
+enum TextureSlot {
+    SLOT_BASE_COLOR,
+    SLOT_METAL_ROUGH,
+    SLOT_NORMAL,
+    SLOT_OCCLUSION,
+    SLOT_EMISSIVE,
+    SLOT_SPECULAR,
+    SLOT_SPECULAR_COLOR,
+    SLOT_COUNT
+};
 
-}  // namespace
+} // namespace
 
 std::optional<Aov> parseAov(const std::string& name) {
     static const std::pair<const char*, Aov> names[] = {
-        {"position", Aov::Position}, {"normal", Aov::Normal},     {"albedo", Aov::Albedo},
-        {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic}, {"depth", Aov::Depth},
-        {"emissive", Aov::Emissive}, {"light-count", Aov::LightCount}};
+        {"position", Aov::Position},   {"normal", Aov::Normal},         {"albedo", Aov::Albedo},
+        {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic},     {"depth", Aov::Depth},
+        {"emissive", Aov::Emissive},   {"light-count", Aov::LightCount}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;
@@ -50,8 +60,7 @@ std::optional<Tonemap> parseTonemap(const std::string& name) {
 }
 
 Renderer::Renderer(std::filesystem::path shaderRoot)
-    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {
-}
+    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {}
 
 void Renderer::beginPass(const std::string& name) {
     currentPass_ = name;
@@ -104,14 +113,14 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     if (settings.path == RenderPath::Forward && settings.output != Output::AovImage) {
         forwardPass(scene, view, visible, lights, settings, environment, stats);
     } else {
-    geometryPass(scene, view, visible, stats);
-    if (settings.output == Output::AovImage && settings.aov == Aov::LightCount) {
-        lightingPass(view, lights, settings, nullptr, stats);  // LIGHT_COUNT, into the AOV target
-    } else if (settings.output == Output::AovImage) {
-        aovPass(view, settings.aov, stats);
-    } else {
-        lightingPass(view, lights, settings, environment, stats);
-    }
+        geometryPass(scene, view, visible, stats);
+        if (settings.output == Output::AovImage && settings.aov == Aov::LightCount) {
+            lightingPass(view, lights, settings, nullptr, stats); // LIGHT_COUNT, into the AOV target
+        } else if (settings.output == Output::AovImage) {
+            aovPass(view, settings.aov, stats);
+        } else {
+            lightingPass(view, lights, settings, environment, stats);
+        }
     }
     lastOutput_ = settings.output;
 
@@ -124,7 +133,8 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     return stats;
 }
 
-std::vector<const Drawable*> Renderer::cull(const GpuScene& scene, const CameraView& view, FrameStats& stats) const {
+std::vector<const Drawable*> Renderer::cull(const GpuScene& scene, const CameraView& view,
+                                            FrameStats& stats) const {
     const double start = nowMs();
     // Frustum planes in camera-relative space; the object BVH drops subtrees outside a plane, accepts
     // subtrees inside all of them, and tests the objects of the others as brute force would (boxes
@@ -152,8 +162,10 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     beginPass(forward ? "forward" : "gbuffer");
     // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats
     // (the forward path's display target is RGBA8: the shader encodes).
-    if (forward) glDisable(GL_FRAMEBUFFER_SRGB);
-    else glEnable(GL_FRAMEBUFFER_SRGB);
+    if (forward)
+        glDisable(GL_FRAMEBUFFER_SRGB);
+    else
+        glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
@@ -169,7 +181,8 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
 
     const glm::mat4 viewProjection = view.viewProjection();
-    const gl::ShaderStage stages[] = {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
+    const gl::ShaderStage stages[] = {{GL_VERTEX_SHADER, "gbuffer.vert"},
+                                      {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
     for (const Drawable* drawable : visible) {
         const GpuPrimitive& primitive = scene.primitive(drawable->mesh, drawable->primitive);
         const scene::Material& material = scene.material(primitive.material);
@@ -194,7 +207,8 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specularColor, "SPECULAR_COLOR_MAP");
         addIf(defines, gbuffer_->hasEmission(), "WRITE_EMISSION");
         if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
-        const gl::Program& gbuffer = program(forward ? "forward" : "gbuffer", {stages[0], stages[1]}, defines, stats);
+        const gl::Program& gbuffer =
+            program(forward ? "forward" : "gbuffer", {stages[0], stages[1]}, defines, stats);
 
         // Model matrix relative to the eye, composed in double before the cast to float.
         glm::dmat4 relative = drawable->world;
@@ -226,12 +240,12 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         }
 
         const scene::TextureRef* refs[SLOT_COUNT] = {
-            &material.baseColorTexture, &material.metallicRoughnessTexture, &material.normalTexture,
-            &material.occlusionTexture, &material.emissiveTexture,          &material.specularTexture,
+            &material.baseColorTexture,    &material.metallicRoughnessTexture, &material.normalTexture,
+            &material.occlusionTexture,    &material.emissiveTexture,          &material.specularTexture,
             &material.specularColorTexture};
-        const GLuint names[SLOT_COUNT] = {textures.baseColor, textures.metallicRoughness, textures.normal,
-                                          textures.occlusion, textures.emissive,          textures.specular,
-                                          textures.specularColor};
+        const GLuint names[SLOT_COUNT] = {
+            textures.baseColor, textures.metallicRoughness, textures.normal,       textures.occlusion,
+            textures.emissive,  textures.specular,          textures.specularColor};
         GLint texCoords[SLOT_COUNT];
         glm::mat3 transforms[SLOT_COUNT];
         for (int slot = 0; slot < SLOT_COUNT; ++slot) {
@@ -248,14 +262,18 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
 
         // glTF 2.0 §3.9.6: single-sided materials cull back faces; a mirroring transform flips the
         // winding of front faces (§3.7.4).
-        if (material.doubleSided) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
+        if (material.doubleSided)
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         glFrontFace(drawable->mirrored ? GL_CW : GL_CCW);
 
         glUseProgram(gbuffer.name());
         glBindVertexArray(primitive.vertexArray.name());
-        if (primitive.indexed) glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
-        else glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        if (primitive.indexed)
+            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+        else
+            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
         ++stats.drawCalls;
         stats.triangles += static_cast<std::size_t>(primitive.elementCount) / 3;
     }
@@ -282,7 +300,8 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
         if (type >= 0 && type < 3) types[type] = true;
         const bool isClassic = light.intensityModel.w > 0.5f;
         classic |= isClassic && type != static_cast<int>(LightType::Directional);
-        const float intensity = std::max({light.intensityModel.x, light.intensityModel.y, light.intensityModel.z});
+        const float intensity =
+            std::max({light.intensityModel.x, light.intensityModel.y, light.intensityModel.z});
         light.classic.w = type == static_cast<int>(LightType::Directional)
                               ? shading::MAX_LIGHT_RADIUS
                               : shading::lightRadius(intensity, light.positionRange.w, isClassic,
@@ -292,8 +311,8 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
         lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
                                           GL_DYNAMIC_STORAGE_BIT);
     if (!upload.empty())
-        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
-                             upload.data());
+        glNamedBufferSubData(lightBuffer_.name(), 0,
+                             static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)), upload.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
     uploaded_ = std::move(upload);
     stats.lightsTotal = lights.lights.size();
@@ -311,16 +330,17 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     std::size_t local = 0;
     for (const GpuLight& light : lights.lights)
         local += static_cast<int>(light.directionType.w) != static_cast<int>(LightType::Directional);
-    const bool tiled = lights.lights.size() <= static_cast<std::size_t>(shading::MAX_CULLED_LIGHTS) && local > 0 &&
-                       (settings.lightCulling == LightCulling::Tiled ||
-                        (settings.lightCulling == LightCulling::Auto && local >= AUTO_TILED_CULLING_MIN_LIGHTS));
+    const bool tiled =
+        lights.lights.size() <= static_cast<std::size_t>(shading::MAX_CULLED_LIGHTS) && local > 0 &&
+        (settings.lightCulling == LightCulling::Tiled ||
+         (settings.lightCulling == LightCulling::Auto && local >= AUTO_TILED_CULLING_MIN_LIGHTS));
     if (!tiled) return false;
     const int tile = shading::LIGHT_TILE_SIZE;
     tileCountX_ = (settings.width + tile - 1) / tile;
     tileCountY_ = (settings.height + tile - 1) / tile;
     const std::size_t tiles = static_cast<std::size_t>(tileCountX_) * static_cast<std::size_t>(tileCountY_);
-    const int capacity = static_cast<int>(std::min<std::size_t>(lights.lights.size(),
-                                                                static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
+    const int capacity = static_cast<int>(
+        std::min<std::size_t>(lights.lights.size(), static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
     const int stride = capacity + 2;
     const std::size_t listBytes = tiles * static_cast<std::size_t>(stride) * sizeof(std::uint32_t);
     if (!tileLightBuffer_ || tileLightBuffer_.size() < listBytes)
@@ -372,8 +392,8 @@ void Renderer::collectTileStats(FrameStats& stats) {
     tileStatsPending_ = false;
     const std::size_t tiles = static_cast<std::size_t>(tileCountX_) * static_cast<std::size_t>(tileCountY_);
     std::vector<std::uint32_t> values(tiles * 2);
-    glGetNamedBufferSubData(tileStatsBuffer_.name(), 0, static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)),
-                            values.data());
+    glGetNamedBufferSubData(tileStatsBuffer_.name(), 0,
+                            static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)), values.data());
     double weighted = 0.0, covered = 0.0;
     std::size_t maxCount = 0, overflowed = 0, shaded = 0;
     const auto capacity = static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE);
@@ -402,7 +422,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         stats.lightsPerPixelMean = static_cast<double>(lights.lights.size());
         stats.lightsPerPixelMax = lights.lights.size();
     }
-    const bool lightCount = settings.output == Output::AovImage;  // the light-count AOV
+    const bool lightCount = settings.output == Output::AovImage; // the light-count AOV
     if (toDisplay) {
         gbuffer_->ensureDisplayTarget();
         glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
@@ -428,13 +448,15 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, tiled, "TILED_CULLING");
     addIf(defines, lightCount, "LIGHT_COUNT");
     const gl::Program& lighting =
-        program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, defines, stats);
+        program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+                defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
     if (tiled) {
         lighting.set("uTileCountX", tileCountX_);
         lighting.set("uTileStride",
-                     static_cast<int>(std::min<std::size_t>(lights.lights.size(),
-                                                            static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE))) + 2);
+                     static_cast<int>(std::min<std::size_t>(
+                         lights.lights.size(), static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE))) +
+                         2);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     }
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
@@ -453,8 +475,10 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         lighting.set("uEnvFromWorld", environment->environmentFromWorld());
         lighting.set("uEnvIntensity", environment->settings().intensity);
         lighting.set("uEnvMaxLevel", environment->maxLevel());
-        if (specularFromSh) glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment->shRadianceBlock());
-        else glBindTextureUnit(5, environment->specularCube());
+        if (specularFromSh)
+            glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment->shRadianceBlock());
+        else
+            glBindTextureUnit(5, environment->specularCube());
         glBindTextureUnit(6, environment->dfgTable());
         glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment->shBlock());
     }
@@ -468,7 +492,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         constexpr float SH_BACKGROUND_ROUGHNESS = 0.5f;
         lighting.set("uBackgroundLevel", specularFromSh ? SH_BACKGROUND_ROUGHNESS
                                          : sharp        ? 0.0f
-                                                        : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
+                                                 : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
     }
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
@@ -483,8 +507,8 @@ void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {
     beginPass("aov");
     std::vector<gl::ShaderDefine> defines;
     addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
-    const gl::Program& resolve =
-        program("aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, defines, stats);
+    const gl::Program& resolve = program(
+        "aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, defines, stats);
     resolve.set("uChannel", static_cast<int>(aov));
     resolve.set("uEyeWorld", glm::vec3(view.eye));
     resolve.set("uViewForward", view.forward());
@@ -503,27 +527,31 @@ std::vector<std::uint8_t> Renderer::readDisplay() const {
     const int w = gbuffer_->width(), h = gbuffer_->height();
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(gbuffer_->display.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()),
-                      pixels.data());
+    glGetTextureImage(gbuffer_->display.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      static_cast<GLsizei>(pixels.size()), pixels.data());
     // GL's first row is the bottom one; images are stored top row first.
     const std::size_t row = static_cast<std::size_t>(w) * 4;
     for (int y = 0; y < h / 2; ++y)
-        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                          pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
     return pixels;
 }
 
 std::vector<float> Renderer::readLinear() const {
     const int w = gbuffer_->width(), h = gbuffer_->height();
-    const GLuint texture = lastOutput_ == Output::AovImage ? gbuffer_->linearOutput.name() : gbuffer_->radiance.name();
+    const GLuint texture =
+        lastOutput_ == Output::AovImage ? gbuffer_->linearOutput.name() : gbuffer_->radiance.name();
     std::vector<float> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)),
+                      pixels.data());
     const std::size_t row = static_cast<std::size_t>(w) * 4;
     for (int y = 0; y < h / 2; ++y)
-        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row), pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                          pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
     return pixels;
 }
 
-}  // namespace nacre::render
+} // namespace nacre::render

@@ -25,14 +25,23 @@ namespace nacre::render {
 enum class Tonemap { None = 0, PbrNeutral = 1, Aces = 2 };
 // LightCount: the lights the lighting pass evaluates at each pixel (the tile's list, less the lights
 // whose sphere misses the pixel, with tiled culling; every light without), as a float.
-enum class Aov { Position = 0, Normal = 1, Albedo = 2, Roughness = 3, Metallic = 4, Depth = 5, Emissive = 6, LightCount = 7 };
-std::optional<Aov> parseAov(const std::string& name);          // nullopt for an unknown name
-std::optional<Tonemap> parseTonemap(const std::string& name);  // "neutral", "aces", "none"
+enum class Aov {
+    Position = 0,
+    Normal = 1,
+    Albedo = 2,
+    Roughness = 3,
+    Metallic = 4,
+    Depth = 5,
+    Emissive = 6,
+    LightCount = 7
+};
+std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
+std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"
 
 enum class Output {
-    Display,   // exposure, tone mapping, sRGB: 8-bit RGBA
-    Radiance,  // linear scene-referred radiance, 32-bit float RGBA
-    AovImage,  // one G-buffer channel, 32-bit float RGBA
+    Display,  // exposure, tone mapping, sRGB: 8-bit RGBA
+    Radiance, // linear scene-referred radiance, 32-bit float RGBA
+    AovImage, // one G-buffer channel, 32-bit float RGBA
 };
 
 // Deferred: G-buffer pass, then one lighting pass (the default). Forward: one pass over the geometry
@@ -60,7 +69,7 @@ struct FrameSettings {
 };
 
 class Renderer {
-public:
+  public:
     explicit Renderer(std::filesystem::path shaderRoot);
 
     // `environment` is optional: without one, the frame has no environment code, texture or pass.
@@ -68,30 +77,33 @@ public:
                       const FrameSettings& settings, const GpuEnvironment* environment = nullptr);
 
     // Results of the last frame, rows top to bottom.
-    std::vector<std::uint8_t> readDisplay() const;  // RGBA8
-    std::vector<float> readLinear() const;          // RGBA32F (radiance or AOV)
-    std::size_t gbufferBytes() const { return gbuffer_ ? gbuffer_->bytes() : 0; }  // every frame target
+    std::vector<std::uint8_t> readDisplay() const;                                // RGBA8
+    std::vector<float> readLinear() const;                                        // RGBA32F (radiance or AOV)
+    std::size_t gbufferBytes() const { return gbuffer_ ? gbuffer_->bytes() : 0; } // every frame target
 
-private:
+  private:
     std::vector<const Drawable*> cull(const GpuScene& scene, const CameraView& view, FrameStats& stats) const;
     // The forward path's per-frame inputs to geometryPass (ForwardPass.cpp); null: the G-buffer pass.
     struct ForwardInputs {
-        GLuint framebuffer = 0;  // display or radiance target, with the G-buffer's depth
+        GLuint framebuffer = 0; // display or radiance target, with the G-buffer's depth
         std::vector<gl::ShaderDefine> defines;
         int lightCount = 0;
         bool toDisplay = true;
     };
-    void geometryPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
-                      FrameStats& stats, const ForwardInputs* forward = nullptr, const FrameSettings* settings = nullptr);
-    void forwardPass(const GpuScene& scene, const CameraView& view, const std::vector<const Drawable*>& visible,
-                     const LightSet& lights, const FrameSettings& settings, const GpuEnvironment* environment,
-                     FrameStats& stats);
+    void geometryPass(const GpuScene& scene, const CameraView& view,
+                      const std::vector<const Drawable*>& visible, FrameStats& stats,
+                      const ForwardInputs* forward = nullptr, const FrameSettings* settings = nullptr);
+    void forwardPass(const GpuScene& scene, const CameraView& view,
+                     const std::vector<const Drawable*>& visible, const LightSet& lights,
+                     const FrameSettings& settings, const GpuEnvironment* environment, FrameStats& stats);
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
     // Uploads the lights (with their radius of influence) and returns the light-type defines.
-    std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
-    bool lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings, FrameStats& stats);
+    std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings,
+                                               FrameStats& stats);
+    bool lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
+                       FrameStats& stats);
     void collectTileStats(FrameStats& stats);
 
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
@@ -106,8 +118,8 @@ private:
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
-    gl::Buffer lightBinBuffer_;         // binLightsToTiles's candidates, for light_cull.comp
-    std::vector<GpuLight> uploaded_;   // the last upload (with radii), for the binning
+    gl::Buffer lightBinBuffer_;      // binLightsToTiles's candidates, for light_cull.comp
+    std::vector<GpuLight> uploaded_; // the last upload (with radii), for the binning
     int tileCountX_ = 0, tileCountY_ = 0;
     bool tileStatsPending_ = false;
     gl::GpuTimer timer_;
@@ -117,4 +129,4 @@ private:
     bool timerWarmedUp_ = false;
 };
 
-}  // namespace nacre::render
+} // namespace nacre::render

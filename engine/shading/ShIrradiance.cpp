@@ -26,9 +26,12 @@ double clampedCosineCoefficient(int l) {
 
 const char* shWindowName(ShWindowType type) {
     switch (type) {
-    case ShWindowType::None: return "none";
-    case ShWindowType::Hann: return "hann";
-    case ShWindowType::Lanczos: return "lanczos";
+    case ShWindowType::None:
+        return "none";
+    case ShWindowType::Hann:
+        return "hann";
+    case ShWindowType::Lanczos:
+        return "lanczos";
     }
     return "?";
 }
@@ -48,7 +51,8 @@ double shWindowWeight(const ShWindow& window, int l, int order) {
     return std::sin(PI_D * t) / (PI_D * t);
 }
 
-glm::vec3 shIrradiance(const std::vector<glm::vec3>& radiance, int order, const ShWindow& window, const glm::vec3& n) {
+glm::vec3 shIrradiance(const std::vector<glm::vec3>& radiance, int order, const ShWindow& window,
+                       const glm::vec3& n) {
     const auto y = math::evaluateSh(n, order);
     glm::dvec3 sum(0.0);
     for (int l = 0; l <= order; ++l) {
@@ -91,8 +95,9 @@ glm::vec3 shIrradianceOverPi(const std::vector<glm::vec3>& c, int order, const g
                 previous = current;
                 current = n.z * (2.0f * float(m) + 1.0f) * pmm;
             } else if (l > m + 1) {
-                float next = ((2.0f * float(l) - 1.0f) * n.z * current - (float(l) + float(m) - 1.0f) * previous) /
-                             float(l - m);
+                float next =
+                    ((2.0f * float(l) - 1.0f) * n.z * current - (float(l) + float(m) - 1.0f) * previous) /
+                    float(l - m);
                 previous = current;
                 current = next;
             }
@@ -108,4 +113,4 @@ glm::vec3 shIrradianceOverPi(const std::vector<glm::vec3>& c, int order, const g
     return sum;
 }
 
-}  // namespace nacre::shading
+} // namespace nacre::shading

@@ -4,7 +4,6 @@
 // the clamped cosine's zonal coefficients and w_l an optional window against ringing.
 
 #include <glm/glm.hpp>
-
 #include <string>
 #include <vector>
 
@@ -16,7 +15,8 @@ double clampedCosineCoefficient(int l);
 
 enum class ShWindowType { None, Hann, Lanczos };
 const char* shWindowName(ShWindowType type);
-ShWindowType parseShWindow(const std::string& name);  // "none", "hann", "lanczos"; throws std::invalid_argument
+ShWindowType
+parseShWindow(const std::string& name); // "none", "hann", "lanczos"; throws std::invalid_argument
 
 // A window against ringing (Sloan 2008, "Stupid Spherical Harmonics Tricks", §6): w_l = f(l / width),
 // Hann f(t) = 0.5 (1 + cos(pi t)) for t < 1 (else 0), Lanczos f(t) = sinc(t) for t < 1 (else 0). The
@@ -31,7 +31,8 @@ inline constexpr ShWindow NO_SH_WINDOW{};
 double shWindowWeight(const ShWindow& window, int l, int order);
 
 // E(n) from radiance coefficients L_lm (size (order + 1)^2), not clamped.
-glm::vec3 shIrradiance(const std::vector<glm::vec3>& radiance, int order, const ShWindow& window, const glm::vec3& n);
+glm::vec3 shIrradiance(const std::vector<glm::vec3>& radiance, int order, const ShWindow& window,
+                       const glm::vec3& n);
 
 // The coefficients the lighting pass uses: c_lm = A_l w_l / pi * K'_lm * L_lm, with K'_lm the basis
 // normalization (times sqrt 2 for m != 0). The shader then only runs the Legendre recurrence (sh.glsl),
@@ -42,4 +43,4 @@ std::vector<glm::vec3> shaderIrradianceCoefficients(const std::vector<glm::vec3>
 // The CPU twin of sh.glsl's shIrradianceOverPi, from the coefficients above.
 glm::vec3 shIrradianceOverPi(const std::vector<glm::vec3>& shaderCoefficients, int order, const glm::vec3& n);
 
-}  // namespace nacre::shading
+} // namespace nacre::shading

@@ -5,7 +5,6 @@
 #include "support/GlContext.h"
 
 #include <gtest/gtest.h>
-
 #include <string>
 
 namespace nacre::test {
@@ -24,7 +23,7 @@ TEST_F(ContextGLTest, IsOpenGl45Core) {
 }
 
 TEST_F(ContextGLTest, DebugOutputReportsAnError) {
-    glBindTexture(0xDEAD, 0);  // an invalid enum
+    glBindTexture(0xDEAD, 0); // an invalid enum
     const auto errors = GlContext::get().debug().takeErrors();
     ASSERT_FALSE(errors.empty());
     EXPECT_NE(errors.front().find("error"), std::string::npos) << errors.front();
@@ -49,5 +48,5 @@ TEST(ContextBackends, ParseNames) {
     EXPECT_THROW(gl::parseBackend("vulkan"), std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

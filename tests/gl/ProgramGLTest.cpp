@@ -4,9 +4,8 @@
 #include "gl/Program.h"
 #include "support/GlContext.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -26,24 +25,32 @@ TEST_F(ProgramGLTest, CompileErrorNamesFileAndLine) {
         const std::string message = error.what();
         EXPECT_NE(message.find("broken.frag:3"), std::string::npos) << message;
     }
-    GlContext::get().debug().takeErrors();  // the failed compile may be reported as a debug message too
+    GlContext::get().debug().takeErrors(); // the failed compile may be reported as a debug message too
 }
 
 TEST_F(ProgramGLTest, EngineProgramsCompileWithAllFeatures) {
     const auto root = gl::defaultShaderRoot();
-    const std::vector<gl::ShaderDefine> gbufferAll = {
-        {"HAS_TANGENTS"},   {"HAS_UV0"},       {"HAS_UV1"},     {"HAS_COLOR0"},   {"BASECOLOR_MAP"},
-        {"METALROUGH_MAP"}, {"NORMAL_MAP"},    {"OCCLUSION_MAP"}, {"EMISSIVE_MAP"}, {"ALPHA_MASK"},
-        {"DOUBLE_SIDED"},   {"WRITE_SPECULAR"}, {"SPECULAR_MAP"}, {"SPECULAR_COLOR_MAP"}, {"WRITE_EMISSION"}};
-    EXPECT_TRUE(gl::Program::build(root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}},
-                                   gbufferAll));
-    EXPECT_TRUE(gl::Program::build(root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, {}));
-    EXPECT_TRUE(gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
-                                   {{"HAS_SPECULAR_TARGET"}, {"HAS_EMISSION_TARGET"}, {"OUTPUT_DISPLAY"}}));
-    EXPECT_TRUE(gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, {}));
+    const std::vector<gl::ShaderDefine> gbufferAll = {{"HAS_TANGENTS"},  {"HAS_UV0"},
+                                                      {"HAS_UV1"},       {"HAS_COLOR0"},
+                                                      {"BASECOLOR_MAP"}, {"METALROUGH_MAP"},
+                                                      {"NORMAL_MAP"},    {"OCCLUSION_MAP"},
+                                                      {"EMISSIVE_MAP"},  {"ALPHA_MASK"},
+                                                      {"DOUBLE_SIDED"},  {"WRITE_SPECULAR"},
+                                                      {"SPECULAR_MAP"},  {"SPECULAR_COLOR_MAP"},
+                                                      {"WRITE_EMISSION"}};
     EXPECT_TRUE(gl::Program::build(
-        root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, {{"HAS_EMISSION_TARGET"}}));
+        root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, gbufferAll));
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, {}));
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        {{"HAS_SPECULAR_TARGET"}, {"HAS_EMISSION_TARGET"}, {"OUTPUT_DISPLAY"}}));
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, {}));
+    EXPECT_TRUE(gl::Program::build(root,
+                                   {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}},
+                                   {{"HAS_EMISSION_TARGET"}}));
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

@@ -2,9 +2,8 @@
 // missing include is an error naming the file.
 #include "gl/ShaderSource.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -14,7 +13,8 @@ std::filesystem::path makeRoot() {
     std::filesystem::create_directories(root / "include");
     std::ofstream(root / "include" / "a.glsl") << "float a() { return 1.0; }\n";
     std::ofstream(root / "include" / "b.glsl") << "#include \"include/a.glsl\"\nfloat b() { return a(); }\n";
-    std::ofstream(root / "main.frag") << "#include \"include/a.glsl\"\n#include \"include/b.glsl\"\nvoid main() {}\n";
+    std::ofstream(root / "main.frag")
+        << "#include \"include/a.glsl\"\n#include \"include/b.glsl\"\nvoid main() {}\n";
     std::ofstream(root / "missing.frag") << "#include \"include/nothere.glsl\"\n";
     return root;
 }
@@ -50,5 +50,5 @@ TEST(ShaderSourceTest, CompilerLogPointsIntoTheRightFile) {
     EXPECT_NE(mapped.find("main.frag:7"), std::string::npos) << mapped;
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

@@ -9,9 +9,8 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -34,7 +33,8 @@ struct Rendered {
     Frame frame;
 };
 
-Rendered renderSphere(const scene::Material& material, const scene::Light& light, const glm::dmat4& lightWorld) {
+Rendered renderSphere(const scene::Material& material, const scene::Light& light,
+                      const glm::dmat4& lightWorld) {
     Rendered r;
     r.scene = singleObjectScene(uvSphere(1.0f, SEGMENTS, RINGS), material, YMAG);
     addLight(r.scene, light, lightWorld);
@@ -49,10 +49,11 @@ Rendered renderSphere(const scene::Material& material, const scene::Light& light
     renderer.render(gpu, r.view, r.lights, settings);
     r.frame.radiance = renderer.readLinear();
     settings.output = render::Output::AovImage;
-    const std::pair<render::Aov, std::vector<float>*> aovs[] = {
-        {render::Aov::Position, &r.frame.position}, {render::Aov::Normal, &r.frame.normal},
-        {render::Aov::Albedo, &r.frame.albedo},     {render::Aov::Roughness, &r.frame.roughness},
-        {render::Aov::Metallic, &r.frame.metallic}};
+    const std::pair<render::Aov, std::vector<float>*> aovs[] = {{render::Aov::Position, &r.frame.position},
+                                                                {render::Aov::Normal, &r.frame.normal},
+                                                                {render::Aov::Albedo, &r.frame.albedo},
+                                                                {render::Aov::Roughness, &r.frame.roughness},
+                                                                {render::Aov::Metallic, &r.frame.metallic}};
     for (const auto& [aov, out] : aovs) {
         settings.aov = aov;
         renderer.render(gpu, r.view, r.lights, settings);
@@ -76,8 +77,8 @@ glm::vec2 planePoint(int x, int y) {
 }
 
 // The CPU twin of lighting.frag's loop for the one light of the scene.
-glm::vec3 cpuRadiance(const shading::MaterialInputs& material, const glm::vec3& worldPosition, const glm::vec3& n,
-                      const scene::Light& light, const glm::dmat4& lightWorld) {
+glm::vec3 cpuRadiance(const shading::MaterialInputs& material, const glm::vec3& worldPosition,
+                      const glm::vec3& n, const scene::Light& light, const glm::dmat4& lightWorld) {
     const glm::vec3 v(0.0f, 0.0f, 1.0f);
     const glm::vec3 lightPosition = glm::vec3(lightWorld[3]);
     const glm::vec3 spotDirection = -glm::normalize(glm::vec3(lightWorld[2]));
@@ -102,7 +103,7 @@ glm::vec3 cpuRadiance(const shading::MaterialInputs& material, const glm::vec3& 
 
 struct Errors {
     int covered = 0;
-    double maxRelativeToCpu = 0.0;  // GPU vs CPU on the G-buffer's inputs
+    double maxRelativeToCpu = 0.0; // GPU vs CPU on the G-buffer's inputs
     double meanRelativeToIdeal = 0.0;
     double maxValue = 0.0;
 };
@@ -121,12 +122,14 @@ Errors compare(const Rendered& r, const scene::Material& material, const scene::
             quantized.baseColor = pixel(r.frame.albedo, x, y);
             quantized.perceptualRoughness = pixel(r.frame.roughness, x, y).x;
             quantized.metallic = pixel(r.frame.metallic, x, y).x;
-            const glm::vec3 cpu = cpuRadiance(quantized, pixel(r.frame.position, x, y), pixel(r.frame.normal, x, y),
-                                              light, lightWorld);
+            const glm::vec3 cpu = cpuRadiance(quantized, pixel(r.frame.position, x, y),
+                                              pixel(r.frame.normal, x, y), light, lightWorld);
             // Relative error with a floor: a pixel near black differs by float noise alone.
             const float scale = std::max({cpu.x, cpu.y, cpu.z, 1e-3f});
             const glm::vec3 difference = glm::abs(gpu - cpu) / scale;
-            e.maxRelativeToCpu = std::max(e.maxRelativeToCpu, static_cast<double>(std::max({difference.x, difference.y, difference.z})));
+            e.maxRelativeToCpu =
+                std::max(e.maxRelativeToCpu,
+                         static_cast<double>(std::max({difference.x, difference.y, difference.z})));
             e.maxValue = std::max(e.maxValue, static_cast<double>(std::max({gpu.x, gpu.y, gpu.z})));
 
             // The ideal sphere, where the pixel center is well inside the disc.
@@ -141,7 +144,8 @@ Errors compare(const Rendered& r, const scene::Material& material, const scene::
                 const glm::vec3 expected = cpuRadiance(exact, ideal, ideal, light, lightWorld);
                 const float expectedScale = std::max({expected.x, expected.y, expected.z, 1e-2f});
                 idealSum += std::max({std::abs(gpu.x - expected.x), std::abs(gpu.y - expected.y),
-                                      std::abs(gpu.z - expected.z)}) / expectedScale;
+                                      std::abs(gpu.z - expected.z)}) /
+                            expectedScale;
                 ++idealCount;
             }
         }
@@ -199,18 +203,27 @@ std::vector<Case> cases() {
     scene::Light classic = point;
     classic.classicAttenuation = glm::vec3(1.0f, 0.5f, 0.25f);
     return {
-        {"DirectionalDielectric", directional, pointingFrom({2, 3, 4}, {0, 0, 0}), material({0.8f, 0.3f, 0.2f}, 0.0f, 0.7f)},
-        {"DirectionalMetal", directional, pointingFrom({-2, 1, 4}, {0, 0, 0}), material({0.9f, 0.7f, 0.3f}, 1.0f, 0.3f)},
-        {"PointDielectric", point, pointingFrom({1.5, 1.5, 2.5}, {0, 0, 0}), material({0.2f, 0.5f, 0.9f}, 0.0f, 0.5f)},
-        {"PointMetalSmooth", point, pointingFrom({-1.0, 0.5, 2.0}, {0, 0, 0}), material({0.95f, 0.95f, 0.95f}, 1.0f, 0.15f)},
-        {"PointClassicAttenuation", classic, pointingFrom({1.0, 1.2, 2.2}, {0, 0, 0}), material({0.6f, 0.8f, 0.4f}, 0.0f, 0.5f)},
-        {"PointWithRange", ranged, pointingFrom({0.5, 1.0, 2.0}, {0, 0, 0}), material({0.7f, 0.7f, 0.7f}, 0.0f, 0.6f)},
-        {"Spot", spot, pointingFrom({0.0, 0.0, 3.0}, {0.2, 0.1, 0.0}), material({0.6f, 0.6f, 0.6f}, 0.0f, 0.4f)},
+        {"DirectionalDielectric", directional, pointingFrom({2, 3, 4}, {0, 0, 0}),
+         material({0.8f, 0.3f, 0.2f}, 0.0f, 0.7f)},
+        {"DirectionalMetal", directional, pointingFrom({-2, 1, 4}, {0, 0, 0}),
+         material({0.9f, 0.7f, 0.3f}, 1.0f, 0.3f)},
+        {"PointDielectric", point, pointingFrom({1.5, 1.5, 2.5}, {0, 0, 0}),
+         material({0.2f, 0.5f, 0.9f}, 0.0f, 0.5f)},
+        {"PointMetalSmooth", point, pointingFrom({-1.0, 0.5, 2.0}, {0, 0, 0}),
+         material({0.95f, 0.95f, 0.95f}, 1.0f, 0.15f)},
+        {"PointClassicAttenuation", classic, pointingFrom({1.0, 1.2, 2.2}, {0, 0, 0}),
+         material({0.6f, 0.8f, 0.4f}, 0.0f, 0.5f)},
+        {"PointWithRange", ranged, pointingFrom({0.5, 1.0, 2.0}, {0, 0, 0}),
+         material({0.7f, 0.7f, 0.7f}, 0.0f, 0.6f)},
+        {"Spot", spot, pointingFrom({0.0, 0.0, 3.0}, {0.2, 0.1, 0.0}),
+         material({0.6f, 0.6f, 0.6f}, 0.0f, 0.4f)},
     };
 }
 
 // gtest prints parameters; a case is its name.
-void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const Case& c, std::ostream* out) {
+    *out << c.name;
+}
 
 class AnalyticSphereGLTest : public GlTest, public ::testing::WithParamInterface<Case> {};
 
@@ -247,12 +260,14 @@ TEST_F(SphereAovGLTest, PositionAndNormalMatchTheAnalyticSphere) {
             const float radius = std::sqrt(glm::dot(p, p));
             const float pixelSize = 2.0f * YMAG / SIZE;
             if (radius > 1.0f + pixelSize) {
-                EXPECT_EQ(coverage(r.frame.position, x, y), 0.0f) << "pixel " << x << "," << y << " outside the disc";
+                EXPECT_EQ(coverage(r.frame.position, x, y), 0.0f)
+                    << "pixel " << x << "," << y << " outside the disc";
                 EXPECT_EQ(pixel(r.frame.position, x, y), glm::vec3(0.0f)) << "background must be 0";
                 continue;
             }
-            if (radius > 0.98f) continue;  // the silhouette, where tessellation moves the edge
-            ASSERT_EQ(coverage(r.frame.position, x, y), 1.0f) << "pixel " << x << "," << y << " inside the disc";
+            if (radius > 0.98f) continue; // the silhouette, where tessellation moves the edge
+            ASSERT_EQ(coverage(r.frame.position, x, y), 1.0f)
+                << "pixel " << x << "," << y << " inside the disc";
             const glm::vec3 position = pixel(r.frame.position, x, y);
             const glm::vec3 normal = pixel(r.frame.normal, x, y);
             // The pixel's ray hits the ideal sphere at (p, sqrt(1 - |p|^2)); the facets lie within the sag.
@@ -274,5 +289,5 @@ TEST_F(SphereAovGLTest, PositionAndNormalMatchTheAnalyticSphere) {
     EXPECT_LT(maxNormalAngle, 0.01) << "normal off the analytic normal (radians)";
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

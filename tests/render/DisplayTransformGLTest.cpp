@@ -7,9 +7,8 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -21,14 +20,18 @@ struct DisplayCase {
     render::Tonemap tonemap;
     float exposureEv;
 };
-void PrintTo(const DisplayCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const DisplayCase& c, std::ostream* out) {
+    *out << c.name;
+}
 
 class DisplayTransformGLTest : public GlTest, public ::testing::WithParamInterface<DisplayCase> {};
 
 glm::vec3 cpuDisplay(glm::vec3 radiance, const DisplayCase& c) {
     glm::vec3 color = shading::applyExposure(radiance, c.exposureEv);
-    if (c.tonemap == render::Tonemap::PbrNeutral) color = shading::tonemapPbrNeutral(color);
-    else if (c.tonemap == render::Tonemap::Aces) color = shading::tonemapAces(color);
+    if (c.tonemap == render::Tonemap::PbrNeutral)
+        color = shading::tonemapPbrNeutral(color);
+    else if (c.tonemap == render::Tonemap::Aces)
+        color = shading::tonemapAces(color);
     return shading::linearToSrgb(glm::clamp(color, 0.0f, 1.0f));
 }
 
@@ -41,7 +44,7 @@ TEST_P(DisplayTransformGLTest, GpuMatchesCpuTwin) {
     scene::Scene scene = singleObjectScene(uvSphere(1.0f, 64, 32), material, 1.2f);
     scene::Light light;
     light.type = scene::Light::Type::Point;
-    light.intensity = 40.0f;  // bright enough that the highlight reaches the compressed part of the curves
+    light.intensity = 40.0f; // bright enough that the highlight reaches the compressed part of the curves
     glm::dmat4 world(1.0);
     world[3] = glm::dvec4(1.0, 1.5, 2.0, 1.0);
     addLight(scene, light, world);
@@ -87,5 +90,5 @@ INSTANTIATE_TEST_SUITE_P(Tonemaps, DisplayTransformGLTest,
                                            DisplayCase{"NoneMinusOneEv", render::Tonemap::None, -1.0f}),
                          [](const auto& testParam) { return std::string(testParam.param.name); });
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

@@ -13,9 +13,8 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -26,13 +25,14 @@ environment::EnvironmentMap mapOf(int width, glm::vec3 (*radiance)(glm::vec3)) {
     std::vector<glm::vec3> texels;
     const int height = width / 2;
     for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) texels.push_back(radiance(environment::texelDirection(x, y, width, height)));
+        for (int x = 0; x < width; ++x)
+            texels.push_back(radiance(environment::texelDirection(x, y, width, height)));
     return environment::environmentFromTexels(width, height, std::move(texels), "generated");
 }
 
 render::EnvironmentSettings settingsWithoutCache() {
     render::EnvironmentSettings settings;
-    settings.useCache = false;  // tests measure the computation, not the cache
+    settings.useCache = false; // tests measure the computation, not the cache
     settings.background = render::EnvironmentBackground::None;
     return settings;
 }
@@ -47,7 +47,7 @@ Frame renderSphere(const scene::Material& material, const render::GpuEnvironment
     const scene::FlatScene flat = scene::flatten(scene, 0);
     render::GpuScene gpu(scene, flat);
     const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
-    const render::LightSet lights;  // the environment alone
+    const render::LightSet lights; // the environment alone
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = settings.height = SIZE;
@@ -68,7 +68,7 @@ scene::Material lambertian(glm::vec3 color) {
     m.metallicFactor = 0.0f;
     m.roughnessFactor = 1.0f;
     m.usesSpecularExtension = true;
-    m.specularFactor = 0.0f;  // KHR_materials_specular: no specular lobe at all
+    m.specularFactor = 0.0f; // KHR_materials_specular: no specular lobe at all
     return m;
 }
 
@@ -83,7 +83,8 @@ TEST_F(EnvironmentGLTest, WhiteFurnace) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(SIZE * SIZE); ++i) {
         if (frame.radiance[4 * i + 3] == 0.0f) continue;
         ++covered;
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - 1.0));
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - 1.0));
     }
     EXPECT_GT(covered, 4000);
     EXPECT_LT(worst, 0.005) << "a white Lambertian sphere under radiance 1 must render 1";
@@ -92,7 +93,9 @@ TEST_F(EnvironmentGLTest, WhiteFurnace) {
 
 TEST_F(EnvironmentGLTest, DiffuseMatchesTheCpuTwin) {
     const auto map = mapOf(256, [](glm::vec3 d) {
-        return glm::vec3(0.2f) + glm::vec3(4.0f, 3.0f, 2.0f) * std::pow(std::max(0.0f, glm::dot(d, glm::normalize(glm::vec3(1, 2, 1)))), 6.0f);
+        return glm::vec3(0.2f) +
+               glm::vec3(4.0f, 3.0f, 2.0f) *
+                   std::pow(std::max(0.0f, glm::dot(d, glm::normalize(glm::vec3(1, 2, 1)))), 6.0f);
     });
     for (int order : {1, 2, 5, 8}) {
         render::EnvironmentSettings settings = settingsWithoutCache();
@@ -101,19 +104,24 @@ TEST_F(EnvironmentGLTest, DiffuseMatchesTheCpuTwin) {
         render::GpuEnvironment environment(map, settings, gl::defaultShaderRoot());
         const glm::vec3 albedo(0.8f, 0.6f, 0.4f);
         const Frame frame = renderSphere(lambertian(albedo), &environment);
-        const auto coefficients =
-            shading::shaderIrradianceCoefficients(environment.shRadiance(), order, environment.stats().window);
+        const auto coefficients = shading::shaderIrradianceCoefficients(environment.shRadiance(), order,
+                                                                        environment.stats().window);
         double worst = 0.0;
         for (std::size_t i = 0; i < static_cast<std::size_t>(SIZE * SIZE); ++i) {
             if (frame.radiance[4 * i + 3] == 0.0f) continue;
             const glm::vec3 n(frame.normal[4 * i], frame.normal[4 * i + 1], frame.normal[4 * i + 2]);
             // The albedo went through the 8-bit sRGB G-buffer: compare with its stored value.
-            const glm::vec3 stored = shading::srgbToLinear(glm::round(shading::linearToSrgb(albedo) * 255.0f) / 255.0f);
+            const glm::vec3 stored =
+                shading::srgbToLinear(glm::round(shading::linearToSrgb(albedo) * 255.0f) / 255.0f);
             const glm::vec3 expected =
-                stored * glm::max(shading::shIrradianceOverPi(coefficients, order, environment.environmentFromWorld() * n), glm::vec3(0.0f));
+                stored * glm::max(shading::shIrradianceOverPi(coefficients, order,
+                                                              environment.environmentFromWorld() * n),
+                                  glm::vec3(0.0f));
             for (int c = 0; c < 3; ++c)
-                worst = std::max(worst, static_cast<double>(std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - expected[c]) /
-                                                            std::max(expected[c], 1e-2f)));
+                worst = std::max(
+                    worst, static_cast<double>(
+                               std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - expected[c]) /
+                               std::max(expected[c], 1e-2f)));
         }
         EXPECT_LT(worst, 2e-3) << "order " << order;
     }
@@ -121,7 +129,8 @@ TEST_F(EnvironmentGLTest, DiffuseMatchesTheCpuTwin) {
 
 TEST_F(EnvironmentGLTest, PrefilteredCubeIsCloseToTheReferenceIntegral) {
     const auto map = mapOf(256, [](glm::vec3 d) {
-        return glm::vec3(0.1f + 0.5f * (d.y * 0.5f + 0.5f)) + glm::vec3(8.0f) * std::pow(std::max(0.0f, d.x), 32.0f);
+        return glm::vec3(0.1f + 0.5f * (d.y * 0.5f + 0.5f)) +
+               glm::vec3(8.0f) * std::pow(std::max(0.0f, d.x), 32.0f);
     });
     render::EnvironmentSettings settings = settingsWithoutCache();
     render::GpuEnvironment environment(map, settings, gl::defaultShaderRoot());
@@ -130,8 +139,8 @@ TEST_F(EnvironmentGLTest, PrefilteredCubeIsCloseToTheReferenceIntegral) {
     for (int level = 1; level < levels; ++level) {
         const int levelSize = size >> level;
         std::vector<float> texels(static_cast<std::size_t>(levelSize * levelSize * 4));
-        glGetTextureSubImage(environment.specularCube(), level, 0, 0, 0, levelSize, levelSize, 1, GL_RGBA, GL_FLOAT,
-                             static_cast<GLsizei>(texels.size() * sizeof(float)), texels.data());
+        glGetTextureSubImage(environment.specularCube(), level, 0, 0, 0, levelSize, levelSize, 1, GL_RGBA,
+                             GL_FLOAT, static_cast<GLsizei>(texels.size() * sizeof(float)), texels.data());
         const float roughness = static_cast<float>(level) / static_cast<float>(levels - 1);
         double sum = 0.0;
         int count = 0;
@@ -139,8 +148,9 @@ TEST_F(EnvironmentGLTest, PrefilteredCubeIsCloseToTheReferenceIntegral) {
             for (int x = 0; x < levelSize; x += std::max(1, levelSize / 4)) {
                 const float s = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(levelSize) - 1.0f;
                 const float t = 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(levelSize) - 1.0f;
-                const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -t, -s));  // face +X
-                const glm::vec3 reference = environment::prefilteredRadianceReference(map, direction, roughness, 4096);
+                const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -t, -s)); // face +X
+                const glm::vec3 reference =
+                    environment::prefilteredRadianceReference(map, direction, roughness, 4096);
                 const std::size_t i = static_cast<std::size_t>(y * levelSize + x) * 4;
                 sum += std::abs(texels[i] - reference.x) / std::max(reference.x, 1e-3f);
                 ++count;
@@ -191,7 +201,8 @@ TEST_F(EnvironmentGLTest, BackgroundFollowsTheDirectionConventionAndRotation) {
 
 TEST_F(EnvironmentGLTest, NoEnvironmentMeansNoEnvironmentVariant) {
     const Frame frame = renderSphere(lambertian(glm::vec3(0.5f)), nullptr);
-    for (const auto& variant : frame.variants) EXPECT_EQ(variant.find("ENVIRONMENT"), std::string::npos) << variant;
+    for (const auto& variant : frame.variants)
+        EXPECT_EQ(variant.find("ENVIRONMENT"), std::string::npos) << variant;
 }
 
 TEST_F(EnvironmentGLTest, StiffMapsStayFiniteAndNonNegative) {
@@ -216,8 +227,8 @@ TEST_F(EnvironmentGLTest, StiffMapsStayFiniteAndNonNegative) {
     }
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test
 
 namespace nacre::test {
 namespace {
@@ -226,7 +237,8 @@ namespace {
 // sampler does with GpuEnvironment's table.
 glm::vec2 dfgLookup(const std::vector<glm::vec2>& table, int size, float NdotV, float roughness) {
     const float x = std::clamp(NdotV * static_cast<float>(size) - 0.5f, 0.0f, static_cast<float>(size - 1));
-    const float y = std::clamp(roughness * static_cast<float>(size) - 0.5f, 0.0f, static_cast<float>(size - 1));
+    const float y =
+        std::clamp(roughness * static_cast<float>(size) - 0.5f, 0.0f, static_cast<float>(size - 1));
     const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
     const int x1 = std::min(x0 + 1, size - 1), y1 = std::min(y0 + 1, size - 1);
     const float fx = x - static_cast<float>(x0), fy = y - static_cast<float>(y0);
@@ -235,12 +247,14 @@ glm::vec2 dfgLookup(const std::vector<glm::vec2>& table, int size, float NdotV, 
 }
 
 TEST_F(EnvironmentGLTest, SpecularFromShMatchesTheCpuTwin) {
-    const auto map = mapOf(128, [](glm::vec3 d) { return glm::vec3(0.6f + 0.3f * d.y, 0.5f + 0.2f * d.x, 0.4f + 0.1f * d.z); });
+    const auto map = mapOf(
+        128, [](glm::vec3 d) { return glm::vec3(0.6f + 0.3f * d.y, 0.5f + 0.2f * d.x, 0.4f + 0.1f * d.z); });
     render::EnvironmentSettings settings = settingsWithoutCache();
     settings.shOrder = 4;
-    settings.sceneMinimumRoughness = 0.8f;  // the sphere below; a smooth map passes the bound from 0.5
+    settings.sceneMinimumRoughness = 0.8f; // the sphere below; a smooth map passes the bound from 0.5
     render::GpuEnvironment environment(map, settings, gl::defaultShaderRoot());
-    ASSERT_TRUE(environment.stats().specularFromSh) << "threshold " << environment.stats().specularShThreshold;
+    ASSERT_TRUE(environment.stats().specularFromSh)
+        << "threshold " << environment.stats().specularShThreshold;
 
     scene::Material material;
     material.baseColorFactor = glm::vec4(0.9f, 0.7f, 0.5f, 1.0f);
@@ -253,17 +267,20 @@ TEST_F(EnvironmentGLTest, SpecularFromShMatchesTheCpuTwin) {
         }
     }
 
-    const auto table = shading::computeDfgTable(render::GpuEnvironment::DFG_TABLE_SIZE, render::GpuEnvironment::DFG_SAMPLES);
-    const auto irradiance = shading::shaderIrradianceCoefficients(environment.shRadiance(), 4, environment.stats().window);
-    const glm::vec3 stored = shading::srgbToLinear(glm::round(shading::linearToSrgb(glm::vec3(material.baseColorFactor)) * 255.0f) / 255.0f);
+    const auto table =
+        shading::computeDfgTable(render::GpuEnvironment::DFG_TABLE_SIZE, render::GpuEnvironment::DFG_SAMPLES);
+    const auto irradiance =
+        shading::shaderIrradianceCoefficients(environment.shRadiance(), 4, environment.stats().window);
+    const glm::vec3 stored = shading::srgbToLinear(
+        glm::round(shading::linearToSrgb(glm::vec3(material.baseColorFactor)) * 255.0f) / 255.0f);
     double worst = 0.0;
     int compared = 0;
     for (std::size_t i = 0; i < static_cast<std::size_t>(SIZE * SIZE); ++i) {
         if (frame.radiance[4 * i + 3] == 0.0f) continue;
         const glm::vec3 n(frame.normal[4 * i], frame.normal[4 * i + 1], frame.normal[4 * i + 2]);
-        const glm::vec3 v(0.0f, 0.0f, 1.0f);  // orthographic camera on +Z
+        const glm::vec3 v(0.0f, 0.0f, 1.0f); // orthographic camera on +Z
         const float NdotV = std::clamp(glm::dot(n, v), shading::MIN_N_DOT_V, 1.0f);
-        if (NdotV < 0.2f) continue;  // the silhouette, where the G-buffer's normal quantization dominates
+        if (NdotV < 0.2f) continue; // the silhouette, where the G-buffer's normal quantization dominates
         shading::MaterialInputs m;
         m.baseColor = stored;
         m.metallic = 1.0f;
@@ -271,11 +288,14 @@ TEST_F(EnvironmentGLTest, SpecularFromShMatchesTheCpuTwin) {
         const glm::mat3 envFromWorld = environment.environmentFromWorld();
         const glm::vec3 expected = shading::environmentTimesBrdf(
             m, glm::max(shading::shIrradianceOverPi(irradiance, 4, envFromWorld * n), glm::vec3(0.0f)),
-            environment::specularFromSh(environment.shRadiance(), 4, envFromWorld * glm::reflect(-v, n), 0.8f),
+            environment::specularFromSh(environment.shRadiance(), 4, envFromWorld * glm::reflect(-v, n),
+                                        0.8f),
             dfgLookup(table, render::GpuEnvironment::DFG_TABLE_SIZE, NdotV, 0.8f));
         for (int c = 0; c < 3; ++c)
-            worst = std::max(worst, static_cast<double>(std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - expected[c]) /
-                                                        std::max(expected[c], 1e-2f)));
+            worst = std::max(worst,
+                             static_cast<double>(
+                                 std::abs(frame.radiance[4 * i + static_cast<std::size_t>(c)] - expected[c]) /
+                                 std::max(expected[c], 1e-2f)));
         ++compared;
     }
     EXPECT_GT(compared, 3000);
@@ -285,5 +305,5 @@ TEST_F(EnvironmentGLTest, SpecularFromShMatchesTheCpuTwin) {
     RecordProperty("specular_sh_max_relative_error_vs_cpu", std::to_string(worst));
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

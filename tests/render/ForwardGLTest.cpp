@@ -10,10 +10,9 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -45,7 +44,8 @@ Difference compareRadiance(const std::vector<float>& deferred, const std::vector
         if (deferred[i + 3] == 0.0f) continue;
         ++d.covered;
         for (int c = 0; c < 3; ++c) {
-            const double diff = std::abs(static_cast<double>(forward[i + c]) - deferred[i + c]) / std::max(d.maxValue, 1e-30);
+            const double diff =
+                std::abs(static_cast<double>(forward[i + c]) - deferred[i + c]) / std::max(d.maxValue, 1e-30);
             d.maxRelative = std::max(d.maxRelative, diff);
             sum += diff;
         }
@@ -60,8 +60,8 @@ struct Prepared {
 };
 
 std::vector<float> renderRadiance(const render::GpuScene& gpu, const render::CameraView& view,
-                                  const render::LightSet& lights, render::RenderPath path, int width, int height,
-                                  std::string* pathName = nullptr) {
+                                  const render::LightSet& lights, render::RenderPath path, int width,
+                                  int height, std::string* pathName = nullptr) {
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = width;
@@ -74,7 +74,8 @@ std::vector<float> renderRadiance(const render::GpuScene& gpu, const render::Cam
 }
 
 std::vector<std::uint8_t> renderDisplay(const render::GpuScene& gpu, const render::CameraView& view,
-                                        const render::LightSet& lights, render::RenderPath path, int width, int height) {
+                                        const render::LightSet& lights, render::RenderPath path, int width,
+                                        int height) {
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = width;
@@ -110,7 +111,7 @@ std::vector<SphereCase> sphereCases() {
     directional.type = scene::Light::Type::Directional;
     directional.intensity = 2.0f;
     directional.color = glm::vec3(1.0f, 0.9f, 0.8f);
-    glm::dmat4 tilted = glm::dmat4(1.0);  // -Z tilted towards -X, -Y: light from the upper right front
+    glm::dmat4 tilted = glm::dmat4(1.0); // -Z tilted towards -X, -Y: light from the upper right front
     tilted[2] = glm::dvec4(glm::normalize(glm::dvec3(0.5, 0.6, 1.0)), 0.0);
     tilted[0] = glm::dvec4(glm::normalize(glm::cross(glm::dvec3(0, 1, 0), glm::dvec3(tilted[2]))), 0.0);
     tilted[1] = glm::dvec4(glm::cross(glm::dvec3(tilted[2]), glm::dvec3(tilted[0])), 0.0);
@@ -134,7 +135,9 @@ std::vector<SphereCase> sphereCases() {
     };
 }
 
-void PrintTo(const SphereCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const SphereCase& c, std::ostream* out) {
+    *out << c.name;
+}
 
 class ForwardSphereGLTest : public GlTest, public ::testing::WithParamInterface<SphereCase> {};
 
@@ -149,7 +152,8 @@ TEST_P(ForwardSphereGLTest, ForwardMatchesDeferred) {
     ASSERT_EQ(lights.lights.size(), 1u);
     std::string pathName;
     const auto deferred = renderRadiance(gpu, view, lights, render::RenderPath::Deferred, SIZE, SIZE);
-    const auto forward = renderRadiance(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, &pathName);
+    const auto forward =
+        renderRadiance(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, &pathName);
     EXPECT_EQ(pathName, "forward");
     const Difference d = compareRadiance(deferred, forward);
     EXPECT_TRUE(d.coverageAgrees) << "the two paths cover different pixels";
@@ -159,8 +163,8 @@ TEST_P(ForwardSphereGLTest, ForwardMatchesDeferred) {
     EXPECT_LT(d.meanRelative, MEAN_RELATIVE_DIFFERENCE) << c.name;
     RecordProperty("max_relative_difference", std::to_string(d.maxRelative));
     RecordProperty("mean_relative_difference", std::to_string(d.meanRelative));
-    std::printf("[ sphere %s ] forward vs deferred: max %.3g, mean %.3g of the image's largest radiance\n", c.name,
-                d.maxRelative, d.meanRelative);
+    std::printf("[ sphere %s ] forward vs deferred: max %.3g, mean %.3g of the image's largest radiance\n",
+                c.name, d.maxRelative, d.meanRelative);
 
     // Without its light, the forward image must be told apart.
     render::LightSet none = lights;
@@ -175,15 +179,16 @@ INSTANTIATE_TEST_SUITE_P(Lights, ForwardSphereGLTest, ::testing::ValuesIn(sphere
 class ForwardDefaultSceneGLTest : public GlTest {};
 
 TEST_F(ForwardDefaultSceneGLTest, ForwardMatchesDeferredAndCanFail) {
-    const std::filesystem::path file = std::filesystem::path(NACRE_SOURCE_DIR) / "assets/default/default.gltf";
+    const std::filesystem::path file =
+        std::filesystem::path(NACRE_SOURCE_DIR) / "assets/default/default.gltf";
     scene::Scene scene = scene::loadGltf(file);
     geometry::prepareForRendering(scene, {});
     const scene::FlatScene flat = scene::flatten(scene, scene.defaultScene);
     render::GpuScene gpu(scene, flat);
     constexpr int W = 320, H = 180;
     const float aspect = static_cast<float>(W) / static_cast<float>(H);
-    const render::CameraView view =
-        flat.cameras.empty() ? render::defaultCamera(scene, flat, aspect) : render::cameraFromScene(scene, flat, 0, aspect);
+    const render::CameraView view = flat.cameras.empty() ? render::defaultCamera(scene, flat, aspect)
+                                                         : render::cameraFromScene(scene, flat, 0, aspect);
     render::LightSet lights = render::lightsFromScene(scene, flat, view);
     if (lights.lights.empty()) lights.lights.push_back(render::defaultDirectionalLight(view));
 
@@ -194,7 +199,8 @@ TEST_F(ForwardDefaultSceneGLTest, ForwardMatchesDeferredAndCanFail) {
     EXPECT_GT(d.covered, W * H / 10);
     EXPECT_LT(d.maxRelative, MAX_RELATIVE_DIFFERENCE);
     EXPECT_LT(d.meanRelative, MEAN_RELATIVE_DIFFERENCE);
-    std::printf("[ default.gltf ] %zu lights, forward vs deferred: max %.3g, mean %.3g of the image's largest radiance\n",
+    std::printf("[ default.gltf ] %zu lights, forward vs deferred: max %.3g, mean %.3g of the image's "
+                "largest radiance\n",
                 lights.lights.size(), d.maxRelative, d.meanRelative);
 
     const auto deferredDisplay = renderDisplay(gpu, view, lights, render::RenderPath::Deferred, W, H);
@@ -202,7 +208,8 @@ TEST_F(ForwardDefaultSceneGLTest, ForwardMatchesDeferredAndCanFail) {
     ASSERT_EQ(deferredDisplay.size(), forwardDisplay.size());
     int worst = 0;
     for (std::size_t i = 0; i < deferredDisplay.size(); ++i)
-        worst = std::max(worst, std::abs(static_cast<int>(deferredDisplay[i]) - static_cast<int>(forwardDisplay[i])));
+        worst = std::max(
+            worst, std::abs(static_cast<int>(deferredDisplay[i]) - static_cast<int>(forwardDisplay[i])));
     EXPECT_LE(worst, MAX_DISPLAY_DIFFERENCE);
     std::printf("[ default.gltf ] display: at most %d code values apart\n", worst);
 
@@ -217,5 +224,5 @@ TEST_F(ForwardDefaultSceneGLTest, ForwardMatchesDeferredAndCanFail) {
     }
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

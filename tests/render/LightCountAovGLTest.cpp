@@ -7,9 +7,8 @@
 #include "scene/Gltf.h"
 #include "support/GlContext.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -25,8 +24,8 @@ Counted renderCounts(const char* asset, int width, int height) {
     const scene::FlatScene flat = scene::flatten(scene, scene.defaultScene);
     render::GpuScene gpu(scene, flat);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const render::CameraView view =
-        flat.cameras.empty() ? render::defaultCamera(scene, flat, aspect) : render::cameraFromScene(scene, flat, 0, aspect);
+    const render::CameraView view = flat.cameras.empty() ? render::defaultCamera(scene, flat, aspect)
+                                                         : render::cameraFromScene(scene, flat, 0, aspect);
     render::LightSet lights = render::lightsFromScene(scene, flat, view);
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
@@ -80,9 +79,9 @@ TEST_F(LightCountAovGLTest, TiledCountsStayWithinTheTileLists) {
     EXPECT_GT(most, 0.0f);
     EXPECT_LE(mean, c.stats.lightsPerPixelMean + 1e-9);
     EXPECT_LT(mean, static_cast<double>(c.stats.lightsTotal)) << "culling should leave lights out";
-    std::printf("[ lights-64 ] light-count AOV: mean %.2f, max %.0f per pixel; tiles: mean %.2f, max %zu\n", mean, most,
-                c.stats.lightsPerPixelMean, c.stats.lightsPerPixelMax);
+    std::printf("[ lights-64 ] light-count AOV: mean %.2f, max %.0f per pixel; tiles: mean %.2f, max %zu\n",
+                mean, most, c.stats.lightsPerPixelMean, c.stats.lightsPerPixelMax);
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

@@ -8,9 +8,8 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
@@ -50,7 +49,7 @@ Culled renderBoth(bool withRange, float cutoff, bool perspective = false) {
         const float distance = 1.05f + 0.4f * next();
         glm::dmat4 world(1.0);
         world[3] = glm::dvec4(glm::dvec3(direction * distance), 1.0);
-        addLight(scene, light, world);  // spots point down -Z of their node: toward the camera's far side
+        addLight(scene, light, world); // spots point down -Z of their node: toward the camera's far side
     }
     if (perspective) {
         const glm::dvec3 positions[] = {{0.0, 0.0, 3.6}, {0.0, 0.2, 2.8}, {1.2, 0.0, 3.05}};
@@ -101,7 +100,7 @@ double maxDifference(const Culled& c) {
 TEST_F(LightCullingGLTest, WithRangesTheCulledImageIsTheUnculledOne) {
     const Culled c = renderBoth(true, shading::LIGHT_CUTOFF_RADIANCE);
     EXPECT_EQ(c.tiledStats.lightCulling, "tiled");
-    EXPECT_LT(c.tiledStats.lightsPerPixelMean, 0.5 * LIGHTS);  // it culls
+    EXPECT_LT(c.tiledStats.lightsPerPixelMean, 0.5 * LIGHTS); // it culls
     EXPECT_GT(c.tiledStats.lightsPerPixelMax, 0u);
     EXPECT_EQ(maxDifference(c), 0.0);
 }
@@ -114,7 +113,7 @@ TEST_F(LightCullingGLTest, WithoutCutoffNothingIsDropped) {
 
 TEST_F(LightCullingGLTest, CutoffErrorIsWithinItsBound) {
     const Culled c = renderBoth(false, shading::LIGHT_CUTOFF_RADIANCE);
-    EXPECT_LT(c.tiledStats.lightsPerPixelMean, static_cast<double>(LIGHTS));  // the cut-off drops lights
+    EXPECT_LT(c.tiledStats.lightsPerPixelMean, static_cast<double>(LIGHTS)); // the cut-off drops lights
     // Each dropped light's illuminance is below pi * cutoff; the BRDF times cosine of this material
     // (white, roughness 0.5, F0 0.04) is below 1 / pi + D_max V F90 ~ 0.32 + 5.1 x 0.5 x 1 < 3.
     const double bound = LIGHTS * shading::PI * shading::LIGHT_CUTOFF_RADIANCE * 3.0;
@@ -141,5 +140,5 @@ TEST_F(LightCullingGLTest, PerspectiveCutoffErrorIsWithinItsBound) {
     EXPECT_LE(maxDifference(c), bound);
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

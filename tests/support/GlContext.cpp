@@ -15,4 +15,4 @@ void expectNoGlErrors() {
     for (const auto& error : GlContext::get().debug().takeErrors()) ADD_FAILURE() << error;
 }
 
-}  // namespace nacre::test
+} // namespace nacre::test

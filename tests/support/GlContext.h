@@ -6,18 +6,17 @@
 #include "gl/DebugOutput.h"
 
 #include <gtest/gtest.h>
-
 #include <memory>
 
 namespace nacre::test {
 
 class GlContext {
-public:
-    static GlContext& get();  // made on first use (EGL, then OSMesa)
+  public:
+    static GlContext& get(); // made on first use (EGL, then OSMesa)
     gl::DebugOutput& debug() { return *debug_; }
     gl::HeadlessContext& context() { return *context_; }
 
-private:
+  private:
     GlContext();
     std::unique_ptr<gl::HeadlessContext> context_;
     std::unique_ptr<gl::DebugOutput> debug_;
@@ -28,9 +27,12 @@ void expectNoGlErrors();
 
 // A test fixture for GL tests: a current context before, no GL error after.
 class GlTest : public ::testing::Test {
-protected:
-    void SetUp() override { GlContext::get(); expectNoGlErrors(); }
+  protected:
+    void SetUp() override {
+        GlContext::get();
+        expectNoGlErrors();
+    }
     void TearDown() override { expectNoGlErrors(); }
 };
 
-}  // namespace nacre::test
+} // namespace nacre::test

@@ -9,17 +9,21 @@ scene::Primitive uvSphere(float radius, int segments, int rings) {
     sphere.texCoords.emplace_back();
     const double pi = 3.14159265358979323846;
     for (int ring = 0; ring <= rings; ++ring) {
-        const double theta = pi * ring / rings;  // from +Y down to -Y
+        const double theta = pi * ring / rings; // from +Y down to -Y
         for (int segment = 0; segment <= segments; ++segment) {
             const double phi = 2.0 * pi * segment / segments;
-            const glm::dvec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
+            const glm::dvec3 n(std::sin(theta) * std::sin(phi), std::cos(theta),
+                               std::sin(theta) * std::cos(phi));
             sphere.positions.push_back(glm::vec3(n * static_cast<double>(radius)));
             sphere.normals.push_back(glm::vec3(n));
-            sphere.texCoords[0].push_back(glm::vec2(static_cast<float>(segment) / static_cast<float>(segments),
-                                                    static_cast<float>(ring) / static_cast<float>(rings)));
+            sphere.texCoords[0].push_back(
+                glm::vec2(static_cast<float>(segment) / static_cast<float>(segments),
+                          static_cast<float>(ring) / static_cast<float>(rings)));
         }
     }
-    const auto index = [&](int ring, int segment) { return static_cast<std::uint32_t>(ring * (segments + 1) + segment); };
+    const auto index = [&](int ring, int segment) {
+        return static_cast<std::uint32_t>(ring * (segments + 1) + segment);
+    };
     for (int ring = 0; ring < rings; ++ring) {
         for (int segment = 0; segment < segments; ++segment) {
             // Counter-clockwise seen from outside.
@@ -68,4 +72,4 @@ void addLight(scene::Scene& scene, const scene::Light& light, const glm::dmat4& 
     scene.scenes[0].nodes.push_back(static_cast<int>(scene.nodes.size() - 1));
 }
 
-}  // namespace nacre::test
+} // namespace nacre::test

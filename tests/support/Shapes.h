@@ -16,4 +16,4 @@ scene::Scene singleObjectScene(scene::Primitive primitive, const scene::Material
 // Adds a light node with the given world transform to scene 0.
 void addLight(scene::Scene& scene, const scene::Light& light, const glm::dmat4& world);
 
-}  // namespace nacre::test
+} // namespace nacre::test
