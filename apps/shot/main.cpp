@@ -1,6 +1,7 @@
 // nacre-shot: render a glTF scene headless to a PNG (display-referred) or an EXR (linear radiance,
 // or one G-buffer channel). Exit status: 0 ok, 1 internal error, 2 bad input, 3 no GL context.
 
+#include "common/ExitStatus.h"
 #include "common/FrameReport.h"
 #include "common/Options.h"
 #include "common/SceneLoading.h"
@@ -19,7 +20,7 @@
 
 namespace {
 
-enum ExitStatus { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2, EXIT_NO_CONTEXT = 3 };
+using nacre::app::EXIT_BAD_INPUT, nacre::app::EXIT_INTERNAL, nacre::app::EXIT_NO_CONTEXT, nacre::app::EXIT_OK;
 
 double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -227,23 +228,7 @@ int main(int argc, char** argv) {
     }
     try {
         return run(options);
-    } catch (const scene::LoadError& error) {
-        std::cerr << "nacre-shot: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const std::out_of_range& error) {
-        std::cerr << "nacre-shot: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const environment::EnvironmentError& error) { // an unreadable map is bad input
-        std::cerr << "nacre-shot: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const gl::ContextError& error) {
-        std::cerr << "nacre-shot: " << error.what() << "\n";
-        return EXIT_NO_CONTEXT;
-    } catch (const image::ImageError& error) {
-        std::cerr << "nacre-shot: " << error.what() << "\n";
-        return EXIT_INTERNAL;
-    } catch (const std::exception& error) {
-        std::cerr << "nacre-shot: error: " << error.what() << "\n";
-        return EXIT_INTERNAL;
+    } catch (...) {
+        return app::exitStatusForCurrentException("nacre-shot");
     }
 }

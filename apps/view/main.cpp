@@ -3,6 +3,7 @@
 // Renderer's output (read back, uploaded, blitted). Exit status: 0 ok, 1 internal error, 2 bad input,
 // 3 no window or GL context. See docs/viewer.md.
 
+#include "common/ExitStatus.h"
 #include "common/Options.h"
 #include "common/SceneLoading.h"
 #include "common/ScenePick.h"
@@ -41,7 +42,7 @@
 namespace {
 
 using namespace nacre;
-enum ExitStatus { EXIT_OK = 0, EXIT_INTERNAL = 1, EXIT_BAD_INPUT = 2, EXIT_NO_CONTEXT = 3 };
+using app::EXIT_BAD_INPUT, app::EXIT_INTERNAL, app::EXIT_NO_CONTEXT, app::EXIT_OK;
 
 // View 0 is the final image, view 1 + k the G-buffer channel render::Aov(k).
 constexpr std::array<const char*, 8> VIEW_NAMES = {"final",     "position", "normal", "albedo",
@@ -73,16 +74,6 @@ struct SceneState {
     std::unique_ptr<app::ScenePicker> picker;  // reads `loaded` and `gpu`
     std::vector<LightEdit> lights;
 };
-
-// color * intensity as render::lightsFromScene makes it (saturating, 0 where the color is 0).
-glm::vec3 radiantIntensity(const glm::vec3& color, float intensity) {
-    glm::vec3 result(0.0f);
-    for (int c = 0; c < 3; ++c)
-        if (color[c] > 0.0f && intensity > 0.0f)
-            result[c] = static_cast<float>(std::min(static_cast<double>(color[c]) * intensity,
-                                                    static_cast<double>(std::numeric_limits<float>::max())));
-    return result;
-}
 
 const char* lightTypeName(scene::Light::Type type) {
     return type == scene::Light::Type::Directional ? "directional" : type == scene::Light::Type::Spot ? "spot" : "point";
@@ -445,7 +436,7 @@ private:
         render::LightSet set = render::lightsFromScene(scene_->loaded.scene, scene_->loaded.flat, view);
         for (std::size_t i = 0; i < set.lights.size() && i < scene_->lights.size(); ++i) {  // the panel's edits
             const LightEdit& edit = scene_->lights[i];
-            set.lights[i].intensityModel = glm::vec4(radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
+            set.lights[i].intensityModel = glm::vec4(render::radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
             set.lights[i].positionRange.w = edit.range;
         }
         if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
@@ -835,20 +826,7 @@ int main(int argc, char** argv) {
     } catch (const view::ScriptError& error) {
         std::cerr << "nacre-view: " << error.what() << "\n";
         return EXIT_BAD_INPUT;
-    } catch (const scene::LoadError& error) {
-        std::cerr << "nacre-view: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const std::out_of_range& error) {
-        std::cerr << "nacre-view: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const environment::EnvironmentError& error) {
-        std::cerr << "nacre-view: " << error.what() << "\n";
-        return EXIT_BAD_INPUT;
-    } catch (const gl::ContextError& error) {
-        std::cerr << "nacre-view: " << error.what() << "\n";
-        return EXIT_NO_CONTEXT;
-    } catch (const std::exception& error) {
-        std::cerr << "nacre-view: error: " << error.what() << "\n";
-        return EXIT_INTERNAL;
+    } catch (...) {
+        return app::exitStatusForCurrentException("nacre-view");
     }
 }

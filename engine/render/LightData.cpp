@@ -11,6 +11,14 @@ namespace {
 // not clipped after the PBR Neutral tone mapper at 0 EV.
 constexpr float DEFAULT_LIGHT_LUX = 3.0f;
 
+void noteType(LightSet& set, LightType type) {
+    set.hasDirectional |= type == LightType::Directional;
+    set.hasPoint |= type == LightType::Point;
+    set.hasSpot |= type == LightType::Spot;
+}
+
+} // namespace
+
 // color * intensity per channel, saturating at the largest float, and 0 where the color is 0: an
 // infinite intensity must neither make Inf (then 0 * Inf = NaN where the light does not reach) nor
 // turn a black channel into NaN (docs/numerics.md).
@@ -22,14 +30,6 @@ glm::vec3 radiantIntensity(const glm::vec3& color, float intensity) {
                                                     static_cast<double>(std::numeric_limits<float>::max())));
     return result;
 }
-
-void noteType(LightSet& set, LightType type) {
-    set.hasDirectional |= type == LightType::Directional;
-    set.hasPoint |= type == LightType::Point;
-    set.hasSpot |= type == LightType::Spot;
-}
-
-} // namespace
 
 GpuLight defaultDirectionalLight(const CameraView& view) {
     // In camera space the light travels forward (-Z), down and to the left: it comes from the upper

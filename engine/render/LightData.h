@@ -51,4 +51,8 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
 // above and to the right of the camera.
 GpuLight defaultDirectionalLight(const CameraView& view);
 
+// color * intensity per channel as GpuLight holds it: saturating at the largest float, and 0 where
+// the color (or the intensity) is 0, so an infinite intensity never makes NaN (docs/numerics.md).
+glm::vec3 radiantIntensity(const glm::vec3& color, float intensity);
+
 } // namespace nacre::render

@@ -523,18 +523,24 @@ void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {
     endPass(stats);
 }
 
+namespace {
+// GL's first row is the bottom one; images are stored top row first. RGBA, 4 values a pixel.
+template <typename T> void flipRows(std::vector<T>& pixels, int w, int h) {
+    const std::size_t row = static_cast<std::size_t>(w) * 4;
+    for (int y = 0; y < h / 2; ++y)
+        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+}
+} // namespace
+
 std::vector<std::uint8_t> Renderer::readDisplay() const {
     const int w = gbuffer_->width(), h = gbuffer_->height();
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glGetTextureImage(gbuffer_->display.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                       static_cast<GLsizei>(pixels.size()), pixels.data());
-    // GL's first row is the bottom one; images are stored top row first.
-    const std::size_t row = static_cast<std::size_t>(w) * 4;
-    for (int y = 0; y < h / 2; ++y)
-        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
-                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                         pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+    flipRows(pixels, w, h);
     return pixels;
 }
 
@@ -546,11 +552,7 @@ std::vector<float> Renderer::readLinear() const {
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)),
                       pixels.data());
-    const std::size_t row = static_cast<std::size_t>(w) * 4;
-    for (int y = 0; y < h / 2; ++y)
-        std::swap_ranges(pixels.begin() + static_cast<std::ptrdiff_t>(y * row),
-                         pixels.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
-                         pixels.begin() + static_cast<std::ptrdiff_t>((h - 1 - y) * row));
+    flipRows(pixels, w, h);
     return pixels;
 }
 
