@@ -10,11 +10,13 @@
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
 
-// One invocation per pixel column of the tile (16 x 1): each reduces its 16 pixels in registers before
-// the shared atomics, which llvmpipe executes slowly (16 x 16 invocations with per-pixel atomics cost
-// 82 ms at 1280 x 720; docs/lights.md).
-layout(local_size_x = 16, local_size_y = 1) in;
-const int GROUP_SIZE = 16;
+// One invocation per tile, LIGHT_CULL_TILES_PER_GROUP tiles of a row per work group: each invocation reduces its
+// tile's positions in registers, then walks its candidates in ascending order and appends those that
+// reach the box. No shared memory, atomics or barriers: llvmpipe runs a barrier by switching between
+// invocations' coroutines, and the previous form (one invocation per pixel column, shared atomics for
+// the box, a shared bit mask of MAX_CULLED_LIGHTS bits cleared and scanned per tile) spent most of its
+// 11.7 ms there at 1280 x 720 with 4096 lights (docs/lights.md).
+layout(local_size_x = LIGHT_CULL_TILES_PER_GROUP, local_size_y = 1) in;
 
 layout(binding = 0) uniform sampler2D gPosition;
 // Per tile, uTileStride uints: count, covered pixels, then up to uTileCapacity light indices.
@@ -27,7 +29,7 @@ layout(std430, binding = 2) writeonly buffer TileStats {
 };
 // The CPU's binning (LightBins, binLightsToTiles): [0] the number of global candidates (tested in
 // every tile), then their indices, then per tile the CSR offsets (from uOffsetsBase, tiles + 1 of
-// them) into the tiles' candidate indices (from uIndicesBase).
+// them) into the tiles' candidate indices (from uIndicesBase). Both lists are in ascending order.
 layout(std430, binding = 3) readonly buffer LightBinsBuffer {
     uint lightBins[];
 };
@@ -38,66 +40,41 @@ uniform int uTileCountX;
 uniform int uTileStride;
 uniform int uTileCapacity;
 
-shared uint sBoundsMin[3];
-shared uint sBoundsMax[3];
-shared uint sCovered;
-shared uint sMask[MAX_CULLED_LIGHTS / 32];
-
-// Floats as uints whose unsigned order is the floats' order, for atomicMin / atomicMax.
-uint orderedBits(float f) {
-    uint u = floatBitsToUint(f);
-    return (u & 0x80000000u) != 0u ? ~u : (u | 0x80000000u);
-}
-float fromOrderedBits(uint u) {
-    return uintBitsToFloat((u & 0x80000000u) != 0u ? (u & 0x7FFFFFFFu) : ~u);
-}
+const int NO_CANDIDATE = 0x7FFFFFFF;
 
 void main() {
-    uint local = gl_LocalInvocationIndex;
-    int words = (uLightCount + 31) / 32;
-    if (local == 0u) {
-        for (int c = 0; c < 3; ++c) {
-            sBoundsMin[c] = 0xFFFFFFFFu;
-            sBoundsMax[c] = 0u;
-        }
-        sCovered = 0u;
-    }
-    for (int w = int(local); w < words; w += GROUP_SIZE) sMask[w] = 0u;
-    barrier();
-
+    ivec2 tileXY = ivec2(gl_GlobalInvocationID.xy);
+    if (tileXY.x >= uTileCountX) return;
     ivec2 size = textureSize(gPosition, 0);
+    ivec2 origin = tileXY * LIGHT_TILE_SIZE;
+    ivec2 end = min(origin + LIGHT_TILE_SIZE, size);
     vec3 lo = vec3(3.4e38), hi = vec3(-3.4e38);
     uint covered = 0u;
-    int x = int(gl_WorkGroupID.x) * LIGHT_TILE_SIZE + int(local);
-    for (int row = 0; row < LIGHT_TILE_SIZE; ++row) {
-        ivec2 pixel = ivec2(x, int(gl_WorkGroupID.y) * LIGHT_TILE_SIZE + row);
-        if (!all(lessThan(pixel, size))) continue;
-        vec4 position = texelFetch(gPosition, pixel, 0);
-        if (position.w != 0.0) {
-            lo = min(lo, position.xyz);
-            hi = max(hi, position.xyz);
-            ++covered;
+    for (int y = origin.y; y < end.y; ++y)
+        for (int x = origin.x; x < end.x; ++x) {
+            vec4 position = texelFetch(gPosition, ivec2(x, y), 0);
+            if (position.w != 0.0) {
+                lo = min(lo, position.xyz);
+                hi = max(hi, position.xyz);
+                ++covered;
+            }
         }
-    }
-    if (covered > 0u) {
-        for (int c = 0; c < 3; ++c) {
-            atomicMin(sBoundsMin[c], orderedBits(lo[c]));
-            atomicMax(sBoundsMax[c], orderedBits(hi[c]));
-        }
-        atomicAdd(sCovered, covered);
-    }
-    barrier();
 
-    if (sCovered > 0u) {
-        lo = vec3(fromOrderedBits(sBoundsMin[0]), fromOrderedBits(sBoundsMin[1]), fromOrderedBits(sBoundsMin[2]));
-        hi = vec3(fromOrderedBits(sBoundsMax[0]), fromOrderedBits(sBoundsMax[1]), fromOrderedBits(sBoundsMax[2]));
-        // Only the candidates the CPU binned to this tile (the global ones, then the tile's own).
-        int tile = int(gl_WorkGroupID.y) * uTileCountX + int(gl_WorkGroupID.x);
+    int tile = tileXY.y * uTileCountX + tileXY.x;
+    int base = tile * uTileStride;
+    int count = 0;
+    uint total = 0u;
+    if (covered > 0u) {
+        // Merge the global candidates with the tile's own: the list comes out in ascending order.
         int first = int(lightBins[uOffsetsBase + tile]);
         int tileCandidates = int(lightBins[uOffsetsBase + tile + 1]) - first;
-        int candidates = uGlobalCount + tileCandidates;
-        for (int k = int(local); k < candidates; k += GROUP_SIZE) {
-            int i = k < uGlobalCount ? int(lightBins[1 + k]) : int(lightBins[uIndicesBase + first + k - uGlobalCount]);
+        int g = 0, t = 0;
+        while (g < uGlobalCount || t < tileCandidates) {
+            int fromGlobal = g < uGlobalCount ? int(lightBins[1 + g]) : NO_CANDIDATE;
+            int fromTile = t < tileCandidates ? int(lightBins[uIndicesBase + first + t]) : NO_CANDIDATE;
+            int i = min(fromGlobal, fromTile);
+            if (fromGlobal < fromTile) ++g;
+            else ++t;
             bool reaches = true;
             if (int(lights[i].directionType.w) != LIGHT_DIRECTIONAL) {
                 vec3 center = lights[i].positionRange.xyz;
@@ -105,30 +82,14 @@ void main() {
                 float radius = lights[i].classic.w;
                 reaches = dot(outside, outside) <= radius * radius;
             }
-            if (reaches) atomicOr(sMask[i >> 5], 1u << uint(i & 31));
-        }
-    }
-    barrier();
-
-    if (local == 0u) {
-        int tile = int(gl_WorkGroupID.y) * uTileCountX + int(gl_WorkGroupID.x);
-        int base = tile * uTileStride;
-        int count = 0;
-        uint total = 0u;
-        if (sCovered > 0u) {
-            for (int w = 0; w < words; ++w) {
-                uint bits = sMask[w];
-                total += uint(bitCount(bits));
-                while (bits != 0u && count < uTileCapacity) {
-                    tileLights[base + 2 + count] = uint(w * 32 + findLSB(bits));
-                    bits &= bits - 1u;
-                    ++count;
-                }
+            if (reaches) {
+                ++total;
+                if (count < uTileCapacity) tileLights[base + 2 + count++] = uint(i);
             }
         }
-        tileLights[base] = uint(count);
-        tileLights[base + 1] = sCovered;
-        tileStats[2 * tile] = total;
-        tileStats[2 * tile + 1] = sCovered;
     }
+    tileLights[base] = uint(count);
+    tileLights[base + 1] = covered;
+    tileStats[2 * tile] = total;
+    tileStats[2 * tile + 1] = covered;
 }

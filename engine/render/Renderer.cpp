@@ -109,7 +109,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glViewport(0, 0, settings.width, settings.height);
 
-    const auto visible = cull(scene, view, stats);
+    const auto visible = cull(scene, settings.cullingView ? *settings.cullingView : view, stats);
     if (settings.path == RenderPath::Forward && settings.output != Output::AovImage) {
         forwardPass(scene, view, visible, lights, settings, environment, stats);
     } else {
@@ -379,7 +379,8 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, tileStatsBuffer_.name());
     glUseProgram(cull.name());
-    glDispatchCompute(static_cast<GLuint>(tileCountX_), static_cast<GLuint>(tileCountY_), 1);
+    const int groupsX = (tileCountX_ + shading::LIGHT_CULL_TILES_PER_GROUP - 1) / shading::LIGHT_CULL_TILES_PER_GROUP;
+    glDispatchCompute(static_cast<GLuint>(groupsX), static_cast<GLuint>(tileCountY_), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     endPass(stats);
     tileStatsPending_ = true;
