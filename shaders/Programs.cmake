@@ -10,4 +10,5 @@ set(NACRE_SHADER_PROGRAMS
     "aov|fullscreen.vert aov.frag|HAS_EMISSION_TARGET"
     "env_to_cube|env_to_cube.comp|"
     "env_prefilter|env_prefilter.comp|"
+    "overlay|overlay.vert overlay.frag|"
 )

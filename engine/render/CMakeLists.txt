@@ -7,4 +7,5 @@ nacre_add_library(render
         Renderer.cpp
         ForwardPass.cpp
         GpuEnvironment.cpp
+        CullingOverlay.cpp
     DEPS nacre::gl nacre::math nacre::scene nacre::spatial nacre::environment nacre::shading glm::glm)

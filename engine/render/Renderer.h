@@ -66,6 +66,9 @@ struct FrameSettings {
     // surface at exposure 0 (scaled by 2^-EV); 0: no cut-off. Used only with tiled culling.
     float lightCutoff = shading::LIGHT_CUTOFF_RADIANCE;
     RenderPath path = RenderPath::Deferred;
+    // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
+    // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
+    std::optional<CameraView> cullingView;
 };
 
 class Renderer {
