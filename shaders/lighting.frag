@@ -101,29 +101,26 @@ void main() {
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
     vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
 
+    BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
     radiance += texelFetch(gEmission, pixel, 0).rgb;
 #endif
 #ifdef TILED_CULLING
-    // Only the lights that reach this pixel's tile, in the order of the unculled loop.
+    // Only the lights that reach this pixel's tile, in the order of the unculled loop. Every listed
+    // light is evaluated: testing each one's sphere against the pixel first made the 4096-light frame's
+    // pass slower on llvmpipe (82 against 72 ms), which evaluates both sides of a branch unless all the
+    // lanes of a SIMD block agree; a light whose sphere misses the pixel adds 0 (range window) or less
+    // than the cut-off (docs/lights.md).
     int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * uTileCountX + pixel.x / LIGHT_TILE_SIZE) * uTileStride;
     int tileCount = int(tileLights[tileBase]);
-    // A light whose sphere of influence misses this pixel adds 0 (range window) or less than the
-    // cut-off: skipped per pixel too (llvmpipe then skips the BRDF for whole blocks of pixels).
-    for (int k = 0; k < tileCount; ++k) {
-        int index = int(tileLights[tileBase + 2 + k]);
-        vec3 toLight = lights[index].positionRange.xyz - position.xyz;
-        float radius = lights[index].classic.w;
-        if (dot(toLight, toLight) <= radius * radius) {
-            radiance += lightContribution(lights[index], material, position.xyz, n, v);
-            ++evaluated;
-        }
-    }
+    for (int k = 0; k < tileCount; ++k)
+        radiance += lightContribution(lights[int(tileLights[tileBase + 2 + k])], point, position.xyz);
+    evaluated = tileCount;
 #else
     for (int i = 0; i < uLightCount; ++i)
-        radiance += lightContribution(lights[i], material, position.xyz, n, v);
+        radiance += lightContribution(lights[i], point, position.xyz);
     evaluated = uLightCount;
 #endif
 #ifdef LIGHT_COUNT

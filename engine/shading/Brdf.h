@@ -21,4 +21,23 @@ vec3 dielectricF0FromIor(float ior, vec3 specularColorFactor);
 // Zero for l below the horizon; N.V is clamped to MIN_N_DOT_V; never NaN for unit inputs.
 vec3 brdfTimesCosine(MaterialInputs m, vec3 n, vec3 v, vec3 l);
 
+// brdfTimesCosine in two halves, for a point lit by several lights: what does not depend on the light,
+// once (prepareBrdfPoint), then per light (brdfTimesCosineAt). brdfTimesCosine is exactly
+// brdfTimesCosineAt(prepareBrdfPoint(m, n, v), l). Same struct, same field order, in brdf.glsl.
+struct BrdfPoint {
+    vec3 n;
+    vec3 v;
+    float NdotV;         // clamped to [MIN_N_DOT_V, 1]
+    float alphaV2;       // alpha^2 in V_SmithGGXCorrelated
+    float lambdaV;       // sqrt(NdotV^2 (1 - alpha^2) + alpha^2): V_SmithGGXCorrelated's GGXV / NdotL
+    float alphaD2;       // alpha^2 in D_GGX (alpha clamped as D_GGX clamps it)
+    vec3 dielectricF0;   // specularWeight * dielectricF0
+    float dielectricF90; // specularWeight
+    vec3 metalF0;        // baseColor
+    vec3 lambert;        // diffuseLambert(baseColor)
+    float metallic;      // clamped to [0, 1]
+};
+BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v);
+vec3 brdfTimesCosineAt(BrdfPoint p, vec3 l);
+
 } // namespace nacre::shading

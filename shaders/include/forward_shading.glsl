@@ -18,10 +18,11 @@ layout(location = 0) out vec4 outColor;
 void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission) {
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
+    BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
     radiance += emission;
     for (int i = 0; i < uLightCount; ++i)
-        radiance += lightContribution(lights[i], material, position, n, v);
+        radiance += lightContribution(lights[i], point, position);
     outColor = display(radiance);
 }
 

@@ -18,8 +18,10 @@ layout(std430, binding = 0) readonly buffer Lights {
 };
 uniform int uLightCount;
 
-// f(v, l) (n . l) E for one light at a camera-relative position.
-vec3 lightContribution(GpuLight light, MaterialInputs material, vec3 position, vec3 n, vec3 v) {
+// f(v, l) (n . l) E for one light at a camera-relative position (`point`: prepareBrdfPoint of the
+// pixel's material, normal and view direction, computed once for all its lights).
+vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
+    vec3 n = point.n;
     int type = int(light.directionType.w);
     vec3 l = n;
     float attenuation = 1.0;
@@ -47,7 +49,7 @@ vec3 lightContribution(GpuLight light, MaterialInputs material, vec3 position, v
 #endif
 #endif
     }
-    return brdfTimesCosine(material, n, v, l) * light.intensityModel.rgb * attenuation;
+    return brdfTimesCosineAt(point, l) * light.intensityModel.rgb * attenuation;
 }
 
 #endif  // NACRE_LIGHT_LOOP_GLSL
