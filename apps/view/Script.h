@@ -4,11 +4,13 @@
 //   orbit DX DY      a left drag of DX, DY pixels
 //   pan DX DY        a middle drag
 //   zoom STEPS       wheel steps (> 0: closer)
-//   key NAME         a key press: F R C P H 1-8 (as in the window)
-//   view NAME        final position normal albedo roughness metallic depth emissive
+//   key NAME         a key press: F R C P H G B L, W A S D E Q, 1-9 (as in the window)
+//   view NAME        final position normal albedo roughness metallic depth emissive light-count
 //   exposure EV      tonemap neutral|aces|none      camera N (a glTF camera)
 //   cursor X Y       the cursor at framebuffer pixel X, Y (what is under it: the panel, --print-pick)
-//   light I intensity V | light I color R G B | light I range R   edit light I (the panel's list)
+//   light I intensity V | color R G B | range R | position X Y Z | direction X Y Z | cone INNER OUTER
+//                    edit light I (the panel's list); world units, cone angles in degrees
+//   bvh-depth N      the culling overlay's deepest BVH level drawn (-1: all)
 //   fly F R U        fly mode's move: F forward, R right, U up, in world units
 //   frame            draw one frame now
 //   wait-shaders S   draw a frame, then wait up to S seconds for a file of the shader folder to change

@@ -18,8 +18,9 @@ std::string viewUsage() {
            "  --hidden                no visible window (scripted mode)\n"
            "  --print-pick            with --frames: print what is under the cursor (script 'cursor X Y') on stdout\n"
            "fly mode (G): W/S forward and back, A/D sideways, E/Q up and down, left drag looks\n"
-           "keys: F frame the scene, R reset the camera, C next glTF camera, 1-8 views (final, position,\n"
-           "  normal, albedo, roughness, metallic, depth, emissive), P screenshot, H panel, Esc quit;\n"
+           "keys: F frame the scene, R reset the camera, C next glTF camera, 1-9 views (final, position,\n"
+           "  normal, albedo, roughness, metallic, depth, emissive, light-count), B culling overlay (BVH and\n"
+           "  object boxes), L freeze the culling camera, P screenshot, H panel, Esc quit;\n"
            "  left drag orbit, middle drag or shift+left drag pan, wheel zoom; drop a glTF on the window\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no window or GL context\n";
 }

@@ -14,6 +14,7 @@
 #include "gl/ShaderSource.h"
 #include "gl/Window.h"
 #include "image/Image.h"
+#include "render/CullingOverlay.h"
 #include "render/Renderer.h"
 #include "shading/ShIrradiance.h"
 #include "scene/Gltf.h"
@@ -30,6 +31,7 @@
 
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <thread>
@@ -45,8 +47,8 @@ using namespace nacre;
 using app::EXIT_BAD_INPUT, app::EXIT_INTERNAL, app::EXIT_NO_CONTEXT, app::EXIT_OK;
 
 // View 0 is the final image, view 1 + k the G-buffer channel render::Aov(k).
-constexpr std::array<const char*, 8> VIEW_NAMES = {"final",     "position", "normal", "albedo",
-                                                   "roughness", "metallic", "depth",  "emissive"};
+constexpr std::array<const char*, 9> VIEW_NAMES = {"final",     "position", "normal",   "albedo",     "roughness",
+                                                   "metallic",  "depth",    "emissive", "light-count"};
 constexpr std::array<const char*, 3> TONEMAP_NAMES = {"none", "neutral", "aces"};  // render::Tonemap order
 // Frames drawn after an input event, so that the panel settles (Dear ImGui lays out over two frames).
 constexpr int FRAMES_AFTER_EVENT = 3;
@@ -65,6 +67,11 @@ struct LightEdit {
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
     float range = 0.0f;  // <= 0: infinite
+    // World position and the direction the light points to, as lightsFromScene derives them from the
+    // node (-Z of its frame); cone angles in radians (spot), glTF's 0 <= inner <= outer <= pi/2.
+    glm::dvec3 position{0.0};
+    glm::dvec3 direction{0.0, 0.0, -1.0};
+    float innerCone = 0.0f, outerCone = 0.0f;
 };
 
 struct SceneState {
@@ -95,11 +102,13 @@ class Viewer {
 public:
     Viewer(view::ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap)
         : options_(std::move(options)), window_(window), environmentMap_(std::move(environmentMap)),
-          shaderRoot_(gl::defaultShaderRoot()), renderer_(std::make_unique<render::Renderer>(shaderRoot_)) {
+          shaderRoot_(gl::defaultShaderRoot()), renderer_(std::make_unique<render::Renderer>(shaderRoot_)),
+          overlay_(std::make_unique<render::CullingOverlay>(shaderRoot_)) {
         shaderTimes_ = shaderTimes(shaderRoot_);
         lastShaderPoll_ = std::chrono::steady_clock::now();
         settings_.exposureEv = options_.shot.exposureEv;
         settings_.tonemap = options_.shot.tonemap;
+        settings_.path = options_.shot.path;  // --forward: the G-buffer views still come from the G-buffer
         environmentSettings_ = options_.shot.environmentSettings;
         if (options_.shot.aov) view_ = 1 + static_cast<int>(*options_.shot.aov);
         presentFramebuffer_ = gl::Framebuffer::create();
@@ -131,9 +140,17 @@ public:
         next->picker = std::make_unique<app::ScenePicker>(next->loaded, *next->gpu);
         for (const auto& instance : next->loaded.flat.lights) {
             const scene::Light& light = next->loaded.scene.lights.at(static_cast<std::size_t>(instance.light));
-            next->lights.push_back({light.name, light.type, light.color, light.intensity, light.range.value_or(0.0f)});
+            LightEdit edit{light.name, light.type, light.color, light.intensity, light.range.value_or(0.0f)};
+            // As lightsFromScene computes them, so that unedited values give its LightSet bit for bit.
+            edit.position = glm::dvec3(instance.world[3]);
+            const glm::dvec3 back = glm::dvec3(instance.world[2]);
+            if (glm::length(back) > 0.0) edit.direction = -glm::normalize(back);
+            edit.innerCone = light.innerConeAngle;
+            edit.outerCone = light.outerConeAngle;
+            next->lights.push_back(edit);
         }
         scene_ = std::move(next);
+        cullingLock_.reset();  // a frozen frustum of the previous scene means nothing here
         error_.clear();
         sceneCamera_ = options_.shot.cameraIndex;
         if (sceneCamera_ && *sceneCamera_ >= static_cast<int>(scene_->loaded.flat.cameras.size())) sceneCamera_.reset();
@@ -211,9 +228,18 @@ public:
         } else if (glfwKey == GLFW_KEY_H) {
             panelVisible_ = !panelVisible_;
             changed();
+        } else if (glfwKey == GLFW_KEY_B) {
+            overlayOn_ = !overlayOn_;
+            changed();
+        } else if (glfwKey == GLFW_KEY_L) {
+            // Freeze (or release) the culling camera where the view is now: moving away then shows
+            // what that frustum drops (the Renderer culls with it, the overlay colours the dropped).
+            if (cullingLock_) cullingLock_.reset();
+            else cullingLock_ = camera_.view();
+            changed();
         } else if (glfwKey == GLFW_KEY_ESCAPE) {
             window_.requestClose();
-        } else if (glfwKey >= GLFW_KEY_1 && glfwKey <= GLFW_KEY_8) {
+        } else if (glfwKey >= GLFW_KEY_1 && glfwKey <= GLFW_KEY_9) {
             view_ = glfwKey - GLFW_KEY_1;
             changed();
         }
@@ -231,6 +257,7 @@ public:
         else if (event.verb == "frame") { changed(); drawFrame(); }
         else if (event.verb == "wait-shaders") waitForShaders(event.number(0));
         else if (event.verb == "light") playLight(event);
+        else if (event.verb == "bvh-depth") { overlaySettings_.maxDepth = static_cast<int>(event.number(0)); changed(); }
         else if (event.verb == "view" || event.verb == "tonemap" || event.verb == "key") {
             const std::string& name = event.arguments[0];
             if (event.verb == "view") {
@@ -242,7 +269,7 @@ public:
                 if (!tonemap) throw view::ScriptError("line " + std::to_string(event.line) + ": unknown tone map '" + name + "'");
                 settings_.tonemap = *tonemap;
             } else {
-                if (name.size() != 1 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '1' && name[0] <= '8')))
+                if (name.size() != 1 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '1' && name[0] <= '9')))
                     throw view::ScriptError("line " + std::to_string(event.line) + ": unknown key '" + name + "'");
                 key(name[0] >= 'A' ? GLFW_KEY_A + (name[0] - 'A') : GLFW_KEY_1 + (name[0] - '1'));
             }
@@ -327,13 +354,31 @@ public:
         if (shadersChanged()) reloadShaders();
     }
 
-    // A new render::Renderer (its programs compile on first use) renders the current frame; when a
-    // shader fails to compile or link, the previous Renderer stays and the message is shown.
+    // A new render::Renderer (its programs compile on first use) and CullingOverlay render the
+    // current frame; when an environment shader (env_*, or an include) changed, the GpuEnvironment is
+    // rebuilt too, its programs compiled from the new files (and the preprocessing cache bypassed from
+    // then on, or it would hand back results of the old shaders). When a shader fails to compile or
+    // link, the previous objects stay and the message is shown.
     void reloadShaders() {
         for (auto& error : debug_.takeErrors()) glErrors_.push_back(std::move(error));
         auto previous = std::move(renderer_);
+        auto previousOverlay = std::move(overlay_);
+        auto previousEnvironment = std::move(environment_);
+        const bool previousEdited = environmentShadersEdited_;
         renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
+        bool environmentTouched = false;
+        for (const auto& file : changedShaderFiles_) {
+            const std::string name = file.filename().string();
+            environmentTouched |= name.rfind("env_", 0) == 0 || file.parent_path().filename() == "include";
+        }
         try {
+            overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_);  // compiles its program now
+            if (environmentTouched && environmentMap_) {
+                environmentShadersEdited_ = true;
+                rebuildEnvironment();
+            } else {
+                environment_ = std::move(previousEnvironment);
+            }
             const auto [width, height] = window_.framebufferSize();
             if (width > 0 && height > 0) renderImage(width, height);
             shaderError_.clear();
@@ -341,6 +386,9 @@ public:
             std::cerr << "nacre-view: " << message_ << "\n";
         } catch (const std::exception& error) {
             renderer_ = std::move(previous);
+            overlay_ = std::move(previousOverlay);
+            if (previousEnvironment) environment_ = std::move(previousEnvironment);
+            environmentShadersEdited_ = previousEdited;
             shaderError_ = std::string("shader reload failed, the previous shaders stay: ") + error.what();
             std::cerr << "nacre-view: " << shaderError_ << "\n";
             debug_.takeErrors();  // the compiler's message, said above: not an internal error
@@ -399,13 +447,39 @@ private:
         else if (what == "color" && count == 5)
             light.color = glm::vec3(static_cast<float>(event.number(2)), static_cast<float>(event.number(3)),
                                     static_cast<float>(event.number(4)));
-        else throw view::ScriptError(where + "expected 'light I intensity V', 'light I range R' or 'light I color R G B'");
+        else if (what == "position" && count == 5)
+            light.position = glm::dvec3(event.number(2), event.number(3), event.number(4));
+        else if (what == "direction" && count == 5) {
+            const glm::dvec3 direction(event.number(2), event.number(3), event.number(4));
+            if (glm::length(direction) == 0.0) throw view::ScriptError(where + "a direction of length 0");
+            light.direction = glm::normalize(direction);
+        } else if (what == "cone" && count == 4) {
+            light.innerCone = static_cast<float>(glm::radians(event.number(2)));
+            light.outerCone = static_cast<float>(glm::radians(event.number(3)));
+        } else
+            throw view::ScriptError(where + "expected 'light I intensity V', 'light I range R', 'light I color R G B', "
+                                            "'light I position X Y Z', 'light I direction X Y Z' or "
+                                            "'light I cone INNER OUTER' (degrees)");
+        clampCones(light);
         changed();
+    }
+
+    // glTF's bounds (KHR_lights_punctual): 0 <= inner <= outer <= pi/2.
+    static void clampCones(LightEdit& light) {
+        constexpr float HALF_PI = 1.57079632679489662f;
+        light.outerCone = std::clamp(light.outerCone, 0.0f, HALF_PI);
+        light.innerCone = std::clamp(light.innerCone, 0.0f, light.outerCone);
     }
 
     bool shadersChanged() {
         auto times = shaderTimes(shaderRoot_);
         if (times == shaderTimes_) return false;
+        changedShaderFiles_.clear();
+        for (const auto& [file, time] : times)
+            if (auto old = shaderTimes_.find(file); old == shaderTimes_.end() || old->second != time)
+                changedShaderFiles_.push_back(file);
+        for (const auto& [file, time] : shaderTimes_)
+            if (!times.count(file)) changedShaderFiles_.push_back(file);
         shaderTimes_ = std::move(times);
         return true;
     }
@@ -437,7 +511,9 @@ private:
         for (std::size_t i = 0; i < set.lights.size() && i < scene_->lights.size(); ++i) {  // the panel's edits
             const LightEdit& edit = scene_->lights[i];
             set.lights[i].intensityModel = glm::vec4(render::radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
-            set.lights[i].positionRange.w = edit.range;
+            set.lights[i].positionRange = glm::vec4(glm::vec3(edit.position - view.eye), edit.range);
+            set.lights[i].directionType = glm::vec4(glm::vec3(edit.direction), set.lights[i].directionType.w);
+            set.lights[i].spotCones = glm::vec4(std::cos(edit.outerCone), std::cos(edit.innerCone), 0.0f, 0.0f);
         }
         if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
             set.lights.push_back(render::defaultDirectionalLight(view));
@@ -452,7 +528,8 @@ private:
         if (!environmentMap_ || !environmentOn_ || !scene_) return;
         render::EnvironmentSettings settings = environmentSettings_;
         settings.sceneMinimumRoughness = scene_->gpu->minimumRoughness();
-        environment_ = std::make_unique<render::GpuEnvironment>(*environmentMap_, settings, gl::defaultShaderRoot());
+        if (environmentShadersEdited_) settings.useCache = false;
+        environment_ = std::make_unique<render::GpuEnvironment>(*environmentMap_, settings, shaderRoot_);
         changed();
     }
 
@@ -461,6 +538,7 @@ private:
         settings.width = width;
         settings.height = height;
         settings.output = output;
+        settings.cullingView = cullingLock_;
         return settings;
     }
 
@@ -486,10 +564,19 @@ private:
         if (!final) settings.aov = static_cast<render::Aov>(view_ - 1);
         stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
         const std::vector<std::uint8_t> pixels =
-            final ? renderer_->readDisplay() : view::channelToDisplay(settings.aov, renderer_->readLinear(), width, height);
+            final ? renderer_->readDisplay()
+                  : view::channelToDisplay(settings.aov, renderer_->readLinear(), width, height, &channelRange_);
         glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
         alpha_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
         for (std::size_t i = 0; i < alpha_.size(); ++i) alpha_[i] = pixels[4 * i + 3];
+        overlayDrawn_ = false;
+        if (overlayOn_) {
+            // Over the uploaded frame (rows top first, hence the flip), seen through the current camera,
+            // visibility from the frozen culling camera when there is one.
+            overlayStats_ = overlay_->draw(*scene_->gpu, view, cullingLock_ ? *cullingLock_ : view,
+                                           presentFramebuffer_.name(), width, height, overlaySettings_, true);
+            overlayDrawn_ = true;
+        }
     }
 
     // The PNG is the window's back buffer as presented (the panel not yet drawn); where the window has
@@ -507,8 +594,16 @@ private:
         for (int y = 0; y < height; ++y)
             std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
                         pixels.data() + static_cast<std::size_t>(y) * stride);
-        if (window_.alphaBits() == 0 || view_ != 0)
-            for (std::size_t i = 0; i < alpha_.size(); ++i) pixels[4 * i + 3] = alpha_[i];
+        if (window_.alphaBits() == 0 || view_ != 0) {
+            std::vector<std::uint8_t> alpha = alpha_;
+            if (overlayDrawn_) {  // the overlay's lines are opaque: the presented image's alpha has them
+                std::vector<std::uint8_t> presented(pixels.size());
+                glGetTextureImage(image_.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(presented.size()),
+                                  presented.data());
+                for (std::size_t i = 0; i < alpha.size(); ++i) alpha[i] = presented[4 * i + 3];
+            }
+            for (std::size_t i = 0; i < alpha.size(); ++i) pixels[4 * i + 3] = alpha[i];
+        }
         image::writePng8(file, width, height, 4, pixels.data());
 
         std::filesystem::path exr = file;
@@ -561,6 +656,7 @@ private:
         ImGui::Text("triangles %zu  draw calls %zu  lights %zu", stats_.triangles, stats_.drawCalls, stats_.lightsTotal);
         int view = view_;
         if (ImGui::Combo("view", &view, VIEW_NAMES.data(), static_cast<int>(VIEW_NAMES.size()))) { view_ = view; changed(); }
+        drawLegend();
         if (ImGui::SliderFloat("exposure EV", &settings_.exposureEv, -10.0f, 10.0f)) changed();
         int tonemap = static_cast<int>(settings_.tonemap);
         if (ImGui::Combo("tone map", &tonemap, TONEMAP_NAMES.data(), static_cast<int>(TONEMAP_NAMES.size()))) {
@@ -586,14 +682,48 @@ private:
         }
         drawPickPanel();
         drawLightsPanel();
+        drawCullingPanel();
         const auto& target = camera_.target();
         ImGui::Text("target %.3g %.3g %.3g  distance %.3g", target.x, target.y, target.z, camera_.distance());
         if (flyMode_) ImGui::TextUnformatted("fly mode (G): WASD move, E/Q up/down, drag looks");
-        ImGui::TextUnformatted("F frame  R reset  C camera  G fly  1-8 view  P screenshot  H panel");
+        ImGui::TextUnformatted("F frame  R reset  C camera  G fly  1-9 view  B boxes  L freeze culling  P screenshot  H panel");
         ImGui::End();
         ImGui::Render();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         if (ImGui::GetIO().WantCaptureMouse) touched();
+    }
+
+    // The light-count heat map's scale (0 to the frame's largest count, the ramp drawn beside it), or
+    // the min..max a position or depth view spans.
+    void drawLegend() {
+        if (view_ == 0 || !channelRange_.ranged) return;
+        const auto aov = static_cast<render::Aov>(view_ - 1);
+        if (aov == render::Aov::LightCount) {
+            ImGui::Text("lights per pixel: 0");
+            ImGui::SameLine();
+            const ImVec2 at = ImGui::GetCursorScreenPos();
+            const float width = 120.0f * ImGui::GetIO().FontGlobalScale, height = ImGui::GetTextLineHeight();
+            ImDrawList* draw = ImGui::GetWindowDrawList();
+            constexpr int STEPS = 10;
+            for (int i = 0; i < STEPS; ++i) {
+                const auto a = view::heatRamp(static_cast<float>(i) / STEPS);
+                const auto b = view::heatRamp(static_cast<float>(i + 1) / STEPS);
+                const ImU32 left = IM_COL32(a[0], a[1], a[2], 255), right = IM_COL32(b[0], b[1], b[2], 255);
+                draw->AddRectFilledMultiColor(ImVec2(at.x + width * i / STEPS, at.y),
+                                              ImVec2(at.x + width * (i + 1) / STEPS, at.y + height), left, right,
+                                              right, left);
+            }
+            ImGui::Dummy(ImVec2(width, height));
+            ImGui::SameLine();
+            ImGui::Text("%.0f (the frame's most)", channelRange_.hi[0]);
+            ImGui::Text("light culling %s, mean %.2f, max %zu per pixel", stats_.lightCulling.c_str(),
+                        stats_.lightsPerPixelMean, stats_.lightsPerPixelMax);
+        } else if (aov == render::Aov::Depth) {
+            ImGui::Text("depth %.4g to %.4g", channelRange_.lo[0], channelRange_.hi[0]);
+        } else {
+            ImGui::Text("x %.4g..%.4g  y %.4g..%.4g  z %.4g..%.4g", channelRange_.lo[0], channelRange_.hi[0],
+                        channelRange_.lo[1], channelRange_.hi[1], channelRange_.lo[2], channelRange_.hi[2]);
+        }
     }
 
     void drawPickPanel() {
@@ -617,15 +747,56 @@ private:
             ImGui::Text("%zu %s (%s)", i, light.name.empty() ? "(unnamed)" : light.name.c_str(), lightTypeName(light.type));
             bool edited = ImGui::ColorEdit3("color", &light.color.x);
             edited |= ImGui::DragFloat("intensity", &light.intensity, 0.01f * std::max(light.intensity, 1.0f), 0.0f, 1e9f);
-            if (light.type != scene::Light::Type::Directional)
+            if (light.type != scene::Light::Type::Directional) {
                 edited |= ImGui::DragFloat("range (0: infinite)", &light.range, 0.05f, 0.0f, 1e9f);
+                edited |= ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position.x, 3,
+                                             static_cast<float>(flyStep() * 0.5), nullptr, nullptr, "%.3f");
+            }
+            if (light.type != scene::Light::Type::Point) {
+                glm::dvec3 direction = light.direction;
+                if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &direction.x, 3, 0.01f, nullptr, nullptr,
+                                       "%.3f") &&
+                    glm::length(direction) > 0.0) {
+                    light.direction = glm::normalize(direction);
+                    edited = true;
+                }
+            }
+            if (light.type == scene::Light::Type::Spot) {
+                edited |= ImGui::SliderAngle("inner cone", &light.innerCone, 0.0f, 90.0f);
+                edited |= ImGui::SliderAngle("outer cone", &light.outerCone, 0.0f, 90.0f);
+            }
             if (edited) {
                 light.intensity = std::max(light.intensity, 0.0f);
                 light.range = std::max(light.range, 0.0f);
+                clampCones(light);
                 changed();
             }
             ImGui::PopID();
         }
+    }
+
+    void drawCullingPanel() {
+        if (!scene_ || !ImGui::CollapsingHeader("culling")) return;
+        if (ImGui::Checkbox("BVH and object boxes (B)", &overlayOn_)) changed();
+        bool locked = cullingLock_.has_value();
+        if (ImGui::Checkbox("freeze the culling camera (L)", &locked)) {
+            if (locked) cullingLock_ = camera_.view();
+            else cullingLock_.reset();
+            changed();
+        }
+        if (ImGui::Checkbox("node boxes", &overlaySettings_.nodes)) changed();
+        ImGui::SameLine();
+        if (ImGui::Checkbox("object boxes", &overlaySettings_.objects)) changed();
+        ImGui::SameLine();
+        if (ImGui::Checkbox("frustum", &overlaySettings_.frustum)) changed();
+        if (ImGui::SliderInt("BVH depth", &overlaySettings_.maxDepth, -1, 32, overlaySettings_.maxDepth < 0 ? "all" : "%d"))
+            changed();
+        if (overlayDrawn_)
+            ImGui::Text("%zu visible (green), %zu culled (red); %zu nodes drawn, tree depth %zu",
+                        overlayStats_.objectsVisible, overlayStats_.objectsCulled, overlayStats_.nodesDrawn,
+                        overlayStats_.treeDepth);
+        if (cullingLock_)
+            ImGui::TextUnformatted("frozen: the image shows only what the frozen frustum (white) keeps");
     }
 
     std::string lightsTotalText() const {
@@ -642,7 +813,14 @@ private:
     bool environmentOn_ = true;
     std::filesystem::path shaderRoot_;
     std::unique_ptr<render::Renderer> renderer_;
+    std::unique_ptr<render::CullingOverlay> overlay_;
+    bool overlayOn_ = false, overlayDrawn_ = false;
+    std::optional<render::CameraView> cullingLock_;  // L: the frozen culling camera
+    render::CullingOverlaySettings overlaySettings_;
+    render::CullingOverlayStats overlayStats_;
+    bool environmentShadersEdited_ = false;  // an env shader was reloaded: the cache would hide the edit
     std::map<std::filesystem::path, std::filesystem::file_time_type> shaderTimes_;
+    std::vector<std::filesystem::path> changedShaderFiles_;  // by the last shadersChanged()
     std::chrono::steady_clock::time_point lastShaderPoll_, lastFlyTime_;
     std::string shaderError_;
     std::vector<std::string> glErrors_;
@@ -667,6 +845,7 @@ private:
     gl::Framebuffer presentFramebuffer_;
     int imageWidth_ = 0, imageHeight_ = 0;
     std::vector<std::uint8_t> alpha_;
+    view::ChannelRange channelRange_;  // what the last channel view's mapping spanned (the legend)
 };
 
 // ---- the window's input, routed to the viewer's handlers --------------------------------------------

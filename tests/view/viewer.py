@@ -108,8 +108,10 @@ def case_matches_shot(env):
 
 
 def case_matches_shot_options(env):
-    """nacre-shot's options mean the same in the viewer: exposure, tone mapping, framing camera."""
+    """nacre-shot's options mean the same in the viewer: exposure, tone mapping, the forward path,
+    framing camera."""
     check_matches_shot(env, env.asset(DEFAULT), "--exposure", "1.5", "--tonemap", "aces")
+    check_matches_shot(env, env.asset(DEFAULT), "--forward")
     # No glTF camera: both frame the scene the same way; a point light in front of the quad.
     document, _ = quad_gltf(camera=False, lights=[{"type": "point", "intensity": 0.6, "color": [1, 0.9, 0.8]}])
     check_matches_shot(env, write_json(env.work / "quad.gltf", document), "--tonemap", "none")
@@ -328,6 +330,254 @@ def case_no_scene(env):
     _, _, _, rows = env.pixels(output)
     values = {tuple(p[:3]) for row in rows for p in row}
     check(all(abs(c - 32 / 255) <= 0.5 / 255 for value in values for c in value), f"the empty window is not uniformly dark grey: {sorted(values)[:4]}")
+
+
+def luminance(rgb):
+    return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
+
+
+# The heat ramp's ends (apps/view/ChannelView.cpp, matplotlib's inferno): no light, the frame's most.
+HEAT_ZERO = (0 / 255, 0 / 255, 4 / 255)
+HEAT_MAX = (252 / 255, 255 / 255, 164 / 255)
+BACKGROUND = (32 / 255,) * 3
+
+
+def near(a, b, tolerance=0.5 / 255):
+    return all(abs(x - y) <= tolerance for x, y in zip(a, b))
+
+
+def quad_with_lights(env, name, lights):
+    """The quad of quad_gltf under point lights at the given (x, y, z, range), one node each."""
+    document, _ = quad_gltf(lights=[{"type": "point", "intensity": 0.05, "range": r} for (_, _, _, r) in lights])
+    document["nodes"] = document["nodes"][:2]  # the quad and its camera; quad_gltf's light node goes
+    document["scenes"][0]["nodes"] = [0, 1]
+    for index, (x, y, z, _) in enumerate(lights):
+        document["nodes"].append({"extensions": {"KHR_lights_punctual": {"light": index}}, "translation": [x, y, z]})
+        document["scenes"][0]["nodes"].append(len(document["nodes"]) - 1)
+    return write_json(env.work / name, document)
+
+
+def case_light_count(env):
+    """'view light-count': the lights evaluated per pixel (the EXR beside the screenshot is the AOV's
+    floats) through the heat ramp, scaled to the frame's most. On assets/default every covered pixel
+    evaluates its 3 lights (no tiled culling under 8 lights): the ramp's top, not the background; a
+    quad under 13 ranged point lights (tiled culling) counts more somewhere, and the colours grow
+    brighter with the count, one colour per count, 0 lights the ramp's dark end."""
+    png = env.screenshot("default.png", env.asset(DEFAULT), script="view light-count\n")
+    _, _, _, rows = env.pixels(png)
+    _, _, _, counts = env.pixels(png.with_suffix(".exr"))
+    covered = [(x, y) for y, row in enumerate(counts) for x, p in enumerate(row) if p[3] > 0]
+    check(len(covered) > 100, f"only {len(covered)} covered pixels")
+    default_most = max(counts[y][x][0] for x, y in covered)
+    check(default_most == 3, f"assets/default: at most {default_most} lights a pixel, expected its 3")
+    for x, y in covered:
+        check(near(rows[y][x][:3], HEAT_MAX), f"default: pixel {x},{y} is {rows[y][x][:3]}, not the ramp's top")
+        check(not near(rows[y][x][:3], BACKGROUND, 4 / 255), f"default: covered pixel {x},{y} looks like background")
+    for y, row in enumerate(counts):
+        for x, p in enumerate(row):
+            if p[3] == 0:
+                check(near(rows[y][x][:3], BACKGROUND), f"default: background pixel {x},{y} is {rows[y][x][:3]}")
+
+    grid = [(-0.6 + 0.6 * i, -0.6 + 0.6 * j, 0.2, 0.7) for i in range(3) for j in range(3)]
+    grid += [(0.1, 0.1, 0.2, 0.9), (-0.1, 0.1, 0.2, 0.9), (0.0, -0.1, 0.2, 0.9), (0.05, 0.0, 0.2, 0.9)]
+    scene = quad_with_lights(env, "lights.gltf", grid)
+    png = env.screenshot("lights.png", scene, script="view light-count\n")
+    _, _, _, rows = env.pixels(png)
+    _, _, _, counts = env.pixels(png.with_suffix(".exr"))
+    colors = {}
+    for y, row in enumerate(counts):
+        for x, p in enumerate(row):
+            if p[3] == 0:
+                check(near(rows[y][x][:3], BACKGROUND), f"lights: background pixel {x},{y} is {rows[y][x][:3]}")
+                continue
+            colors.setdefault(p[0], set()).add(tuple(round(c * 255) for c in rows[y][x][:3]))
+    most = max(colors)
+    print(f"light counts on the quad: {sorted(colors)} (assets/default: {default_most})")
+    check(most > default_most, f"13 lights: at most {most} a pixel, no more than assets/default's {default_most}")
+    check(len(colors) >= 3, f"only the counts {sorted(colors)}: tiled culling should make them vary")
+    check(colors[most] == {(252, 255, 164)}, f"the largest count shows {colors[most]}, not the ramp's top")
+    if 0.0 in colors:
+        check(colors[0.0] == {(0, 0, 4)}, f"0 lights shows {colors[0.0]}, not the ramp's dark end")
+    previous = -1.0
+    for count in sorted(colors):
+        check(len(colors[count]) == 1, f"count {count} shows several colours: {colors[count]}")
+        shown = luminance(next(iter(colors[count])))
+        check(shown > previous, f"count {count}: luminance {shown:.1f} not above the lower count's {previous:.1f}")
+        previous = shown
+
+
+def two_quads(env):
+    """The quad at the origin (seen by the glTF camera) and a second instance at (4, 4, 0) (outside it)."""
+    document, _ = quad_gltf()
+    document["nodes"].append({"mesh": 0, "translation": [4, 4, 0]})
+    document["scenes"][0]["nodes"].append(len(document["nodes"]) - 1)
+    return write_json(env.work / "two.gltf", document)
+
+
+# render::CullingOverlay's line colours (engine/render/CullingOverlay.h).
+OVERLAY_VISIBLE = (64 / 255, 255 / 255, 96 / 255)
+OVERLAY_CULLED = (255 / 255, 40 / 255, 40 / 255)
+OVERLAY_FRUSTUM = (1.0, 1.0, 1.0)
+
+
+def count_color(rows, color):
+    """(pixels of `color`, how many of them in the upper-right quadrant)."""
+    height, width = len(rows), len(rows[0])
+    hits = [(x, y) for y, row in enumerate(rows) for x, p in enumerate(row) if near(p[:3], color)]
+    return len(hits), sum(1 for x, y in hits if x >= width // 2 and y < height // 2)
+
+
+def case_culling_overlay(env):
+    """B draws the culling overlay (render::CullingOverlay): from the glTF camera, the quad's box in the
+    visible colour and nothing culled in view; L freezes the culling camera, F then frames both quads:
+    the second quad is not drawn (the frozen frustum culls it, in the PNG and the EXR), its box shows in
+    the culled colour where it would be (up and to the right), and the frozen frustum in white. Without
+    B the image is nacre-shot's."""
+    scene = two_quads(env)
+    shot = env.shot_image("shot.png", scene)
+    plain = env.screenshot("plain.png", scene, script="key B\nkey B\n")
+    largest, _ = difference(env, plain, shot)
+    check(largest == 0.0, f"B twice (overlay off again) differs from nacre-shot's image by {largest}")
+
+    boxes = env.screenshot("boxes.png", scene, script="key B\n")
+    _, _, _, rows = env.pixels(boxes)
+    visible, _ = count_color(rows, OVERLAY_VISIBLE)
+    culled, _ = count_color(rows, OVERLAY_CULLED)
+    print(f"overlay from the glTF camera: {visible} visible-colour pixels, {culled} culled")
+    check(visible > 50, f"only {visible} pixels of the visible colour: no box around the quad")
+    check(culled == 0, f"{culled} pixels of the culled colour, but the culled quad is out of view")
+
+    framed = env.screenshot("framed.png", scene, script="key F\n")
+    frozen = env.screenshot("frozen.png", scene, script="key B\nkey L\nkey F\n")
+    _, _, _, framed_rows = env.pixels(framed)
+    _, _, _, rows = env.pixels(frozen)
+    _, _, _, frozen_exr = env.pixels(frozen.with_suffix(".exr"))
+    height, width = len(rows), len(rows[0])
+    # The second quad's center in the framed view: the brightest covered region up and to the right.
+    quad_pixels = [(x, y) for y in range(height // 2) for x in range(width // 2, width)
+                   if max(framed_rows[y][x][:3]) > 0.1]
+    check(len(quad_pixels) > 20, f"after F the second quad covers only {len(quad_pixels)} pixels")
+    cx = sum(x for x, _ in quad_pixels) // len(quad_pixels)
+    cy = sum(y for _, y in quad_pixels) // len(quad_pixels)
+    check(max(rows[cy][cx][:3]) < 0.05, f"frozen: the culled quad is still drawn at {cx},{cy}: {rows[cy][cx][:3]}")
+    check(frozen_exr[cy][cx][3] == 0.0, f"frozen: the EXR covers the culled quad at {cx},{cy}")
+    culled, culled_upper_right = count_color(rows, OVERLAY_CULLED)
+    visible, _ = count_color(rows, OVERLAY_VISIBLE)
+    frustum, _ = count_color(rows, OVERLAY_FRUSTUM)
+    print(f"frozen and framed: culled {culled} ({culled_upper_right} upper right), visible {visible}, "
+          f"frustum {frustum} pixels; the culled quad's center {cx},{cy}")
+    check(culled > 30, f"only {culled} pixels of the culled colour")
+    check(culled_upper_right >= 0.9 * culled, f"the culled box is not up and to the right ({culled_upper_right} of {culled})")
+    check(visible > 30, f"only {visible} pixels of the visible colour")
+    check(frustum > 20, f"only {frustum} pixels of the frozen frustum's white")
+
+
+def spot_quad(env):
+    document, _ = quad_gltf(lights=[{"type": "spot", "intensity": 3.0, "spot": {"innerConeAngle": 0.3,
+                                                                                "outerConeAngle": 0.5}}])
+    return write_json(env.work / "spot.gltf", document)
+
+
+def case_light_placement(env):
+    """'light I position|direction|cone': a spot 3 m above the quad, pointing down. Its own position,
+    direction and cones give nacre-shot's image exactly; a narrower cone darkens the quad's corner and
+    not its center; moved to +x it lights the right side more than the left; pointed up it leaves the
+    quad black; a direction of length 0 is bad input (exit 2)."""
+    scene = spot_quad(env)
+    shot = env.shot_image("shot.png", scene, "--tonemap", "none")
+    same = env.screenshot("same.png", scene, "--tonemap", "none",
+                          script="light 0 position 0 0 3\nlight 0 direction 0 0 -1\n")
+    largest, _ = difference(env, same, shot)
+    check(largest == 0.0, f"the light's own position and direction differ from nacre-shot's image by {largest}")
+    _, _, _, base = env.pixels(shot)
+    # Pixel centers on the quad (21.3 px a unit, the view 4.5 x 3 units): a corner 1.19 from the
+    # center (21.6 degrees off the axis at 3 m), the center, and two points 0.82 left and right of it.
+    corner, center = (30, 14), (48, 32)
+
+    def at(rows, xy):
+        return luminance(rows[xy[1]][xy[0]][:3])
+
+    narrow = env.screenshot("narrow.png", scene, "--tonemap", "none", script="light 0 cone 5 10\n")
+    _, _, _, rows = env.pixels(narrow)
+    print(f"cone 5/10 deg: corner {at(rows, corner):.4f} (was {at(base, corner):.4f}), center {at(rows, center):.4f} "
+          f"(was {at(base, center):.4f})")
+    check(at(base, corner) > 0.02 and at(rows, corner) == 0.0, "a 10 degree cone should leave the corner dark")
+    check(abs(at(rows, center) - at(base, center)) <= 1 / 255, "a narrower cone changed the center (inside both)")
+
+    moved = env.screenshot("moved.png", scene, "--tonemap", "none", script="light 0 position 0.6 0 3\n")
+    _, _, _, rows = env.pixels(moved)
+    left, right = at(rows, (30, 32)), at(rows, (65, 32))
+    check(abs(at(base, (30, 32)) - at(base, (65, 32))) <= 1 / 255, "the unmoved spot is not symmetric")
+    check(right > left + 0.01, f"moved to +x: right {right:.4f} not brighter than left {left:.4f}")
+
+    up = env.screenshot("up.png", scene, "--tonemap", "none", script="light 0 direction 0 0 1\n")
+    _, _, _, rows = env.pixels(up)
+    check(max(max(p[:3]) for row in rows for p in row) == 0.0, "the spot pointing away still lights the quad")
+
+    result = env.view(scene, "--frames", 1, "--hidden", "--script",
+                      write_script(env, "bad-direction", "light 0 direction 0 0 0\n"))
+    check(result.returncode == EXIT_BAD_INPUT and "length 0" in result.stderr,
+          "a direction of length 0: expected exit 2" + result.describe())
+
+
+def case_shader_reload_env(env):
+    """With an environment, a changed env_*.comp rebuilds the GpuEnvironment from the new file: broken,
+    the viewer says so naming the file and keeps rendering; fixed, it reloads, and the image is
+    nacre-shot's with the same map exactly."""
+    from environment import write_hdr
+    shaders = env.work / "shaders"
+    shutil.copytree(env.source / "shaders", shaders)
+    to_cube = shaders / "env_to_cube.comp"
+    original = to_cube.read_text()
+    sky = env.work / "sky.hdr"
+    write_hdr(sky, 32, 16, lambda x, y: (0.2 + x / 32.0, 0.4, 1.0 - y / 16.0))
+    scene = env.asset(DEFAULT)
+    run_env = dict(os.environ, NACRE_SHADER_DIR=str(shaders), NACRE_CACHE_DIR=str(env.work / "cache"))
+    options = ["--env", str(sky), "--env-background", "sharp"]
+    shot = env.work / "shot.png"
+    result = env.shot(scene, "-o", shot, "--size", SIZE, *options, env=run_env)
+    check(result.returncode == EXIT_OK, "nacre-shot failed" + result.describe())
+    output = env.work / "view.png"
+    script = write_script(env, "reload", "wait-shaders 60\nwait-shaders 60\n")
+    command = [env.view_path, str(scene), "--size", SIZE, "--frames", "2", "--screenshot", str(output), "--hidden",
+               "--script", str(script), *options]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=run_env)
+    said = []
+
+    def wait_for(text):
+        while True:
+            line = process.stderr.readline()
+            if not line:
+                process.kill()
+                raise TestFailure(f"nacre-view ended before saying {text!r}; stderr: {''.join(said)}")
+            said.append(line)
+            if text in line:
+                return line
+
+    def replace(text):
+        temporary = to_cube.with_suffix(".tmp")
+        temporary.write_text(text)
+        os.replace(temporary, to_cube)
+
+    try:
+        wait_for("waiting for a change")
+        replace(original + "\nthis is not GLSL;\n")
+        failed = wait_for("shader reload failed")
+        check("env_to_cube.comp" in failed, f"the message names no environment shader: {failed}")
+        wait_for("waiting for a change")
+        replace(original + "\n// an edit that compiles\n")
+        wait_for("shaders reloaded")
+        _, rest = process.communicate(timeout=120)
+        said.append(rest)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    stderr = "".join(said)
+    print(stderr)
+    check(process.returncode == EXIT_OK, f"nacre-view exited {process.returncode}: {stderr}")
+    largest, fraction = difference(env, output, shot)
+    print(f"after the environment's reload vs nacre-shot: max {largest}, {100 * fraction:.2f}% of pixels")
+    check(largest == 0.0, f"after the reloads the image differs from nacre-shot's by {largest}")
 
 
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
