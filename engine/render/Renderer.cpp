@@ -160,12 +160,9 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     const GLuint framebuffer = forward ? forward->framebuffer : gbuffer_->geometryPass.name();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     beginPass(forward ? "forward" : "gbuffer");
-    // Writes to the SRGB8_ALPHA8 albedo target are encoded; the other targets are not sRGB formats
-    // (the forward path's display target is RGBA8: the shader encodes).
-    if (forward)
-        glDisable(GL_FRAMEBUFFER_SRGB);
-    else
-        glEnable(GL_FRAMEBUFFER_SRGB);
+    // Writes to the SRGB8_ALPHA8 targets (albedo; the forward path's display) are sRGB-encoded by the
+    // store; the other targets are not sRGB formats, which GL_FRAMEBUFFER_SRGB leaves alone.
+    glEnable(GL_FRAMEBUFFER_SRGB);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
@@ -497,7 +494,9 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     }
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
+    glEnable(GL_FRAMEBUFFER_SRGB); // the display target's store applies the sRGB curve (GBuffer.h)
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_FRAMEBUFFER_SRGB);
     ++stats.drawCalls;
     endPass(stats);
 }

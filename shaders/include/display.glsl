@@ -1,6 +1,6 @@
 // The display transform, shared by the deferred lighting pass (lighting.frag) and the forward path
 // (gbuffer.frag with FORWARD). OUTPUT_DISPLAY: linear radiance -> exposure 2^EV, tone mapping, then
-// the sRGB transfer function (8-bit target); otherwise linear radiance, clamped to MAX_RADIANCE.
+// the sRGB transfer function (the 8-bit sRGB target's store); otherwise linear radiance, clamped to MAX_RADIANCE.
 #ifndef NACRE_DISPLAY_GLSL
 #define NACRE_DISPLAY_GLSL
 
@@ -19,7 +19,9 @@ vec4 display(vec3 radiance) {
     vec3 color = applyExposure(radiance, uExposureEv);
     if (uTonemap == TONEMAP_PBR_NEUTRAL) color = tonemapPbrNeutral(color);
     else if (uTonemap == TONEMAP_ACES) color = tonemapAces(color);
-    return vec4(linearToSrgb(clamp(color, 0.0, 1.0)), 1.0);
+    // The display target is SRGB8_ALPHA8 written with GL_FRAMEBUFFER_SRGB: the store applies the sRGB
+    // curve (linearToSrgb's twin within one 8-bit step; engine/render/GBuffer.h).
+    return vec4(clamp(color, 0.0, 1.0), 1.0);
 #else
     return vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0);
 #endif
