@@ -7,6 +7,7 @@
 // FORWARD_MAX_LIGHTS lights are rendered forward too, and the forward/deferred frame-time ratio printed.
 #include "common/SceneLoading.h"
 #include "gl/Context.h"
+#include "gl/GpuTimer.h"
 #include "gl/Program.h"
 #include "render/Renderer.h"
 #include "shading/Constants.h"
@@ -41,7 +42,11 @@ double nowMs() {
 
 // The floor: write position (RGBA32F), surface (RGBA16), albedo (SRGB8_ALPHA8) and depth with constants,
 // then read the three back into an RGBA8 target: full-screen triangles, glFinish'd wall time.
-Summary measureFloor(int width, int height, int frames) {
+struct Floor {
+    Summary frame, write, read; // wall time of both; GPU time of each pass
+};
+
+Floor measureFloor(int width, int height, int frames) {
     gl::Texture position = gl::Texture::create2D(render::POSITION_FORMAT, width, height);
     gl::Texture surface = gl::Texture::create2D(render::SURFACE_FORMAT, width, height);
     gl::Texture albedo = gl::Texture::create2D(render::ALBEDO_FORMAT, width, height);
@@ -61,10 +66,12 @@ Summary measureFloor(int width, int height, int frames) {
     gl::VertexArray empty = gl::VertexArray::create();
     glBindVertexArray(empty.name());
     glViewport(0, 0, width, height);
-    std::vector<double> times;
+    std::vector<double> times, writeTimes, readTimes;
+    gl::GpuTimer timer;
     for (int i = 0; i <= frames; ++i) {
         const double start = nowMs();
-        glBindFramebuffer(GL_FRAMEBUFFER, write.name());
+        glBindFramebuffer(GL_FRAMEBUFFER, write.name()); // before the query: llvmpipe loses its start otherwise
+        timer.begin("write");
         const float zero[4] = {0, 0, 0, 0};
         glClearNamedFramebufferfv(write.name(), GL_COLOR, 0, zero);
         glEnable(GL_DEPTH_TEST);
@@ -73,15 +80,22 @@ Summary measureFloor(int width, int height, int frames) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_DEPTH_TEST);
         glBindFramebuffer(GL_FRAMEBUFFER, read.name());
+        timer.begin("read");
         glBindTextureUnit(0, position.name());
         glBindTextureUnit(1, surface.name());
         glBindTextureUnit(2, albedo.name());
         glUseProgram(reader.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
+        timer.end();
         glFinish();
-        if (i > 0) times.push_back(nowMs() - start);  // frame 0 is the warm-up
+        const auto gpu = timer.collect();
+        if (i > 0) {  // frame 0 is the warm-up
+            times.push_back(nowMs() - start);
+            writeTimes.push_back(gpu.at(0).second);
+            readTimes.push_back(gpu.at(1).second);
+        }
     }
-    return summarize(times);
+    return {summarize(times), summarize(writeTimes), summarize(readTimes)};
 }
 
 struct Run {
@@ -186,8 +200,10 @@ int main(int argc, char** argv) {
         auto context = gl::createHeadlessContext({backend, false});
         std::cout << "nacre-bench: " << context->renderer() << ", " << width << "x" << height << ", " << frames
                   << " frames after a warm-up; times in ms: median (min-max)\n";
-        const Summary floor = measureFloor(width, height, frames);
-        std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "\n\n";
+        const Floor floorParts = measureFloor(width, height, frames);
+        const Summary floor = floorParts.frame;
+        std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
+                  << cell(floorParts.write) << ", read " << cell(floorParts.read) << "\n\n";
         std::ofstream csv;
         if (!csvFile.empty()) {
             csv.open(csvFile);
