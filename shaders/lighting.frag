@@ -119,7 +119,7 @@ void main() {
         radiance += lightContribution(lights[int(tileLights[tileBase + 2 + k])], point, position.xyz);
     evaluated = tileCount;
 #else
-    for (int i = 0; i < uLightCount; ++i)
+    for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
         radiance += lightContribution(lights[i], point, position.xyz);
     evaluated = uLightCount;
 #endif

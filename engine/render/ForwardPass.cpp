@@ -21,6 +21,7 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     if (forward.toDisplay) forward.defines.push_back({"OUTPUT_DISPLAY"});
     const std::vector<gl::ShaderDefine> lightDefines = uploadLights(lights, settings, stats);
     forward.defines.insert(forward.defines.end(), lightDefines.begin(), lightDefines.end());
+    addFixedLightCount(forward.defines, false, lights.lights.size());
     forward.lightCount = static_cast<int>(lights.lights.size());
     forward.framebuffer = gbuffer_->ensureForwardTarget(forward.toDisplay);
     // Every light at every shaded fragment (per covered pixel, ignoring overdraw).

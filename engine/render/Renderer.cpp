@@ -16,13 +16,15 @@ double nowMs() {
 
 std::string variantName(const std::string& kind, const std::vector<gl::ShaderDefine>& defines) {
     std::string name = kind;
-    for (const auto& define : defines) name += "+" + define.name;
+    for (const auto& define : defines) name += "+" + define.name + (define.value == "1" ? "" : "=" + define.value);
     return name;
 }
 
 void addIf(std::vector<gl::ShaderDefine>& defines, bool condition, const char* name) {
     if (condition) defines.push_back({name});
 }
+
+
 
 glm::mat3 uvMatrix(const scene::TextureRef& ref) {
     return ref.transform ? ref.transform->matrix() : glm::mat3(1.0f);
@@ -187,21 +189,41 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         const std::uint32_t vertex = primitive.vertexFeatures;
         const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
 
+        // The maps the draw samples; texture coordinates and tangents are interpolated only when one
+        // needs them (a varying costs its interpolation at every fragment).
+        const bool baseColorMap = hasUv && textures.baseColor;
+        const bool metalRoughMap = hasUv && textures.metallicRoughness;
+        const bool normalMap = hasUv && textures.normal && (vertex & VERTEX_TANGENTS);
+        const bool occlusionMap = hasUv && textures.occlusion;
+        const bool emissiveMap = gbuffer_->hasEmission() && hasUv && textures.emissive;
+        const bool specularMap = gbuffer_->hasSpecular() && hasUv && textures.specular;
+        const bool specularColorMap = gbuffer_->hasSpecular() && hasUv && textures.specularColor;
+        const std::pair<bool, const scene::TextureRef*> maps[] = {
+            {baseColorMap, &material.baseColorTexture}, {metalRoughMap, &material.metallicRoughnessTexture},
+            {normalMap, &material.normalTexture},       {occlusionMap, &material.occlusionTexture},
+            {emissiveMap, &material.emissiveTexture},   {specularMap, &material.specularTexture},
+            {specularColorMap, &material.specularColorTexture}};
+        bool anyMap = false, anyMapOnUv1 = false;
+        for (const auto& [used, ref] : maps) {
+            anyMap |= used;
+            anyMapOnUv1 |= used && ref->effectiveTexCoord() == 1;
+        }
+
         std::vector<gl::ShaderDefine> defines;
-        addIf(defines, vertex & VERTEX_TANGENTS, "HAS_TANGENTS");
-        addIf(defines, vertex & VERTEX_UV0, "HAS_UV0");
-        addIf(defines, vertex & VERTEX_UV1, "HAS_UV1");
+        addIf(defines, normalMap, "HAS_TANGENTS");
+        addIf(defines, anyMap && (vertex & VERTEX_UV0), "HAS_UV0");
+        addIf(defines, anyMapOnUv1 && (vertex & VERTEX_UV1), "HAS_UV1");
         addIf(defines, vertex & VERTEX_COLOR0, "HAS_COLOR0");
-        addIf(defines, hasUv && textures.baseColor, "BASECOLOR_MAP");
-        addIf(defines, hasUv && textures.metallicRoughness, "METALROUGH_MAP");
-        addIf(defines, hasUv && textures.normal && (vertex & VERTEX_TANGENTS), "NORMAL_MAP");
-        addIf(defines, hasUv && textures.occlusion, "OCCLUSION_MAP");
-        addIf(defines, gbuffer_->hasEmission() && hasUv && textures.emissive, "EMISSIVE_MAP");
+        addIf(defines, baseColorMap, "BASECOLOR_MAP");
+        addIf(defines, metalRoughMap, "METALROUGH_MAP");
+        addIf(defines, normalMap, "NORMAL_MAP");
+        addIf(defines, occlusionMap, "OCCLUSION_MAP");
+        addIf(defines, emissiveMap, "EMISSIVE_MAP");
         addIf(defines, material.alphaMode == scene::AlphaMode::Mask, "ALPHA_MASK");
         addIf(defines, material.doubleSided, "DOUBLE_SIDED");
         addIf(defines, gbuffer_->hasSpecular(), "WRITE_SPECULAR");
-        addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specular, "SPECULAR_MAP");
-        addIf(defines, gbuffer_->hasSpecular() && hasUv && textures.specularColor, "SPECULAR_COLOR_MAP");
+        addIf(defines, specularMap, "SPECULAR_MAP");
+        addIf(defines, specularColorMap, "SPECULAR_COLOR_MAP");
         addIf(defines, gbuffer_->hasEmission(), "WRITE_EMISSION");
         if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
         const gl::Program& gbuffer =
@@ -280,6 +302,11 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     glDisable(GL_FRAMEBUFFER_SRGB);
     for (GLuint unit = 0; unit < SLOT_COUNT; ++unit) glBindSampler(unit, 0);
     endPass(stats);
+}
+
+void Renderer::addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled, std::size_t lightCount) {
+    if (!tiled && lightCount <= static_cast<std::size_t>(shading::MAX_FIXED_LIGHT_COUNT))
+        defines.push_back({"FIXED_LIGHT_COUNT", std::to_string(lightCount)});
 }
 
 std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, const FrameSettings& settings,
@@ -444,6 +471,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, specularFromSh, "ENV_SPECULAR_SH");
     defines.insert(defines.end(), lightDefines.begin(), lightDefines.end());
     addIf(defines, tiled, "TILED_CULLING");
+    addFixedLightCount(defines, tiled, lights.lights.size());
     addIf(defines, lightCount, "LIGHT_COUNT");
     const gl::Program& lighting =
         program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},

@@ -105,6 +105,9 @@ class Renderer {
     // Uploads the lights (with their radius of influence) and returns the light-type defines.
     std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings,
                                                FrameStats& stats);
+    // FIXED_LIGHT_COUNT = n for an unculled loop over at most MAX_FIXED_LIGHT_COUNT lights
+    // (shaders/include/constants.glsl says why).
+    static void addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled, std::size_t lightCount);
     bool lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                        FrameStats& stats);
     void collectTileStats(FrameStats& stats);

@@ -66,6 +66,12 @@ NACRE_CONSTANT(int, LIGHT_TILE_SIZE, 16)
 NACRE_CONSTANT(int, LIGHT_CULL_TILES_PER_GROUP, 8)
 NACRE_CONSTANT(int, MAX_LIGHTS_PER_TILE, 1024)
 NACRE_CONSTANT(int, MAX_CULLED_LIGHTS, 8192)
+// A frame shaded without tiled culling and with at most MAX_FIXED_LIGHT_COUNT lights compiles its light
+// count in (FIXED_LIGHT_COUNT = n, one variant per count): the loop unrolls and each light's fields
+// load from constant offsets. llvmpipe otherwise gathers them lane by lane, since it cannot tell the
+// loop's index is the same in every lane: one light's lighting pass then costs 21.6 ms instead of
+// 17.8 ms at 1280x720 (docs/lights.md). Above 8 lights tiled culling takes over (Renderer.h).
+NACRE_CONSTANT(int, MAX_FIXED_LIGHT_COUNT, 8)
 
 // ---- Tone mapping and color (tonemap.glsl, engine/shading/Tonemap.h, ColorSpace.h) ---------------
 

@@ -21,7 +21,7 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission)
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
     radiance += emission;
-    for (int i = 0; i < uLightCount; ++i)
+    for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
         radiance += lightContribution(lights[i], point, position);
     outColor = display(radiance);
 }

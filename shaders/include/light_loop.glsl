@@ -1,7 +1,8 @@
 // The punctual lights of a frame and one light's contribution, shared by the deferred lighting pass
 // (lighting.frag) and the forward path (gbuffer.frag with FORWARD), so that both evaluate the same code.
 // Light-type variants: HAS_DIRECTIONAL, HAS_POINT, HAS_SPOT and HAS_CLASSIC (some light uses
-// 1 / (kc + kl d + kq d^2)) compile only the branches for the light types the frame has.
+// 1 / (kc + kl d + kq d^2)) compile only the branches for the light types the frame has;
+// FIXED_LIGHT_COUNT = n compiles the light count in.
 #ifndef NACRE_LIGHT_LOOP_GLSL
 #define NACRE_LIGHT_LOOP_GLSL
 
@@ -17,6 +18,12 @@ layout(std430, binding = 0) readonly buffer Lights {
     GpuLight lights[];
 };
 uniform int uLightCount;
+// The unculled loop's trip count: FIXED_LIGHT_COUNT when the variant has it (constants.glsl says why).
+#ifdef FIXED_LIGHT_COUNT
+#define LIGHT_LOOP_COUNT FIXED_LIGHT_COUNT
+#else
+#define LIGHT_LOOP_COUNT uLightCount
+#endif
 
 // f(v, l) (n . l) E for one light at a camera-relative position (`point`: prepareBrdfPoint of the
 // pixel's material, normal and view direction, computed once for all its lights).
