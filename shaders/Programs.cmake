@@ -11,4 +11,7 @@ set(NACRE_SHADER_PROGRAMS
     "env_to_cube|env_to_cube.comp|"
     "env_prefilter|env_prefilter.comp|"
     "overlay|overlay.vert overlay.frag|"
+    "light_volume|light_volume.vert light_volume.frag|HAS_SPECULAR_TARGET HAS_POINT HAS_SPOT HAS_CLASSIC"
+    "light_volume_stencil|light_volume.vert|"
+    "display_resolve|fullscreen.vert display_resolve.frag|OUTPUT_DISPLAY"
 )

@@ -11,17 +11,12 @@
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
 #include "include/display.glsl"
+#include "include/gbuffer_read.glsl"
 #ifdef HAS_ENVIRONMENT
 #include "include/sh.glsl"
 #include "include/ibl.glsl"
 #endif
 
-layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;
-layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
-layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
-#ifdef HAS_SPECULAR_TARGET
-layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;
-#endif
 #ifdef HAS_EMISSION_TARGET
 layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #endif
@@ -84,18 +79,7 @@ void main() {
     vec4 surface = texelFetch(gSurface, pixel, 0);
     vec4 albedo = texelFetch(gAlbedo, pixel, 0);
 
-    MaterialInputs material;
-    material.baseColor = albedo.rgb;
-    material.perceptualRoughness = surface.z;
-    material.metallic = surface.w;
-#ifdef HAS_SPECULAR_TARGET
-    vec4 specular = texelFetch(gSpecular, pixel, 0);
-    material.dielectricF0 = specular.rgb;
-    material.specularWeight = specular.a;
-#else
-    material.dielectricF0 = vec3(DEFAULT_DIELECTRIC_F0);
-    material.specularWeight = 1.0;
-#endif
+    MaterialInputs material = readMaterial(pixel, surface, albedo);
 
     vec3 n = octDecode(surface.xy * 2.0 - 1.0);
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.

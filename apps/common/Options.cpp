@@ -43,6 +43,8 @@ std::string shotUsage() {
            "                          metallic depth emissive light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --env or --aov\n"
+           "  --light-culling auto|tiled|none|volumes   light culling of the deferred path (default auto:\n"
+           "                          tiled from 8 point or spot lights; volumes: stenciled light volumes)\n"
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
            "  --no-default-light      no directional light when the scene has none\n"
@@ -110,6 +112,11 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
                                  name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;
+        } else if (argument == "--light-culling") {
+            const std::string& name = value();
+            const auto culling = render::parseLightCulling(name);
+            if (!culling) throw UsageError("--light-culling: expected auto, tiled, none or volumes, got '" + name + "'");
+            options.lightCulling = *culling;
         } else if (argument == "--json") {
             options.json = true;
         } else if (argument == "--repeat") {

@@ -40,6 +40,7 @@ struct ShotOptions {
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;
     render::RenderPath path = render::RenderPath::Deferred; // --forward: the forward path
+    render::LightCulling lightCulling = render::LightCulling::Auto; // --light-culling
     bool help = false;
 };
 

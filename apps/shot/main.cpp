@@ -135,6 +135,7 @@ int run(const nacre::app::ShotOptions& options) {
     settings.exposureEv = options.exposureEv;
     settings.tonemap = options.tonemap;
     settings.path = options.path;
+    settings.lightCulling = options.lightCulling;
     const bool exr = options.output.extension() == ".exr";
     settings.output = options.aov ? render::Output::AovImage
                       : exr       ? render::Output::Radiance

@@ -6,6 +6,7 @@ nacre_add_library(render
         GBuffer.cpp
         Renderer.cpp
         ForwardPass.cpp
+        LightVolumes.cpp
         GpuEnvironment.cpp
         CullingOverlay.cpp
     DEPS nacre::gl nacre::math nacre::scene nacre::spatial nacre::environment nacre::shading glm::glm)

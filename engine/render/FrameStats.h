@@ -23,11 +23,12 @@ struct FrameStats {
     std::size_t objectsVisible = 0;
     std::size_t lightsTotal = 0;
     std::size_t lightsShaded = 0;
-    // Lights evaluated per covered pixel (the tile's list with tiled culling, every light without).
+    // Lights evaluated per covered pixel (the tile's list with tiled culling, every light without);
+    // mean < 0: not measured (stenciled light volumes).
     double lightsPerPixelMean = 0.0;
     std::size_t lightsPerPixelMax = 0;
     std::size_t tilesOverflowed = 0;   // tiles that reached more than MAX_LIGHTS_PER_TILE lights
-    std::string lightCulling = "none"; // "tiled" or "none"
+    std::string lightCulling = "none"; // "tiled", "none" or "volumes"
     std::string path = "deferred";     // "deferred" or "forward"
     std::vector<std::string> variants; // program variants the frame used
 };

@@ -2,6 +2,8 @@
 
 #include "gl/GL.h"
 
+#include <stdexcept>
+
 namespace nacre::render {
 namespace {
 // Attachment points follow gbuffer_layout.glsl's output locations.
@@ -17,6 +19,7 @@ std::size_t bytesPerPixel(GLenum format) {
         return 16;
     case GL_RGBA16:
     case GL_RGBA16F:
+    case GL_DEPTH32F_STENCIL8: // 40 bits, stored in 64 by Mesa
         return 8;
     case GL_DEPTH_COMPONENT32F:
     case GL_SRGB8_ALPHA8:
@@ -28,7 +31,8 @@ std::size_t bytesPerPixel(GLenum format) {
 }
 } // namespace
 
-GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(width), height_(height) {
+GBuffer::GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil)
+    : width_(width), height_(height), depthStencil_(depthStencil) {
     auto make = [&](GLenum format) {
         bytes_ += bytesPerPixel(format) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         return gl::Texture::create2D(format, width, height, 1);
@@ -38,7 +42,7 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(
     albedo = make(ALBEDO_FORMAT);
     if (features.specularTarget) specular = make(SPECULAR_FORMAT);
     if (features.emission) emission = make(EMISSION_FORMAT);
-    depth = make(DEPTH_FORMAT);
+    depth = make(depthStencil ? DEPTH_STENCIL_FORMAT : DEPTH_FORMAT);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_POSITION, position.name(), 0);
@@ -46,7 +50,8 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features) : width_(
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_ALBEDO, albedo.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
-    glNamedFramebufferTexture(geometryPass.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
+    const GLenum depthAttachment = depthStencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+    glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
     const GLenum drawBuffers[] = {ATTACH_POSITION, ATTACH_SURFACE, ATTACH_ALBEDO,
                                   specular ? ATTACH_SPECULAR : GL_NONE, emission ? ATTACH_EMISSION : GL_NONE};
     glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
@@ -86,10 +91,22 @@ GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
         framebuffer = gl::Framebuffer::create();
         glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0,
                                   (toDisplay ? display : radiance).name(), 0);
-        glNamedFramebufferTexture(framebuffer.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
+        glNamedFramebufferTexture(framebuffer.name(), depthStencil_ ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, depth.name(), 0);
         framebuffer.checkComplete(toDisplay ? "forward display target" : "forward radiance target");
     }
     return framebuffer.name();
+}
+
+GLuint GBuffer::ensureVolumeTarget() {
+    ensureRadianceTarget();
+    if (!volumePass) {
+        if (!depthStencil_) throw std::logic_error("light volumes need a G-buffer with a stencil");
+        volumePass = gl::Framebuffer::create();
+        glNamedFramebufferTexture(volumePass.name(), GL_COLOR_ATTACHMENT0, radiance.name(), 0);
+        glNamedFramebufferTexture(volumePass.name(), GL_DEPTH_STENCIL_ATTACHMENT, depth.name(), 0);
+        volumePass.checkComplete("light volume target");
+    }
+    return volumePass.name();
 }
 
 void GBuffer::ensureLinearTarget() {

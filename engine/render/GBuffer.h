@@ -31,15 +31,18 @@ constexpr GLenum EMISSION_FORMAT = GL_RGBA16F;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
+// With stenciled light volumes only (LightCulling::Volumes): the same depth and an 8-bit stencil.
+constexpr GLenum DEPTH_STENCIL_FORMAT = GL_DEPTH32F_STENCIL8;
 
 class GBuffer {
   public:
-    GBuffer(int width, int height, const SceneFeatures& features);
+    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false);
 
     int width() const { return width_; }
     int height() const { return height_; }
     bool hasSpecular() const { return static_cast<bool>(specular); }
     bool hasEmission() const { return static_cast<bool>(emission); }
+    bool hasStencil() const { return depthStencil_; }
     std::size_t bytes() const { return bytes_; }
     // The output targets exist only for the outputs a frame asks for (8-bit display, float AOV).
     void ensureDisplayTarget();
@@ -47,6 +50,8 @@ class GBuffer {
     void ensureLinearTarget();
     // The forward path's target: display (RGBA8) or radiance (RGBA32F) with the depth buffer.
     GLuint ensureForwardTarget(bool toDisplay);
+    // Stenciled light volumes' target: radiance with the G-buffer's depth and stencil.
+    GLuint ensureVolumeTarget();
 
     gl::Texture position, surface, albedo, specular, emission, radiance, display, linearOutput, depth;
     gl::Framebuffer geometryPass; // position, surface, albedo, [specular], [emission], depth
@@ -54,10 +59,12 @@ class GBuffer {
     gl::Framebuffer displayPass;  // display (RGBA8)
     gl::Framebuffer linearPass;   // linearOutput (RGBA32F): AOVs
     gl::Framebuffer forwardDisplayPass, forwardRadiancePass; // display or radiance, depth (forward path)
+    gl::Framebuffer volumePass;                              // radiance, depth and stencil (light volumes)
 
   private:
     gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);
     int width_, height_;
+    bool depthStencil_ = false;
     std::size_t bytes_ = 0;
 };
 

@@ -54,6 +54,14 @@ std::optional<Aov> parseAov(const std::string& name) {
     return std::nullopt;
 }
 
+std::optional<LightCulling> parseLightCulling(const std::string& name) {
+    if (name == "auto") return LightCulling::Auto;
+    if (name == "tiled") return LightCulling::Tiled;
+    if (name == "none") return LightCulling::None;
+    if (name == "volumes") return LightCulling::Volumes;
+    return std::nullopt;
+}
+
 std::optional<Tonemap> parseTonemap(const std::string& name) {
     if (name == "neutral") return Tonemap::PbrNeutral;
     if (name == "aces") return Tonemap::Aces;
@@ -90,9 +98,11 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
                             const FrameSettings& settings, const GpuEnvironment* environment) {
     FrameStats stats;
     const double frameStart = nowMs();
+    const bool volumes = settings.lightCulling == LightCulling::Volumes && settings.path == RenderPath::Deferred &&
+                         settings.output != Output::AovImage;
     if (!gbuffer_ || gbuffer_->width() != settings.width || gbuffer_->height() != settings.height ||
-        gbufferScene_ != &scene) {
-        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features());
+        gbufferScene_ != &scene || gbuffer_->hasStencil() != volumes) {
+        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features(), volumes);
         gbufferScene_ = &scene;
         if (!timerWarmedUp_) {
             // llvmpipe reports a meaningless duration (about the time since the context was made) for
@@ -120,6 +130,8 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
             lightingPass(view, lights, settings, nullptr, stats); // LIGHT_COUNT, into the AOV target
         } else if (settings.output == Output::AovImage) {
             aovPass(view, settings.aov, stats);
+        } else if (volumes) {
+            lightVolumesPass(view, lights, settings, environment, stats);
         } else {
             lightingPass(view, lights, settings, environment, stats);
         }
@@ -285,6 +297,7 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
             glDisable(GL_CULL_FACE);
         else
             glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
         glFrontFace(drawable->mirrored ? GL_CW : GL_CCW);
 
         glUseProgram(gbuffer.name());

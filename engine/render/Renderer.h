@@ -51,7 +51,11 @@ enum class RenderPath { Deferred, Forward };
 
 // Tiled light culling (light_cull.comp, docs/lights.md). Auto: tiled when the frame has at least
 // AUTO_TILED_CULLING_MIN_LIGHTS point or spot lights (and at most MAX_CULLED_LIGHTS lights).
-enum class LightCulling { Auto, Tiled, None };
+// Volumes: stenciled light volumes instead (LightVolumes.cpp), kept for the comparison docs/lights.md
+// makes: each point or spot light draws its sphere of influence twice (stencil, then lighting with
+// additive blending into the radiance target); never chosen by Auto.
+enum class LightCulling { Auto, Tiled, None, Volumes };
+std::optional<LightCulling> parseLightCulling(const std::string& name); // auto tiled none volumes
 inline constexpr std::size_t AUTO_TILED_CULLING_MIN_LIGHTS = 8;
 
 struct FrameSettings {
@@ -102,6 +106,9 @@ class Renderer {
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
+    void lightVolumesPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
+                          const GpuEnvironment* environment, FrameStats& stats);
+    void ensureVolumeMesh();
     // Uploads the lights (with their radius of influence) and returns the light-type defines.
     std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings,
                                                FrameStats& stats);
@@ -125,6 +132,10 @@ class Renderer {
     gl::Buffer lightBuffer_;
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
     gl::Buffer lightBinBuffer_;      // binLightsToTiles's candidates, for light_cull.comp
+    gl::Buffer volumeLightBuffer_;   // the local lights of LightCulling::Volumes
+    gl::Buffer volumeVertices_, volumeIndices_;
+    gl::VertexArray volumeArray_;
+    GLsizei volumeIndexCount_ = 0;
     std::vector<GpuLight> uploaded_; // the last upload (with radii), for the binning
     int tileCountX_ = 0, tileCountY_ = 0;
     bool tileStatsPending_ = false;

@@ -2,6 +2,8 @@
 // point, spot and classic lights scattered around it. With ranges, or with no cut-off, the culled image
 // is the unculled one exactly (same lights in the same order wherever a light reaches); with the
 // default cut-off, each pixel differs by at most (lights dropped) x cut-off x the BRDF's peak.
+// Stenciled light volumes (LightCulling::Volumes) are held to the same loop: they add the lights in
+// another order (global lights first, then one blended draw per light), so to float rounding.
 #include "math/Projection.h"
 #include "render/Renderer.h"
 #include "shading/Constants.h"
@@ -20,8 +22,8 @@ constexpr int LIGHTS = 64;
 class LightCullingGLTest : public GlTest {};
 
 struct Culled {
-    std::vector<float> unculled, tiled;
-    render::FrameStats tiledStats;
+    std::vector<float> unculled, tiled, volumes, tiledAfterVolumes;
+    render::FrameStats tiledStats, volumeStats;
 };
 
 // perspective: a perspective camera close to the sphere instead of the scene's orthographic one, so
@@ -87,6 +89,12 @@ Culled renderBoth(bool withRange, float cutoff, bool perspective = false) {
     settings.lightCulling = render::LightCulling::Tiled;
     out.tiledStats = renderer.render(gpu, view, lights, settings);
     out.tiled = renderer.readLinear();
+    settings.lightCulling = render::LightCulling::Volumes;
+    out.volumeStats = renderer.render(gpu, view, lights, settings);
+    out.volumes = renderer.readLinear();
+    settings.lightCulling = render::LightCulling::Tiled; // the volumes leave no GL state behind
+    renderer.render(gpu, view, lights, settings);
+    out.tiledAfterVolumes = renderer.readLinear();
     return out;
 }
 
@@ -95,6 +103,45 @@ double maxDifference(const Culled& c) {
     for (std::size_t i = 0; i < c.unculled.size(); ++i)
         worst = std::max(worst, static_cast<double>(std::abs(c.unculled[i] - c.tiled[i])));
     return worst;
+}
+
+// The largest difference between the volumes' image and the unculled one, relative to the image's
+// largest value (the order of the sums differs: float rounding, about 1e-7 per light added).
+double volumeDifference(const Culled& c) {
+    double worst = 0.0, peak = 0.0;
+    for (std::size_t i = 0; i < c.unculled.size(); ++i) {
+        worst = std::max(worst, static_cast<double>(std::abs(c.unculled[i] - c.volumes[i])));
+        peak = std::max(peak, static_cast<double>(std::abs(c.unculled[i])));
+    }
+    return peak > 0.0 ? worst / peak : worst;
+}
+constexpr double VOLUME_ROUNDING = 1e-5;
+
+TEST_F(LightCullingGLTest, VolumesWithRangesMatchTheUnculledLoop) {
+    const Culled c = renderBoth(true, shading::LIGHT_CUTOFF_RADIANCE);
+    EXPECT_EQ(c.volumeStats.lightCulling, "volumes");
+    EXPECT_EQ(c.volumeStats.lightsShaded, static_cast<std::size_t>(LIGHTS));
+    const double relative = volumeDifference(c);
+    EXPECT_LE(relative, VOLUME_ROUNDING);
+    RecordProperty("volumes_relative_difference", std::to_string(relative));
+    EXPECT_EQ(c.tiledAfterVolumes, c.tiled);
+}
+
+TEST_F(LightCullingGLTest, VolumesWithTheEyeInsideAndBehindMatch) {
+    // One light's sphere contains the eye (its front faces are clipped: the back faces still light),
+    // one lies wholly behind the camera, others straddle the screen's edges.
+    const Culled c = renderBoth(true, shading::LIGHT_CUTOFF_RADIANCE, true);
+    EXPECT_LE(volumeDifference(c), VOLUME_ROUNDING);
+    EXPECT_EQ(c.tiledAfterVolumes, c.tiled);
+}
+
+TEST_F(LightCullingGLTest, VolumesCutoffErrorIsWithinItsBound) {
+    const Culled c = renderBoth(false, shading::LIGHT_CUTOFF_RADIANCE, true);
+    const double bound = (LIGHTS + 3) * shading::PI * shading::LIGHT_CUTOFF_RADIANCE * 3.0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < c.unculled.size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(c.unculled[i] - c.volumes[i])));
+    EXPECT_LE(worst, bound);
 }
 
 TEST_F(LightCullingGLTest, WithRangesTheCulledImageIsTheUnculledOne) {

@@ -1,0 +1,29 @@
+// Stenciled light volumes, the lighting draw of one light (engine/render/LightVolumes.cpp): at each
+// pixel the stencil pass marked as a surface inside the light's volume, read the G-buffer and add the
+// light's f(v, l) (n . l) E to the radiance target (additive blending), with the same BRDF and light
+// code as the tiled lighting pass (brdf.glsl, light_loop.glsl).
+#include "include/constants.glsl"
+#include "include/gbuffer_layout.glsl"
+#include "include/normal_encoding.glsl"
+#include "include/brdf.glsl"
+#include "include/lights.glsl"
+#include "include/light_loop.glsl"
+#include "include/gbuffer_read.glsl"
+
+uniform int uLightIndex;
+uniform bool uOrthographic;
+uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 position = texelFetch(gPosition, pixel, 0);
+    if (position.w == 0.0) discard;  // background: the stencil test cannot mark it, but be sure
+    vec4 surface = texelFetch(gSurface, pixel, 0);
+    MaterialInputs material = readMaterial(pixel, surface, texelFetch(gAlbedo, pixel, 0));
+    vec3 n = octDecode(surface.xy * 2.0 - 1.0);
+    vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
+    vec3 radiance = lightContribution(lights[uLightIndex], prepareBrdfPoint(material, n, v), position.xyz);
+    outColor = vec4(min(radiance, vec3(MAX_RADIANCE)), 0.0);  // alpha keeps the base pass's coverage
+}
