@@ -1,5 +1,5 @@
-// Tiled light culling (docs/lights.md): one work group per 16 x 16 pixel tile. The group takes the box
-// of its covered pixels' camera-relative positions (the G-buffer's position target; tighter than the
+// Tiled light culling (docs/lights.md): one invocation per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE pixel tile. It takes the box
+// of the tile's covered pixels' camera-relative positions (the G-buffer's position target; tighter than the
 // tile's frustum between its depth bounds, and it holds every shaded point), tests every light's
 // sphere of influence (GpuLight.classic.w, lightRadius) against it (only the lights the CPU binned to
 // the tile by their projected screen rectangle: the cost follows the lights' footprint), and writes the tile's list of the

@@ -376,18 +376,26 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     tileCountX_ = (settings.width + tile - 1) / tile;
     tileCountY_ = (settings.height + tile - 1) / tile;
     const std::size_t tiles = static_cast<std::size_t>(tileCountX_) * static_cast<std::size_t>(tileCountY_);
-    const int capacity = static_cast<int>(
-        std::min<std::size_t>(lights.lights.size(), static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
+
+    // Candidates per tile from the lights' projected spheres (CPU; docs/lights.md), one SSBO:
+    // global count, global indices, tile offsets, tile indices.
+    const LightBins bins = binLightsToTiles(uploaded_, view, settings.width, settings.height, tile);
+    // A tile's list holds at most its candidates: the largest candidate count (capped at
+    // MAX_LIGHTS_PER_TILE) sizes every list, so the lists take what this frame's lights need.
+    std::size_t mostCandidates = 0;
+    for (std::size_t t = 0; t + 1 < bins.offsets.size(); ++t)
+        mostCandidates = std::max<std::size_t>(mostCandidates, bins.offsets[t + 1] - bins.offsets[t]);
+    mostCandidates += bins.global.size();
+    const int capacity = static_cast<int>(std::clamp<std::size_t>(
+        mostCandidates, 1, static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
     const int stride = capacity + 2;
+    tileStride_ = stride;
+    tileCapacity_ = capacity;
     const std::size_t listBytes = tiles * static_cast<std::size_t>(stride) * sizeof(std::uint32_t);
     if (!tileLightBuffer_ || tileLightBuffer_.size() < listBytes)
         tileLightBuffer_ = gl::Buffer::create(listBytes, nullptr, 0);
     if (!tileStatsBuffer_ || tileStatsBuffer_.size() < tiles * 2 * sizeof(std::uint32_t))
         tileStatsBuffer_ = gl::Buffer::create(tiles * 2 * sizeof(std::uint32_t), nullptr, 0);
-
-    // Candidates per tile from the lights' projected spheres (CPU; docs/lights.md), one SSBO:
-    // global count, global indices, tile offsets, tile indices.
-    const LightBins bins = binLightsToTiles(uploaded_, view, settings.width, settings.height, tile);
     std::vector<std::uint32_t> binData;
     binData.reserve(1 + bins.global.size() + bins.offsets.size() + bins.indices.size());
     binData.push_back(static_cast<std::uint32_t>(bins.global.size()));
@@ -434,7 +442,7 @@ void Renderer::collectTileStats(FrameStats& stats) {
                             static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)), values.data());
     double weighted = 0.0, covered = 0.0;
     std::size_t maxCount = 0, overflowed = 0, shaded = 0;
-    const auto capacity = static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE);
+    const auto capacity = static_cast<std::size_t>(tileCapacity_);
     for (std::size_t t = 0; t < tiles; ++t) {
         const std::size_t reached = values[2 * t], pixels = values[2 * t + 1];
         if (pixels == 0) continue;
@@ -492,10 +500,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
     if (tiled) {
         lighting.set("uTileCountX", tileCountX_);
-        lighting.set("uTileStride",
-                     static_cast<int>(std::min<std::size_t>(
-                         lights.lights.size(), static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE))) +
-                         2);
+        lighting.set("uTileStride", tileStride_);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     }
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);

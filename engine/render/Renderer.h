@@ -138,6 +138,7 @@ class Renderer {
     GLsizei volumeIndexCount_ = 0;
     std::vector<GpuLight> uploaded_; // the last upload (with radii), for the binning
     int tileCountX_ = 0, tileCountY_ = 0;
+    int tileStride_ = 2, tileCapacity_ = 1; // a tile list's uints (count, covered, indices), its indices
     bool tileStatsPending_ = false;
     gl::GpuTimer timer_;
     std::string currentPass_;

@@ -57,12 +57,14 @@ NACRE_CONSTANT(float, LIGHT_CUTOFF_RADIANCE, 0.000244140625)
 NACRE_CONSTANT(float, MAX_LIGHT_THRESHOLD, 3.4e38)
 // The radius of a light that never falls below the cut-off (kl = kq = 0, or a denominator that falls).
 NACRE_CONSTANT(float, MAX_LIGHT_RADIUS, 1e30)
-// Tiled light culling (light_cull.comp): 16 x 16 pixel tiles, each with at most MAX_LIGHTS_PER_TILE
-// lights (a tile that reaches more keeps the first ones and is counted in lights.tiles_overflowed);
+// Tiled light culling (light_cull.comp): 8 x 8 pixel tiles (16 x 16 tiles' lists were 33 % longer
+// with 4096 lights, 11.1 against 8.3 lights a pixel, and the lighting pass pays per listed light), each
+// list as long as the frame's largest candidate count (CPU binning) and at most MAX_LIGHTS_PER_TILE
+// (a tile that reaches more keeps the first ones and is counted in lights.tiles_overflowed);
 // scenes with more than MAX_CULLED_LIGHTS lights are shaded without culling (the bound that the tests
 // cover). One invocation culls one tile, LIGHT_CULL_TILES_PER_GROUP tiles of a row per work group (the
 // SIMD width llvmpipe runs a group with on AVX2: one vector, no barrier).
-NACRE_CONSTANT(int, LIGHT_TILE_SIZE, 16)
+NACRE_CONSTANT(int, LIGHT_TILE_SIZE, 8)
 NACRE_CONSTANT(int, LIGHT_CULL_TILES_PER_GROUP, 8)
 NACRE_CONSTANT(int, MAX_LIGHTS_PER_TILE, 1024)
 NACRE_CONSTANT(int, MAX_CULLED_LIGHTS, 8192)
