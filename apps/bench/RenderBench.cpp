@@ -1,10 +1,14 @@
 // nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] [--backend egl|osmesa]
+//             [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] [--max-subdivision N]
+//             [--shared-assets DIR]
 // Renders each scene N frames after a warm-up and prints per-pass medians (min, max) beside this
 // machine's floor (a G-buffer of the same size written and read back with trivial shaders), the lights
-// evaluated per pixel, and the light cut-off's error against frame time (docs/lights.md). With no scene,
+// evaluated per pixel (docs/lights.md), then every quality knob's error against time (KnobBench.h,
+// docs/quality-knobs.md). With no scene,
 // the project's benchmark set: assets/bench/lights-{1,8,64,512,4096}.gltf, DamagedHelmet with 3 lights
 // (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf. The light scenes of at most
 // FORWARD_MAX_LIGHTS lights are rendered forward too, and the forward/deferred frame-time ratio printed.
+#include "KnobBench.h"
 #include "common/SceneLoading.h"
 #include "gl/Context.h"
 #include "gl/GpuTimer.h"
@@ -18,6 +22,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,16 +31,9 @@ namespace {
 
 using namespace nacre;
 
-struct Summary {
-    double median = 0.0, min = 0.0, max = 0.0;
-};
-
-Summary summarize(std::vector<double> v) {
-    if (v.empty()) return {};
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return {n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), v.front(), v.back()};
-}
+using bench::cell;
+using bench::Summary;
+using bench::summarize;
 
 double nowMs() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -100,7 +99,6 @@ Floor measureFloor(int width, int height, int frames) {
 
 struct Run {
     std::vector<render::FrameStats> frames;
-    std::vector<float> image;  // radiance of the last frame, when asked
 };
 
 struct Loaded {
@@ -108,21 +106,17 @@ struct Loaded {
     app::LoadedScene scene;
 };
 
-Run renderScene(const app::LoadedScene& loaded, const render::FrameSettings& settings, int frames, bool keepImage,
-                bool dropRanges = false) {
+Run renderScene(const app::LoadedScene& loaded, const render::FrameSettings& settings, int frames) {
     render::GpuScene gpu(loaded.scene, loaded.flat);
     const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
     const render::CameraView view = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
                                                                 : render::cameraFromScene(loaded.scene, loaded.flat, 0, aspect);
     render::LightSet lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
-    if (dropRanges)
-        for (auto& light : lights.lights) light.positionRange.w = 0.0f;
     if (lights.lights.empty()) lights.lights.push_back(render::defaultDirectionalLight(view));
     render::Renderer renderer(gl::defaultShaderRoot());
     Run run;
     renderer.render(gpu, view, lights, settings);  // warm-up: compiles, first-use costs
     for (int i = 0; i < frames; ++i) run.frames.push_back(renderer.render(gpu, view, lights, settings));
-    if (keepImage) run.image = renderer.readLinear();
     return run;
 }
 
@@ -132,12 +126,6 @@ Summary passTime(const std::vector<render::FrameStats>& frames, const std::strin
         for (const auto& p : f.passes)
             if (p.name == name) v.push_back(p.gpuMs);
     return summarize(v);
-}
-
-std::string cell(const Summary& s) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.1f (%.1f-%.1f)", s.median, s.min, s.max);
-    return text;
 }
 
 // Forward at 4096 lights costs about 20 s a frame on llvmpipe at 1280x720: the comparison stops at 512.
@@ -152,7 +140,21 @@ struct ForwardRow {
 int usage(const char* message) {
     std::cerr << "nacre-bench: " << message
               << "\nusage: nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] "
-                 "[--backend egl|osmesa]\n";
+                 "[--backend egl|osmesa]\n"
+                 "                   [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] [--max-subdivision N]\n"
+                 "                   [--shared-assets DIR]\n"
+                 "  SCENES            glTF files (default: the benchmark set, docs/lights.md)\n"
+                 "  --size WxH        frame size of the scenes and the light cut-off knob (default 1280x720)\n"
+                 "  --frames N        measured frames per scene or setting, after a warm-up (default 5)\n"
+                 "  --csv FILE        every row: scenes, then \"knob:<name>=<value>\" rows\n"
+                 "  --plot FILE.svg   one panel per knob: radiance error (log) against time\n"
+                 "  --knobs-only      only the quality knobs (docs/quality-knobs.md), no scenes\n"
+                 "  --no-knobs        only the scenes\n"
+                 "  --knobs LIST      knob groups, comma-separated, of: " << bench::KNOB_GROUPS << "\n"
+                 "  --knob-size WxH   size of every knob but the cut-off (default: --size, at most 640x360)\n"
+                 "  --max-subdivision N  highest subdivision level, the reference (default 5)\n"
+                 "  --shared-assets DIR  the sample models and HDR maps (default NACRE_SHARED_ASSETS); what needs\n"
+                 "                    them is skipped, with a message, where they are absent\n";
     return 2;
 }
 
@@ -163,6 +165,10 @@ int main(int argc, char** argv) {
     int width = 1280, height = 720, frames = 5;
     std::string csvFile, plotFile;
     gl::Backend backend = gl::Backend::Auto;
+    bool knobsOnly = false, noKnobs = false;
+    std::filesystem::path sharedAssets = NACRE_SHARED_ASSETS;
+    std::optional<std::pair<int, int>> knobSize;
+    bench::KnobOptions knobs;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto value = [&]() -> std::string {
@@ -180,6 +186,26 @@ int main(int argc, char** argv) {
             } else if (a == "--csv") csvFile = value();
             else if (a == "--plot") plotFile = value();
             else if (a == "--backend") backend = gl::parseBackend(value());
+            else if (a == "--shared-assets") sharedAssets = value();
+            else if (a == "--knobs-only") knobsOnly = true;
+            else if (a == "--no-knobs") noKnobs = true;
+            else if (a == "--knobs") {
+                std::stringstream list(value());
+                for (std::string group; std::getline(list, group, ',');) {
+                    if (("," + std::string(bench::KNOB_GROUPS) + ",").find("," + group + ",") == std::string::npos)
+                        return usage(("--knobs: unknown knob group " + group).c_str());
+                    knobs.only.push_back(group);
+                }
+            } else if (a == "--knob-size") {
+                const std::string v = value();
+                int w = 0, h = 0;
+                if (std::sscanf(v.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0)
+                    return usage("--knob-size takes WxH");
+                knobSize = {w, h};
+            } else if (a == "--max-subdivision") {
+                knobs.maxSubdivision = std::stoi(value());
+                if (knobs.maxSubdivision < 1 || knobs.maxSubdivision > 6) return usage("--max-subdivision takes 1..6");
+            }
             else if (a == "--help") return usage("renders scenes and prints their per-pass times"), 0;
             else if (!a.empty() && a[0] == '-') return usage(("unknown option " + a).c_str());
             else scenes.push_back(a);
@@ -187,11 +213,13 @@ int main(int argc, char** argv) {
             return usage(e.what());
         }
     }
+    if (knobsOnly && noKnobs) return usage("--knobs-only and --no-knobs exclude each other");
+    if (knobsOnly && !scenes.empty()) return usage("--knobs-only takes no scenes");
     const std::filesystem::path source = NACRE_SOURCE_DIR;
-    bool defaultSet = scenes.empty();
+    bool defaultSet = scenes.empty() && !knobsOnly;
     if (defaultSet) {
         for (int n : {1, 8, 64, 512, 4096}) scenes.push_back((source / "assets/bench" / ("lights-" + std::to_string(n) + ".gltf")).string());
-        const std::filesystem::path helmet = std::filesystem::path(NACRE_SHARED_ASSETS) / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+        const std::filesystem::path helmet = sharedAssets / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
         if (std::filesystem::exists(helmet)) scenes.push_back(helmet.string());
         else std::cerr << "nacre-bench: " << helmet.string() << " is absent: DamagedHelmet skipped\n";
         scenes.push_back((source / "assets/many/city.gltf").string());
@@ -200,132 +228,106 @@ int main(int argc, char** argv) {
         auto context = gl::createHeadlessContext({backend, false});
         std::cout << "nacre-bench: " << context->renderer() << ", " << width << "x" << height << ", " << frames
                   << " frames after a warm-up; times in ms: median (min-max)\n";
-        const Floor floorParts = measureFloor(width, height, frames);
-        const Summary floor = floorParts.frame;
-        std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
-                  << cell(floorParts.write) << ", read " << cell(floorParts.read) << "\n\n";
         std::ofstream csv;
         if (!csvFile.empty()) {
             csv.open(csvFile);
             csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,lighting_median,"
-                   "floor_median,ratio_to_floor,lights_per_pixel_mean,lights_per_pixel_max\n";
+                   "floor_median,ratio_to_floor,lights_per_pixel_mean,lights_per_pixel_max,"
+                << bench::KNOB_CSV_COLUMNS << "\n";
         }
-        std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
-                    "gbuffer", "light_cull", "lighting", "/floor", "lpp mean", "max");
-        render::FrameSettings settings;
-        settings.width = width;
-        settings.height = height;
-        std::vector<ForwardRow> forwardRows;
-        for (const std::string& file : scenes) {
-            app::LoadedScene loaded = app::loadScene(file, std::nullopt);
-            const bool helmet = file.find("DamagedHelmet") != std::string::npos && defaultSet;
-            if (helmet) {  // DamagedHelmet with 3 lights: a key sun, a warm point and a cool point
-                const auto add = [&](scene::Light light, glm::dvec3 at) {
-                    loaded.scene.lights.push_back(light);
-                    scene::LightInstance instance;
-                    instance.light = static_cast<int>(loaded.scene.lights.size()) - 1;
-                    instance.world = glm::dmat4(1.0);
-                    instance.world[3] = glm::dvec4(at, 1.0);
-                    loaded.flat.lights.push_back(instance);
-                };
-                scene::Light sun;
-                sun.type = scene::Light::Type::Directional;
-                sun.intensity = 2.0f;
-                add(sun, {0, 0, 0});
-                scene::Light warm;
-                warm.intensity = 4.0f;
-                warm.color = {1.0f, 0.8f, 0.6f};
-                add(warm, {1.5, 1.0, 2.0});
-                scene::Light cool = warm;
-                cool.color = {0.6f, 0.8f, 1.0f};
-                add(cool, {-1.5, 0.5, 2.0});
-            }
-            const Run run = renderScene(loaded, settings, frames, false);
-            std::vector<double> frameTimes;
-            for (const auto& f : run.frames) frameTimes.push_back(f.frameMs);
-            const Summary frame = summarize(frameTimes);
-            const auto& last = run.frames.back();
-            const std::string name = std::filesystem::path(file).filename().string();
-            std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %9.2f %5zu\n", name.c_str(), last.lightsTotal,
-                        last.lightCulling.c_str(), cell(frame).c_str(), cell(passTime(run.frames, "gbuffer")).c_str(),
-                        cell(passTime(run.frames, "light_cull")).c_str(), cell(passTime(run.frames, "lighting")).c_str(),
-                        frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
-            if (csv)
-                csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
-                    << "," << frame.max << "," << passTime(run.frames, "gbuffer").median << ","
-                    << passTime(run.frames, "light_cull").median << "," << passTime(run.frames, "lighting").median << ","
-                    << floor.median << "," << frame.median / floor.median << "," << last.lightsPerPixelMean << ","
-                    << last.lightsPerPixelMax << "\n";
-            if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
-                render::FrameSettings forward = settings;
-                forward.path = render::RenderPath::Forward;
-                const Run forwardRun = renderScene(loaded, forward, frames, false);
-                std::vector<double> forwardTimes;
-                for (const auto& f : forwardRun.frames) forwardTimes.push_back(f.frameMs);
-                forwardRows.push_back({name, last.lightsTotal, frame, summarize(forwardTimes)});
+        // The knob columns stay empty in the scene rows.
+        const std::string knobColumns(bench::KNOB_CSV_COLUMN_COUNT, ',');
+        if (!knobsOnly) {
+            const Floor floorParts = measureFloor(width, height, frames);
+            const Summary floor = floorParts.frame;
+            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
+                      << cell(floorParts.write) << ", read " << cell(floorParts.read) << "\n\n";
+            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
+                        "gbuffer", "light_cull", "lighting", "/floor", "lpp mean", "max");
+            render::FrameSettings settings;
+            settings.width = width;
+            settings.height = height;
+            std::vector<ForwardRow> forwardRows;
+            for (const std::string& file : scenes) {
+                app::LoadedScene loaded = app::loadScene(file, std::nullopt);
+                const bool helmet = file.find("DamagedHelmet") != std::string::npos && defaultSet;
+                if (helmet) {  // DamagedHelmet with 3 lights: a key sun, a warm point and a cool point
+                    const auto add = [&](scene::Light light, glm::dvec3 at) {
+                        loaded.scene.lights.push_back(light);
+                        scene::LightInstance instance;
+                        instance.light = static_cast<int>(loaded.scene.lights.size()) - 1;
+                        instance.world = glm::dmat4(1.0);
+                        instance.world[3] = glm::dvec4(at, 1.0);
+                        loaded.flat.lights.push_back(instance);
+                    };
+                    scene::Light sun;
+                    sun.type = scene::Light::Type::Directional;
+                    sun.intensity = 2.0f;
+                    add(sun, {0, 0, 0});
+                    scene::Light warm;
+                    warm.intensity = 4.0f;
+                    warm.color = {1.0f, 0.8f, 0.6f};
+                    add(warm, {1.5, 1.0, 2.0});
+                    scene::Light cool = warm;
+                    cool.color = {0.6f, 0.8f, 1.0f};
+                    add(cool, {-1.5, 0.5, 2.0});
+                }
+                const Run run = renderScene(loaded, settings, frames);
+                std::vector<double> frameTimes;
+                for (const auto& f : run.frames) frameTimes.push_back(f.frameMs);
+                const Summary frame = summarize(frameTimes);
+                const auto& last = run.frames.back();
+                const std::string name = std::filesystem::path(file).filename().string();
+                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %9.2f %5zu\n", name.c_str(), last.lightsTotal,
+                            last.lightCulling.c_str(), cell(frame).c_str(), cell(passTime(run.frames, "gbuffer")).c_str(),
+                            cell(passTime(run.frames, "light_cull")).c_str(), cell(passTime(run.frames, "lighting")).c_str(),
+                            frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
                 if (csv)
-                    csv << "forward:" << name << "," << last.lightsTotal << ",none," << forwardRows.back().forward.median
-                        << "," << forwardRows.back().forward.min << "," << forwardRows.back().forward.max << ",,,,"
-                        << floor.median << "," << forwardRows.back().forward.median / floor.median << ","
-                        << last.lightsTotal << "," << last.lightsTotal << "\n";
+                    csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
+                        << "," << frame.max << "," << passTime(run.frames, "gbuffer").median << ","
+                        << passTime(run.frames, "light_cull").median << "," << passTime(run.frames, "lighting").median << ","
+                        << floor.median << "," << frame.median / floor.median << "," << last.lightsPerPixelMean << ","
+                        << last.lightsPerPixelMax << knobColumns << "\n";
+                if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
+                    render::FrameSettings forward = settings;
+                    forward.path = render::RenderPath::Forward;
+                    const Run forwardRun = renderScene(loaded, forward, frames);
+                    std::vector<double> forwardTimes;
+                    for (const auto& f : forwardRun.frames) forwardTimes.push_back(f.frameMs);
+                    forwardRows.push_back({name, last.lightsTotal, frame, summarize(forwardTimes)});
+                    if (csv)
+                        csv << "forward:" << name << "," << last.lightsTotal << ",none," << forwardRows.back().forward.median
+                            << "," << forwardRows.back().forward.min << "," << forwardRows.back().forward.max << ",,,,"
+                            << floor.median << "," << forwardRows.back().forward.median / floor.median << ","
+                            << last.lightsTotal << "," << last.lightsTotal << knobColumns << "\n";
+                }
             }
-        }
-        if (!forwardRows.empty()) {
-            // Forward: one pass, every light at every shaded fragment (overdraw included), no culling.
-            std::cout << "\nforward vs deferred (frame ms; forward: one pass, every light at every fragment)\n";
-            std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward", "fwd/def");
-            for (const ForwardRow& row : forwardRows)
-                std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights, cell(row.deferred).c_str(),
-                            cell(row.forward).c_str(), row.forward.median / row.deferred.median);
+            if (!forwardRows.empty()) {
+                // Forward: one pass, every light at every shaded fragment (overdraw included), no culling.
+                std::cout << "\nforward vs deferred (frame ms; forward: one pass, every light at every fragment)\n";
+                std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward", "fwd/def");
+                for (const ForwardRow& row : forwardRows)
+                    std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights, cell(row.deferred).c_str(),
+                                cell(row.forward).c_str(), row.forward.median / row.deferred.median);
+            }
         }
 
-        // The light cut-off knob: lights-64 with its ranges removed (so the cut-off decides each radius),
-        // tiled culling, radiance output; error against no cut-off (the exact sum).
-        const std::filesystem::path knobScene = source / "assets/bench/lights-64.gltf";
-        if (std::filesystem::exists(knobScene)) {
-            std::cout << "\nknob: light cut-off (lights-64 without ranges, tiled culling; error in radiance against "
-                         "cut-off 0, the exact sum)\n";
-            std::printf("%-12s %-22s %9s %12s %12s\n", "cutoff", "frame", "lpp mean", "max error", "mean error");
-            const app::LoadedScene loaded = app::loadScene(knobScene, std::nullopt);
-            render::FrameSettings knob = settings;
-            knob.output = render::Output::Radiance;
-            knob.lightCulling = render::LightCulling::Tiled;
-            knob.lightCutoff = 0.0f;
-            const Run reference = renderScene(loaded, knob, frames, true, true);
-            std::vector<std::pair<double, double>> points;  // (frame ms, max error)
-            for (float cutoff : {1.0f / 16.0f, 1.0f / 64.0f, 1.0f / 256.0f, 1.0f / 1024.0f, 1.0f / 4096.0f, 1.0f / 16384.0f, 0.0f}) {
-                knob.lightCutoff = cutoff;
-                const Run run = renderScene(loaded, knob, frames, true, true);
-                double worst = 0.0, sum = 0.0;
-                for (std::size_t i = 0; i < run.image.size(); i += 4)
-                    for (int c = 0; c < 3; ++c) {
-                        const double d = std::abs(static_cast<double>(run.image[i + c]) - reference.image[i + c]);
-                        worst = std::max(worst, d);
-                        sum += d;
-                    }
-                std::vector<double> t;
-                for (const auto& f : run.frames) t.push_back(f.frameMs);
-                const Summary s = summarize(t);
-                std::printf("%-12.6g %-22s %9.2f %12.3g %12.3g\n", cutoff, cell(s).c_str(), run.frames.back().lightsPerPixelMean,
-                            worst, sum / (3.0 * static_cast<double>(run.image.size() / 4)));
-                if (csv) csv << "knob:light_cutoff=" << cutoff << ",64,tiled," << s.median << "," << s.min << "," << s.max
-                             << ",,,,,," << run.frames.back().lightsPerPixelMean << "," << worst << "\n";
-                points.push_back({s.median, worst});
-            }
-            if (!plotFile.empty()) {  // error (log) against frame time, one point per cut-off
-                std::ofstream svg(plotFile);
-                double tMax = 1.0;
-                for (const auto& p : points) tMax = std::max(tMax, p.first);
-                svg << "<svg xmlns='http://www.w3.org/2000/svg' width='480' height='320'><rect width='480' height='320' "
-                       "fill='white'/><text x='10' y='20'>light cut-off: max radiance error (log) vs frame ms</text>\n";
-                for (const auto& [t, e] : points) {
-                    const double x = 40.0 + 420.0 * t / (1.1 * tMax);
-                    const double y = e > 0.0 ? 300.0 - 260.0 * (std::log10(e) + 8.0) / 8.0 : 300.0;
-                    svg << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='steelblue'/>\n";
-                }
-                svg << "</svg>\n";
-            }
+        if (!noKnobs) {
+            knobs.width = width;
+            knobs.height = height;
+            // The knobs render many settings each: at most 640x360 unless asked (docs/quality-knobs.md).
+            const double scale = std::min({1.0, 640.0 / width, 360.0 / height});
+            knobs.knobWidth = knobSize ? knobSize->first : std::max(1, static_cast<int>(std::lround(width * scale)));
+            knobs.knobHeight = knobSize ? knobSize->second : std::max(1, static_cast<int>(std::lround(height * scale)));
+            knobs.frames = frames;
+            knobs.source = source;
+            knobs.sharedAssets = sharedAssets;
+            const auto tables = bench::runKnobs(knobs, std::cout, std::cerr, csv.is_open() ? &csv : nullptr);
+            if (!plotFile.empty()) bench::writeKnobPlot(plotFile, tables);
         }
+    } catch (const gl::ContextError& e) { // 3, as nacre-shot: the tests skip where no context can be made
+        std::cerr << "nacre-bench: " << e.what() << "\n";
+        return 3;
     } catch (const std::exception& e) {
         std::cerr << "nacre-bench: " << e.what() << "\n";
         return 1;

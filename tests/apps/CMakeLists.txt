@@ -59,3 +59,13 @@ nacre_add_shot_tests(json_report single repeat messages-on-stderr forward)
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive aov-light-count exposure tonemap size)
 nacre_add_shot_tests(environment unreadable sanitized cache specular-from-sh left-out)
+
+# nacre-bench's quality knobs at 160x90, one frame each (docs/quality-knobs.md): rows for every knob,
+# finite errors, 0 at the reference setting, the SH error falling with the order, one SVG panel per knob.
+if(TARGET nacre-bench)
+    add_test(NAME apps.bench.knobs
+        COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_knobs.py
+            --bench $<TARGET_FILE:nacre-bench> --shared ${NACRE_SHARED_ASSETS}
+            --work ${NACRE_APPS_TEST_OUTPUT}/bench-knobs)
+    set_tests_properties(apps.bench.knobs PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
+endif()
