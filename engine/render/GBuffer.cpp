@@ -31,18 +31,19 @@ std::size_t bytesPerPixel(GLenum format) {
 }
 } // namespace
 
-GBuffer::GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil)
-    : width_(width), height_(height), depthStencil_(depthStencil) {
+GBuffer::GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil, bool depthOnly)
+    : width_(width), height_(height), depthStencil_(depthStencil), depthOnly_(depthOnly) {
     auto make = [&](GLenum format) {
         bytes_ += bytesPerPixel(format) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         return gl::Texture::create2D(format, width, height, 1);
     };
+    depth = make(depthStencil ? DEPTH_STENCIL_FORMAT : DEPTH_FORMAT);
+    if (depthOnly) return;
     position = make(POSITION_FORMAT);
     surface = make(SURFACE_FORMAT);
     albedo = make(ALBEDO_FORMAT);
     if (features.specularTarget) specular = make(SPECULAR_FORMAT);
     if (features.emission) emission = make(EMISSION_FORMAT);
-    depth = make(depthStencil ? DEPTH_STENCIL_FORMAT : DEPTH_FORMAT);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_POSITION, position.name(), 0);

@@ -36,13 +36,15 @@ constexpr GLenum DEPTH_STENCIL_FORMAT = GL_DEPTH32F_STENCIL8;
 
 class GBuffer {
   public:
-    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false);
+    // depthOnly: the forward path's frame, which needs the depth buffer and an output target only.
+    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false, bool depthOnly = false);
 
     int width() const { return width_; }
     int height() const { return height_; }
     bool hasSpecular() const { return static_cast<bool>(specular); }
     bool hasEmission() const { return static_cast<bool>(emission); }
     bool hasStencil() const { return depthStencil_; }
+    bool depthOnly() const { return depthOnly_; }
     std::size_t bytes() const { return bytes_; }
     // The output targets exist only for the outputs a frame asks for (8-bit display, float AOV).
     void ensureDisplayTarget();
@@ -65,6 +67,7 @@ class GBuffer {
     gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);
     int width_, height_;
     bool depthStencil_ = false;
+    bool depthOnly_ = false;
     std::size_t bytes_ = 0;
 };
 

@@ -100,18 +100,22 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     const double frameStart = nowMs();
     const bool volumes = settings.lightCulling == LightCulling::Volumes && settings.path == RenderPath::Deferred &&
                          settings.output != Output::AovImage;
+    // The forward path writes no G-buffer target: depth and its output only.
+    const bool forward = settings.path == RenderPath::Forward && settings.output != Output::AovImage;
     if (!gbuffer_ || gbuffer_->width() != settings.width || gbuffer_->height() != settings.height ||
-        gbufferScene_ != &scene || gbuffer_->hasStencil() != volumes) {
-        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features(), volumes);
+        gbufferScene_ != &scene || gbuffer_->hasStencil() != volumes || gbuffer_->depthOnly() != forward) {
+        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features(), volumes, forward);
         gbufferScene_ = &scene;
         if (!timerWarmedUp_) {
             // llvmpipe reports a meaningless duration (about the time since the context was made) for
             // the first GL_TIME_ELAPSED query around the first rendering of a context: spend it on a
             // clear, and drop its result.
-            glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->geometryPass.name());
+            const GLuint target = forward ? gbuffer_->ensureForwardTarget(settings.output == Output::Display)
+                                          : gbuffer_->geometryPass.name();
+            glBindFramebuffer(GL_FRAMEBUFFER, target);
             timer_.begin("warm-up");
             const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            glClearNamedFramebufferfv(gbuffer_->geometryPass.name(), GL_COLOR, 0, zero);
+            glClearNamedFramebufferfv(target, GL_COLOR, 0, zero);
             timer_.collect();
             timerWarmedUp_ = true;
         }
@@ -122,7 +126,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     glViewport(0, 0, settings.width, settings.height);
 
     const auto visible = cull(scene, settings.cullingView ? *settings.cullingView : view, stats);
-    if (settings.path == RenderPath::Forward && settings.output != Output::AovImage) {
+    if (forward) {
         forwardPass(scene, view, visible, lights, settings, environment, stats);
     } else {
         geometryPass(scene, view, visible, stats);
@@ -207,9 +211,9 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         const bool metalRoughMap = hasUv && textures.metallicRoughness;
         const bool normalMap = hasUv && textures.normal && (vertex & VERTEX_TANGENTS);
         const bool occlusionMap = hasUv && textures.occlusion;
-        const bool emissiveMap = gbuffer_->hasEmission() && hasUv && textures.emissive;
-        const bool specularMap = gbuffer_->hasSpecular() && hasUv && textures.specular;
-        const bool specularColorMap = gbuffer_->hasSpecular() && hasUv && textures.specularColor;
+        const bool emissiveMap = scene.features().emission && hasUv && textures.emissive;
+        const bool specularMap = scene.features().specularTarget && hasUv && textures.specular;
+        const bool specularColorMap = scene.features().specularTarget && hasUv && textures.specularColor;
         const std::pair<bool, const scene::TextureRef*> maps[] = {
             {baseColorMap, &material.baseColorTexture}, {metalRoughMap, &material.metallicRoughnessTexture},
             {normalMap, &material.normalTexture},       {occlusionMap, &material.occlusionTexture},
@@ -233,10 +237,10 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         addIf(defines, emissiveMap, "EMISSIVE_MAP");
         addIf(defines, material.alphaMode == scene::AlphaMode::Mask, "ALPHA_MASK");
         addIf(defines, material.doubleSided, "DOUBLE_SIDED");
-        addIf(defines, gbuffer_->hasSpecular(), "WRITE_SPECULAR");
+        addIf(defines, scene.features().specularTarget, "WRITE_SPECULAR");
         addIf(defines, specularMap, "SPECULAR_MAP");
         addIf(defines, specularColorMap, "SPECULAR_COLOR_MAP");
-        addIf(defines, gbuffer_->hasEmission(), "WRITE_EMISSION");
+        addIf(defines, scene.features().emission, "WRITE_EMISSION");
         if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
         const gl::Program& gbuffer =
             program(forward ? "forward" : "gbuffer", {stages[0], stages[1]}, defines, stats);
