@@ -226,3 +226,34 @@ TEST_F(ForwardDefaultSceneGLTest, ForwardMatchesDeferredAndCanFail) {
 
 } // namespace
 } // namespace nacre::test
+
+namespace nacre::test {
+namespace {
+
+class ForwardMemoryGLTest : public GlTest {};
+
+// The forward path writes no G-buffer target: its frame holds the depth buffer and its output only
+// (4 + 4 bytes a pixel for PNG output), the deferred one position, surface, albedo, depth and output.
+TEST_F(ForwardMemoryGLTest, ForwardAllocatesOnlyDepthAndItsOutput) {
+    scene::Material material;
+    const scene::Scene scene = singleObjectScene(uvSphere(1.0f, 16, 8), material, 1.25f);
+    const scene::FlatScene flat = scene::flatten(scene, 0);
+    render::GpuScene gpu(scene, flat);
+    const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
+    render::LightSet lights;
+    lights.lights.push_back(render::defaultDirectionalLight(view));
+    constexpr int SIDE = 64;
+    const std::size_t pixels = SIDE * SIDE;
+    render::Renderer renderer(gl::defaultShaderRoot());
+    render::FrameSettings settings;
+    settings.width = settings.height = SIDE;
+    settings.path = render::RenderPath::Forward;
+    renderer.render(gpu, view, lights, settings);
+    EXPECT_EQ(renderer.gbufferBytes(), pixels * (4 + 4));
+    settings.path = render::RenderPath::Deferred;
+    renderer.render(gpu, view, lights, settings);
+    EXPECT_EQ(renderer.gbufferBytes(), pixels * (16 + 8 + 4 + 4 + 4));
+}
+
+} // namespace
+} // namespace nacre::test
