@@ -11,6 +11,7 @@
 #include "support/Shapes.h"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 namespace nacre::test {
@@ -123,7 +124,9 @@ TEST_F(LightCullingGLTest, VolumesWithRangesMatchTheUnculledLoop) {
     EXPECT_EQ(c.volumeStats.lightsShaded, static_cast<std::size_t>(LIGHTS));
     const double relative = volumeDifference(c);
     EXPECT_LE(relative, VOLUME_ROUNDING);
-    RecordProperty("volumes_relative_difference", std::to_string(relative));
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", relative);
+    RecordProperty("volumes_relative_difference", text);
     EXPECT_EQ(c.tiledAfterVolumes, c.tiled);
 }
 
