@@ -23,8 +23,8 @@
 namespace nacre::render {
 
 enum class Tonemap { None = 0, PbrNeutral = 1, Aces = 2 };
-// LightCount: the lights the lighting pass evaluates at each pixel (the tile's list, less the lights
-// whose sphere misses the pixel, with tiled culling; every light without), as a float.
+// LightCount: the lights the lighting pass evaluates at each pixel (the tile's list with tiled
+// culling; every light without), as a float.
 enum class Aov {
     Position = 0,
     Normal = 1,
