@@ -47,14 +47,14 @@ nacre_add_shot_tests(bad_input control missing-file malformed-json glb-bad-magic
     scene-index camera-index camera-index-without-context)
 # Bad command lines: exit 2 with the usage text.
 nacre_add_shot_tests(usage control unknown-option size-zero size-missing-value output-jpg aov-unknown aov-png
-    forward-env forward-aov)
+    forward-env forward-aov light-culling-unknown)
 # Rendered anyway, with a message on stderr.
 nacre_add_shot_tests(warnings clean optional-extension blend default-light no-default-light)
 # No GL context: exit 3 naming every attempt; EGL and OSMesa render the same pixels.
 nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-works osmesa-without-dri
     backends-agree)
 # --json and --repeat.
-nacre_add_shot_tests(json_report single repeat messages-on-stderr forward)
+nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive aov-light-count exposure tonemap size)

@@ -86,7 +86,23 @@ def forward(env):
     check(deferred.get("path") == "deferred", f"path without --forward: {deferred.get('path')}")
 
 
-CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr, "forward": forward}
+def light_volumes(env):
+    """--light-culling volumes: a "light_volumes" pass and a "resolve" pass, culling "volumes", lights per
+    pixel null (the stencil decides per pixel); tiled names "light_cull" and counts lights per pixel."""
+    data, _ = report(env, "--light-culling", "volumes")
+    lights = data.get("lights", {})
+    check(lights.get("culling") == "volumes", f"lights: {lights}")
+    check("per_pixel" in lights and lights["per_pixel"] is None, f"per_pixel: {lights.get('per_pixel')}")
+    names = [p.get("name") for p in data.get("passes", [])]
+    check(names == ["gbuffer", "lighting", "light_volumes", "resolve"], f"pass names: {names}")
+    tiled, _ = report(env, "--light-culling", "tiled")
+    check(tiled.get("lights", {}).get("culling") == "tiled", f"lights: {tiled.get('lights')}")
+    check("light_cull" in [p.get("name") for p in tiled.get("passes", [])], f"passes: {tiled.get('passes')}")
+    check(tiled["lights"]["per_pixel"]["mean"] > 0, f"per_pixel: {tiled['lights']['per_pixel']}")
+
+
+CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr, "forward": forward,
+         "light-volumes": light_volumes}
 
 if __name__ == "__main__":
     sys.exit(main(CASES))

@@ -39,6 +39,8 @@ CASES = {
     "forward-env": lambda env: expect_usage(env, "out.png", r"--forward has no environment term", "--forward",
                                             "--env", "sky.hdr"),
     "forward-aov": lambda env: expect_usage(env, "out.exr", r"--aov reads the G-buffer", "--forward", "--aov", "normal"),
+    "light-culling-unknown": lambda env: expect_usage(env, "out.png", r"--light-culling: expected auto, tiled, none or volumes, got 'stencil'",
+                                                      "--light-culling", "stencil"),
 }
 
 if __name__ == "__main__":
