@@ -8,8 +8,11 @@
 namespace nacre::test {
 namespace {
 
+// One folder per test: ctest runs the tests of this binary in parallel processes, which rewrote (and
+// truncated) each other's files when they shared one.
 std::filesystem::path makeRoot() {
-    const auto root = std::filesystem::path(NACRE_TEST_OUTPUT_DIR) / "shader-source-test";
+    const auto root = std::filesystem::path(NACRE_TEST_OUTPUT_DIR) / "shader-source-test" /
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::create_directories(root / "include");
     std::ofstream(root / "include" / "a.glsl") << "float a() { return 1.0; }\n";
     std::ofstream(root / "include" / "b.glsl") << "#include \"include/a.glsl\"\nfloat b() { return a(); }\n";
