@@ -173,6 +173,6 @@ void main() {
 #ifdef WRITE_EMISSION
     emitted = min(emission, vec3(MAX_EMISSION_GBUFFER));
 #endif
-    shadeForward(vPosition, n, material, emitted);
+    shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0));
 #endif
 }

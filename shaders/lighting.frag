@@ -13,8 +13,7 @@
 #include "include/display.glsl"
 #include "include/gbuffer_read.glsl"
 #ifdef HAS_ENVIRONMENT
-#include "include/sh.glsl"
-#include "include/ibl.glsl"
+#include "include/environment_light.glsl"
 #endif
 
 #ifdef HAS_EMISSION_TARGET
@@ -32,21 +31,6 @@ uniform int uTileStride;
 #endif
 uniform bool uOrthographic;
 uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
-#ifdef HAS_ENVIRONMENT
-// The environment (docs/environment.md): SH irradiance (sh.glsl's uniform block), the GGX-prefiltered
-// cube (one roughness per level) and the DFG table.
-#ifndef ENV_SPECULAR_SH
-layout(binding = 5) uniform samplerCube uEnvSpecular;
-#endif
-layout(binding = 6) uniform sampler2D uDfg;
-uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
-uniform float uEnvIntensity;
-uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1
-#endif
-#ifdef ENV_BACKGROUND
-uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
-uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
-#endif
 
 layout(location = 0) out vec4 outColor;
 
@@ -55,18 +39,7 @@ void main() {
     vec4 position = texelFetch(gPosition, pixel, 0);
     if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
 #ifdef ENV_BACKGROUND
-        vec3 direction = uViewForward;
-        if (!uOrthographic) {
-            vec2 ndc = (vec2(pixel) + 0.5f) / vec2(textureSize(gPosition, 0)) * 2.0f - 1.0f;
-            vec4 onNearPlane = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
-            direction = normalize(onNearPlane.xyz / onNearPlane.w);
-        }
-#ifdef ENV_SPECULAR_SH
-        vec3 sky = specularFromSh(uEnvFromWorld * direction, uBackgroundLevel) * uEnvIntensity;
-#else
-        vec3 sky = textureLod(uEnvSpecular, uEnvFromWorld * direction, uBackgroundLevel).rgb * uEnvIntensity;
-#endif
-        outColor = display(sky);
+        outColor = display(environmentBackground(pixel, vec2(textureSize(gPosition, 0)), uOrthographic, uViewForward));
         return;
 #endif
 #ifdef OUTPUT_DISPLAY
@@ -112,19 +85,7 @@ void main() {
     return;
 #endif
 #ifdef HAS_ENVIRONMENT
-    // Ambient occlusion darkens the environment light only (glTF 2.0 §3.9.3: it applies to indirect
-    // lighting); irradiance is clamped at 0 against SH ringing (docs/environment.md).
-    float occlusion = albedo.a;
-    vec3 irradianceOverPi = max(shIrradianceOverPi(uEnvFromWorld * n), vec3(0.0f)) * uEnvIntensity;
-    float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
-    vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
-    vec3 reflected = uEnvFromWorld * reflect(-v, n);
-#ifdef ENV_SPECULAR_SH
-    vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * uEnvIntensity;
-#else
-    vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * uEnvMaxLevel).rgb * uEnvIntensity;
-#endif
-    radiance += environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
+    radiance += environmentLight(material, n, v, albedo.a);  // albedo.a: ambient occlusion
 #endif
     outColor = display(radiance);
 }

@@ -42,7 +42,7 @@ std::string shotUsage() {
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
-           "                          deferred; not with --env or --aov\n"
+           "                          deferred; not with --aov\n"
            "  --light-culling auto|tiled|none|volumes   light culling of the deferred path (default auto:\n"
            "                          tiled from 8 point or spot lights; volumes: stenciled light volumes)\n"
            "  --json                  print frame statistics as one JSON object on stdout\n"
@@ -186,8 +186,6 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         throw UsageError("-o: the output must end in .png or .exr, got '" + options.output.string() + "'");
     if (options.aov && extension != ".exr")
         throw UsageError("--aov writes linear floats: the output must be .exr");
-    if (options.path == render::RenderPath::Forward && !options.environment.empty())
-        throw UsageError("--forward has no environment term: leave out --env (or render deferred)");
     if (options.path == render::RenderPath::Forward && options.aov)
         throw UsageError("--aov reads the G-buffer, which --forward does not write: leave out one of them");
     return options;

@@ -272,6 +272,7 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
                 gbuffer.set("uExposureEv", settings->exposureEv);
                 gbuffer.set("uTonemap", static_cast<int>(settings->tonemap));
             }
+            if (forward->environment) bindEnvironment(gbuffer, *forward->environment, view);
         }
 
         const scene::TextureRef* refs[SLOT_COUNT] = {
@@ -489,11 +490,10 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
     addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
     addIf(defines, toDisplay, "OUTPUT_DISPLAY");
-    addIf(defines, environment != nullptr, "HAS_ENVIRONMENT");
-    const bool background = environment && environment->settings().background != EnvironmentBackground::None;
-    addIf(defines, background, "ENV_BACKGROUND");
-    const bool specularFromSh = environment && environment->stats().specularFromSh;
-    addIf(defines, specularFromSh, "ENV_SPECULAR_SH");
+    if (environment) {
+        const auto environmentDefines = environmentVariant(*environment);
+        defines.insert(defines.end(), environmentDefines.begin(), environmentDefines.end());
+    }
     defines.insert(defines.end(), lightDefines.begin(), lightDefines.end());
     addIf(defines, tiled, "TILED_CULLING");
     addFixedLightCount(defines, tiled, lights.lights.size());
@@ -519,29 +519,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
     if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());
-    if (environment) {
-        lighting.set("uEnvFromWorld", environment->environmentFromWorld());
-        lighting.set("uEnvIntensity", environment->settings().intensity);
-        lighting.set("uEnvMaxLevel", environment->maxLevel());
-        if (specularFromSh)
-            glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment->shRadianceBlock());
-        else
-            glBindTextureUnit(5, environment->specularCube());
-        glBindTextureUnit(6, environment->dfgTable());
-        glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment->shBlock());
-    }
-    if (background) {
-        lighting.set("uInverseViewProjection", glm::inverse(view.viewProjection()));
-        // "blur" shows the level of perceptual roughness 0.3: the map's structure stays readable
-        // while its texels (and a cube face's resolution) no longer show.
-        constexpr float BLURRED_BACKGROUND_ROUGHNESS = 0.3f;
-        const bool sharp = environment->settings().background == EnvironmentBackground::Sharp;
-        // Without the cube, the blurred background is the SH radiance seen through a rough lobe.
-        constexpr float SH_BACKGROUND_ROUGHNESS = 0.5f;
-        lighting.set("uBackgroundLevel", specularFromSh ? SH_BACKGROUND_ROUGHNESS
-                                         : sharp        ? 0.0f
-                                                 : BLURRED_BACKGROUND_ROUGHNESS * environment->maxLevel());
-    }
+    if (environment) bindEnvironment(lighting, *environment, view);
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
     glEnable(GL_FRAMEBUFFER_SRGB); // the display target's store applies the sRGB curve (GBuffer.h)
@@ -549,6 +527,38 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     glDisable(GL_FRAMEBUFFER_SRGB);
     ++stats.drawCalls;
     endPass(stats);
+}
+
+std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment& environment) {
+    std::vector<gl::ShaderDefine> defines = {{"HAS_ENVIRONMENT"}};
+    addIf(defines, environment.settings().background != EnvironmentBackground::None, "ENV_BACKGROUND");
+    addIf(defines, environment.stats().specularFromSh, "ENV_SPECULAR_SH");
+    return defines;
+}
+
+void Renderer::bindEnvironment(const gl::Program& program, const GpuEnvironment& environment,
+                               const CameraView& view) {
+    const bool specularFromSh = environment.stats().specularFromSh;
+    program.set("uEnvFromWorld", environment.environmentFromWorld());
+    program.set("uEnvIntensity", environment.settings().intensity);
+    program.set("uEnvMaxLevel", environment.maxLevel());
+    if (specularFromSh)
+        glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment.shRadianceBlock());
+    else
+        glBindTextureUnit(5, environment.specularCube());
+    glBindTextureUnit(6, environment.dfgTable());
+    glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment.shBlock());
+    if (environment.settings().background == EnvironmentBackground::None) return;
+    program.set("uInverseViewProjection", glm::inverse(view.viewProjection()));
+    // "blur" shows the level of perceptual roughness 0.3: the map's structure stays readable
+    // while its texels (and a cube face's resolution) no longer show.
+    constexpr float BLURRED_BACKGROUND_ROUGHNESS = 0.3f;
+    const bool sharp = environment.settings().background == EnvironmentBackground::Sharp;
+    // Without the cube, the blurred background is the SH radiance seen through a rough lobe.
+    constexpr float SH_BACKGROUND_ROUGHNESS = 0.5f;
+    program.set("uBackgroundLevel", specularFromSh ? SH_BACKGROUND_ROUGHNESS
+                                    : sharp        ? 0.0f
+                                                   : BLURRED_BACKGROUND_ROUGHNESS * environment.maxLevel());
 }
 
 void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {

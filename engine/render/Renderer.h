@@ -96,6 +96,7 @@ class Renderer {
         std::vector<gl::ShaderDefine> defines;
         int lightCount = 0;
         bool toDisplay = true;
+        const GpuEnvironment* environment = nullptr;
     };
     void geometryPass(const GpuScene& scene, const CameraView& view,
                       const std::vector<const Drawable*>& visible, FrameStats& stats,
@@ -106,6 +107,11 @@ class Renderer {
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
+    // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH), and its
+    // uniforms, textures and blocks for a program built with them (environment_light.glsl).
+    static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment);
+    static void bindEnvironment(const gl::Program& program, const GpuEnvironment& environment,
+                                const CameraView& view);
     void lightVolumesPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                           const GpuEnvironment* environment, FrameStats& stats);
     void ensureVolumeMesh();

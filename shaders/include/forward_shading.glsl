@@ -1,7 +1,8 @@
 // The forward path's shading (gbuffer.frag with FORWARD): the material gbuffer.frag evaluated, lit
 // at once by the same light loop (light_loop.glsl) and display transform (display.glsl) as the
-// deferred lighting pass, in the same order (emission, then every light in index order). No tiled
-// culling and no environment term: every light is evaluated at every shaded fragment.
+// deferred lighting pass, in the same order (emission, every light in index order, then the
+// environment term with HAS_ENVIRONMENT, environment_light.glsl). No tiled culling: every light is
+// evaluated at every shaded fragment. The background is env_background.frag's pass.
 #ifndef NACRE_FORWARD_SHADING_GLSL
 #define NACRE_FORWARD_SHADING_GLSL
 
@@ -9,13 +10,16 @@
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
 #include "include/display.glsl"
+#ifdef HAS_ENVIRONMENT
+#include "include/environment_light.glsl"
+#endif
 
 uniform bool uOrthographic;
 uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
 
 layout(location = 0) out vec4 outColor;
 
-void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission) {
+void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission, float occlusion) {
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
     BrdfPoint point = prepareBrdfPoint(material, n, v);
@@ -23,6 +27,9 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission)
     radiance += emission;
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
         radiance += lightContribution(lights[i], point, position);
+#ifdef HAS_ENVIRONMENT
+    radiance += environmentLight(material, n, v, occlusion);
+#endif
     outColor = display(radiance);
 }
 

@@ -47,7 +47,7 @@ nacre_add_shot_tests(bad_input control missing-file malformed-json glb-bad-magic
     scene-index camera-index camera-index-without-context)
 # Bad command lines: exit 2 with the usage text.
 nacre_add_shot_tests(usage control unknown-option size-zero size-missing-value output-jpg aov-unknown aov-png
-    forward-env forward-aov light-culling-unknown)
+    forward-aov light-culling-unknown)
 # Rendered anyway, with a message on stderr.
 nacre_add_shot_tests(warnings clean optional-extension blend default-light no-default-light)
 # No GL context: exit 3 naming every attempt; EGL and OSMesa render the same pixels.

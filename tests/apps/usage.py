@@ -36,8 +36,6 @@ CASES = {
     "output-jpg": lambda env: expect_usage(env, "out.jpg", r"-o: the output must end in \.png or \.exr"),
     "aov-unknown": lambda env: expect_usage(env, "out.exr", r"--aov: expected position.*got 'foo'", "--aov", "foo"),
     "aov-png": lambda env: expect_usage(env, "out.png", r"--aov .*must be \.exr", "--aov", "normal"),
-    "forward-env": lambda env: expect_usage(env, "out.png", r"--forward has no environment term", "--forward",
-                                            "--env", "sky.hdr"),
     "forward-aov": lambda env: expect_usage(env, "out.exr", r"--aov reads the G-buffer", "--forward", "--aov", "normal"),
     "light-culling-unknown": lambda env: expect_usage(env, "out.png", r"--light-culling: expected auto, tiled, none or volumes, got 'stencil'",
                                                       "--light-culling", "stencil"),

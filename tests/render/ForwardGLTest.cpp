@@ -5,6 +5,7 @@
 // assets/default/default.gltf (radiance and the 8-bit display image). The comparison can fail: forward
 // with one light dropped must be told apart from deferred with all of them.
 #include "geometry/PrepareForRendering.h"
+#include "environment/EnvironmentMap.h"
 #include "render/Renderer.h"
 #include "scene/Gltf.h"
 #include "support/GlContext.h"
@@ -61,27 +62,28 @@ struct Prepared {
 
 std::vector<float> renderRadiance(const render::GpuScene& gpu, const render::CameraView& view,
                                   const render::LightSet& lights, render::RenderPath path, int width,
-                                  int height, std::string* pathName = nullptr) {
+                                  int height, std::string* pathName = nullptr,
+                                  const render::GpuEnvironment* environment = nullptr) {
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = width;
     settings.height = height;
     settings.output = render::Output::Radiance;
     settings.path = path;
-    const render::FrameStats stats = renderer.render(gpu, view, lights, settings);
+    const render::FrameStats stats = renderer.render(gpu, view, lights, settings, environment);
     if (pathName) *pathName = stats.path;
     return renderer.readLinear();
 }
 
 std::vector<std::uint8_t> renderDisplay(const render::GpuScene& gpu, const render::CameraView& view,
                                         const render::LightSet& lights, render::RenderPath path, int width,
-                                        int height) {
+                                        int height, const render::GpuEnvironment* environment = nullptr) {
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = width;
     settings.height = height;
     settings.path = path;
-    renderer.render(gpu, view, lights, settings);
+    renderer.render(gpu, view, lights, settings, environment);
     return renderer.readDisplay();
 }
 
@@ -253,6 +255,82 @@ TEST_F(ForwardMemoryGLTest, ForwardAllocatesOnlyDepthAndItsOutput) {
     settings.path = render::RenderPath::Deferred;
     renderer.render(gpu, view, lights, settings);
     EXPECT_EQ(renderer.gbufferBytes(), pixels * (16 + 8 + 4 + 4 + 4));
+}
+
+} // namespace
+} // namespace nacre::test
+
+namespace nacre::test {
+namespace {
+
+class ForwardEnvironmentGLTest : public GlTest {};
+
+// A sky: a blue gradient over a dim ground and a bright warm lobe, so that diffuse and specular
+// environment light both vary with the normal.
+glm::vec3 sky(glm::vec3 d) {
+    const glm::vec3 base = d.y > 0.0f ? glm::mix(glm::vec3(0.6f, 0.7f, 0.9f), glm::vec3(0.2f, 0.3f, 0.8f), d.y)
+                                      : glm::vec3(0.15f, 0.12f, 0.1f);
+    const float lobe = std::pow(std::max(glm::dot(d, glm::normalize(glm::vec3(0.5f, 0.6f, 0.6f))), 0.0f), 64.0f);
+    return base + glm::vec3(20.0f, 16.0f, 12.0f) * lobe;
+}
+
+render::GpuEnvironment makeEnvironment(render::EnvironmentBackground background, float intensity) {
+    std::vector<glm::vec3> texels;
+    constexpr int WIDTH = 128, HEIGHT = 64;
+    for (int y = 0; y < HEIGHT; ++y)
+        for (int x = 0; x < WIDTH; ++x) texels.push_back(sky(environment::texelDirection(x, y, WIDTH, HEIGHT)));
+    const auto map = environment::environmentFromTexels(WIDTH, HEIGHT, std::move(texels), "generated sky");
+    render::EnvironmentSettings settings;
+    settings.useCache = false;
+    settings.background = background;
+    settings.intensity = intensity;
+    return render::GpuEnvironment(map, settings, gl::defaultShaderRoot());
+}
+
+// The forward path shades with the same environment term (environment_light.glsl) and draws the same
+// background: radiance within the spheres' bounds, display within 2 code values, background included.
+TEST_F(ForwardEnvironmentGLTest, ForwardMatchesDeferredUnderAnEnvironment) {
+    for (const float roughness : {0.3f, 0.8f}) {
+        const scene::Scene scene =
+            singleObjectScene(uvSphere(1.0f, 96, 48), material(glm::vec3(0.9f, 0.6f, 0.3f), 0.5f, roughness), 1.6f);
+        const scene::FlatScene flat = scene::flatten(scene, 0);
+        render::GpuScene gpu(scene, flat);
+        const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
+        const render::LightSet lights; // the environment alone
+        const render::GpuEnvironment environment = makeEnvironment(render::EnvironmentBackground::Blur, 1.0f);
+        const auto deferred =
+            renderRadiance(gpu, view, lights, render::RenderPath::Deferred, SIZE, SIZE, nullptr, &environment);
+        const auto forward =
+            renderRadiance(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, nullptr, &environment);
+        const Difference d = compareRadiance(deferred, forward);
+        EXPECT_GT(d.covered, SIZE * SIZE / 4);
+        EXPECT_GT(d.maxValue, 0.1);
+        EXPECT_LT(d.maxRelative, MAX_RELATIVE_DIFFERENCE) << "roughness " << roughness;
+        EXPECT_LT(d.meanRelative, MEAN_RELATIVE_DIFFERENCE) << "roughness " << roughness;
+        std::printf("[ environment, roughness %.1f ] forward vs deferred: max %.3g, mean %.3g\n", roughness,
+                    d.maxRelative, d.meanRelative);
+
+        const auto deferredDisplay =
+            renderDisplay(gpu, view, lights, render::RenderPath::Deferred, SIZE, SIZE, &environment);
+        const auto forwardDisplay =
+            renderDisplay(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, &environment);
+        int worst = 0, backgroundWorst = 0;
+        for (std::size_t i = 0; i < deferredDisplay.size(); ++i) {
+            const int diff = std::abs(static_cast<int>(deferredDisplay[i]) - static_cast<int>(forwardDisplay[i]));
+            worst = std::max(worst, diff);
+            if (deferred[(i / 4) * 4 + 3] == 0.0f) backgroundWorst = std::max(backgroundWorst, diff);
+        }
+        EXPECT_LE(worst, MAX_DISPLAY_DIFFERENCE);
+        EXPECT_EQ(backgroundWorst, 0) << "the background differs";
+        // The corner is background: the environment shows there, not black.
+        EXPECT_GT(forwardDisplay[0] + forwardDisplay[1] + forwardDisplay[2], 60);
+
+        // The comparison can fail: twice the environment's intensity is told apart.
+        const render::GpuEnvironment brighter = makeEnvironment(render::EnvironmentBackground::Blur, 2.0f);
+        const auto bright =
+            renderRadiance(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, nullptr, &brighter);
+        EXPECT_GT(compareRadiance(deferred, bright).maxRelative, MAX_RELATIVE_DIFFERENCE);
+    }
 }
 
 } // namespace

@@ -1,0 +1,56 @@
+// The environment light (docs/environment.md), shared by the deferred lighting pass (lighting.frag),
+// the forward path (forward_shading.glsl) and its background pass (env_background.frag): SH irradiance
+// (sh.glsl's uniform block), the GGX-prefiltered cube (one roughness per level; ENV_SPECULAR_SH: the SH
+// radiance instead) and the DFG table. ENV_BACKGROUND: what shows where no surface was drawn.
+#ifndef NACRE_ENVIRONMENT_LIGHT_GLSL
+#define NACRE_ENVIRONMENT_LIGHT_GLSL
+
+#include "include/sh.glsl"
+#include "include/ibl.glsl"
+
+#ifndef ENV_SPECULAR_SH
+layout(binding = 5) uniform samplerCube uEnvSpecular;
+#endif
+layout(binding = 6) uniform sampler2D uDfg;
+uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
+uniform float uEnvIntensity;
+uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1
+#ifdef ENV_BACKGROUND
+uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
+uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
+#endif
+
+// The environment's reflected radiance at a surface point. Ambient occlusion darkens the environment
+// light only (glTF 2.0 §3.9.3: it applies to indirect lighting); irradiance is clamped at 0 against SH
+// ringing (docs/environment.md).
+vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) {
+    vec3 irradianceOverPi = max(shIrradianceOverPi(uEnvFromWorld * n), vec3(0.0f)) * uEnvIntensity;
+    float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
+    vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
+    vec3 reflected = uEnvFromWorld * reflect(-v, n);
+#ifdef ENV_SPECULAR_SH
+    vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * uEnvIntensity;
+#else
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * uEnvMaxLevel).rgb * uEnvIntensity;
+#endif
+    return environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
+}
+
+#ifdef ENV_BACKGROUND
+// The environment seen through a pixel of a `size` image (no surface there).
+vec3 environmentBackground(ivec2 pixel, vec2 size, bool orthographic, vec3 viewForward) {
+    vec3 direction = viewForward;
+    if (!orthographic) {
+        vec2 ndc = (vec2(pixel) + 0.5f) / size * 2.0f - 1.0f;
+        vec4 onNearPlane = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
+        direction = normalize(onNearPlane.xyz / onNearPlane.w);
+    }
+#ifdef ENV_SPECULAR_SH
+    return specularFromSh(uEnvFromWorld * direction, uBackgroundLevel) * uEnvIntensity;
+#else
+    return textureLod(uEnvSpecular, uEnvFromWorld * direction, uBackgroundLevel).rgb * uEnvIntensity;
+#endif
+}
+#endif
+
+#endif  // NACRE_ENVIRONMENT_LIGHT_GLSL
