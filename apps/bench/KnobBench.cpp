@@ -159,17 +159,23 @@ void printTable(std::ostream& out, const KnobTable& table) {
 
 // The scene columns nacre-bench's header starts with (RenderBench.cpp), then KNOB_CSV_COLUMNS.
 void writeCsv(std::ostream& csv, const KnobTable& table) {
+    // Ten significant digits: byte and triangle counts in the millions stay exact (the stream's default
+    // six would print 73984128 as 7.39841e+07).
     const auto optional = [](const std::optional<double>& v) {
         std::ostringstream s;
+        s.precision(10);
         if (v) s << *v;
         return s.str();
     };
     for (const KnobRow& r : table.rows) {
-        csv << "knob:" << table.name << "=" << r.value << ",,," << r.frame.median << "," << r.frame.min << ","
-            << r.frame.max << ",,,,,," << optional(r.lightsPerPixel) << ",," << optional(r.preprocessMs)
-            << "," << r.timeMs() << "," << r.maxError << "," << r.meanError << "," << r.relativeMeanError
-            << "," << optional(r.bytes) << "," << optional(r.triangles) << "," << (r.reference ? 1 : 0)
-            << "\n";
+        std::ostringstream line;
+        line.precision(10);
+        line << "knob:" << table.name << "=" << r.value << ",,," << r.frame.median << "," << r.frame.min
+             << "," << r.frame.max << ",,,,,," << optional(r.lightsPerPixel) << ",,"
+             << optional(r.preprocessMs) << "," << r.timeMs() << "," << r.maxError << "," << r.meanError
+             << "," << r.relativeMeanError << "," << optional(r.bytes) << "," << optional(r.triangles) << ","
+             << (r.reference ? 1 : 0) << "\n";
+        csv << line.str();
     }
     csv.flush();
 }
@@ -220,6 +226,13 @@ void cutoffKnob(const KnobOptions& o, std::vector<KnobTable>& tables) {
         table.rows.push_back(row);
     }
     tables.push_back(std::move(table));
+}
+
+// The first GpuEnvironment of a run pays for the driver's first compiles of the environment's compute
+// shaders (later builds of the same source are served by Mesa's shader cache): built once and dropped,
+// so that the first row's preprocessing is not inflated by it.
+void warmUp(const environment::EnvironmentMap& map, const render::EnvironmentSettings& settings) {
+    const render::GpuEnvironment discarded(map, settings, gl::defaultShaderRoot());
 }
 
 // ---- SH order and window --------------------------------------------------------------------------
@@ -349,6 +362,7 @@ void shKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTable>& ta
                               format("%.2f", 100.0 * referenceMax) + " % of the mean E)";
     KnobTable orders{"sh_order", "SH order, no window: " + where, {}};
     environment.window = shading::ShWindowType::None;
+    warmUp(map, environment);
     for (int order = 0; order <= 8; ++order) {
         environment.shOrder = order;
         orders.rows.push_back(row(std::to_string(order)).first);
@@ -414,6 +428,8 @@ void prefilterKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTab
                               sizeText(o.knobWidth, o.knobHeight) +
                               ", no cache; time = preprocessing + frame; error in radiance against ";
     std::vector<Sample> samples;
+    environment.prefilterSamples = 16;
+    warmUp(map, environment);
     for (int count : {16, 32, 64, 128, 256, 512}) {
         environment.prefilterSamples = count;
         samples.push_back(sample(std::to_string(count)));
