@@ -28,7 +28,7 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
     static const std::map<std::string, std::pair<std::size_t, std::size_t>> ARITY = {
         {"orbit", {2, 2}},    {"pan", {2, 2}},    {"zoom", {1, 1}},   {"key", {1, 1}},    {"view", {1, 1}},
         {"exposure", {1, 1}}, {"tonemap", {1, 1}}, {"camera", {1, 1}}, {"cursor", {2, 2}}, {"light", {3, 5}},
-        {"fly", {3, 3}},      {"frame", {0, 0}},  {"wait-shaders", {1, 1}}, {"bvh-depth", {1, 1}}};
+        {"fly", {3, 3}},      {"frame", {0, 0}},  {"drop", {1, 16}},  {"wait-shaders", {1, 1}}, {"bvh-depth", {1, 1}}};
     std::vector<ScriptEvent> events;
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {

@@ -12,6 +12,8 @@
 //                    edit light I (the panel's list); world units, cone angles in degrees
 //   bvh-depth N      the culling overlay's deepest BVH level drawn (-1: all)
 //   fly F R U        fly mode's move: F forward, R right, U up, in world units
+//   drop FILE...     files dropped on the window (what GLFW's drop callback queues): each replaces the
+//                    scene, or leaves it, with the error shown, when it fails to load
 //   frame            draw one frame now
 //   wait-shaders S   draw a frame, then wait up to S seconds for a file of the shader folder to change
 //                    and reload the shaders (the tests' hook into the change poll)

@@ -116,6 +116,13 @@ public:
 
     // Loads `file` (the scene index and triangle limit of the command line). On failure the
     // previous scene stays, and the error is kept for the panel, said on stderr and returned.
+    // A file dropped on the window (the drop callback's queue, or a script's `drop`): it replaces the
+    // scene, or, when it fails to load, the previous scene stays and the panel shows the error.
+    void dropped(const std::filesystem::path& file) {
+        std::cerr << "nacre-view: dropped " << file.string() << "\n";
+        load(file);
+    }
+
     std::optional<std::string> load(const std::filesystem::path& file) {
         try {
             adopt(file, app::loadScene(file, options_.shot.sceneIndex, options_.shot.maxTriangles));
@@ -255,6 +262,7 @@ public:
         else if (event.verb == "cursor") setCursor(event.number(0), event.number(1));
         else if (event.verb == "fly") fly(event.number(0), event.number(1), event.number(2));
         else if (event.verb == "frame") { changed(); drawFrame(); }
+        else if (event.verb == "drop") { for (const auto& file : event.arguments) dropped(file); }
         else if (event.verb == "wait-shaders") waitForShaders(event.number(0));
         else if (event.verb == "light") playLight(event);
         else if (event.verb == "bvh-depth") { overlaySettings_.maxDepth = static_cast<int>(event.number(0)); changed(); }
@@ -973,7 +981,7 @@ int run(const view::ViewOptions& options) {
             if (viewer.wantsFrame()) glfwPollEvents();
             else glfwWaitEventsTimeout(1.0);  // wakes up once a second to look for shader changes
             viewer.pollShaders();
-            for (const auto& file : input.dropped) viewer.load(file);
+            for (const auto& file : input.dropped) viewer.dropped(file);
             input.dropped.clear();
             if (viewer.wantsFrame()) viewer.drawFrame();
         }

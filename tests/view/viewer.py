@@ -580,6 +580,40 @@ def case_shader_reload_env(env):
     check(largest == 0.0, f"after the reloads the image differs from nacre-shot's by {largest}")
 
 
+def case_drop(env):
+    """Files dropped on the window (script 'drop', the handler GLFW's drop callback feeds): a broken one
+    leaves the scene as it was and names itself on stderr, exit 0; a good one replaces the scene, shown as
+    nacre-shot shows that file."""
+    scene = env.asset(DEFAULT)
+    shot = env.shot_image("shot.png", scene)
+    broken = env.work / "broken.gltf"
+    broken.write_text("{ not json")
+    quad = quad_with_light(env)
+    quad_shot = env.shot_image("quad-shot.png", quad)
+
+    def dropping(name, text):
+        output = env.work / name
+        script = write_script(env, Path(name).stem, text)
+        result = env.view(scene, "--size", SIZE, "--frames", 2, "--screenshot", output, "--hidden", "--script", script)
+        check(result.returncode == EXIT_OK, f"{text.strip()}: nacre-view failed" + result.describe())
+        return output, result
+
+    kept, result = dropping("kept.png", f"drop {broken}\n")
+    check("broken.gltf" in result.stderr and "dropped" in result.stderr,
+          "the failed drop is not reported on stderr" + result.describe())
+    largest, _ = difference(env, kept, shot)
+    check(largest == 0.0, f"after a failed drop the image differs from the scene's by {largest}")
+    replaced, _ = dropping("replaced.png", f"drop {quad}\n")
+    largest, _ = difference(env, replaced, quad_shot)
+    check(largest == 0.0, f"after dropping quad.gltf the image differs from nacre-shot's of it by {largest}")
+    largest, fraction = difference(env, replaced, shot)
+    check(fraction > 0.2, f"dropping another scene changed only {100 * fraction:.1f}% of the pixels")
+    # Several files: each is loaded in turn, the last good one stays.
+    last, _ = dropping("last.png", f"drop {quad} {broken}\n")
+    largest, _ = difference(env, last, quad_shot)
+    check(largest == 0.0, f"drop quad then broken: the image differs from quad's by {largest}")
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 
