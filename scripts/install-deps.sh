@@ -16,6 +16,7 @@ packages=(
     libgtest-dev libgmock-dev                # unit tests
     libbenchmark-dev                         # nacre-bench
     xvfb xauth                               # window tests under xvfb-run
+    x11-utils                                # xprop: the HiDPI window test sets Xft.dpi
 )
 
 missing=()

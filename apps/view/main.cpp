@@ -956,6 +956,8 @@ int run(const view::ViewOptions& options) {
     const auto [scaleX, scaleY] = window.contentScale();
     ImGui::GetStyle().ScaleAllSizes(scaleY);
     ImGui::GetIO().FontGlobalScale = scaleY;
+    if (scaleX != 1.0f || scaleY != 1.0f)  // HiDPI: the panel is scaled, frames keep the framebuffer's size
+        std::cerr << "nacre-view: content scale " << scaleX << " x " << scaleY << ": panel scaled\n";
     ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
     struct ImGuiShutdown {

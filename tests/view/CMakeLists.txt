@@ -14,13 +14,16 @@ find_program(NACRE_XVFB_RUN xvfb-run)
 
 set(NACRE_VIEW_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/view")
 foreach(case matches-shot matches-shot-options orbit-changes gbuffer-views broken-scene bad-script no-display
-        pick-material light-edit fly-moves shader-reload no-scene drop light-count culling-overlay light-placement
+        pick-material light-edit fly-moves shader-reload no-scene drop hidpi light-count culling-overlay light-placement
         shader-reload-env)
     set(script_command ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/viewer.py
         --view $<TARGET_FILE:nacre-view> --shot $<TARGET_FILE:nacre-shot> --pixels $<TARGET_FILE:nacre-pixels>
         --source ${PROJECT_SOURCE_DIR} --work ${NACRE_VIEW_TEST_OUTPUT})
     if(case STREQUAL "no-display" OR case STREQUAL "bad-script")
         add_test(NAME view.${case} COMMAND ${script_command} ${case})  # no X server wanted
+    elseif(NACRE_XVFB_RUN AND case STREQUAL "hidpi")
+        # -noreset: the root window's Xft.dpi, set by the test with xprop, must outlive xprop's connection.
+        add_test(NAME view.${case} COMMAND ${NACRE_XVFB_RUN} -a -s "-screen 0 1024x768x24 -noreset" ${script_command} ${case})
     elseif(NACRE_XVFB_RUN)
         add_test(NAME view.${case} COMMAND ${NACRE_XVFB_RUN} -a -s "-screen 0 1024x768x24" ${script_command} ${case})
     else()

@@ -614,6 +614,34 @@ def case_drop(env):
     check(largest == 0.0, f"drop quad then broken: the image differs from quad's by {largest}")
 
 
+def case_hidpi(env):
+    """A HiDPI screen (Xft.dpi 192, which GLFW reads as content scale 2 on X11; the X server runs with
+    -noreset so the property outlives xprop): the window is scaled to the monitor, so its framebuffer is
+    twice --size; the viewer scales its panel by 2 and renders at the framebuffer's size, and its frame is
+    nacre-shot's at that size, exactly."""
+    xprop = shutil.which("xprop")
+    if xprop is None:
+        raise TestSkipped("xprop not found (Debian package x11-utils)")
+    subprocess.run([xprop, "-root", "-f", "RESOURCE_MANAGER", "8s", "-set", "RESOURCE_MANAGER", "Xft.dpi:\t192\n"],
+                   check=True, timeout=30)
+    try:
+        scene = env.asset(DEFAULT)
+        output = env.work / "hidpi.png"
+        result = env.view(scene, "--size", SIZE, "--frames", 2, "--screenshot", output, "--hidden")
+        check(result.returncode == EXIT_OK, "nacre-view failed" + result.describe())
+        check("content scale 2 x 2" in result.stderr, "the viewer did not see content scale 2" + result.describe())
+        width, height = (int(v) for v in SIZE.split("x"))
+        doubled = f"{2 * width}x{2 * height}"
+        image_width, image_height, _, _ = env.pixels(output)
+        check(f"{image_width}x{image_height}" == doubled, f"screenshot {image_width}x{image_height}, expected {doubled}")
+        shot = env.work / "shot.png"
+        env.shot_ok(scene, "-o", shot, "--size", doubled)
+        largest, _ = difference(env, output, shot)
+        check(largest == 0.0, f"at content scale 2 the frame differs from nacre-shot's at {doubled} by {largest}")
+    finally:
+        subprocess.run([xprop, "-root", "-remove", "RESOURCE_MANAGER"], timeout=30)
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 
