@@ -56,10 +56,9 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
                         {"shaded", last.lightsShaded},
                         {"culling", last.lightCulling},
                         // null with stenciled light volumes, which decide per pixel (not measured).
-                        {"per_pixel", last.lightsPerPixelMean < 0.0
-                                          ? Json(nullptr)
-                                          : Json{{"mean", last.lightsPerPixelMean},
-                                                           {"max", last.lightsPerPixelMax}}},
+                        {"per_pixel", last.lightsPerPixelMean < 0.0 ? Json(nullptr)
+                                                                    : Json{{"mean", last.lightsPerPixelMean},
+                                                                           {"max", last.lightsPerPixelMax}}},
                         {"tiles_overflowed", last.tilesOverflowed}};
     report["path"] = last.path;
     report["variants"] = last.variants;

@@ -115,7 +115,9 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         } else if (argument == "--light-culling") {
             const std::string& name = value();
             const auto culling = render::parseLightCulling(name);
-            if (!culling) throw UsageError("--light-culling: expected auto, tiled, none or volumes, got '" + name + "'");
+            if (!culling)
+                throw UsageError("--light-culling: expected auto, tiled, none or volumes, got '" + name +
+                                 "'");
             options.lightCulling = *culling;
         } else if (argument == "--json") {
             options.json = true;

@@ -43,8 +43,8 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     std::vector<gl::ShaderDefine> defines = environmentVariant(*environment);
     if (forward.toDisplay) defines.push_back({"OUTPUT_DISPLAY"});
     const gl::Program& background = program(
-        "env_background", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}},
-        defines, stats);
+        "env_background",
+        {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}}, defines, stats);
     bindEnvironment(background, *environment, view);
     background.set("uOrthographic", view.orthographic ? 1 : 0);
     background.set("uViewForward", view.forward());

@@ -92,7 +92,9 @@ GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
         framebuffer = gl::Framebuffer::create();
         glNamedFramebufferTexture(framebuffer.name(), GL_COLOR_ATTACHMENT0,
                                   (toDisplay ? display : radiance).name(), 0);
-        glNamedFramebufferTexture(framebuffer.name(), depthStencil_ ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, depth.name(), 0);
+        glNamedFramebufferTexture(framebuffer.name(),
+                                  depthStencil_ ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+                                  depth.name(), 0);
         framebuffer.checkComplete(toDisplay ? "forward display target" : "forward radiance target");
     }
     return framebuffer.name();

@@ -37,7 +37,8 @@ constexpr GLenum DEPTH_STENCIL_FORMAT = GL_DEPTH32F_STENCIL8;
 class GBuffer {
   public:
     // depthOnly: the forward path's frame, which needs the depth buffer and an output target only.
-    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false, bool depthOnly = false);
+    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false,
+            bool depthOnly = false);
 
     int width() const { return width_; }
     int height() const { return height_; }

@@ -11,7 +11,6 @@
 //   3. for PNG output, the display transform of the accumulated radiance (display_resolve.frag).
 // Depth clamping keeps a volume crossing the near or far plane whole.
 #include "render/Renderer.h"
-
 #include "shading/Lights.h"
 
 #include <array>
@@ -36,12 +35,12 @@ struct VolumeMesh {
 VolumeMesh makeVolumeMesh() {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
     VolumeMesh mesh;
-    mesh.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                     {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    mesh.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                     {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
     for (auto& v : mesh.vertices) v = glm::normalize(v);
-    std::vector<std::uint32_t> faces = {0, 11, 5, 0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
-                                        4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9,  4, 3,  4,  2, 3, 2, 6, 3,
-                                        6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6, 2, 10, 8,  6, 7, 9, 8, 1};
+    std::vector<std::uint32_t> faces = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                                        4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                                        6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
     const auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
         const auto key = std::minmax(a, b);
@@ -125,8 +124,8 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     if (!volumeLightBuffer_ || volumeLightBuffer_.size() < bytes)
         volumeLightBuffer_ = gl::Buffer::create(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
     if (!local.empty())
-        glNamedBufferSubData(volumeLightBuffer_.name(), 0, static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)),
-                             local.data());
+        glNamedBufferSubData(volumeLightBuffer_.name(), 0,
+                             static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)), local.data());
     const GLuint framebuffer = gbuffer_->ensureVolumeTarget();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer); // before the timer query (llvmpipe, geometryPass)
     beginPass("light_volumes");
@@ -135,7 +134,8 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     if (point) defines.push_back({"HAS_POINT"});
     if (spot) defines.push_back({"HAS_SPOT"});
     if (classic) defines.push_back({"HAS_CLASSIC"});
-    const gl::Program& stencil = program("light_volume_stencil", {{GL_VERTEX_SHADER, "light_volume.vert"}}, {}, stats);
+    const gl::Program& stencil =
+        program("light_volume_stencil", {{GL_VERTEX_SHADER, "light_volume.vert"}}, {}, stats);
     const gl::Program& shade = program(
         "light_volume", {{GL_VERTEX_SHADER, "light_volume.vert"}, {GL_FRAGMENT_SHADER, "light_volume.frag"}},
         defines, stats);
@@ -208,9 +208,10 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     gbuffer_->ensureDisplayTarget();
     glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_->displayPass.name());
     beginPass("resolve");
-    const gl::Program& resolve = program(
-        "display_resolve", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display_resolve.frag"}},
-        {{"OUTPUT_DISPLAY"}}, stats);
+    const gl::Program& resolve =
+        program("display_resolve",
+                {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display_resolve.frag"}},
+                {{"OUTPUT_DISPLAY"}}, stats);
     resolve.set("uExposureEv", settings.exposureEv);
     resolve.set("uTonemap", static_cast<int>(settings.tonemap));
     glBindTextureUnit(0, gbuffer_->radiance.name());

@@ -16,15 +16,14 @@ double nowMs() {
 
 std::string variantName(const std::string& kind, const std::vector<gl::ShaderDefine>& defines) {
     std::string name = kind;
-    for (const auto& define : defines) name += "+" + define.name + (define.value == "1" ? "" : "=" + define.value);
+    for (const auto& define : defines)
+        name += "+" + define.name + (define.value == "1" ? "" : "=" + define.value);
     return name;
 }
 
 void addIf(std::vector<gl::ShaderDefine>& defines, bool condition, const char* name) {
     if (condition) defines.push_back({name});
 }
-
-
 
 glm::mat3 uvMatrix(const scene::TextureRef& ref) {
     return ref.transform ? ref.transform->matrix() : glm::mat3(1.0f);
@@ -98,13 +97,14 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
                             const FrameSettings& settings, const GpuEnvironment* environment) {
     FrameStats stats;
     const double frameStart = nowMs();
-    const bool volumes = settings.lightCulling == LightCulling::Volumes && settings.path == RenderPath::Deferred &&
-                         settings.output != Output::AovImage;
+    const bool volumes = settings.lightCulling == LightCulling::Volumes &&
+                         settings.path == RenderPath::Deferred && settings.output != Output::AovImage;
     // The forward path writes no G-buffer target: depth and its output only.
     const bool forward = settings.path == RenderPath::Forward && settings.output != Output::AovImage;
     if (!gbuffer_ || gbuffer_->width() != settings.width || gbuffer_->height() != settings.height ||
         gbufferScene_ != &scene || gbuffer_->hasStencil() != volumes || gbuffer_->depthOnly() != forward) {
-        gbuffer_ = std::make_unique<GBuffer>(settings.width, settings.height, scene.features(), volumes, forward);
+        gbuffer_ =
+            std::make_unique<GBuffer>(settings.width, settings.height, scene.features(), volumes, forward);
         gbufferScene_ = &scene;
         if (!timerWarmedUp_) {
             // llvmpipe reports a meaningless duration (about the time since the context was made) for
@@ -215,9 +215,12 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
         const bool specularMap = scene.features().specularTarget && hasUv && textures.specular;
         const bool specularColorMap = scene.features().specularTarget && hasUv && textures.specularColor;
         const std::pair<bool, const scene::TextureRef*> maps[] = {
-            {baseColorMap, &material.baseColorTexture}, {metalRoughMap, &material.metallicRoughnessTexture},
-            {normalMap, &material.normalTexture},       {occlusionMap, &material.occlusionTexture},
-            {emissiveMap, &material.emissiveTexture},   {specularMap, &material.specularTexture},
+            {baseColorMap, &material.baseColorTexture},
+            {metalRoughMap, &material.metallicRoughnessTexture},
+            {normalMap, &material.normalTexture},
+            {occlusionMap, &material.occlusionTexture},
+            {emissiveMap, &material.emissiveTexture},
+            {specularMap, &material.specularTexture},
             {specularColorMap, &material.specularColorTexture}};
         bool anyMap = false, anyMapOnUv1 = false;
         for (const auto& [used, ref] : maps) {
@@ -322,7 +325,8 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     endPass(stats);
 }
 
-void Renderer::addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled, std::size_t lightCount) {
+void Renderer::addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled,
+                                  std::size_t lightCount) {
     if (!tiled && lightCount <= static_cast<std::size_t>(shading::MAX_FIXED_LIGHT_COUNT))
         defines.push_back({"FIXED_LIGHT_COUNT", std::to_string(lightCount)});
 }
@@ -391,8 +395,8 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     for (std::size_t t = 0; t + 1 < bins.offsets.size(); ++t)
         mostCandidates = std::max<std::size_t>(mostCandidates, bins.offsets[t + 1] - bins.offsets[t]);
     mostCandidates += bins.global.size();
-    const int capacity = static_cast<int>(std::clamp<std::size_t>(
-        mostCandidates, 1, static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
+    const int capacity = static_cast<int>(
+        std::clamp<std::size_t>(mostCandidates, 1, static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
     const int stride = capacity + 2;
     tileStride_ = stride;
     tileCapacity_ = capacity;
@@ -429,7 +433,8 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, tileStatsBuffer_.name());
     glUseProgram(cull.name());
-    const int groupsX = (tileCountX_ + shading::LIGHT_CULL_TILES_PER_GROUP - 1) / shading::LIGHT_CULL_TILES_PER_GROUP;
+    const int groupsX =
+        (tileCountX_ + shading::LIGHT_CULL_TILES_PER_GROUP - 1) / shading::LIGHT_CULL_TILES_PER_GROUP;
     glDispatchCompute(static_cast<GLuint>(groupsX), static_cast<GLuint>(tileCountY_), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     endPass(stats);

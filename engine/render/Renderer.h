@@ -120,7 +120,8 @@ class Renderer {
                                                FrameStats& stats);
     // FIXED_LIGHT_COUNT = n for an unculled loop over at most MAX_FIXED_LIGHT_COUNT lights
     // (shaders/include/constants.glsl says why).
-    static void addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled, std::size_t lightCount);
+    static void addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled,
+                                   std::size_t lightCount);
     bool lightCullPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                        FrameStats& stats);
     void collectTileStats(FrameStats& stats);
@@ -137,8 +138,8 @@ class Renderer {
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
-    gl::Buffer lightBinBuffer_;      // binLightsToTiles's candidates, for light_cull.comp
-    gl::Buffer volumeLightBuffer_;   // the local lights of LightCulling::Volumes
+    gl::Buffer lightBinBuffer_;    // binLightsToTiles's candidates, for light_cull.comp
+    gl::Buffer volumeLightBuffer_; // the local lights of LightCulling::Volumes
     gl::Buffer volumeVertices_, volumeIndices_;
     gl::VertexArray volumeArray_;
     GLsizei volumeIndexCount_ = 0;

@@ -131,7 +131,8 @@ vec3 brdfTimesCosineAt(BrdfPoint p, vec3 l) {
     float x5 = x * x2 * x2;
     vec3 dielectricFresnel = p.dielectricF0 + (p.dielectricF90 - p.dielectricF0) * x5;
     vec3 metalFresnel = p.metalF0 + (1.0f - p.metalF0) * x5;
-    vec3 dielectricBrdf = dielectricFresnel * specular + (1.0f - maxOfComponents(dielectricFresnel)) * p.lambert;
+    vec3 dielectricBrdf =
+        dielectricFresnel * specular + (1.0f - maxOfComponents(dielectricFresnel)) * p.lambert;
     vec3 metalBrdf = metalFresnel * specular;
     return mix(dielectricBrdf, metalBrdf, p.metallic) * NdotL;
 }

@@ -4,8 +4,8 @@
 // Checked on the analytic sphere under each light type (radiance, EXR path) and on
 // assets/default/default.gltf (radiance and the 8-bit display image). The comparison can fail: forward
 // with one light dropped must be told apart from deferred with all of them.
-#include "geometry/PrepareForRendering.h"
 #include "environment/EnvironmentMap.h"
+#include "geometry/PrepareForRendering.h"
 #include "render/Renderer.h"
 #include "scene/Gltf.h"
 #include "support/GlContext.h"
@@ -268,9 +268,11 @@ class ForwardEnvironmentGLTest : public GlTest {};
 // A sky: a blue gradient over a dim ground and a bright warm lobe, so that diffuse and specular
 // environment light both vary with the normal.
 glm::vec3 sky(glm::vec3 d) {
-    const glm::vec3 base = d.y > 0.0f ? glm::mix(glm::vec3(0.6f, 0.7f, 0.9f), glm::vec3(0.2f, 0.3f, 0.8f), d.y)
-                                      : glm::vec3(0.15f, 0.12f, 0.1f);
-    const float lobe = std::pow(std::max(glm::dot(d, glm::normalize(glm::vec3(0.5f, 0.6f, 0.6f))), 0.0f), 64.0f);
+    const glm::vec3 base = d.y > 0.0f
+                               ? glm::mix(glm::vec3(0.6f, 0.7f, 0.9f), glm::vec3(0.2f, 0.3f, 0.8f), d.y)
+                               : glm::vec3(0.15f, 0.12f, 0.1f);
+    const float lobe =
+        std::pow(std::max(glm::dot(d, glm::normalize(glm::vec3(0.5f, 0.6f, 0.6f))), 0.0f), 64.0f);
     return base + glm::vec3(20.0f, 16.0f, 12.0f) * lobe;
 }
 
@@ -278,7 +280,8 @@ render::GpuEnvironment makeEnvironment(render::EnvironmentBackground background,
     std::vector<glm::vec3> texels;
     constexpr int WIDTH = 128, HEIGHT = 64;
     for (int y = 0; y < HEIGHT; ++y)
-        for (int x = 0; x < WIDTH; ++x) texels.push_back(sky(environment::texelDirection(x, y, WIDTH, HEIGHT)));
+        for (int x = 0; x < WIDTH; ++x)
+            texels.push_back(sky(environment::texelDirection(x, y, WIDTH, HEIGHT)));
     const auto map = environment::environmentFromTexels(WIDTH, HEIGHT, std::move(texels), "generated sky");
     render::EnvironmentSettings settings;
     settings.useCache = false;
@@ -291,15 +294,15 @@ render::GpuEnvironment makeEnvironment(render::EnvironmentBackground background,
 // background: radiance within the spheres' bounds, display within 2 code values, background included.
 TEST_F(ForwardEnvironmentGLTest, ForwardMatchesDeferredUnderAnEnvironment) {
     for (const float roughness : {0.3f, 0.8f}) {
-        const scene::Scene scene =
-            singleObjectScene(uvSphere(1.0f, 96, 48), material(glm::vec3(0.9f, 0.6f, 0.3f), 0.5f, roughness), 1.6f);
+        const scene::Scene scene = singleObjectScene(
+            uvSphere(1.0f, 96, 48), material(glm::vec3(0.9f, 0.6f, 0.3f), 0.5f, roughness), 1.6f);
         const scene::FlatScene flat = scene::flatten(scene, 0);
         render::GpuScene gpu(scene, flat);
         const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
         const render::LightSet lights; // the environment alone
         const render::GpuEnvironment environment = makeEnvironment(render::EnvironmentBackground::Blur, 1.0f);
-        const auto deferred =
-            renderRadiance(gpu, view, lights, render::RenderPath::Deferred, SIZE, SIZE, nullptr, &environment);
+        const auto deferred = renderRadiance(gpu, view, lights, render::RenderPath::Deferred, SIZE, SIZE,
+                                             nullptr, &environment);
         const auto forward =
             renderRadiance(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, nullptr, &environment);
         const Difference d = compareRadiance(deferred, forward);
@@ -316,7 +319,8 @@ TEST_F(ForwardEnvironmentGLTest, ForwardMatchesDeferredUnderAnEnvironment) {
             renderDisplay(gpu, view, lights, render::RenderPath::Forward, SIZE, SIZE, &environment);
         int worst = 0, backgroundWorst = 0;
         for (std::size_t i = 0; i < deferredDisplay.size(); ++i) {
-            const int diff = std::abs(static_cast<int>(deferredDisplay[i]) - static_cast<int>(forwardDisplay[i]));
+            const int diff =
+                std::abs(static_cast<int>(deferredDisplay[i]) - static_cast<int>(forwardDisplay[i]));
             worst = std::max(worst, diff);
             if (deferred[(i / 4) * 4 + 3] == 0.0f) backgroundWorst = std::max(backgroundWorst, diff);
         }
