@@ -1,6 +1,8 @@
 #include "view/ViewOptions.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace nacre::view {
 
@@ -17,6 +19,7 @@ std::string viewUsage() {
            "  --no-panel              no Dear ImGui panel\n"
            "  --hidden                no visible window (scripted mode)\n"
            "  --print-pick            with --frames: print what is under the cursor (script 'cursor X Y') on stdout\n"
+           "  --quit-after S          interactive mode: close the window after S seconds (tests of the idle loop)\n"
            "fly mode (G): W/S forward and back, A/D sideways, E/Q up and down, left drag looks\n"
            "keys: F frame the scene, R reset the camera, C next glTF camera, 1-9 views (final, position,\n"
            "  normal, albedo, roughness, metallic, depth, emissive, light-count), B culling overlay (BVH and\n"
@@ -57,6 +60,13 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
             options.hidden = true;
         } else if (argument == "--print-pick") {
             options.printPick = true;
+        } else if (argument == "--quit-after") {
+            const std::string& text = value();
+            char* end = nullptr;
+            const double seconds = std::strtod(text.c_str(), &end);
+            if (end != text.c_str() + text.size() || !(seconds > 0.0) || !std::isfinite(seconds))
+                throw app::UsageError("--quit-after: expected a number of seconds > 0, got '" + text + "'");
+            options.quitAfter = seconds;
         } else if (argument == "-o" || argument == "--output" || argument == "--json" || argument == "--repeat" ||
                    argument == "--pick" || argument == "--backend") {
             throw app::UsageError(argument + ": a nacre-shot option that does not apply to the viewer");

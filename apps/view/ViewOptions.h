@@ -19,6 +19,7 @@ struct ViewOptions {
     bool panel = true;                  // --no-panel
     bool hidden = false;                // --hidden: no visible window (scripted runs)
     bool printPick = false;             // --print-pick: with --frames, what is under the cursor on stdout
+    double quitAfter = 0.0;             // --quit-after S: the interactive loop closes the window after S seconds (0: never)
     bool noScene = false;               // no SCENE: an empty window, waiting for a dropped glTF
     bool help = false;
 };

@@ -978,10 +978,12 @@ int run(const view::ViewOptions& options) {
         }
         if (options.printPick) viewer.printPick(std::cout);
     } else {
+        const double quitAt = options.quitAfter > 0.0 ? glfwGetTime() + options.quitAfter : 0.0;
         while (!window.shouldClose()) {
             // No busy loop: sleep until an event when nothing is to be drawn.
             if (viewer.wantsFrame()) glfwPollEvents();
             else glfwWaitEventsTimeout(1.0);  // wakes up once a second to look for shader changes
+            if (quitAt > 0.0 && glfwGetTime() >= quitAt) break;
             viewer.pollShaders();
             for (const auto& file : input.dropped) viewer.dropped(file);
             input.dropped.clear();

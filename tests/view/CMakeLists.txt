@@ -14,7 +14,7 @@ find_program(NACRE_XVFB_RUN xvfb-run)
 
 set(NACRE_VIEW_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/view")
 foreach(case matches-shot matches-shot-options orbit-changes gbuffer-views broken-scene bad-script no-display
-        pick-material light-edit fly-moves shader-reload no-scene drop hidpi light-count culling-overlay light-placement
+        pick-material light-edit fly-moves shader-reload no-scene drop hidpi idle light-count culling-overlay light-placement
         shader-reload-env)
     set(script_command ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/viewer.py
         --view $<TARGET_FILE:nacre-view> --shot $<TARGET_FILE:nacre-shot> --pixels $<TARGET_FILE:nacre-pixels>

@@ -642,6 +642,26 @@ def case_hidpi(env):
         subprocess.run([xprop, "-root", "-remove", "RESOURCE_MANAGER"], timeout=30)
 
 
+def case_idle(env):
+    """Interactive mode with nothing changing draws no frames (no busy loop): in 3 s the viewer draws the
+    first frames only (measured 3: the first and the window's expose events) and uses well under a
+    second of CPU time after its start-up, where a loop drawing without waiting would draw hundreds at
+    this size."""
+    import re
+    import resource
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    result = env.view(env.asset(DEFAULT), "--size", SIZE, "--hidden", "--quit-after", "3")
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    check(result.returncode == EXIT_OK, "nacre-view failed" + result.describe())
+    match = re.search(r"(\d+) frame\(s\) drawn", result.stderr)
+    check(match is not None, "no frame count on stderr" + result.describe())
+    frames = int(match.group(1))
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    print(f"idle for 3 s: {frames} frame(s) drawn, {cpu:.2f} s of CPU time")
+    check(1 <= frames <= 5, f"{frames} frames drawn in 3 s with nothing changing")
+    check(cpu < 2.0, f"{cpu:.2f} s of CPU time in 3 s of idling")
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 
