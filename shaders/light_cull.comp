@@ -76,10 +76,11 @@ void main() {
             if (fromGlobal < fromTile) ++g;
             else ++t;
             bool reaches = true;
-            if (int(lights[i].directionType.w) != LIGHT_DIRECTIONAL) {
-                vec3 center = lights[i].positionRange.xyz;
+            GpuLight light = lightAt(i);
+            if (int(light.directionType.w) != LIGHT_DIRECTIONAL) {
+                vec3 center = light.positionRange.xyz;
                 vec3 outside = center - clamp(center, lo, hi);
-                float radius = lights[i].classic.w;
+                float radius = light.classic.w;
                 reaches = dot(outside, outside) <= radius * radius;
             }
             if (reaches) {

@@ -24,6 +24,6 @@ void main() {
     MaterialInputs material = readMaterial(pixel, surface, texelFetch(gAlbedo, pixel, 0));
     vec3 n = octDecode(surface.xy * 2.0 - 1.0);
     vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
-    vec3 radiance = lightContribution(lights[uLightIndex], prepareBrdfPoint(material, n, v), position.xyz);
+    vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position.xyz);
     outColor = vec4(min(radiance, vec3(MAX_RADIANCE)), 0.0);  // alpha keeps the base pass's coverage
 }

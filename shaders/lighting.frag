@@ -73,11 +73,11 @@ void main() {
     int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * uTileCountX + pixel.x / LIGHT_TILE_SIZE) * uTileStride;
     int tileCount = int(tileLights[tileBase]);
     for (int k = 0; k < tileCount; ++k)
-        radiance += lightContribution(lights[int(tileLights[tileBase + 2 + k])], point, position.xyz);
+        radiance += lightContribution(lightAt(int(tileLights[tileBase + 2 + k])), point, position.xyz);
     evaluated = tileCount;
 #else
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
-        radiance += lightContribution(lights[i], point, position.xyz);
+        radiance += lightContribution(lightAt(i), point, position.xyz);
     evaluated = uLightCount;
 #endif
 #ifdef LIGHT_COUNT

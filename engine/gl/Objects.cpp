@@ -23,6 +23,13 @@ Texture Texture::create2D(GLenum internalFormat, int width, int height, int leve
     return Texture(name);
 }
 
+Texture Texture::createBuffer(GLenum internalFormat, GLuint buffer) {
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &name);
+    glTextureBuffer(name, internalFormat, buffer);
+    return Texture(name);
+}
+
 Sampler Sampler::create() {
     GLuint name = 0;
     glCreateSamplers(1, &name);

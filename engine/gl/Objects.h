@@ -85,6 +85,8 @@ class Texture : public Object<traits::Texture> {
     using Object::Object;
     // Immutable 2D storage of `levels` mip levels.
     static Texture create2D(GLenum internalFormat, int width, int height, int levels = 1);
+    // A buffer texture (GL_TEXTURE_BUFFER) over the whole of `buffer`, read as texels of `internalFormat`.
+    static Texture createBuffer(GLenum internalFormat, GLuint buffer);
 };
 
 class Sampler : public Object<traits::Sampler> {

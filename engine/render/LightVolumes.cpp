@@ -121,8 +121,10 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     // 2. The local lights' volumes.
     ensureVolumeMesh();
     const std::size_t bytes = std::max<std::size_t>(local.size(), 1) * sizeof(GpuLight);
-    if (!volumeLightBuffer_ || volumeLightBuffer_.size() < bytes)
+    if (!volumeLightBuffer_ || volumeLightBuffer_.size() < bytes) {
         volumeLightBuffer_ = gl::Buffer::create(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        volumeLightTexels_ = gl::Texture::createBuffer(GL_RGBA32F, volumeLightBuffer_.name());
+    }
     if (!local.empty())
         glNamedBufferSubData(volumeLightBuffer_.name(), 0,
                              static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)), local.data());
@@ -144,7 +146,7 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     shade.set("uViewProjection", viewProjection);
     shade.set("uOrthographic", view.orthographic ? 1 : 0);
     shade.set("uViewForward", view.forward());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, volumeLightBuffer_.name());
+    glBindTextureUnit(static_cast<GLuint>(shading::LIGHT_TEXELS_UNIT), volumeLightTexels_.name());
     glBindTextureUnit(0, gbuffer_->position.name());
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());

@@ -353,13 +353,15 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
                               : shading::lightRadius(intensity, light.positionRange.w, isClassic,
                                                      glm::vec3(light.classic), cutoff);
     }
-    if (!lightBuffer_ || lightBuffer_.size() < upload.size() * sizeof(GpuLight))
+    if (!lightBuffer_ || lightBuffer_.size() < upload.size() * sizeof(GpuLight)) {
         lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
                                           GL_DYNAMIC_STORAGE_BIT);
+        lightTexels_ = gl::Texture::createBuffer(GL_RGBA32F, lightBuffer_.name()); // light_loop.glsl's lightAt
+    }
     if (!upload.empty())
-        glNamedBufferSubData(lightBuffer_.name(), 0,
-                             static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)), upload.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, lightBuffer_.name());
+        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
+                             upload.data());
+    glBindTextureUnit(static_cast<GLuint>(shading::LIGHT_TEXELS_UNIT), lightTexels_.name());
     uploaded_ = std::move(upload);
     stats.lightsTotal = lights.lights.size();
     stats.lightsShaded = lights.lights.size();
@@ -550,8 +552,8 @@ void Renderer::bindEnvironment(const gl::Program& program, const GpuEnvironment&
     if (specularFromSh)
         glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment.shRadianceBlock());
     else
-        glBindTextureUnit(5, environment.specularCube());
-    glBindTextureUnit(6, environment.dfgTable());
+        glBindTextureUnit(static_cast<GLuint>(shading::ENV_SPECULAR_UNIT), environment.specularCube());
+    glBindTextureUnit(static_cast<GLuint>(shading::ENV_DFG_UNIT), environment.dfgTable());
     glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment.shBlock());
     if (environment.settings().background == EnvironmentBackground::None) return;
     program.set("uInverseViewProjection", glm::inverse(view.viewProjection()));

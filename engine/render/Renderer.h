@@ -137,9 +137,11 @@ class Renderer {
     const GpuScene* gbufferScene_ = nullptr;
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
+    gl::Texture lightTexels_;        // lightBuffer_ as RGBA32F texels (shaders' lightAt)
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
     gl::Buffer lightBinBuffer_;    // binLightsToTiles's candidates, for light_cull.comp
     gl::Buffer volumeLightBuffer_; // the local lights of LightCulling::Volumes
+    gl::Texture volumeLightTexels_;
     gl::Buffer volumeVertices_, volumeIndices_;
     gl::VertexArray volumeArray_;
     GLsizei volumeIndexCount_ = 0;

@@ -9,9 +9,9 @@
 #include "include/ibl.glsl"
 
 #ifndef ENV_SPECULAR_SH
-layout(binding = 5) uniform samplerCube uEnvSpecular;
+layout(binding = ENV_SPECULAR_UNIT) uniform samplerCube uEnvSpecular;
 #endif
-layout(binding = 6) uniform sampler2D uDfg;
+layout(binding = ENV_DFG_UNIT) uniform sampler2D uDfg;
 uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
 uniform float uEnvIntensity;
 uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1

@@ -26,7 +26,7 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
     vec3 radiance = vec3(0.0);
     radiance += emission;
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
-        radiance += lightContribution(lights[i], point, position);
+        radiance += lightContribution(lightAt(i), point, position);
 #ifdef HAS_ENVIRONMENT
     radiance += environmentLight(material, n, v, occlusion);
 #endif

@@ -14,9 +14,19 @@ struct GpuLight {
     vec4 spotCones;         // x: cos(outer), y: cos(inner)
     vec4 classic;           // xyz: kc, kl, kq of 1 / (kc + kl d + kq d^2); w: radius of influence
 };
-layout(std430, binding = 0) readonly buffer Lights {
-    GpuLight lights[];
-};
+// The light buffer (std430, 5 vec4 per light) read as RGBA32F texels (constants.glsl says why).
+layout(binding = LIGHT_TEXELS_UNIT) uniform samplerBuffer uLightTexels;
+
+GpuLight lightAt(int index) {
+    int texel = index * LIGHT_TEXELS_PER_LIGHT;
+    GpuLight light;
+    light.positionRange = texelFetch(uLightTexels, texel);
+    light.directionType = texelFetch(uLightTexels, texel + 1);
+    light.intensityModel = texelFetch(uLightTexels, texel + 2);
+    light.spotCones = texelFetch(uLightTexels, texel + 3);
+    light.classic = texelFetch(uLightTexels, texel + 4);
+    return light;
+}
 uniform int uLightCount;
 // The unculled loop's trip count: FIXED_LIGHT_COUNT when the variant has it (constants.glsl says why).
 #ifdef FIXED_LIGHT_COUNT
