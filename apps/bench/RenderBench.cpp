@@ -239,11 +239,13 @@ int main(int argc, char** argv) {
         const std::string knobColumns(bench::KNOB_CSV_COLUMN_COUNT, ',');
         if (!knobsOnly) {
             const Floor floorParts = measureFloor(width, height, frames);
-            const Summary floor = floorParts.frame;
-            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
+            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floorParts.frame) << "; GPU: write "
                       << cell(floorParts.write) << ", read " << cell(floorParts.read) << "\n\n";
-            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
-                        "gbuffer", "light_cull", "lighting", "/floor", "lpp mean", "max");
+            // The floor is measured again right before each scene and its ratio taken to that one: on a
+            // shared machine the speed drifts by tens of percent over a run, a drift the two adjacent
+            // measurements share.
+            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %-20s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
+                        "gbuffer", "light_cull", "lighting", "floor", "/floor", "lpp mean", "max");
             render::FrameSettings settings;
             settings.width = width;
             settings.height = height;
@@ -272,16 +274,17 @@ int main(int argc, char** argv) {
                     cool.color = {0.6f, 0.8f, 1.0f};
                     add(cool, {-1.5, 0.5, 2.0});
                 }
+                const Summary floor = measureFloor(width, height, frames).frame;
                 const Run run = renderScene(loaded, settings, frames);
                 std::vector<double> frameTimes;
                 for (const auto& f : run.frames) frameTimes.push_back(f.frameMs);
                 const Summary frame = summarize(frameTimes);
                 const auto& last = run.frames.back();
                 const std::string name = std::filesystem::path(file).filename().string();
-                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %9.2f %5zu\n", name.c_str(), last.lightsTotal,
-                            last.lightCulling.c_str(), cell(frame).c_str(), cell(passTime(run.frames, "gbuffer")).c_str(),
-                            cell(passTime(run.frames, "light_cull")).c_str(), cell(passTime(run.frames, "lighting")).c_str(),
-                            frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
+                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %-20s %7.2f %9.2f %5zu\n", name.c_str(),
+                            last.lightsTotal, last.lightCulling.c_str(), cell(frame).c_str(),
+                            cell(passTime(run.frames, "gbuffer")).c_str(), cell(passTime(run.frames, "light_cull")).c_str(),
+                            cell(passTime(run.frames, "lighting")).c_str(), cell(floor).c_str(), frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
                 if (csv)
                     csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
                         << "," << frame.max << "," << passTime(run.frames, "gbuffer").median << ","
