@@ -77,7 +77,7 @@ NACRE_CONSTANT(int, MAX_FIXED_LIGHT_COUNT, 8)
 // The lights are read through a buffer texture (RGBA32F texels over the light buffer, 5 per GpuLight)
 // rather than a storage buffer: llvmpipe loads a storage-buffer element lane by lane, with a bounds
 // check each, where a texel fetch gathers the lanes at once; with 4096 lights the lighting pass took
-// about a third less time (docs/lights.md).
+// 13 % less time in nacre-bench (docs/lights.md).
 NACRE_CONSTANT(int, LIGHT_TEXELS_PER_LIGHT, 5)
 // Texture units beyond the G-buffer's (0-4) and the materials' (0-6, gbuffer.frag): the light texels, the
 // environment's prefiltered cube and DFG table (the forward path samples them beside the materials').
