@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 namespace nacre::render {
 namespace {
@@ -353,14 +354,24 @@ std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, con
                               : shading::lightRadius(intensity, light.positionRange.w, isClassic,
                                                      glm::vec3(light.classic), cutoff);
     }
+    // The shaders index the lights as texels of a buffer texture, which GL bounds (at least 65536 texels:
+    // 13107 lights; llvmpipe allows 2^27).
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    if (upload.size() * static_cast<std::size_t>(shading::LIGHT_TEXELS_PER_LIGHT) >
+        static_cast<std::size_t>(maxTexels))
+        throw std::runtime_error(std::to_string(upload.size()) +
+                                 " lights: more than this GL's buffer textures hold (" +
+                                 std::to_string(maxTexels / shading::LIGHT_TEXELS_PER_LIGHT) + " lights)");
     if (!lightBuffer_ || lightBuffer_.size() < upload.size() * sizeof(GpuLight)) {
         lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
                                           GL_DYNAMIC_STORAGE_BIT);
-        lightTexels_ = gl::Texture::createBuffer(GL_RGBA32F, lightBuffer_.name()); // light_loop.glsl's lightAt
+        lightTexels_ =
+            gl::Texture::createBuffer(GL_RGBA32F, lightBuffer_.name()); // light_loop.glsl's lightAt
     }
     if (!upload.empty())
-        glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
-                             upload.data());
+        glNamedBufferSubData(lightBuffer_.name(), 0,
+                             static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)), upload.data());
     glBindTextureUnit(static_cast<GLuint>(shading::LIGHT_TEXELS_UNIT), lightTexels_.name());
     uploaded_ = std::move(upload);
     stats.lightsTotal = lights.lights.size();
