@@ -15,4 +15,5 @@ set(NACRE_SHADER_PROGRAMS
     "light_volume_stencil|light_volume.vert|"
     "display_resolve|fullscreen.vert display_resolve.frag|OUTPUT_DISPLAY"
     "env_background|fullscreen.vert env_background.frag|OUTPUT_DISPLAY ENV_SPECULAR_SH"
+    "depth_copy|fullscreen.vert depth_copy.frag|"
 )

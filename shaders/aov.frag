@@ -3,8 +3,8 @@
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
 #include "include/normal_encoding.glsl"
+#include "include/gbuffer_position.glsl"
 
-layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;
 layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
 layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 #ifdef HAS_EMISSION_TARGET
@@ -26,7 +26,7 @@ const int AOV_EMISSIVE = 6;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = texelFetch(gPosition, pixel, 0);
+    vec4 position = readPosition(pixel);
     if (position.w == 0.0) {
         outValue = vec4(0.0);
         return;

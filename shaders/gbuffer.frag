@@ -48,7 +48,6 @@ uniform mat3 uUvTransform[7];
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
 #else
-layout(location = GBUFFER_POSITION) out vec4 outPosition;
 layout(location = GBUFFER_SURFACE) out vec4 outSurface;
 layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
 #ifdef WRITE_SPECULAR
@@ -125,7 +124,6 @@ void main() {
 #endif
 
 #ifndef FORWARD
-    outPosition = vec4(vPosition, 1.0);
     outSurface = vec4(octEncode(n) * 0.5 + 0.5, clamp(roughness, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
     outAlbedo = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
 #endif

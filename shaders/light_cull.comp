@@ -1,5 +1,5 @@
 // Tiled light culling (docs/lights.md): one invocation per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE pixel tile. It takes the box
-// of the tile's covered pixels' camera-relative positions (the G-buffer's position target; tighter than the
+// of the tile's covered pixels' camera-relative positions (reconstructed from the depth buffer; tighter than the
 // tile's frustum between its depth bounds, and it holds every shaded point), tests every light's
 // sphere of influence (GpuLight.classic.w, lightRadius) against it (only the lights the CPU binned to
 // the tile by their projected screen rectangle: the cost follows the lights' footprint), and writes the tile's list of the
@@ -9,6 +9,8 @@
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
+#include "include/gbuffer_layout.glsl"
+#include "include/gbuffer_position.glsl"
 
 // One invocation per tile, LIGHT_CULL_TILES_PER_GROUP tiles of a row per work group: each invocation reduces its
 // tile's positions in registers, then walks its candidates in ascending order and appends those that
@@ -18,7 +20,6 @@
 // 11.7 ms there at 1280 x 720 with 4096 lights (docs/lights.md).
 layout(local_size_x = LIGHT_CULL_TILES_PER_GROUP, local_size_y = 1) in;
 
-layout(binding = 0) uniform sampler2D gPosition;
 // Per tile, uTileStride uints: count, covered pixels, then up to uTileCapacity light indices.
 layout(std430, binding = 1) writeonly buffer TileLights {
     uint tileLights[];
@@ -45,14 +46,14 @@ const int NO_CANDIDATE = 0x7FFFFFFF;
 void main() {
     ivec2 tileXY = ivec2(gl_GlobalInvocationID.xy);
     if (tileXY.x >= uTileCountX) return;
-    ivec2 size = textureSize(gPosition, 0);
+    ivec2 size = textureSize(gDepth, 0);
     ivec2 origin = tileXY * LIGHT_TILE_SIZE;
     ivec2 end = min(origin + LIGHT_TILE_SIZE, size);
     vec3 lo = vec3(3.4e38), hi = vec3(-3.4e38);
     uint covered = 0u;
     for (int y = origin.y; y < end.y; ++y)
         for (int x = origin.x; x < end.x; ++x) {
-            vec4 position = texelFetch(gPosition, ivec2(x, y), 0);
+            vec4 position = readPosition(ivec2(x, y));
             if (position.w != 0.0) {
                 lo = min(lo, position.xyz);
                 hi = max(hi, position.xyz);

@@ -18,7 +18,7 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = texelFetch(gPosition, pixel, 0);
+    vec4 position = readPosition(pixel);
     if (position.w == 0.0) discard;  // background: the stencil test cannot mark it, but be sure
     vec4 surface = texelFetch(gSurface, pixel, 0);
     MaterialInputs material = readMaterial(pixel, surface, texelFetch(gAlbedo, pixel, 0));

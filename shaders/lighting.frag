@@ -36,10 +36,10 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = texelFetch(gPosition, pixel, 0);
+    vec4 position = readPosition(pixel);
     if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
 #ifdef ENV_BACKGROUND
-        outColor = display(environmentBackground(pixel, vec2(textureSize(gPosition, 0)), uOrthographic, uViewForward));
+        outColor = display(environmentBackground(pixel, vec2(textureSize(gDepth, 0)), uOrthographic, uViewForward));
         return;
 #endif
 #ifdef OUTPUT_DISPLAY

@@ -39,14 +39,17 @@ double nowMs() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// The floor: write position (RGBA32F), surface (RGBA16), albedo (SRGB8_ALPHA8) and depth with constants,
-// then read the three back into an RGBA8 target: full-screen triangles, glFinish'd wall time.
+// The floor: the conventional 4-target G-buffer (the brief's yardstick): write position (RGBA32F), surface
+// (RGBA16), albedo (SRGB8_ALPHA8) and depth with constants, then read the three back into the display
+// format: full-screen triangles, glFinish'd wall time. Nacre's own G-buffer has no position target (it
+// reconstructs positions from the depth), so it writes less than this floor does (docs/lights.md).
+constexpr GLenum FLOOR_POSITION_FORMAT = GL_RGBA32F;
 struct Floor {
     Summary frame, write, read; // wall time of both; GPU time of each pass
 };
 
 Floor measureFloor(int width, int height, int frames) {
-    gl::Texture position = gl::Texture::create2D(render::POSITION_FORMAT, width, height);
+    gl::Texture position = gl::Texture::create2D(FLOOR_POSITION_FORMAT, width, height);
     gl::Texture surface = gl::Texture::create2D(render::SURFACE_FORMAT, width, height);
     gl::Texture albedo = gl::Texture::create2D(render::ALBEDO_FORMAT, width, height);
     gl::Texture depth = gl::Texture::create2D(render::DEPTH_FORMAT, width, height);

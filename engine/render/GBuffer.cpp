@@ -7,7 +7,7 @@
 namespace nacre::render {
 namespace {
 // Attachment points follow gbuffer_layout.glsl's output locations.
-constexpr GLenum ATTACH_POSITION = GL_COLOR_ATTACHMENT0;
+// Location 0 has no target: positions are reconstructed from the depth (gbuffer_position.glsl).
 constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT1;
 constexpr GLenum ATTACH_ALBEDO = GL_COLOR_ATTACHMENT2;
 constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT3;
@@ -39,21 +39,19 @@ GBuffer::GBuffer(int width, int height, const SceneFeatures& features, bool dept
     };
     depth = make(depthStencil ? DEPTH_STENCIL_FORMAT : DEPTH_FORMAT);
     if (depthOnly) return;
-    position = make(POSITION_FORMAT);
     surface = make(SURFACE_FORMAT);
     albedo = make(ALBEDO_FORMAT);
     if (features.specularTarget) specular = make(SPECULAR_FORMAT);
     if (features.emission) emission = make(EMISSION_FORMAT);
 
     geometryPass = gl::Framebuffer::create();
-    glNamedFramebufferTexture(geometryPass.name(), ATTACH_POSITION, position.name(), 0);
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_ALBEDO, albedo.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     const GLenum depthAttachment = depthStencil ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
-    const GLenum drawBuffers[] = {ATTACH_POSITION, ATTACH_SURFACE, ATTACH_ALBEDO,
+    const GLenum drawBuffers[] = {GL_NONE, ATTACH_SURFACE, ATTACH_ALBEDO,
                                   specular ? ATTACH_SPECULAR : GL_NONE, emission ? ATTACH_EMISSION : GL_NONE};
     glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
     geometryPass.checkComplete("G-buffer");
@@ -98,6 +96,15 @@ GLuint GBuffer::ensureForwardTarget(bool toDisplay) {
         framebuffer.checkComplete(toDisplay ? "forward display target" : "forward radiance target");
     }
     return framebuffer.name();
+}
+
+GLuint GBuffer::ensureDepthCopyTarget() {
+    if (!depthCopy) {
+        depthCopy = gl::Texture::create2D(GL_R32F, width_, height_, 1);
+        bytes_ += 4 * static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+        depthCopyPass = singleTarget(depthCopy, "depth copy target");
+    }
+    return depthCopyPass.name();
 }
 
 GLuint GBuffer::ensureVolumeTarget() {

@@ -8,8 +8,9 @@
 namespace nacre::render {
 
 // Formats, and why:
-//  position  RGBA32F: camera-relative positions keep full float precision near the eye, where it is
-//            needed; 16-bit floats would lose millimetres at a few metres.
+//  position  none: reconstructed from the depth with the inverse view-projection
+//            (gbuffer_position.glsl). A reversed-Z float depth keeps 2^-24 of the distance at every
+//            distance, as an RGBA32F position target did, for 16 bytes a pixel less to write, clear and read.
 //  surface   RGBA16 (unorm): octahedral normal in 2x16 bits (angular error ~1e-4 rad, uniform over the
 //            sphere), roughness and metallic with 1/65535 steps.
 //  albedo    SRGB8_ALPHA8: base color is an 8-bit sRGB quantity in glTF; storing it sRGB-encoded keeps
@@ -23,7 +24,6 @@ namespace nacre::render {
 //            (llvmpipe's encoder is within one 8-bit step of the exact IEC 61966-2-1 curve, which
 //            DisplayTransformGLTest holds it to, and 3.5 ms cheaper at 1280x720 than the shader's).
 //  depth     DEPTH_COMPONENT32F with reversed Z (near = 1, far = 0).
-constexpr GLenum POSITION_FORMAT = GL_RGBA32F;
 constexpr GLenum SURFACE_FORMAT = GL_RGBA16;
 constexpr GLenum ALBEDO_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum SPECULAR_FORMAT = GL_RGBA16;
@@ -53,16 +53,19 @@ class GBuffer {
     void ensureLinearTarget();
     // The forward path's target: display (RGBA8) or radiance (RGBA32F) with the depth buffer.
     GLuint ensureForwardTarget(bool toDisplay);
-    // Stenciled light volumes' target: radiance with the G-buffer's depth and stencil.
+    // Stenciled light volumes' target: radiance with the G-buffer's depth and stencil; and an R32F copy
+    // of the depth for the volumes' shaders to read.
     GLuint ensureVolumeTarget();
+    GLuint ensureDepthCopyTarget();
 
-    gl::Texture position, surface, albedo, specular, emission, radiance, display, linearOutput, depth;
-    gl::Framebuffer geometryPass; // position, surface, albedo, [specular], [emission], depth
-    gl::Framebuffer radiancePass; // radiance (RGBA32F)
-    gl::Framebuffer displayPass;  // display (RGBA8)
-    gl::Framebuffer linearPass;   // linearOutput (RGBA32F): AOVs
+    gl::Texture surface, albedo, specular, emission, radiance, display, linearOutput, depth, depthCopy;
+    gl::Framebuffer geometryPass;                            // surface, albedo, [specular], [emission], depth
+    gl::Framebuffer radiancePass;                            // radiance (RGBA32F)
+    gl::Framebuffer displayPass;                             // display (RGBA8)
+    gl::Framebuffer linearPass;                              // linearOutput (RGBA32F): AOVs
     gl::Framebuffer forwardDisplayPass, forwardRadiancePass; // display or radiance, depth (forward path)
     gl::Framebuffer volumePass;                              // radiance, depth and stencil (light volumes)
+    gl::Framebuffer depthCopyPass;                           // depthCopy (R32F, light volumes)
 
   private:
     gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);

@@ -128,6 +128,22 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     if (!local.empty())
         glNamedBufferSubData(volumeLightBuffer_.name(), 0,
                              static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)), local.data());
+    // A copy of the depth for the lighting draws to read (their framebuffer writes the stencil of the
+    // depth-stencil texture itself).
+    const GLuint copyTarget = gbuffer_->ensureDepthCopyTarget();
+    glBindFramebuffer(GL_FRAMEBUFFER, copyTarget);
+    beginPass("depth_copy");
+    const gl::Program& copy =
+        program("depth_copy",
+                {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "depth_copy.frag"}}, {}, stats);
+    glBindTextureUnit(0, gbuffer_->depth.name());
+    glUseProgram(copy.name());
+    glBindVertexArray(emptyVertexArray_.name());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++stats.drawCalls;
+    endPass(stats);
+    const GLuint depthCopy = gbuffer_->depthCopy.name();
+
     const GLuint framebuffer = gbuffer_->ensureVolumeTarget();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer); // before the timer query (llvmpipe, geometryPass)
     beginPass("light_volumes");
@@ -147,7 +163,10 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     shade.set("uOrthographic", view.orthographic ? 1 : 0);
     shade.set("uViewForward", view.forward());
     glBindTextureUnit(static_cast<GLuint>(shading::LIGHT_TEXELS_UNIT), volumeLightTexels_.name());
-    glBindTextureUnit(0, gbuffer_->position.name());
+    // The volumes' framebuffer tests against this depth-stencil texture and writes its stencil: the
+    // shader reads a copy of the depth instead, so that no texture is sampled while it is written.
+    glBindTextureUnit(0, depthCopy);
+    setPositionReconstruction(shade, view);
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());

@@ -115,8 +115,8 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
                                           : gbuffer_->geometryPass.name();
             glBindFramebuffer(GL_FRAMEBUFFER, target);
             timer_.begin("warm-up");
-            const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-            glClearNamedFramebufferfv(target, GL_COLOR, 0, zero);
+            const float farDepth = 0.0f;
+            glClearNamedFramebufferfv(target, GL_DEPTH, 0, &farDepth);
             timer_.collect();
             timerWarmedUp_ = true;
         }
@@ -186,13 +186,15 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
     glDepthFunc(GL_GREATER);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
-    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-    // Only the position target is cleared: its w = 0 marks the background, and every later pass reads
-    // the other targets only where w = 1, so clearing them would be bandwidth for nothing.
+    // Only the depth is cleared: its clear value 0 marks the background, and every later pass reads the
+    // color targets only where a surface was drawn, so clearing them would be bandwidth for nothing.
     // The forward path's background is what the lighting pass writes there: opaque black for display,
     // zero radiance and coverage for EXR.
-    const float opaqueBlack[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, forward && forward->toDisplay ? opaqueBlack : zero);
+    if (forward) {
+        const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        const float opaqueBlack[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, forward->toDisplay ? opaqueBlack : zero);
+    }
     const float farDepth = 0.0f;
     glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
 
@@ -442,7 +444,8 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     cull.set("uOffsetsBase", offsetsBase);
     cull.set("uIndicesBase", indicesBase);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, lightBinBuffer_.name());
-    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindTextureUnit(0, gbuffer_->depth.name()); // gbuffer_position.glsl reconstructs positions
+    setPositionReconstruction(cull, view);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, tileStatsBuffer_.name());
     glUseProgram(cull.name());
@@ -532,7 +535,8 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
         lighting.set("uTonemap", static_cast<int>(settings.tonemap));
     }
     // Every pixel is written (background included), so the target needs no clear.
-    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindTextureUnit(0, gbuffer_->depth.name()); // gbuffer_position.glsl reconstructs positions
+    setPositionReconstruction(lighting, view);
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
@@ -545,6 +549,16 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     glDisable(GL_FRAMEBUFFER_SRGB);
     ++stats.drawCalls;
     endPass(stats);
+}
+
+glm::mat4 Renderer::clipToWorld(const CameraView& view) {
+    return glm::mat4(glm::inverse(glm::dmat4(view.viewProjection())));
+}
+
+void Renderer::setPositionReconstruction(const gl::Program& program, const CameraView& view) const {
+    program.set("uClipToWorld", clipToWorld(view));
+    program.set("uPixelToNdc", glm::vec2(2.0f / static_cast<float>(gbuffer_->width()),
+                                         2.0f / static_cast<float>(gbuffer_->height())));
 }
 
 std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment& environment) {
@@ -567,7 +581,7 @@ void Renderer::bindEnvironment(const gl::Program& program, const GpuEnvironment&
     glBindTextureUnit(static_cast<GLuint>(shading::ENV_DFG_UNIT), environment.dfgTable());
     glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment.shBlock());
     if (environment.settings().background == EnvironmentBackground::None) return;
-    program.set("uInverseViewProjection", glm::inverse(view.viewProjection()));
+    program.set("uClipToWorld", clipToWorld(view));
     // "blur" shows the level of perceptual roughness 0.3: the map's structure stays readable
     // while its texels (and a cube face's resolution) no longer show.
     constexpr float BLURRED_BACKGROUND_ROUGHNESS = 0.3f;
@@ -590,7 +604,8 @@ void Renderer::aovPass(const CameraView& view, Aov aov, FrameStats& stats) {
     resolve.set("uChannel", static_cast<int>(aov));
     resolve.set("uEyeWorld", glm::vec3(view.eye));
     resolve.set("uViewForward", view.forward());
-    glBindTextureUnit(0, gbuffer_->position.name());
+    glBindTextureUnit(0, gbuffer_->depth.name()); // gbuffer_position.glsl reconstructs positions
+    setPositionReconstruction(resolve, view);
     glBindTextureUnit(1, gbuffer_->surface.name());
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());

@@ -110,6 +110,10 @@ class Renderer {
     // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH), and its
     // uniforms, textures and blocks for a program built with them (environment_light.glsl).
     static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment);
+    // uClipToWorld (clip_to_world.glsl): the view-projection's inverse, computed in double.
+    static glm::mat4 clipToWorld(const CameraView& view);
+    // uClipToWorld and uPixelToNdc of a program that reads positions (gbuffer_position.glsl).
+    void setPositionReconstruction(const gl::Program& program, const CameraView& view) const;
     static void bindEnvironment(const gl::Program& program, const GpuEnvironment& environment,
                                 const CameraView& view);
     void lightVolumesPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
@@ -137,7 +141,7 @@ class Renderer {
     const GpuScene* gbufferScene_ = nullptr;
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
-    gl::Texture lightTexels_;        // lightBuffer_ as RGBA32F texels (shaders' lightAt)
+    gl::Texture lightTexels_; // lightBuffer_ as RGBA32F texels (shaders' lightAt)
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
     gl::Buffer lightBinBuffer_;    // binLightsToTiles's candidates, for light_cull.comp
     gl::Buffer volumeLightBuffer_; // the local lights of LightCulling::Volumes

@@ -7,6 +7,7 @@
 
 #include "include/sh.glsl"
 #include "include/ibl.glsl"
+#include "include/clip_to_world.glsl"
 
 #ifndef ENV_SPECULAR_SH
 layout(binding = ENV_SPECULAR_UNIT) uniform samplerCube uEnvSpecular;
@@ -16,7 +17,6 @@ uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +
 uniform float uEnvIntensity;
 uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1
 #ifdef ENV_BACKGROUND
-uniform mat4 uInverseViewProjection;  // clip -> camera-relative world
 uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
 #endif
 
@@ -42,7 +42,7 @@ vec3 environmentBackground(ivec2 pixel, vec2 size, bool orthographic, vec3 viewF
     vec3 direction = viewForward;
     if (!orthographic) {
         vec2 ndc = (vec2(pixel) + 0.5f) / size * 2.0f - 1.0f;
-        vec4 onNearPlane = uInverseViewProjection * vec4(ndc, 1.0f, 1.0f);
+        vec4 onNearPlane = uClipToWorld * vec4(ndc, 1.0f, 1.0f);
         direction = normalize(onNearPlane.xyz / onNearPlane.w);
     }
 #ifdef ENV_SPECULAR_SH

@@ -4,7 +4,8 @@
 #ifndef NACRE_GBUFFER_READ_GLSL
 #define NACRE_GBUFFER_READ_GLSL
 
-layout(binding = GBUFFER_POSITION) uniform sampler2D gPosition;
+#include "include/gbuffer_position.glsl"
+
 layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
 layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
 #ifdef HAS_SPECULAR_TARGET

@@ -235,7 +235,8 @@ namespace {
 class ForwardMemoryGLTest : public GlTest {};
 
 // The forward path writes no G-buffer target: its frame holds the depth buffer and its output only
-// (4 + 4 bytes a pixel for PNG output), the deferred one position, surface, albedo, depth and output.
+// (4 + 4 bytes a pixel for PNG output), the deferred one surface, albedo, depth and output (no position
+// target: positions come from the depth).
 TEST_F(ForwardMemoryGLTest, ForwardAllocatesOnlyDepthAndItsOutput) {
     scene::Material material;
     const scene::Scene scene = singleObjectScene(uvSphere(1.0f, 16, 8), material, 1.25f);
@@ -254,7 +255,7 @@ TEST_F(ForwardMemoryGLTest, ForwardAllocatesOnlyDepthAndItsOutput) {
     EXPECT_EQ(renderer.gbufferBytes(), pixels * (4 + 4));
     settings.path = render::RenderPath::Deferred;
     renderer.render(gpu, view, lights, settings);
-    EXPECT_EQ(renderer.gbufferBytes(), pixels * (16 + 8 + 4 + 4 + 4));
+    EXPECT_EQ(renderer.gbufferBytes(), pixels * (8 + 4 + 4 + 4)); // surface, albedo, depth, display
 }
 
 } // namespace

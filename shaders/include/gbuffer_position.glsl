@@ -1,0 +1,23 @@
+// A G-buffer pixel's camera-relative position, reconstructed from the depth buffer (no position
+// target: docs/pipeline.md). Reversed Z with clip depth in [0, 1] (glClipControl GL_ZERO_TO_ONE): the
+// window depth is the NDC z, and the cleared value 0 (the far plane, or infinity) marks the background.
+// The float depth keeps a relative precision of 2^-24 of the distance at every distance (infinite far
+// plane), as the RGBA32F position target it replaces did (docs/numerics.md).
+#ifndef NACRE_GBUFFER_POSITION_GLSL
+#define NACRE_GBUFFER_POSITION_GLSL
+
+#include "include/clip_to_world.glsl"
+
+layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;
+uniform vec2 uPixelToNdc;  // 2 / the image's size in pixels
+
+// xyz: camera-relative world position; w: 1 where a surface was drawn, 0 on the background.
+vec4 readPosition(ivec2 pixel) {
+    float depth = texelFetch(gDepth, pixel, 0).r;
+    if (depth == 0.0) return vec4(0.0);
+    vec2 ndc = (vec2(pixel) + 0.5) * uPixelToNdc - 1.0;
+    vec4 world = uClipToWorld * vec4(ndc, depth, 1.0);
+    return vec4(world.xyz / world.w, 1.0);
+}
+
+#endif  // NACRE_GBUFFER_POSITION_GLSL
