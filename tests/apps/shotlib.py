@@ -43,13 +43,18 @@ def main(cases, argv=None):
     parser.add_argument("--work", required=True)
     parser.add_argument("case", choices=sorted(cases))
     args = parser.parse_args(argv)
+    return run_case(cases, args, Env)
+
+
+def run_case(cases, args, make_env):
+    """Runs cases[args.case] with make_env(args, work) in a fresh work folder args.work/CASE; prints PASS,
+    FAIL or SKIPPED and returns the exit status ctest reads (EXIT_SKIP: skipped)."""
     work = Path(args.work) / args.case
     # Every run starts from nothing: no file left by an earlier run can pass for this run's output.
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
-    env = Env(args, work)
     try:
-        cases[args.case](env)
+        cases[args.case](make_env(args, work))
     except TestFailure as failure:
         print(f"FAIL: {args.case}: {failure}", file=sys.stderr)
         return 1

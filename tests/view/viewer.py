@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "apps"))
-from shotlib import (EXIT_BAD_INPUT, EXIT_NO_CONTEXT, EXIT_OK, EXIT_SKIP, Env, TestFailure, TestSkipped,  # noqa: E402
+from shotlib import (EXIT_BAD_INPUT, EXIT_NO_CONTEXT, EXIT_OK, EXIT_SKIP, Env, TestFailure, TestSkipped, run_case,  # noqa: E402
                      check, quad_gltf, write_json)
 
 SIZE = "96x64"
@@ -267,20 +267,15 @@ def case_fly_moves(env):
     check(largest > 0.0, "a drag in fly mode (look about the eye) gave the same image as an orbit")
 
 
-def case_shader_reload(env):
-    """A shader file that changes makes a new Renderer: a broken one keeps the previous shaders (the
-    viewer keeps rendering, nacre-shot's image) and says the compiler's message; fixed, it reloads."""
-    shaders = env.work / "shaders"
-    shutil.copytree(env.source / "shaders", shaders)
-    lighting = shaders / "lighting.frag"
-    original = lighting.read_text()
-    scene = env.asset(DEFAULT)
-    shot = env.shot_image("shot.png", scene)
+def break_then_fix_shader(env, scene, shader, run_env, *options):
+    """Runs the viewer on `scene` in scripted mode waiting for shader changes ('wait-shaders'), breaks
+    `shader` while it waits, then fixes it. Returns the screenshot, the 'shader reload failed' line and
+    the whole stderr, after checking the viewer exited 0."""
+    original = shader.read_text()
     output = env.work / "view.png"
     script = write_script(env, "reload", "wait-shaders 60\nwait-shaders 60\n")
-    run_env = dict(os.environ, NACRE_SHADER_DIR=str(shaders))
     command = [env.view_path, str(scene), "--size", SIZE, "--frames", "2", "--screenshot", str(output), "--hidden",
-               "--script", str(script)]
+               "--script", str(script), *options]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=run_env)
     said = []
 
@@ -295,15 +290,14 @@ def case_shader_reload(env):
                 return line
 
     def replace(text):
-        temporary = lighting.with_suffix(".tmp")
+        temporary = shader.with_suffix(".tmp")
         temporary.write_text(text)
-        os.replace(temporary, lighting)
+        os.replace(temporary, shader)
 
     try:
         wait_for("waiting for a change")
         replace(original + "\nthis is not GLSL;\n")
         failed = wait_for("shader reload failed")
-        check("lighting.frag" in failed and "compile failed" in failed, f"the message names no file: {failed}")
         wait_for("waiting for a change")
         replace(original + "\n// an edit that compiles\n")
         wait_for("shaders reloaded")
@@ -315,6 +309,20 @@ def case_shader_reload(env):
     stderr = "".join(said)
     print(stderr)
     check(process.returncode == EXIT_OK, f"nacre-view exited {process.returncode}: {stderr}")
+    return output, failed, stderr
+
+
+def case_shader_reload(env):
+    """A shader file that changes makes a new Renderer: a broken one keeps the previous shaders (the
+    viewer keeps rendering, nacre-shot's image) and says the compiler's message; fixed, it reloads."""
+    shaders = env.work / "shaders"
+    shutil.copytree(env.source / "shaders", shaders)
+    lighting = shaders / "lighting.frag"
+    scene = env.asset(DEFAULT)
+    shot = env.shot_image("shot.png", scene)
+    run_env = dict(os.environ, NACRE_SHADER_DIR=str(shaders))
+    output, failed, stderr = break_then_fix_shader(env, scene, lighting, run_env)
+    check("lighting.frag" in failed and "compile failed" in failed, f"the message names no file: {failed}")
     check("error" in stderr.split("shader reload failed", 1)[1].split("waiting for a change", 1)[0].lower(),
           f"no compiler message in stderr: {stderr}")
     largest, _ = difference(env, output, shot)
@@ -528,7 +536,6 @@ def case_shader_reload_env(env):
     shaders = env.work / "shaders"
     shutil.copytree(env.source / "shaders", shaders)
     to_cube = shaders / "env_to_cube.comp"
-    original = to_cube.read_text()
     sky = env.work / "sky.hdr"
     write_hdr(sky, 32, 16, lambda x, y: (0.2 + x / 32.0, 0.4, 1.0 - y / 16.0))
     scene = env.asset(DEFAULT)
@@ -537,44 +544,8 @@ def case_shader_reload_env(env):
     shot = env.work / "shot.png"
     result = env.shot(scene, "-o", shot, "--size", SIZE, *options, env=run_env)
     check(result.returncode == EXIT_OK, "nacre-shot failed" + result.describe())
-    output = env.work / "view.png"
-    script = write_script(env, "reload", "wait-shaders 60\nwait-shaders 60\n")
-    command = [env.view_path, str(scene), "--size", SIZE, "--frames", "2", "--screenshot", str(output), "--hidden",
-               "--script", str(script), *options]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=run_env)
-    said = []
-
-    def wait_for(text):
-        while True:
-            line = process.stderr.readline()
-            if not line:
-                process.kill()
-                raise TestFailure(f"nacre-view ended before saying {text!r}; stderr: {''.join(said)}")
-            said.append(line)
-            if text in line:
-                return line
-
-    def replace(text):
-        temporary = to_cube.with_suffix(".tmp")
-        temporary.write_text(text)
-        os.replace(temporary, to_cube)
-
-    try:
-        wait_for("waiting for a change")
-        replace(original + "\nthis is not GLSL;\n")
-        failed = wait_for("shader reload failed")
-        check("env_to_cube.comp" in failed, f"the message names no environment shader: {failed}")
-        wait_for("waiting for a change")
-        replace(original + "\n// an edit that compiles\n")
-        wait_for("shaders reloaded")
-        _, rest = process.communicate(timeout=120)
-        said.append(rest)
-    finally:
-        if process.poll() is None:
-            process.kill()
-    stderr = "".join(said)
-    print(stderr)
-    check(process.returncode == EXIT_OK, f"nacre-view exited {process.returncode}: {stderr}")
+    output, failed, _ = break_then_fix_shader(env, scene, to_cube, run_env, *options)
+    check("env_to_cube.comp" in failed, f"the message names no environment shader: {failed}")
     largest, fraction = difference(env, output, shot)
     print(f"after the environment's reload vs nacre-shot: max {largest}, {100 * fraction:.2f}% of pixels")
     check(largest == 0.0, f"after the reloads the image differs from nacre-shot's by {largest}")
@@ -679,19 +650,7 @@ def main():
     if args.skip:
         print(f"SKIPPED: {args.case}: {args.skip}")
         return EXIT_SKIP
-    work = Path(args.work) / args.case
-    shutil.rmtree(work, ignore_errors=True)
-    work.mkdir(parents=True)
-    try:
-        CASES[args.case](ViewEnv(args, work))
-    except TestFailure as failure:
-        print(f"FAIL: {args.case}: {failure}", file=sys.stderr)
-        return 1
-    except TestSkipped as reason:
-        print(f"SKIPPED: {args.case}: {reason}")
-        return EXIT_SKIP
-    print(f"PASS: {args.case}")
-    return 0
+    return run_case(CASES, args, ViewEnv)
 
 
 if __name__ == "__main__":
