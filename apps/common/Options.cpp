@@ -64,6 +64,17 @@ std::string shotUsage() {
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
 }
 
+render::FrameSettings frameSettingsFrom(const ShotOptions& options) {
+    render::FrameSettings settings;
+    settings.width = options.width;
+    settings.height = options.height;
+    settings.exposureEv = options.exposureEv;
+    settings.tonemap = options.tonemap;
+    settings.path = options.path;
+    settings.lightCulling = options.lightCulling;
+    return settings;
+}
+
 ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
     ShotOptions options;
     std::vector<std::string> positional;

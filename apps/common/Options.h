@@ -39,13 +39,17 @@ struct ShotOptions {
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;
-    render::RenderPath path = render::RenderPath::Deferred; // --forward: the forward path
+    render::RenderPath path = render::RenderPath::Deferred;         // --forward: the forward path
     render::LightCulling lightCulling = render::LightCulling::Auto; // --light-culling
     bool help = false;
 };
 
 // Throws UsageError.
 ShotOptions parseShotOptions(const std::vector<std::string>& arguments);
+
+// The frame the options ask for (size, exposure, tone mapping, path, light culling): one place, so that
+// nacre-shot and nacre-view render the same frame from the same options. The output is the caller's.
+render::FrameSettings frameSettingsFrom(const ShotOptions& options);
 std::string shotUsage();
 
 } // namespace nacre::app

@@ -129,13 +129,7 @@ int run(const nacre::app::ShotOptions& options) {
                      "none)\n";
     }
 
-    render::FrameSettings settings;
-    settings.width = options.width;
-    settings.height = options.height;
-    settings.exposureEv = options.exposureEv;
-    settings.tonemap = options.tonemap;
-    settings.path = options.path;
-    settings.lightCulling = options.lightCulling;
+    render::FrameSettings settings = app::frameSettingsFrom(options);
     const bool exr = options.output.extension() == ".exr";
     settings.output = options.aov ? render::Output::AovImage
                       : exr       ? render::Output::Radiance

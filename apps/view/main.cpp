@@ -106,9 +106,9 @@ public:
           overlay_(std::make_unique<render::CullingOverlay>(shaderRoot_)) {
         shaderTimes_ = shaderTimes(shaderRoot_);
         lastShaderPoll_ = std::chrono::steady_clock::now();
-        settings_.exposureEv = options_.shot.exposureEv;
-        settings_.tonemap = options_.shot.tonemap;
-        settings_.path = options_.shot.path;  // --forward: the G-buffer views still come from the G-buffer
+        // As nacre-shot's frame (--forward: the G-buffer views still come from the G-buffer); the size
+        // is the framebuffer's, set per frame.
+        settings_ = app::frameSettingsFrom(options_.shot);
         environmentSettings_ = options_.shot.environmentSettings;
         if (options_.shot.aov) view_ = 1 + static_cast<int>(*options_.shot.aov);
         presentFramebuffer_ = gl::Framebuffer::create();
