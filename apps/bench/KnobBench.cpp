@@ -180,6 +180,13 @@ void writeCsv(std::ostream& csv, const KnobTable& table) {
     csv.flush();
 }
 
+// A finished table: printed, written to the CSV when there is one, and kept for the plot.
+void publish(KnobTable table, std::ostream& out, std::ostream* csv, std::vector<KnobTable>& tables) {
+    printTable(out, table);
+    if (csv) writeCsv(*csv, table);
+    tables.push_back(std::move(table));
+}
+
 void skipped(std::ostream& err, const std::string& knob, const fs::path& missing) {
     err << "nacre-bench: " << missing.string() << " is absent (NACRE_SHARED_ASSETS, --shared-assets): knobs "
         << knob << " skipped\n";
@@ -193,7 +200,7 @@ std::string sizeText(int width, int height) {
 
 // lights-64 with its ranges removed (so the cut-off decides each radius), tiled culling; error against
 // cut-off 0, the exact sum.
-void cutoffKnob(const KnobOptions& o, std::vector<KnobTable>& tables) {
+void cutoffKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTable>& tables, std::ostream* csv) {
     const app::LoadedScene loaded = app::loadScene(o.source / "assets/bench/lights-64.gltf", std::nullopt);
     render::GpuScene gpu(loaded.scene, loaded.flat);
     const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
@@ -225,7 +232,7 @@ void cutoffKnob(const KnobOptions& o, std::vector<KnobTable>& tables) {
         row.reference = cutoff == 0.0f;
         table.rows.push_back(row);
     }
-    tables.push_back(std::move(table));
+    publish(std::move(table), out, csv, tables);
 }
 
 // The first GpuEnvironment of a run pays for the driver's first compiles of the environment's compute
@@ -367,9 +374,7 @@ void shKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTable>& ta
         environment.shOrder = order;
         orders.rows.push_back(row(std::to_string(order)).first);
     }
-    printTable(out, orders);
-    if (csv) writeCsv(*csv, orders);
-    tables.push_back(std::move(orders));
+    publish(std::move(orders), out, csv, tables);
 
     KnobTable windows{
         "sh_window", "SH window at order 2 (auto: environment::defaultShWindow's choice): " + where, {}};
@@ -385,9 +390,7 @@ void shKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTable>& ta
         std::string("auto:") + shading::shWindowName(chosen.type) +
         (chosen.type == shading::ShWindowType::None ? "" : format("/%.3g", chosen.effectiveWidth(2)));
     windows.rows.push_back(automatic);
-    printTable(out, windows);
-    if (csv) writeCsv(*csv, windows);
-    tables.push_back(std::move(windows));
+    publish(std::move(windows), out, csv, tables);
 }
 
 // ---- prefiltered map: samples and cube size --------------------------------------------------------
@@ -437,9 +440,7 @@ void prefilterKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTab
     KnobTable bySamples{"prefilter_samples",
                         "prefiltered-map samples at level 1 (doubled per level), cube 256: " + where + "512",
                         againstLast(samples)};
-    printTable(out, bySamples);
-    if (csv) writeCsv(*csv, bySamples);
-    tables.push_back(std::move(bySamples));
+    publish(std::move(bySamples), out, csv, tables);
 
     environment.prefilterSamples = 64;
     samples.clear();
@@ -452,9 +453,7 @@ void prefilterKnobs(const KnobOptions& o, std::ostream& out, std::vector<KnobTab
                      "samples: " +
                          where + "512",
                      againstLast(samples)};
-    printTable(out, bySize);
-    if (csv) writeCsv(*csv, bySize);
-    tables.push_back(std::move(bySize));
+    publish(std::move(bySize), out, csv, tables);
 }
 
 // ---- texture filtering ------------------------------------------------------------------------------
@@ -500,9 +499,7 @@ void anisotropyKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTab
             sizeText(o.knobWidth, o.knobHeight) + ", driver maximum " + format("%.0f", driverMax) +
             "; error in radiance against 16",
         againstLast(samples)};
-    printTable(out, table);
-    if (csv) writeCsv(*csv, table);
-    tables.push_back(std::move(table));
+    publish(std::move(table), out, csv, tables);
 }
 
 // ---- subdivision level ------------------------------------------------------------------------------
@@ -547,9 +544,7 @@ void subdivisionKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTa
                         "tangents, the procedural textures' bake); error in radiance against level " +
                         std::to_string(o.maxSubdivision),
                     againstLast(samples)};
-    printTable(out, table);
-    if (csv) writeCsv(*csv, table);
-    tables.push_back(std::move(table));
+    publish(std::move(table), out, csv, tables);
 }
 
 bool wanted(const KnobOptions& o, const std::string& group) {
@@ -562,9 +557,7 @@ std::vector<KnobTable> runKnobs(const KnobOptions& o, std::ostream& out, std::os
                                 std::ostream* csv) {
     std::vector<KnobTable> tables;
     if (wanted(o, "cutoff")) {
-        cutoffKnob(o, tables);
-        printTable(out, tables.back());
-        if (csv) writeCsv(*csv, tables.back());
+        cutoffKnob(o, out, tables, csv);
     }
     const fs::path map = o.sharedAssets / "hdr/venice_sunset_1k.hdr";
     const bool haveMap = fs::exists(map);
