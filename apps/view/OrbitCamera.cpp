@@ -33,12 +33,17 @@ void OrbitCamera::reset(const render::CameraView& view, const glm::dvec3& sceneC
 
 void OrbitCamera::placeEye() { view_.eye = target_ + view_.worldFromCamera[2] * distance_; }
 
-void OrbitCamera::orbit(double dxPixels, double dyPixels) {
+// Yaw about world +Y, then pitch about the camera's right axis unless that would pass the pole.
+void OrbitCamera::turn(double dxPixels, double dyPixels) {
     const glm::dvec3 up(0.0, 1.0, 0.0);
     glm::dmat3 frame = rotation(-dxPixels * ORBIT_RADIANS_PER_PIXEL, up) * view_.worldFromCamera;
     const glm::dmat3 pitched = rotation(-dyPixels * ORBIT_RADIANS_PER_PIXEL, frame[0]) * frame;
     if (std::abs(glm::dot(pitched[2], up)) < MAX_ABS_UP_DOT_BACK) frame = pitched;
     view_.worldFromCamera = orthonormalize(frame);
+}
+
+void OrbitCamera::orbit(double dxPixels, double dyPixels) {
+    turn(dxPixels, dyPixels);
     placeEye();
 }
 
@@ -81,11 +86,7 @@ void OrbitCamera::fly(double forward, double right, double up) {
 }
 
 void OrbitCamera::look(double dxPixels, double dyPixels) {
-    const glm::dvec3 up(0.0, 1.0, 0.0);
-    glm::dmat3 frame = rotation(-dxPixels * ORBIT_RADIANS_PER_PIXEL, up) * view_.worldFromCamera;
-    const glm::dmat3 pitched = rotation(-dyPixels * ORBIT_RADIANS_PER_PIXEL, frame[0]) * frame;
-    if (std::abs(glm::dot(pitched[2], up)) < MAX_ABS_UP_DOT_BACK) frame = pitched;
-    view_.worldFromCamera = orthonormalize(frame);
+    turn(dxPixels, dyPixels);
     target_ = view_.eye - view_.worldFromCamera[2] * distance_;
 }
 

@@ -33,6 +33,7 @@ public:
 
 private:
     void placeEye();
+    void turn(double dxPixels, double dyPixels);  // rotates the camera frame in place (orbit, look)
     render::CameraView view_;
     glm::dvec3 target_{0.0};
     double distance_ = 1.0;
