@@ -25,6 +25,7 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     forward.lightCount = static_cast<int>(lights.lights.size());
     if (environment) {
         forward.environment = environment;
+        bindEnvironmentResources(*environment); // once: the draws set only their programs' uniforms
         for (const gl::ShaderDefine& define : environmentVariant(*environment))
             if (define.name != "ENV_BACKGROUND") forward.defines.push_back(define); // the pass below draws it
     }
@@ -45,7 +46,7 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     const gl::Program& background = program(
         "env_background",
         {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}}, defines, stats);
-    bindEnvironment(background, *environment, view);
+    setEnvironmentUniforms(background, *environment, view);
     background.set("uOrthographic", view.orthographic ? 1 : 0);
     background.set("uViewForward", view.forward());
     background.set("uImageSize", glm::vec2(settings.width, settings.height));

@@ -93,13 +93,13 @@ void Renderer::ensureVolumeMesh() {
 
 void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                                 const GpuEnvironment* environment, FrameStats& stats) {
-    // Radii of influence for this frame (uploadLights computes them into uploaded_), then the split.
-    uploadLights(lights, settings, stats);
+    // Radii of influence for this frame, then the split.
+    const std::vector<GpuLight> withRadius = withRadii(lights, settings);
     LightSet global;
     std::vector<GpuLight> local;
     bool point = false, spot = false, classic = false;
-    for (std::size_t i = 0; i < uploaded_.size(); ++i) {
-        const GpuLight& light = uploaded_[i];
+    for (std::size_t i = 0; i < withRadius.size(); ++i) {
+        const GpuLight& light = withRadius[i];
         const int type = static_cast<int>(light.directionType.w);
         if (type == static_cast<int>(LightType::Directional) || !(light.classic.w <= MAX_VOLUME_RADIUS)) {
             global.lights.push_back(lights.lights[i]);

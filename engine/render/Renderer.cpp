@@ -70,7 +70,9 @@ std::optional<Tonemap> parseTonemap(const std::string& name) {
 }
 
 Renderer::Renderer(std::filesystem::path shaderRoot)
-    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {}
+    : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxLightTexels_);
+}
 
 void Renderer::beginPass(const std::string& name) {
     currentPass_ = name;
@@ -278,7 +280,7 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
                 gbuffer.set("uExposureEv", settings->exposureEv);
                 gbuffer.set("uTonemap", static_cast<int>(settings->tonemap));
             }
-            if (forward->environment) bindEnvironment(gbuffer, *forward->environment, view);
+            if (forward->environment) setEnvironmentUniforms(gbuffer, *forward->environment, view);
         }
 
         const scene::TextureRef* refs[SLOT_COUNT] = {
@@ -334,37 +336,44 @@ void Renderer::addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool t
         defines.push_back({"FIXED_LIGHT_COUNT", std::to_string(lightCount)});
 }
 
-std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, const FrameSettings& settings,
-                                                     FrameStats& stats) {
-    // Each light's radius of influence (classic.w) for this frame's exposure and cut-off; the types
-    // present choose the light-type variant (derived from the lights themselves, not the set's flags).
-    std::vector<GpuLight> upload = lights.lights;
+std::vector<GpuLight> Renderer::withRadii(const LightSet& lights, const FrameSettings& settings) {
+    // Each light's radius of influence (classic.w) for this frame's exposure and cut-off.
+    std::vector<GpuLight> result = lights.lights;
     const float cutoff = settings.lightCutoff > 0.0f
                              ? shading::lightCutoffIlluminance(settings.lightCutoff, settings.exposureEv)
                              : 0.0f;
-    bool types[3] = {false, false, false};
-    bool classic = false;
-    for (GpuLight& light : upload) {
-        const int type = static_cast<int>(light.directionType.w);
-        if (type >= 0 && type < 3) types[type] = true;
-        const bool isClassic = light.intensityModel.w > 0.5f;
-        classic |= isClassic && type != static_cast<int>(LightType::Directional);
+    for (GpuLight& light : result) {
+        const bool directional =
+            static_cast<int>(light.directionType.w) == static_cast<int>(LightType::Directional);
         const float intensity =
             std::max({light.intensityModel.x, light.intensityModel.y, light.intensityModel.z});
-        light.classic.w = type == static_cast<int>(LightType::Directional)
-                              ? shading::MAX_LIGHT_RADIUS
-                              : shading::lightRadius(intensity, light.positionRange.w, isClassic,
-                                                     glm::vec3(light.classic), cutoff);
+        light.classic.w = directional ? shading::MAX_LIGHT_RADIUS
+                                      : shading::lightRadius(intensity, light.positionRange.w,
+                                                             light.intensityModel.w > 0.5f,
+                                                             glm::vec3(light.classic), cutoff);
+    }
+    return result;
+}
+
+std::vector<gl::ShaderDefine> Renderer::uploadLights(const LightSet& lights, const FrameSettings& settings,
+                                                     FrameStats& stats) {
+    // The types present choose the light-type variant (derived from the lights themselves, not the
+    // set's flags).
+    std::vector<GpuLight> upload = withRadii(lights, settings);
+    bool types[3] = {false, false, false};
+    bool classic = false;
+    for (const GpuLight& light : upload) {
+        const int type = static_cast<int>(light.directionType.w);
+        if (type >= 0 && type < 3) types[type] = true;
+        classic |= light.intensityModel.w > 0.5f && type != static_cast<int>(LightType::Directional);
     }
     // The shaders index the lights as texels of a buffer texture, which GL bounds (at least 65536 texels:
     // 13107 lights; llvmpipe allows 2^27).
-    GLint maxTexels = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
     if (upload.size() * static_cast<std::size_t>(shading::LIGHT_TEXELS_PER_LIGHT) >
-        static_cast<std::size_t>(maxTexels))
-        throw std::runtime_error(std::to_string(upload.size()) +
-                                 " lights: more than this GL's buffer textures hold (" +
-                                 std::to_string(maxTexels / shading::LIGHT_TEXELS_PER_LIGHT) + " lights)");
+        static_cast<std::size_t>(maxLightTexels_))
+        throw std::runtime_error(
+            std::to_string(upload.size()) + " lights: more than this GL's buffer textures hold (" +
+            std::to_string(maxLightTexels_ / shading::LIGHT_TEXELS_PER_LIGHT) + " lights)");
     if (!lightBuffer_ || lightBuffer_.size() < upload.size() * sizeof(GpuLight)) {
         lightBuffer_ = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
                                           GL_DYNAMIC_STORAGE_BIT);
@@ -541,7 +550,10 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     glBindTextureUnit(2, gbuffer_->albedo.name());
     if (gbuffer_->hasSpecular()) glBindTextureUnit(3, gbuffer_->specular.name());
     if (gbuffer_->hasEmission()) glBindTextureUnit(4, gbuffer_->emission.name());
-    if (environment) bindEnvironment(lighting, *environment, view);
+    if (environment) {
+        bindEnvironmentResources(*environment);
+        setEnvironmentUniforms(lighting, *environment, view);
+    }
     glUseProgram(lighting.name());
     glBindVertexArray(emptyVertexArray_.name());
     glEnable(GL_FRAMEBUFFER_SRGB); // the display target's store applies the sRGB curve (GBuffer.h)
@@ -568,18 +580,21 @@ std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment&
     return defines;
 }
 
-void Renderer::bindEnvironment(const gl::Program& program, const GpuEnvironment& environment,
-                               const CameraView& view) {
-    const bool specularFromSh = environment.stats().specularFromSh;
-    program.set("uEnvFromWorld", environment.environmentFromWorld());
-    program.set("uEnvIntensity", environment.settings().intensity);
-    program.set("uEnvMaxLevel", environment.maxLevel());
-    if (specularFromSh)
+void Renderer::bindEnvironmentResources(const GpuEnvironment& environment) {
+    if (environment.stats().specularFromSh)
         glBindBufferBase(GL_UNIFORM_BUFFER, 2, environment.shRadianceBlock());
     else
         glBindTextureUnit(static_cast<GLuint>(shading::ENV_SPECULAR_UNIT), environment.specularCube());
     glBindTextureUnit(static_cast<GLuint>(shading::ENV_DFG_UNIT), environment.dfgTable());
     glBindBufferBase(GL_UNIFORM_BUFFER, 1, environment.shBlock());
+}
+
+void Renderer::setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& environment,
+                                      const CameraView& view) {
+    const bool specularFromSh = environment.stats().specularFromSh;
+    program.set("uEnvFromWorld", environment.environmentFromWorld());
+    program.set("uEnvIntensity", environment.settings().intensity);
+    program.set("uEnvMaxLevel", environment.maxLevel());
     if (environment.settings().background == EnvironmentBackground::None) return;
     program.set("uClipToWorld", clipToWorld(view));
     // "blur" shows the level of perceptual roughness 0.3: the map's structure stays readable

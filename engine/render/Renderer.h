@@ -107,18 +107,21 @@ class Renderer {
     void lightingPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, FrameStats& stats);
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
-    // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH), and its
-    // uniforms, textures and blocks for a program built with them (environment_light.glsl).
+    // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH); its textures
+    // and blocks (bound once a pass); its uniforms for a program built with them (environment_light.glsl).
     static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment);
+    static void bindEnvironmentResources(const GpuEnvironment& environment);
+    static void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& environment,
+                                       const CameraView& view);
     // uClipToWorld (clip_to_world.glsl): the view-projection's inverse, computed in double.
     static glm::mat4 clipToWorld(const CameraView& view);
     // uClipToWorld and uPixelToNdc of a program that reads positions (gbuffer_position.glsl).
     void setPositionReconstruction(const gl::Program& program, const CameraView& view) const;
-    static void bindEnvironment(const gl::Program& program, const GpuEnvironment& environment,
-                                const CameraView& view);
     void lightVolumesPass(const CameraView& view, const LightSet& lights, const FrameSettings& settings,
                           const GpuEnvironment* environment, FrameStats& stats);
     void ensureVolumeMesh();
+    // The lights with this frame's radius of influence in classic.w (exposure and cut-off).
+    static std::vector<GpuLight> withRadii(const LightSet& lights, const FrameSettings& settings);
     // Uploads the lights (with their radius of influence) and returns the light-type defines.
     std::vector<gl::ShaderDefine> uploadLights(const LightSet& lights, const FrameSettings& settings,
                                                FrameStats& stats);
@@ -141,7 +144,8 @@ class Renderer {
     const GpuScene* gbufferScene_ = nullptr;
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
-    gl::Texture lightTexels_; // lightBuffer_ as RGBA32F texels (shaders' lightAt)
+    GLint maxLightTexels_ = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
+    gl::Texture lightTexels_;  // lightBuffer_ as RGBA32F texels (shaders' lightAt)
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
     gl::Buffer lightBinBuffer_;    // binLightsToTiles's candidates, for light_cull.comp
     gl::Buffer volumeLightBuffer_; // the local lights of LightCulling::Volumes
