@@ -26,8 +26,8 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     if (environment) {
         forward.environment = environment;
         bindEnvironmentResources(*environment); // once: the draws set only their programs' uniforms
-        for (const gl::ShaderDefine& define : environmentVariant(*environment))
-            if (define.name != "ENV_BACKGROUND") forward.defines.push_back(define); // the pass below draws it
+        const auto environmentDefines = environmentVariant(*environment, false); // the pass below draws it
+        forward.defines.insert(forward.defines.end(), environmentDefines.begin(), environmentDefines.end());
     }
     forward.framebuffer = gbuffer_->ensureForwardTarget(forward.toDisplay);
     // Every light at every shaded fragment (per covered pixel, ignoring overdraw).

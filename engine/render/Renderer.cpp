@@ -573,9 +573,11 @@ void Renderer::setPositionReconstruction(const gl::Program& program, const Camer
                                          2.0f / static_cast<float>(gbuffer_->height())));
 }
 
-std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment& environment) {
+std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment& environment,
+                                                           bool drawsBackground) {
     std::vector<gl::ShaderDefine> defines = {{"HAS_ENVIRONMENT"}};
-    addIf(defines, environment.settings().background != EnvironmentBackground::None, "ENV_BACKGROUND");
+    addIf(defines, drawsBackground && environment.settings().background != EnvironmentBackground::None,
+          "ENV_BACKGROUND");
     addIf(defines, environment.stats().specularFromSh, "ENV_SPECULAR_SH");
     return defines;
 }

@@ -109,7 +109,9 @@ class Renderer {
     void aovPass(const CameraView& view, Aov aov, FrameStats& stats);
     // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH); its textures
     // and blocks (bound once a pass); its uniforms for a program built with them (environment_light.glsl).
-    static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment);
+    // drawsBackground: the program shows the environment where no surface is (ENV_BACKGROUND).
+    static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment,
+                                                            bool drawsBackground = true);
     static void bindEnvironmentResources(const GpuEnvironment& environment);
     static void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& environment,
                                        const CameraView& view);
