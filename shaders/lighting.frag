@@ -4,6 +4,8 @@
 // OUTPUT_DISPLAY: the display transform (exposure, tone mapping, sRGB) is applied here, in the same
 // pass, and an 8-bit image is written; otherwise linear radiance goes to a 32-bit float target (EXR).
 // LIGHT_COUNT (--aov light-count): instead of radiance, the number of lights evaluated at the pixel.
+// The vertex stage is screen_pass.vert, which hands over the per-frame values as inputs.
+#define SCREEN_PASS_INPUTS
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
 #include "include/normal_encoding.glsl"
@@ -26,11 +28,10 @@ layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 layout(std430, binding = 1) readonly buffer TileLights {
     uint tileLights[];
 };
-uniform int uTileCountX;
-uniform int uTileStride;
+flat in ivec2 vTileGrid;  // tiles in a row, uints per tile list
 #endif
-uniform bool uOrthographic;
-uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view direction)
+flat in int vOrthographic;
+flat in vec3 vViewForward;  // camera's -Z in world space (orthographic view direction)
 
 layout(location = 0) out vec4 outColor;
 
@@ -39,7 +40,7 @@ void main() {
     vec4 position = readPosition(pixel);
     if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
 #ifdef ENV_BACKGROUND
-        outColor = display(environmentBackground(pixel, vec2(textureSize(gDepth, 0)), uOrthographic, uViewForward));
+        outColor = display(environmentBackground(pixel, vec2(textureSize(gDepth, 0)), vOrthographic != 0, vViewForward));
         return;
 #endif
 #ifdef OUTPUT_DISPLAY
@@ -56,7 +57,7 @@ void main() {
 
     vec3 n = octDecode(surface.xy * 2.0 - 1.0);
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
-    vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
+    vec3 v = vOrthographic != 0 ? -vViewForward : normalize(-position.xyz);
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
@@ -70,7 +71,7 @@ void main() {
     // pass slower on llvmpipe (82 against 72 ms), which evaluates both sides of a branch unless all the
     // lanes of a SIMD block agree; a light whose sphere misses the pixel adds 0 (range window) or less
     // than the cut-off (docs/lights.md).
-    int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * uTileCountX + pixel.x / LIGHT_TILE_SIZE) * uTileStride;
+    int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * vTileGrid.x + pixel.x / LIGHT_TILE_SIZE) * vTileGrid.y;
     int tileCount = int(tileLights[tileBase]);
     for (int k = 0; k < tileCount; ++k)
         radiance += lightContribution(lightAt(int(tileLights[tileBase + 2 + k])), point, position.xyz);

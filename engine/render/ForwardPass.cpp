@@ -18,7 +18,10 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     ForwardInputs forward;
     forward.toDisplay = settings.output == Output::Display;
     forward.defines.push_back({"FORWARD"});
-    if (forward.toDisplay) forward.defines.push_back({"OUTPUT_DISPLAY"});
+    if (forward.toDisplay) {
+        const auto displayDefines = displayVariant(settings.tonemap);
+        forward.defines.insert(forward.defines.end(), displayDefines.begin(), displayDefines.end());
+    }
     const std::vector<gl::ShaderDefine> lightDefines = uploadLights(lights, settings, stats);
     forward.defines.insert(forward.defines.end(), lightDefines.begin(), lightDefines.end());
     addFixedLightCount(forward.defines, false, lights.lights.size());
@@ -42,7 +45,10 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     // GL_EQUAL it covers exactly the pixels no surface was drawn on.
     beginPass("background");
     std::vector<gl::ShaderDefine> defines = environmentVariant(*environment);
-    if (forward.toDisplay) defines.push_back({"OUTPUT_DISPLAY"});
+    if (forward.toDisplay) {
+        const auto displayDefines = displayVariant(settings.tonemap);
+        defines.insert(defines.end(), displayDefines.begin(), displayDefines.end());
+    }
     const gl::Program& background = program(
         "env_background",
         {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}}, defines, stats);
@@ -50,10 +56,7 @@ void Renderer::forwardPass(const GpuScene& scene, const CameraView& view,
     background.set("uOrthographic", view.orthographic ? 1 : 0);
     background.set("uViewForward", view.forward());
     background.set("uImageSize", glm::vec2(settings.width, settings.height));
-    if (forward.toDisplay) {
-        background.set("uExposureEv", settings.exposureEv);
-        background.set("uTonemap", static_cast<int>(settings.tonemap));
-    }
+    if (forward.toDisplay) background.set("uExposureEv", settings.exposureEv);
     glUseProgram(background.name());
     glBindVertexArray(emptyVertexArray_.name());
     glEnable(GL_DEPTH_TEST);

@@ -232,9 +232,8 @@ void Renderer::lightVolumesPass(const CameraView& view, const LightSet& lights, 
     const gl::Program& resolve =
         program("display_resolve",
                 {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "display_resolve.frag"}},
-                {{"OUTPUT_DISPLAY"}}, stats);
+                displayVariant(settings.tonemap), stats);
     resolve.set("uExposureEv", settings.exposureEv);
-    resolve.set("uTonemap", static_cast<int>(settings.tonemap));
     glBindTextureUnit(0, gbuffer_->radiance.name());
     glUseProgram(resolve.name());
     glBindVertexArray(emptyVertexArray_.name());

@@ -276,10 +276,7 @@ void Renderer::geometryPass(const GpuScene& scene, const CameraView& view,
             gbuffer.set("uLightCount", forward->lightCount);
             gbuffer.set("uOrthographic", view.orthographic ? 1 : 0);
             gbuffer.set("uViewForward", view.forward());
-            if (forward->toDisplay && settings) {
-                gbuffer.set("uExposureEv", settings->exposureEv);
-                gbuffer.set("uTonemap", static_cast<int>(settings->tonemap));
-            }
+            if (forward->toDisplay && settings) gbuffer.set("uExposureEv", settings->exposureEv);
             if (forward->environment) setEnvironmentUniforms(gbuffer, *forward->environment, view);
         }
 
@@ -519,7 +516,10 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     std::vector<gl::ShaderDefine> defines;
     addIf(defines, gbuffer_->hasSpecular(), "HAS_SPECULAR_TARGET");
     addIf(defines, gbuffer_->hasEmission(), "HAS_EMISSION_TARGET");
-    addIf(defines, toDisplay, "OUTPUT_DISPLAY");
+    if (toDisplay) {
+        const auto displayDefines = displayVariant(settings.tonemap);
+        defines.insert(defines.end(), displayDefines.begin(), displayDefines.end());
+    }
     if (environment) {
         const auto environmentDefines = environmentVariant(*environment);
         defines.insert(defines.end(), environmentDefines.begin(), environmentDefines.end());
@@ -529,7 +529,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     addFixedLightCount(defines, tiled, lights.lights.size());
     addIf(defines, lightCount, "LIGHT_COUNT");
     const gl::Program& lighting =
-        program("lighting", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        program("lighting", {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
                 defines, stats);
     lighting.set("uLightCount", static_cast<int>(lights.lights.size()));
     if (tiled) {
@@ -539,10 +539,7 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     }
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
     lighting.set("uViewForward", view.forward());
-    if (toDisplay) {
-        lighting.set("uExposureEv", settings.exposureEv);
-        lighting.set("uTonemap", static_cast<int>(settings.tonemap));
-    }
+    if (toDisplay) lighting.set("uExposureEv", settings.exposureEv);
     // Every pixel is written (background included), so the target needs no clear.
     glBindTextureUnit(0, gbuffer_->depth.name()); // gbuffer_position.glsl reconstructs positions
     setPositionReconstruction(lighting, view);
@@ -571,6 +568,13 @@ void Renderer::setPositionReconstruction(const gl::Program& program, const Camer
     program.set("uClipToWorld", clipToWorld(view));
     program.set("uPixelToNdc", glm::vec2(2.0f / static_cast<float>(gbuffer_->width()),
                                          2.0f / static_cast<float>(gbuffer_->height())));
+}
+
+std::vector<gl::ShaderDefine> Renderer::displayVariant(Tonemap tonemap) {
+    std::vector<gl::ShaderDefine> defines = {{"OUTPUT_DISPLAY"}};
+    addIf(defines, tonemap == Tonemap::PbrNeutral, "DISPLAY_PBR_NEUTRAL");
+    addIf(defines, tonemap == Tonemap::Aces, "DISPLAY_ACES");
+    return defines;
 }
 
 std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment& environment,

@@ -110,6 +110,8 @@ class Renderer {
     // The environment's variant defines (HAS_ENVIRONMENT, ENV_BACKGROUND, ENV_SPECULAR_SH); its textures
     // and blocks (bound once a pass); its uniforms for a program built with them (environment_light.glsl).
     // drawsBackground: the program shows the environment where no surface is (ENV_BACKGROUND).
+    // OUTPUT_DISPLAY and the compiled-in tone mapper (display.glsl) of an 8-bit frame.
+    static std::vector<gl::ShaderDefine> displayVariant(Tonemap tonemap);
     static std::vector<gl::ShaderDefine> environmentVariant(const GpuEnvironment& environment,
                                                             bool drawsBackground = true);
     static void bindEnvironmentResources(const GpuEnvironment& environment);

@@ -137,10 +137,6 @@ NACRE_CONSTANT(float, DEFAULT_DIELECTRIC_F0, 0.04)
 NACRE_CONSTANT(int, LIGHT_DIRECTIONAL, 0)
 NACRE_CONSTANT(int, LIGHT_POINT, 1)
 NACRE_CONSTANT(int, LIGHT_SPOT, 2)
-// Display transforms, as tonemap.frag's uTonemap takes them (render::Tonemap).
-NACRE_CONSTANT(int, TONEMAP_NONE, 0)
-NACRE_CONSTANT(int, TONEMAP_PBR_NEUTRAL, 1)
-NACRE_CONSTANT(int, TONEMAP_ACES, 2)
 // The emission G-buffer target is RGBA16F: emitted radiance is clamped to the largest half float.
 // 65504 cd/m^2 is far above any emissive surface a glTF asset describes (a bright display is ~1000,
 // KHR_materials_emissive_strength examples stay below 100); a brighter emitter saturates, never wraps.

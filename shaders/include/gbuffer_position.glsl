@@ -9,14 +9,25 @@
 #include "include/clip_to_world.glsl"
 
 layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;
+
+#ifdef SCREEN_PASS_INPUTS
+// The full-screen passes get the matrix and scale from screen_pass.vert (uniforms cost more there).
+flat in mat4 vClipToWorld;
+flat in vec2 vPixelToNdc;
+#define POSITION_CLIP_TO_WORLD vClipToWorld
+#define POSITION_PIXEL_TO_NDC vPixelToNdc
+#else
 uniform vec2 uPixelToNdc;  // 2 / the image's size in pixels
+#define POSITION_CLIP_TO_WORLD uClipToWorld
+#define POSITION_PIXEL_TO_NDC uPixelToNdc
+#endif
 
 // xyz: camera-relative world position; w: 1 where a surface was drawn, 0 on the background.
 vec4 readPosition(ivec2 pixel) {
     float depth = texelFetch(gDepth, pixel, 0).r;
     if (depth == 0.0) return vec4(0.0);
-    vec2 ndc = (vec2(pixel) + 0.5) * uPixelToNdc - 1.0;
-    vec4 world = uClipToWorld * vec4(ndc, depth, 1.0);
+    vec2 ndc = (vec2(pixel) + 0.5) * POSITION_PIXEL_TO_NDC - 1.0;
+    vec4 world = POSITION_CLIP_TO_WORLD * vec4(ndc, depth, 1.0);
     return vec4(world.xyz / world.w, 1.0);
 }
 

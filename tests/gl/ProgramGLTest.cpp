@@ -43,10 +43,10 @@ TEST_F(ProgramGLTest, EngineProgramsCompileWithAllFeatures) {
     EXPECT_TRUE(gl::Program::build(
         root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, {}));
     EXPECT_TRUE(gl::Program::build(
-        root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
         {{"HAS_SPECULAR_TARGET"}, {"HAS_EMISSION_TARGET"}, {"OUTPUT_DISPLAY"}}));
     EXPECT_TRUE(gl::Program::build(
-        root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, {}));
+        root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, {}));
     EXPECT_TRUE(gl::Program::build(root,
                                    {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}},
                                    {{"HAS_EMISSION_TARGET"}}));
