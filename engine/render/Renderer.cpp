@@ -438,6 +438,21 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     if (!lightBinBuffer_ || lightBinBuffer_.size() < binBytes)
         lightBinBuffer_ = gl::Buffer::create(binBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
     glNamedBufferSubData(lightBinBuffer_.name(), 0, static_cast<GLsizeiptr>(binBytes), binData.data());
+    // Each light's sphere of influence, the one texel a candidate's test reads.
+    std::vector<glm::vec4> spheres;
+    spheres.reserve(uploaded_.size());
+    for (const GpuLight& light : uploaded_) {
+        const bool directional =
+            static_cast<int>(light.directionType.w) == static_cast<int>(LightType::Directional);
+        spheres.emplace_back(glm::vec3(light.positionRange), directional ? -1.0f : light.classic.w);
+    }
+    const std::size_t sphereBytes = std::max<std::size_t>(spheres.size(), 1) * sizeof(glm::vec4);
+    if (!lightSphereBuffer_ || lightSphereBuffer_.size() < sphereBytes) {
+        lightSphereBuffer_ = gl::Buffer::create(sphereBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        lightSphereTexels_ = gl::Texture::createBuffer(GL_RGBA32F, lightSphereBuffer_.name());
+    }
+    glNamedBufferSubData(lightSphereBuffer_.name(), 0,
+                         static_cast<GLsizeiptr>(spheres.size() * sizeof(glm::vec4)), spheres.data());
 
     // The G-buffer's framebuffer stays bound: changing it would lose the timer query's start (llvmpipe).
     beginPass("light_cull");
@@ -450,6 +465,7 @@ bool Renderer::lightCullPass(const CameraView& view, const LightSet& lights, con
     cull.set("uOffsetsBase", offsetsBase);
     cull.set("uIndicesBase", indicesBase);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, lightBinBuffer_.name());
+    glBindTextureUnit(static_cast<GLuint>(shading::LIGHT_SPHERES_UNIT), lightSphereTexels_.name());
     glBindTextureUnit(0, gbuffer_->depth.name()); // gbuffer_position.glsl reconstructs positions
     setPositionReconstruction(cull, view);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, tileLightBuffer_.name());

@@ -151,8 +151,10 @@ class Renderer {
     GLint maxLightTexels_ = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
     gl::Texture lightTexels_;  // lightBuffer_ as RGBA32F texels (shaders' lightAt)
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
-    gl::Buffer lightBinBuffer_;    // binLightsToTiles's candidates, for light_cull.comp
-    gl::Buffer volumeLightBuffer_; // the local lights of LightCulling::Volumes
+    gl::Buffer lightBinBuffer_;     // binLightsToTiles's candidates, for light_cull.comp
+    gl::Buffer lightSphereBuffer_;  // per light: centre, radius of influence (< 0: directional)
+    gl::Texture lightSphereTexels_; // lightSphereBuffer_ as RGBA32F texels (light_cull.comp)
+    gl::Buffer volumeLightBuffer_;  // the local lights of LightCulling::Volumes
     gl::Texture volumeLightTexels_;
     gl::Buffer volumeVertices_, volumeIndices_;
     gl::VertexArray volumeArray_;

@@ -84,6 +84,8 @@ NACRE_CONSTANT(int, LIGHT_TEXELS_PER_LIGHT, 5)
 NACRE_CONSTANT(int, LIGHT_TEXELS_UNIT, 7)
 NACRE_CONSTANT(int, ENV_SPECULAR_UNIT, 8)
 NACRE_CONSTANT(int, ENV_DFG_UNIT, 9)
+// The cull pass's spheres of influence (light_cull.comp): one RGBA32F texel per light.
+NACRE_CONSTANT(int, LIGHT_SPHERES_UNIT, 10)
 
 // ---- Tone mapping and color (tonemap.glsl, engine/shading/Tonemap.h, ColorSpace.h) ---------------
 

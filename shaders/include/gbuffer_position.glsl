@@ -22,13 +22,18 @@ uniform vec2 uPixelToNdc;  // 2 / the image's size in pixels
 #define POSITION_PIXEL_TO_NDC uPixelToNdc
 #endif
 
+// The camera-relative world position of a covered pixel (depth != 0) of the depth buffer.
+vec3 positionAtDepth(ivec2 pixel, float depth) {
+    vec2 ndc = (vec2(pixel) + 0.5) * POSITION_PIXEL_TO_NDC - 1.0;
+    vec4 world = POSITION_CLIP_TO_WORLD * vec4(ndc, depth, 1.0);
+    return world.xyz / world.w;
+}
+
 // xyz: camera-relative world position; w: 1 where a surface was drawn, 0 on the background.
 vec4 readPosition(ivec2 pixel) {
     float depth = texelFetch(gDepth, pixel, 0).r;
     if (depth == 0.0) return vec4(0.0);
-    vec2 ndc = (vec2(pixel) + 0.5) * POSITION_PIXEL_TO_NDC - 1.0;
-    vec4 world = POSITION_CLIP_TO_WORLD * vec4(ndc, depth, 1.0);
-    return vec4(world.xyz / world.w, 1.0);
+    return vec4(positionAtDepth(pixel, depth), 1.0);
 }
 
 #endif  // NACRE_GBUFFER_POSITION_GLSL
