@@ -27,15 +27,16 @@ vec3 brdfTimesCosine(MaterialInputs m, vec3 n, vec3 v, vec3 l);
 struct BrdfPoint {
     vec3 n;
     vec3 v;
-    float NdotV;         // clamped to [MIN_N_DOT_V, 1]
-    float alphaV2;       // alpha^2 in V_SmithGGXCorrelated
-    float lambdaV;       // sqrt(NdotV^2 (1 - alpha^2) + alpha^2): V_SmithGGXCorrelated's GGXV / NdotL
-    float alphaD2;       // alpha^2 in D_GGX (alpha clamped as D_GGX clamps it)
-    vec3 dielectricF0;   // specularWeight * dielectricF0
-    float dielectricF90; // specularWeight
-    vec3 metalF0;        // baseColor
-    vec3 lambert;        // diffuseLambert(baseColor)
-    float metallic;      // clamped to [0, 1]
+    float NdotVUnclamped; // N.V
+    float NdotV;          // clamped to [MIN_N_DOT_V, 1]
+    float alphaV2;        // alpha^2 in V_SmithGGXCorrelated
+    float lambdaV;        // sqrt(NdotV^2 (1 - alpha^2) + alpha^2): V_SmithGGXCorrelated's GGXV / NdotL
+    float alphaD2;        // alpha^2 in D_GGX (alpha clamped as D_GGX clamps it)
+    vec3 dielectricF0;    // specularWeight * dielectricF0
+    float dielectricF90;  // specularWeight
+    vec3 specularF0;      // mix(dielectricF0, baseColor, metallic): both lobes' Fresnel in one
+    float specularF90;    // mix(dielectricF90, 1, metallic)
+    vec3 diffuse;         // (1 - metallic) diffuseLambert(baseColor)
 };
 BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v);
 vec3 brdfTimesCosineAt(BrdfPoint p, vec3 l);

@@ -81,22 +81,24 @@ vec3 dielectricF0FromIor(float ior, vec3 specularColorFactor) {
 struct BrdfPoint {
     vec3 n;
     vec3 v;
-    float NdotV;         // clamped to [MIN_N_DOT_V, 1]
-    float alphaV2;       // alpha^2 in V_SmithGGXCorrelated
-    float lambdaV;       // sqrt(NdotV^2 (1 - alpha^2) + alpha^2): V_SmithGGXCorrelated's GGXV / NdotL
-    float alphaD2;       // alpha^2 in D_GGX (alpha clamped as D_GGX clamps it)
-    vec3 dielectricF0;   // specularWeight * dielectricF0
-    float dielectricF90; // specularWeight
-    vec3 metalF0;        // baseColor
-    vec3 lambert;        // diffuseLambert(baseColor)
-    float metallic;      // clamped to [0, 1]
+    float NdotVUnclamped; // N.V
+    float NdotV;          // clamped to [MIN_N_DOT_V, 1]
+    float alphaV2;        // alpha^2 in V_SmithGGXCorrelated
+    float lambdaV;        // sqrt(NdotV^2 (1 - alpha^2) + alpha^2): V_SmithGGXCorrelated's GGXV / NdotL
+    float alphaD2;        // alpha^2 in D_GGX (alpha clamped as D_GGX clamps it)
+    vec3 dielectricF0;    // specularWeight * dielectricF0
+    float dielectricF90;  // specularWeight
+    vec3 specularF0;      // mix(dielectricF0, baseColor, metallic): both lobes' Fresnel in one
+    float specularF90;    // mix(dielectricF90, 1, metallic)
+    vec3 diffuse;         // (1 - metallic) diffuseLambert(baseColor)
 };
 
 BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v) {
     BrdfPoint p;
     p.n = n;
     p.v = v;
-    p.NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
+    p.NdotVUnclamped = dot(n, v);
+    p.NdotV = clamp(p.NdotVUnclamped, MIN_N_DOT_V, 1.0f);
     float alpha = alphaFromPerceptualRoughness(m.perceptualRoughness);
     p.alphaV2 = alpha * alpha;
     p.lambdaV = sqrt(p.NdotV * p.NdotV * (1.0f - p.alphaV2) + p.alphaV2);
@@ -104,23 +106,30 @@ BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v) {
     p.alphaD2 = alphaD * alphaD;
     p.dielectricF0 = m.specularWeight * m.dielectricF0;
     p.dielectricF90 = m.specularWeight;
-    p.metalF0 = m.baseColor;
-    p.lambert = diffuseLambert(m.baseColor);
-    p.metallic = clamp(m.metallic, 0.0f, 1.0f);
+    float metallic = clamp(m.metallic, 0.0f, 1.0f);
+    p.specularF0 = mix(p.dielectricF0, m.baseColor, metallic);
+    p.specularF90 = mix(p.dielectricF90, 1.0f, metallic);
+    p.diffuse = (1.0f - metallic) * diffuseLambert(m.baseColor);
     return p;
 }
 
-// The light's half: V_SmithGGXCorrelated * D_GGX as one quotient (0.5 alpha^2 / (GGX pi f^2)), and
-// one Schlick weight (1 - V.H)^5 for both Fresnel terms; the same terms as above, fewer divisions.
+// The light's half: V_SmithGGXCorrelated * D_GGX as one quotient (0.5 alpha^2 / (GGX pi f^2)), one
+// Schlick weight (1 - V.H)^5 for both Fresnel terms, and the mix of the dielectric and metal lobes
+// folded into the point's Fresnel ends and diffuse weight: mix(F_d s + (1 - max F_d) c/pi, F_m s, m)
+// = F(mix(F0_d, F0_m, m), mix(F90_d, 1, m)) s + (1 - max F_d) (1 - m) c/pi, with s = V D; and no half
+// vector formed: N.H = (N.V + N.L) / |v + l|, V.H = (1 + V.L) / |v + l| = |v + l| / 2 for unit v and l.
+// The same terms as above, fewer operations per light (docs/shading.md §5). The division by |v + l|
+// stays: a multiplication by its reciprocal rounded the sharpest lobe's peak upwards (the white
+// furnace of a roughness-0.05 metal at 1.013).
 vec3 brdfTimesCosineAt(BrdfPoint p, vec3 l) {
-    float NdotL = dot(p.n, l);
-    if (NdotL <= 0.0f) return vec3(0.0f);
-    NdotL = min(NdotL, 1.0f);
+    float NdotLUnclamped = dot(p.n, l);
+    float NdotL = clamp(NdotLUnclamped, 0.0f, 1.0f);
     vec3 vPlusL = p.v + l;
     float vPlusLLength = length(vPlusL);
-    vec3 h = vPlusLLength > MIN_HALF_VECTOR_LENGTH ? vPlusL / vPlusLLength : p.n;
-    float NdotH = clamp(dot(p.n, h), 0.0f, 1.0f);
-    float VdotH = clamp(dot(p.v, h), 0.0f, 1.0f);
+    bool hasHalfVector = vPlusLLength > MIN_HALF_VECTOR_LENGTH;
+    float NdotH =
+        clamp(hasHalfVector ? (p.NdotVUnclamped + NdotLUnclamped) / vPlusLLength : 1.0f, 0.0f, 1.0f);
+    float VdotH = clamp(hasHalfVector ? 0.5f * vPlusLLength : p.NdotVUnclamped, 0.0f, 1.0f);
 
     float GGX = NdotL * p.lambdaV + p.NdotV * sqrt(NdotL * NdotL * (1.0f - p.alphaV2) + p.alphaV2);
     float f = (NdotH * NdotH) * (p.alphaD2 - 1.0f) + 1.0f;
@@ -130,11 +139,9 @@ vec3 brdfTimesCosineAt(BrdfPoint p, vec3 l) {
     float x2 = x * x;
     float x5 = x * x2 * x2;
     vec3 dielectricFresnel = p.dielectricF0 + (p.dielectricF90 - p.dielectricF0) * x5;
-    vec3 metalFresnel = p.metalF0 + (1.0f - p.metalF0) * x5;
-    vec3 dielectricBrdf =
-        dielectricFresnel * specular + (1.0f - maxOfComponents(dielectricFresnel)) * p.lambert;
-    vec3 metalBrdf = metalFresnel * specular;
-    return mix(dielectricBrdf, metalBrdf, p.metallic) * NdotL;
+    vec3 fresnel = p.specularF0 + (p.specularF90 - p.specularF0) * x5;
+    vec3 brdf = fresnel * specular + (1.0f - maxOfComponents(dielectricFresnel)) * p.diffuse;
+    return NdotLUnclamped > 0.0f ? brdf * NdotL : vec3(0.0f);
 }
 
 vec3 brdfTimesCosine(MaterialInputs m, vec3 n, vec3 v, vec3 l) {

@@ -52,7 +52,7 @@ vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
         vec3 toLight = light.positionRange.xyz - position;
         float distance = length(toLight);
         // A light on the surface (distance 0) has no direction: any is as good, n keeps it lit.
-        l = distance > 0.0 ? toLight / distance : n;
+        l = distance > 0.0 ? toLight * (1.0 / distance) : n;
 #ifdef HAS_CLASSIC
         attenuation = light.intensityModel.w > 0.5 ? classicAttenuation(distance, light.classic.xyz)
                                                     : inverseSquareAttenuation(distance, light.positionRange.w);

@@ -19,7 +19,8 @@ Frame renderFlat(const scene::Scene& scene, const scene::FlatScene& flat, int wi
     frame.width = width;
     frame.height = height;
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    frame.view = camera ? render::cameraFromScene(scene, flat, *camera, aspect) : render::defaultCamera(scene, flat, aspect);
+    frame.view = camera ? render::cameraFromScene(scene, flat, *camera, aspect)
+                        : render::defaultCamera(scene, flat, aspect);
     frame.lights = render::lightsFromScene(scene, flat, frame.view);
     render::GpuScene gpu(scene, flat);
     render::Renderer renderer(gl::defaultShaderRoot());
@@ -31,7 +32,7 @@ Frame renderFlat(const scene::Scene& scene, const scene::FlatScene& flat, int wi
     renderer.render(gpu, frame.view, frame.lights, settings);
     frame.radiance = renderer.readLinear();
 
-    settings.output = render::Output::Display;  // exposure 0, PBR Neutral: nacre-shot's PNG defaults
+    settings.output = render::Output::Display; // exposure 0, PBR Neutral: nacre-shot's PNG defaults
     renderer.render(gpu, frame.view, frame.lights, settings);
     frame.display = renderer.readDisplay();
 
@@ -48,9 +49,11 @@ Frame renderFlat(const scene::Scene& scene, const scene::FlatScene& flat, int wi
     return frame;
 }
 
-float maxOf(const glm::vec3& c) { return std::max({c.x, c.y, c.z}); }
+float maxOf(const glm::vec3& c) {
+    return std::max({c.x, c.y, c.z});
+}
 
-}  // namespace
+} // namespace
 
 Frame renderFile(const std::filesystem::path& file, int width, int height, std::optional<int> camera) {
     const app::LoadedScene loaded = app::loadScene(file, std::nullopt);
@@ -88,9 +91,10 @@ glm::vec3 cpuRadiance(const Frame& frame, int x, int y) {
         } else {
             const glm::vec3 toLight = glm::vec3(light.positionRange) - position;
             const float distance = glm::length(toLight);
-            l = distance > 0.0f ? toLight / distance : n;
-            attenuation = light.intensityModel.w > 0.5f ? classicAttenuation(distance, glm::vec3(light.classic))
-                                                        : inverseSquareAttenuation(distance, light.positionRange.w);
+            l = distance > 0.0f ? toLight * (1.0f / distance) : n;
+            attenuation = light.intensityModel.w > 0.5f
+                              ? classicAttenuation(distance, glm::vec3(light.classic))
+                              : inverseSquareAttenuation(distance, light.positionRange.w);
             if (light.intensityModel.w > 0.5f) attenuation *= rangeWindow(distance, light.positionRange.w);
             if (type == LIGHT_SPOT)
                 attenuation *= spotAttenuation(toLight, glm::vec3(light.directionType), light.spotCones.x,
@@ -107,8 +111,10 @@ TwinComparison compareWithCpuTwin(const Frame& frame, double tolerance) {
         for (int x = 0; x < frame.width; ++x) {
             const glm::vec3 gpu = frame.rgb(frame.radiance, x, y);
             for (int i = 0; i < 3; ++i) {
-                if (!std::isfinite(gpu[i])) ++c.nonFinite;
-                else if (gpu[i] < 0.0f) ++c.negative;
+                if (!std::isfinite(gpu[i]))
+                    ++c.nonFinite;
+                else if (gpu[i] < 0.0f)
+                    ++c.negative;
             }
             if (!frame.covered(x, y)) continue;
             ++c.covered;
@@ -135,8 +141,8 @@ TwinComparison compareWithCpuTwin(const Frame& frame, double tolerance) {
             if (relative > c.maxRelative) {
                 c.maxRelative = relative;
                 std::ostringstream where;
-                where << "pixel (" << x << "," << y << "): GPU " << gpu.x << " " << gpu.y << " " << gpu.z << ", CPU "
-                      << cpu.x << " " << cpu.y << " " << cpu.z;
+                where << "pixel (" << x << "," << y << "): GPU " << gpu.x << " " << gpu.y << " " << gpu.z
+                      << ", CPU " << cpu.x << " " << cpu.y << " " << cpu.z;
                 c.worst = where.str();
             }
         }
@@ -159,8 +165,8 @@ SaturationCheck checkSaturation(const Frame& frame, float radiance, float minimu
                 if (low < s.darkest) {
                     s.darkest = low;
                     std::ostringstream where;
-                    where << "pixel (" << x << "," << y << "): radiance " << hdr.x << " " << hdr.y << " " << hdr.z
-                          << " shows " << shown.x << " " << shown.y << " " << shown.z;
+                    where << "pixel (" << x << "," << y << "): radiance " << hdr.x << " " << hdr.y << " "
+                          << hdr.z << " shows " << shown.x << " " << shown.y << " " << shown.z;
                     s.where = where.str();
                 }
             }
@@ -180,4 +186,4 @@ Brightest brightest(const Frame& frame) {
     return b;
 }
 
-}  // namespace nacre::test
+} // namespace nacre::test
