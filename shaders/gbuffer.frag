@@ -43,7 +43,9 @@ layout(binding = 4) uniform sampler2D uEmissiveTexture;
 layout(binding = 5) uniform sampler2D uSpecularTexture;
 layout(binding = 6) uniform sampler2D uSpecularColorTexture;
 uniform int uTexCoord[7];
-uniform mat3 uUvTransform[7];
+#ifdef HAS_UV_TRANSFORM
+uniform mat3 uUvTransform[7];  // KHR_texture_transform (identity for a map without one)
+#endif
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
@@ -66,7 +68,11 @@ vec2 uvFor(int slot) {
 #ifdef HAS_UV1
     if (uTexCoord[slot] == 1) uv = vTexCoord1;
 #endif
+#ifdef HAS_UV_TRANSFORM
     return (uUvTransform[slot] * vec3(uv, 1.0)).xy;
+#else
+    return uv;
+#endif
 }
 
 // The interpolated normal can vanish (opposite vertex normals) or be NaN-free but zero-length; fall

@@ -30,14 +30,13 @@ TEST_F(ProgramGLTest, CompileErrorNamesFileAndLine) {
 
 TEST_F(ProgramGLTest, EngineProgramsCompileWithAllFeatures) {
     const auto root = gl::defaultShaderRoot();
-    const std::vector<gl::ShaderDefine> gbufferAll = {{"HAS_TANGENTS"},  {"HAS_UV0"},
-                                                      {"HAS_UV1"},       {"HAS_COLOR0"},
-                                                      {"BASECOLOR_MAP"}, {"METALROUGH_MAP"},
-                                                      {"NORMAL_MAP"},    {"OCCLUSION_MAP"},
-                                                      {"EMISSIVE_MAP"},  {"ALPHA_MASK"},
-                                                      {"DOUBLE_SIDED"},  {"WRITE_SPECULAR"},
-                                                      {"SPECULAR_MAP"},  {"SPECULAR_COLOR_MAP"},
-                                                      {"WRITE_EMISSION"}};
+    const std::vector<gl::ShaderDefine> gbufferAll = {
+        {"HAS_TANGENTS"},     {"HAS_UV0"},      {"HAS_UV1"},
+        {"HAS_UV_TRANSFORM"}, {"HAS_COLOR0"},   {"BASECOLOR_MAP"},
+        {"METALROUGH_MAP"},   {"NORMAL_MAP"},   {"OCCLUSION_MAP"},
+        {"EMISSIVE_MAP"},     {"ALPHA_MASK"},   {"DOUBLE_SIDED"},
+        {"WRITE_SPECULAR"},   {"SPECULAR_MAP"}, {"SPECULAR_COLOR_MAP"},
+        {"WRITE_EMISSION"}};
     EXPECT_TRUE(gl::Program::build(
         root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, gbufferAll));
     EXPECT_TRUE(gl::Program::build(
