@@ -3,7 +3,8 @@
 //             [--shared-assets DIR]
 // Renders each scene N frames after a warm-up and prints per-pass medians (min, max) beside this
 // machine's floor (a G-buffer of the same size written and read back with trivial shaders), the lights
-// evaluated per pixel (docs/lights.md), then every quality knob's error against time (KnobBench.h,
+// evaluated per pixel (docs/lights.md); the floor and the scenes are measured in interleaved rounds and
+// every ratio is taken within a round, then every quality knob's error against time (KnobBench.h,
 // docs/quality-knobs.md). With no scene,
 // the project's benchmark set: assets/bench/lights-{1,8,64,512,4096}.gltf, DamagedHelmet with 3 lights
 // (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf. The light scenes of at most
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -44,83 +46,112 @@ double nowMs() {
 // format: full-screen triangles, glFinish'd wall time. Nacre's own G-buffer has no position target (it
 // reconstructs positions from the depth), so it writes less than this floor does (docs/lights.md).
 constexpr GLenum FLOOR_POSITION_FORMAT = GL_RGBA32F;
-struct Floor {
-    Summary frame, write, read; // wall time of both; GPU time of each pass
+struct FloorFrame {
+    double frameMs = 0.0, writeMs = 0.0, readMs = 0.0; // wall time of both; GPU time of each pass
 };
 
-Floor measureFloor(int width, int height, int frames) {
-    gl::Texture position = gl::Texture::create2D(FLOOR_POSITION_FORMAT, width, height);
-    gl::Texture surface = gl::Texture::create2D(render::SURFACE_FORMAT, width, height);
-    gl::Texture albedo = gl::Texture::create2D(render::ALBEDO_FORMAT, width, height);
-    gl::Texture depth = gl::Texture::create2D(render::DEPTH_FORMAT, width, height);
-    gl::Texture display = gl::Texture::create2D(render::DISPLAY_FORMAT, width, height);
-    gl::Framebuffer write = gl::Framebuffer::create(), read = gl::Framebuffer::create();
-    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT0, position.name(), 0);
-    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT1, surface.name(), 0);
-    glNamedFramebufferTexture(write.name(), GL_COLOR_ATTACHMENT2, albedo.name(), 0);
-    glNamedFramebufferTexture(write.name(), GL_DEPTH_ATTACHMENT, depth.name(), 0);
-    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-    glNamedFramebufferDrawBuffers(write.name(), 3, buffers);
-    glNamedFramebufferTexture(read.name(), GL_COLOR_ATTACHMENT0, display.name(), 0);
-    const auto root = gl::defaultShaderRoot();
-    const auto writer = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
-    const auto reader = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
-    gl::VertexArray empty = gl::VertexArray::create();
-    glBindVertexArray(empty.name());
-    glViewport(0, 0, width, height);
-    std::vector<double> times, writeTimes, readTimes;
-    gl::GpuTimer timer;
-    for (int i = 0; i <= frames; ++i) {
+class FloorBench {
+  public:
+    FloorBench(int width, int height)
+        : width_(width), height_(height),
+          position_(gl::Texture::create2D(FLOOR_POSITION_FORMAT, width, height)),
+          surface_(gl::Texture::create2D(render::SURFACE_FORMAT, width, height)),
+          albedo_(gl::Texture::create2D(render::ALBEDO_FORMAT, width, height)),
+          depth_(gl::Texture::create2D(render::DEPTH_FORMAT, width, height)),
+          display_(gl::Texture::create2D(render::DISPLAY_FORMAT, width, height)), write_(gl::Framebuffer::create()),
+          read_(gl::Framebuffer::create()), empty_(gl::VertexArray::create()) {
+        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT0, position_.name(), 0);
+        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT1, surface_.name(), 0);
+        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT2, albedo_.name(), 0);
+        glNamedFramebufferTexture(write_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+        glNamedFramebufferDrawBuffers(write_.name(), 3, buffers);
+        glNamedFramebufferTexture(read_.name(), GL_COLOR_ATTACHMENT0, display_.name(), 0);
+        const auto root = gl::defaultShaderRoot();
+        writer_ = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
+        reader_ = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
+        frame(); // warm-up
+    }
+
+    FloorFrame frame() {
+        glBindVertexArray(empty_.name());
+        glViewport(0, 0, width_, height_);
         const double start = nowMs();
-        glBindFramebuffer(GL_FRAMEBUFFER, write.name()); // before the query: llvmpipe loses its start otherwise
-        timer.begin("write");
+        glBindFramebuffer(GL_FRAMEBUFFER, write_.name()); // before the query: llvmpipe loses its start otherwise
+        timer_.begin("write");
         const float zero[4] = {0, 0, 0, 0};
-        glClearNamedFramebufferfv(write.name(), GL_COLOR, 0, zero);
+        glClearNamedFramebufferfv(write_.name(), GL_COLOR, 0, zero);
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_ALWAYS);
-        glUseProgram(writer.name());
+        glUseProgram(writer_.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_DEPTH_TEST);
-        glBindFramebuffer(GL_FRAMEBUFFER, read.name());
-        timer.begin("read");
-        glBindTextureUnit(0, position.name());
-        glBindTextureUnit(1, surface.name());
-        glBindTextureUnit(2, albedo.name());
-        glUseProgram(reader.name());
+        glBindFramebuffer(GL_FRAMEBUFFER, read_.name());
+        timer_.begin("read");
+        glBindTextureUnit(0, position_.name());
+        glBindTextureUnit(1, surface_.name());
+        glBindTextureUnit(2, albedo_.name());
+        glUseProgram(reader_.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
-        timer.end();
+        timer_.end();
         glFinish();
-        const auto gpu = timer.collect();
-        if (i > 0) {  // frame 0 is the warm-up
-            times.push_back(nowMs() - start);
-            writeTimes.push_back(gpu.at(0).second);
-            readTimes.push_back(gpu.at(1).second);
-        }
+        const auto gpu = timer_.collect();
+        return {nowMs() - start, gpu.at(0).second, gpu.at(1).second};
     }
-    return {summarize(times), summarize(writeTimes), summarize(readTimes)};
-}
 
-struct Run {
-    std::vector<render::FrameStats> frames;
+  private:
+    int width_, height_;
+    gl::Texture position_, surface_, albedo_, depth_, display_;
+    gl::Framebuffer write_, read_;
+    gl::VertexArray empty_;
+    gl::Program writer_, reader_;
+    gl::GpuTimer timer_;
 };
 
-struct Loaded {
-    std::string name;
-    app::LoadedScene scene;
+// One scene ready to render: its GPU copy, camera, lights and renderer, warmed up (shaders compiled,
+// first-use costs paid) at construction.
+class SceneBench {
+  public:
+    SceneBench(const app::LoadedScene& loaded, const render::FrameSettings& settings)
+        : gpu_(loaded.scene, loaded.flat), renderer_(gl::defaultShaderRoot()), settings_(settings) {
+        const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+        view_ = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
+                                            : render::cameraFromScene(loaded.scene, loaded.flat, 0, aspect);
+        lights_ = render::lightsFromScene(loaded.scene, loaded.flat, view_);
+        if (lights_.lights.empty()) lights_.lights.push_back(render::defaultDirectionalLight(view_));
+        frame();
+    }
+    render::FrameStats frame() { return renderer_.render(gpu_, view_, lights_, settings_); }
+
+  private:
+    render::GpuScene gpu_;
+    render::CameraView view_;
+    render::LightSet lights_;
+    render::Renderer renderer_;
+    render::FrameSettings settings_;
 };
 
-Run renderScene(const app::LoadedScene& loaded, const render::FrameSettings& settings, int frames) {
-    render::GpuScene gpu(loaded.scene, loaded.flat);
-    const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
-    const render::CameraView view = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
-                                                                : render::cameraFromScene(loaded.scene, loaded.flat, 0, aspect);
-    render::LightSet lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
-    if (lights.lights.empty()) lights.lights.push_back(render::defaultDirectionalLight(view));
-    render::Renderer renderer(gl::defaultShaderRoot());
-    Run run;
-    renderer.render(gpu, view, lights, settings);  // warm-up: compiles, first-use costs
-    for (int i = 0; i < frames; ++i) run.frames.push_back(renderer.render(gpu, view, lights, settings));
-    return run;
+// DamagedHelmet with 3 lights: a key sun, a warm point and a cool point.
+void addHelmetLights(app::LoadedScene& loaded) {
+    const auto add = [&](scene::Light light, glm::dvec3 at) {
+        loaded.scene.lights.push_back(light);
+        scene::LightInstance instance;
+        instance.light = static_cast<int>(loaded.scene.lights.size()) - 1;
+        instance.world = glm::dmat4(1.0);
+        instance.world[3] = glm::dvec4(at, 1.0);
+        loaded.flat.lights.push_back(instance);
+    };
+    scene::Light sun;
+    sun.type = scene::Light::Type::Directional;
+    sun.intensity = 2.0f;
+    add(sun, {0, 0, 0});
+    scene::Light warm;
+    warm.intensity = 4.0f;
+    warm.color = {1.0f, 0.8f, 0.6f};
+    add(warm, {1.5, 1.0, 2.0});
+    scene::Light cool = warm;
+    cool.color = {0.6f, 0.8f, 1.0f};
+    add(cool, {-1.5, 0.5, 2.0});
 }
 
 Summary passTime(const std::vector<render::FrameStats>& frames, const std::string& name) {
@@ -138,6 +169,7 @@ struct ForwardRow {
     std::string name;
     std::size_t lights = 0;
     Summary deferred, forward;
+    double ratio = 0.0; // median of forward / deferred over alternating frame pairs
 };
 
 int usage(const char* message) {
@@ -235,86 +267,108 @@ int main(int argc, char** argv) {
         if (!csvFile.empty()) {
             csv.open(csvFile);
             csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,lighting_median,"
-                   "floor_median,ratio_to_floor,lights_per_pixel_mean,lights_per_pixel_max,"
+                   "floor_median,ratio_to_floor,ratio_to_first,lights_per_pixel_mean,lights_per_pixel_max,"
                 << bench::KNOB_CSV_COLUMNS << "\n";
         }
         // The knob columns stay empty in the scene rows.
         const std::string knobColumns(bench::KNOB_CSV_COLUMN_COUNT, ',');
         if (!knobsOnly) {
-            const Floor floorParts = measureFloor(width, height, frames);
-            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floorParts.frame) << "; GPU: write "
-                      << cell(floorParts.write) << ", read " << cell(floorParts.read) << "\n\n";
-            // The floor is measured again right before each scene and its ratio taken to that one: on a
-            // shared machine the speed drifts by tens of percent over a run, a drift the two adjacent
-            // measurements share.
-            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %-20s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
-                        "gbuffer", "light_cull", "lighting", "floor", "/floor", "lpp mean", "max");
             render::FrameSettings settings;
             settings.width = width;
             settings.height = height;
-            std::vector<ForwardRow> forwardRows;
+            // Every scene is loaded and warmed up first, then measured in rounds: each round renders the
+            // floor once and every scene once, so that the minutes-long drift of a shared machine's speed
+            // (tens of percent here) falls on all of them alike. Ratios are taken within a round (to
+            // that round's floor, to that round's frame of the first scene) and their median printed.
+            std::vector<std::string> names;
+            std::vector<app::LoadedScene> loadedScenes;
             for (const std::string& file : scenes) {
                 app::LoadedScene loaded = app::loadScene(file, std::nullopt);
-                const bool helmet = file.find("DamagedHelmet") != std::string::npos && defaultSet;
-                if (helmet) {  // DamagedHelmet with 3 lights: a key sun, a warm point and a cool point
-                    const auto add = [&](scene::Light light, glm::dvec3 at) {
-                        loaded.scene.lights.push_back(light);
-                        scene::LightInstance instance;
-                        instance.light = static_cast<int>(loaded.scene.lights.size()) - 1;
-                        instance.world = glm::dmat4(1.0);
-                        instance.world[3] = glm::dvec4(at, 1.0);
-                        loaded.flat.lights.push_back(instance);
-                    };
-                    scene::Light sun;
-                    sun.type = scene::Light::Type::Directional;
-                    sun.intensity = 2.0f;
-                    add(sun, {0, 0, 0});
-                    scene::Light warm;
-                    warm.intensity = 4.0f;
-                    warm.color = {1.0f, 0.8f, 0.6f};
-                    add(warm, {1.5, 1.0, 2.0});
-                    scene::Light cool = warm;
-                    cool.color = {0.6f, 0.8f, 1.0f};
-                    add(cool, {-1.5, 0.5, 2.0});
+                if (file.find("DamagedHelmet") != std::string::npos && defaultSet) addHelmetLights(loaded);
+                names.push_back(std::filesystem::path(file).filename().string());
+                loadedScenes.push_back(std::move(loaded));
+            }
+            FloorBench floorBench(width, height);
+            std::vector<std::unique_ptr<SceneBench>> benches;
+            for (const app::LoadedScene& loaded : loadedScenes)
+                benches.push_back(std::make_unique<SceneBench>(loaded, settings));
+            std::vector<FloorFrame> floorFrames;
+            std::vector<std::vector<render::FrameStats>> runs(benches.size());
+            for (int round = 0; round < frames; ++round) {
+                floorFrames.push_back(floorBench.frame());
+                for (std::size_t i = 0; i < benches.size(); ++i) runs[i].push_back(benches[i]->frame());
+            }
+            std::vector<double> floorTimes, floorWrites, floorReads;
+            for (const FloorFrame& f : floorFrames) {
+                floorTimes.push_back(f.frameMs);
+                floorWrites.push_back(f.writeMs);
+                floorReads.push_back(f.readMs);
+            }
+            const Summary floor = summarize(floorTimes);
+            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
+                      << cell(summarize(floorWrites)) << ", read " << cell(summarize(floorReads)) << "\n";
+            std::cout << "rounds: " << frames << ", each the floor then every scene once; /floor and /first: the "
+                         "median over the rounds of the frame's ratio to that round's floor and first scene ("
+                      << names.front() << ")\n\n";
+            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
+                        "gbuffer", "light_cull", "lighting", "/floor", "/first", "lpp mean", "max");
+            std::vector<ForwardRow> forwardRows;
+            for (std::size_t i = 0; i < benches.size(); ++i) {
+                const auto& run = runs[i];
+                std::vector<double> frameTimes, toFloor, toFirst;
+                for (int round = 0; round < frames; ++round) {
+                    const double ms = run[static_cast<std::size_t>(round)].frameMs;
+                    frameTimes.push_back(ms);
+                    toFloor.push_back(ms / floorFrames[static_cast<std::size_t>(round)].frameMs);
+                    toFirst.push_back(ms / runs[0][static_cast<std::size_t>(round)].frameMs);
                 }
-                const Summary floor = measureFloor(width, height, frames).frame;
-                const Run run = renderScene(loaded, settings, frames);
-                std::vector<double> frameTimes;
-                for (const auto& f : run.frames) frameTimes.push_back(f.frameMs);
                 const Summary frame = summarize(frameTimes);
-                const auto& last = run.frames.back();
-                const std::string name = std::filesystem::path(file).filename().string();
-                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %-20s %7.2f %9.2f %5zu\n", name.c_str(),
+                const double ratioToFloor = summarize(toFloor).median, ratioToFirst = summarize(toFirst).median;
+                const auto& last = run.back();
+                const std::string& name = names[i];
+                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %7.2f %9.2f %5zu\n", name.c_str(),
                             last.lightsTotal, last.lightCulling.c_str(), cell(frame).c_str(),
-                            cell(passTime(run.frames, "gbuffer")).c_str(), cell(passTime(run.frames, "light_cull")).c_str(),
-                            cell(passTime(run.frames, "lighting")).c_str(), cell(floor).c_str(), frame.median / floor.median, last.lightsPerPixelMean, last.lightsPerPixelMax);
+                            cell(passTime(run, "gbuffer")).c_str(), cell(passTime(run, "light_cull")).c_str(),
+                            cell(passTime(run, "lighting")).c_str(), ratioToFloor, ratioToFirst, last.lightsPerPixelMean,
+                            last.lightsPerPixelMax);
                 if (csv)
                     csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
-                        << "," << frame.max << "," << passTime(run.frames, "gbuffer").median << ","
-                        << passTime(run.frames, "light_cull").median << "," << passTime(run.frames, "lighting").median << ","
-                        << floor.median << "," << frame.median / floor.median << "," << last.lightsPerPixelMean << ","
+                        << "," << frame.max << "," << passTime(run, "gbuffer").median << ","
+                        << passTime(run, "light_cull").median << "," << passTime(run, "lighting").median << ","
+                        << floor.median << "," << ratioToFloor << "," << ratioToFirst << "," << last.lightsPerPixelMean << ","
                         << last.lightsPerPixelMax << knobColumns << "\n";
                 if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
+                    // Forward and deferred alternate, frame by frame, for the same reason as the rounds.
                     render::FrameSettings forward = settings;
                     forward.path = render::RenderPath::Forward;
-                    const Run forwardRun = renderScene(loaded, forward, frames);
-                    std::vector<double> forwardTimes;
-                    for (const auto& f : forwardRun.frames) forwardTimes.push_back(f.frameMs);
-                    forwardRows.push_back({name, last.lightsTotal, frame, summarize(forwardTimes)});
+                    SceneBench forwardBench(loadedScenes[i], forward);
+                    std::vector<double> forwardTimes, deferredTimes, ratios;
+                    benches[i]->frame(); // an unmeasured pair first: the deferred frame right after the
+                    forwardBench.frame(); // forward path's set-up was 4x slower once
+                    for (int round = 0; round < frames; ++round) {
+                        const double deferredMs = benches[i]->frame().frameMs;
+                        const double forwardMs = forwardBench.frame().frameMs;
+                        deferredTimes.push_back(deferredMs);
+                        forwardTimes.push_back(forwardMs);
+                        ratios.push_back(forwardMs / deferredMs);
+                    }
+                    forwardRows.push_back({name, last.lightsTotal, summarize(deferredTimes), summarize(forwardTimes),
+                                           summarize(ratios).median});
                     if (csv)
                         csv << "forward:" << name << "," << last.lightsTotal << ",none," << forwardRows.back().forward.median
                             << "," << forwardRows.back().forward.min << "," << forwardRows.back().forward.max << ",,,,"
-                            << floor.median << "," << forwardRows.back().forward.median / floor.median << ","
-                            << last.lightsTotal << "," << last.lightsTotal << knobColumns << "\n";
+                            << floor.median << ",," << forwardRows.back().ratio << "," << last.lightsTotal << ","
+                            << last.lightsTotal << knobColumns << "\n";
                 }
             }
             if (!forwardRows.empty()) {
                 // Forward: one pass, every light at every shaded fragment (overdraw included), no culling.
-                std::cout << "\nforward vs deferred (frame ms; forward: one pass, every light at every fragment)\n";
+                std::cout << "\nforward vs deferred (frame ms, the two alternating frame by frame; forward: one pass, every "
+                             "light at every fragment; fwd/def: median of the frame pairs' ratios)\n";
                 std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward", "fwd/def");
                 for (const ForwardRow& row : forwardRows)
                     std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights, cell(row.deferred).c_str(),
-                                cell(row.forward).c_str(), row.forward.median / row.deferred.median);
+                                cell(row.forward).c_str(), row.ratio);
             }
         }
 

@@ -68,4 +68,10 @@ if(TARGET nacre-bench)
             --bench $<TARGET_FILE:nacre-bench> --shared ${NACRE_SHARED_ASSETS}
             --work ${NACRE_APPS_TEST_OUTPUT}/bench-knobs)
     set_tests_properties(apps.bench.knobs PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
+    # Its scene rounds at 128x72 (docs/lights.md): rows, the ratios within a round, forward rows.
+    add_test(NAME apps.bench.scenes
+        COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.py
+            --bench $<TARGET_FILE:nacre-bench> --assets ${PROJECT_SOURCE_DIR}/assets
+            --work ${NACRE_APPS_TEST_OUTPUT}/bench-scenes)
+    set_tests_properties(apps.bench.scenes PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
