@@ -5,6 +5,9 @@
 // floats of the clip-to-world matrix alone cost 2.7 ms of the one-light frame at 1280x720
 // (docs/lights.md). The fragment stage declares these inputs under SCREEN_PASS_INPUTS.
 #include "include/constants.glsl"
+#ifdef HAS_ENVIRONMENT
+#include "include/sh.glsl"
+#endif
 
 uniform mat4 uClipToWorld;  // clip -> camera-relative world (inverted in double on the CPU)
 uniform vec2 uPixelToNdc;   // 2 / the image's size in pixels
@@ -23,6 +26,17 @@ flat out vec3 vViewForward;
 flat out int vOrthographic;
 flat out float vExposureEv;
 flat out ivec2 vTileGrid;  // uTileCountX, uTileStride
+#ifdef HAS_ENVIRONMENT
+uniform mat3 uEnvFromWorld;  // environment_light.glsl's
+uniform float uEnvIntensity;
+uniform float uEnvMaxLevel;
+uniform float uBackgroundLevel;
+flat out mat3 vEnvFromWorld;
+flat out vec3 vEnvLevels;  // intensity, max level, background level
+#if defined(SH_ORDER) && SH_ORDER <= 2
+flat out vec3 vShIrradiance[9];  // sh.glsl's coefficients up to order 2
+#endif
+#endif
 
 void main() {
     // Vertices (-1,-1), (3,-1), (-1,3): one triangle covers the screen (no vertex buffer).
@@ -34,4 +48,11 @@ void main() {
     vOrthographic = uOrthographic ? 1 : 0;
     vExposureEv = uExposureEv;
     vTileGrid = ivec2(uTileCountX, uTileStride);
+#ifdef HAS_ENVIRONMENT
+    vEnvFromWorld = uEnvFromWorld;
+    vEnvLevels = vec3(uEnvIntensity, uEnvMaxLevel, uBackgroundLevel);
+#if defined(SH_ORDER) && SH_ORDER <= 2
+    for (int i = 0; i < 9; ++i) vShIrradiance[i] = uShIrradiance[i].rgb;
+#endif
+#endif
 }

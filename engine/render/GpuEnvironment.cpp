@@ -54,6 +54,7 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
 
     // SH radiance coefficients of the map.
     const int order = std::clamp(settings.shOrder, 0, math::MAX_SH_ORDER);
+    shOrder_ = order;
     const int count = math::shCoefficientCount(order);
     const std::string shKey = mapKey + "-sh" + std::to_string(order);
     if (auto cached = settings.useCache ? cache.load(shKey) : std::nullopt;

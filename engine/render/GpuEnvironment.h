@@ -58,6 +58,8 @@ class GpuEnvironment {
     GLuint shBlock() const { return shBlock_.name(); }
     GLuint shRadianceBlock() const { return shRadianceBlock_.name(); } // ENV_SPECULAR_SH only
     float maxLevel() const { return static_cast<float>(stats_.cubeLevels - 1); }
+    // The SH order the coefficients were projected at (settings' shOrder, clamped to 0..MAX_SH_ORDER).
+    int shOrder() const { return shOrder_; }
     glm::mat3 environmentFromWorld() const;
 
     // Roughness that every level of the cube represents: level / (levels - 1).
@@ -68,6 +70,7 @@ class GpuEnvironment {
     void buildCube(const environment::EnvironmentMap& map, const std::filesystem::path& shaderRoot);
 
     EnvironmentSettings settings_;
+    int shOrder_ = 0;
     EnvironmentStats stats_;
     std::vector<glm::vec3> shRadiance_;
     gl::Texture specular_, dfg_;

@@ -603,6 +603,9 @@ std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment&
     addIf(defines, drawsBackground && environment.settings().background != EnvironmentBackground::None,
           "ENV_BACKGROUND");
     addIf(defines, environment.stats().specularFromSh, "ENV_SPECULAR_SH");
+    // The order compiled in: sh.glsl's loops unroll, and at order 2 or less the lighting pass takes the
+    // coefficients as flat inputs (screen_pass.vert).
+    defines.push_back({"SH_ORDER", std::to_string(environment.shOrder())});
     return defines;
 }
 

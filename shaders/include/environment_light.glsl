@@ -13,25 +13,41 @@
 layout(binding = ENV_SPECULAR_UNIT) uniform samplerCube uEnvSpecular;
 #endif
 layout(binding = ENV_DFG_UNIT) uniform sampler2D uDfg;
+#ifdef SCREEN_PASS_INPUTS
+// The lighting pass: screen_pass.vert hands these over (a uniform costs lane by lane there).
+flat in mat3 vEnvFromWorld;
+flat in vec3 vEnvLevels;  // intensity, max level, background level
+#define ENV_FROM_WORLD vEnvFromWorld
+#define ENV_INTENSITY vEnvLevels.x
+#define ENV_MAX_LEVEL vEnvLevels.y
+#define ENV_BACKGROUND_LEVEL vEnvLevels.z
+#define ENV_CLIP_TO_WORLD vClipToWorld  // gbuffer_position.glsl's flat input
+#else
 uniform mat3 uEnvFromWorld;     // inverse of the environment's rotation about +Y
 uniform float uEnvIntensity;
 uniform float uEnvMaxLevel;     // the prefiltered cube's last level, where roughness = 1
 #ifdef ENV_BACKGROUND
 uniform float uBackgroundLevel;       // cube level shown behind the scene (0: sharp); a roughness with ENV_SPECULAR_SH
 #endif
+#define ENV_FROM_WORLD uEnvFromWorld
+#define ENV_INTENSITY uEnvIntensity
+#define ENV_MAX_LEVEL uEnvMaxLevel
+#define ENV_BACKGROUND_LEVEL uBackgroundLevel
+#define ENV_CLIP_TO_WORLD uClipToWorld
+#endif
 
 // The environment's reflected radiance at a surface point. Ambient occlusion darkens the environment
 // light only (glTF 2.0 §3.9.3: it applies to indirect lighting); irradiance is clamped at 0 against SH
 // ringing (docs/environment.md).
 vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) {
-    vec3 irradianceOverPi = max(shIrradianceOverPi(uEnvFromWorld * n), vec3(0.0f)) * uEnvIntensity;
+    vec3 irradianceOverPi = max(shIrradianceOverPi(ENV_FROM_WORLD * n), vec3(0.0f)) * ENV_INTENSITY;
     float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
     vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
-    vec3 reflected = uEnvFromWorld * reflect(-v, n);
+    vec3 reflected = ENV_FROM_WORLD * reflect(-v, n);
 #ifdef ENV_SPECULAR_SH
-    vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * uEnvIntensity;
+    vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * ENV_INTENSITY;
 #else
-    vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * uEnvMaxLevel).rgb * uEnvIntensity;
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * ENV_MAX_LEVEL).rgb * ENV_INTENSITY;
 #endif
     return environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
 }
@@ -42,13 +58,13 @@ vec3 environmentBackground(ivec2 pixel, vec2 size, bool orthographic, vec3 viewF
     vec3 direction = viewForward;
     if (!orthographic) {
         vec2 ndc = (vec2(pixel) + 0.5f) / size * 2.0f - 1.0f;
-        vec4 onNearPlane = uClipToWorld * vec4(ndc, 1.0f, 1.0f);
+        vec4 onNearPlane = ENV_CLIP_TO_WORLD * vec4(ndc, 1.0f, 1.0f);
         direction = normalize(onNearPlane.xyz / onNearPlane.w);
     }
 #ifdef ENV_SPECULAR_SH
-    return specularFromSh(uEnvFromWorld * direction, uBackgroundLevel) * uEnvIntensity;
+    return specularFromSh(ENV_FROM_WORLD * direction, ENV_BACKGROUND_LEVEL) * ENV_INTENSITY;
 #else
-    return textureLod(uEnvSpecular, uEnvFromWorld * direction, uBackgroundLevel).rgb * uEnvIntensity;
+    return textureLod(uEnvSpecular, ENV_FROM_WORLD * direction, ENV_BACKGROUND_LEVEL).rgb * ENV_INTENSITY;
 #endif
 }
 #endif

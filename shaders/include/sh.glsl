@@ -10,6 +10,22 @@ layout(std140, binding = 1) uniform EnvironmentSh {
     int uShOrder;
 };
 
+// SH_ORDER (environmentVariant): the order compiled in, so that the loops below unroll.
+#ifdef SH_ORDER
+#define SH_LOOP_ORDER SH_ORDER
+#else
+#define SH_LOOP_ORDER uShOrder
+#endif
+// Up to order 2 the lighting pass takes the nine irradiance coefficients from screen_pass.vert as flat
+// inputs: a uniform block's loads cost lane by lane in a fragment shader on llvmpipe (screen_pass.vert).
+#if defined(SCREEN_PASS_INPUTS) && defined(SH_ORDER) && SH_ORDER <= 2
+#define SH_IRRADIANCE_FROM_VERTEX_STAGE
+flat in vec3 vShIrradiance[9];
+#define SH_IRRADIANCE(i) vShIrradiance[i]
+#else
+#define SH_IRRADIANCE(i) uShIrradiance[i].rgb
+#endif
+
 #ifdef ENV_SPECULAR_SH
 layout(std140, binding = 2) uniform EnvironmentShRadiance {
     vec4 uShRadiance[81];        // radiance coefficients times the basis normalization
@@ -23,7 +39,7 @@ layout(std140, binding = 2) uniform EnvironmentShRadiance {
 vec3 shWeightedSum(vec3 d, float band[9], bool radiance) {
     float cosM = 1.0f, sinM = 0.0f, pmm = 1.0f;
     vec3 sum = vec3(0.0f);
-    for (int m = 0; m <= uShOrder; ++m) {
+    for (int m = 0; m <= SH_LOOP_ORDER; ++m) {
         if (m > 0) {
             float nextCos = cosM * d.x - sinM * d.y;
             sinM = cosM * d.y + sinM * d.x;
@@ -31,7 +47,7 @@ vec3 shWeightedSum(vec3 d, float band[9], bool radiance) {
             pmm *= 2.0f * float(m) - 1.0f;
         }
         float previous = 0.0f, current = pmm;
-        for (int l = m; l <= uShOrder; ++l) {
+        for (int l = m; l <= SH_LOOP_ORDER; ++l) {
             if (l == m + 1) {
                 previous = current;
                 current = d.z * (2.0f * float(m) + 1.0f) * pmm;
@@ -44,11 +60,11 @@ vec3 shWeightedSum(vec3 d, float band[9], bool radiance) {
             int base = l * l + l;
             float w = band[l] * current;
 #ifdef ENV_SPECULAR_SH
-            vec3 c0 = radiance ? uShRadiance[base].rgb : uShIrradiance[base].rgb;
-            vec3 cPlus = radiance ? uShRadiance[base + m].rgb : uShIrradiance[base + m].rgb;
-            vec3 cMinus = radiance ? uShRadiance[base - m].rgb : uShIrradiance[base - m].rgb;
+            vec3 c0 = radiance ? uShRadiance[base].rgb : SH_IRRADIANCE(base);
+            vec3 cPlus = radiance ? uShRadiance[base + m].rgb : SH_IRRADIANCE(base + m);
+            vec3 cMinus = radiance ? uShRadiance[base - m].rgb : SH_IRRADIANCE(base - m);
 #else
-            vec3 c0 = uShIrradiance[base].rgb, cPlus = uShIrradiance[base + m].rgb, cMinus = uShIrradiance[base - m].rgb;
+            vec3 c0 = SH_IRRADIANCE(base), cPlus = SH_IRRADIANCE(base + m), cMinus = SH_IRRADIANCE(base - m);
 #endif
             if (m == 0) sum += c0 * w;
             else sum += cPlus * (w * cosM) + cMinus * (w * sinM);
