@@ -33,7 +33,7 @@ uniform float uEnvMaxLevel;
 uniform float uBackgroundLevel;
 flat out mat3 vEnvFromWorld;
 flat out vec3 vEnvLevels;  // intensity, max level, background level
-#if defined(SH_ORDER) && SH_ORDER <= 2
+#ifdef SH_FLAT_INPUTS
 flat out vec3 vShIrradiance[9];  // sh.glsl's coefficients up to order 2
 #endif
 #endif
@@ -51,7 +51,7 @@ void main() {
 #ifdef HAS_ENVIRONMENT
     vEnvFromWorld = uEnvFromWorld;
     vEnvLevels = vec3(uEnvIntensity, uEnvMaxLevel, uBackgroundLevel);
-#if defined(SH_ORDER) && SH_ORDER <= 2
+#ifdef SH_FLAT_INPUTS
     for (int i = 0; i < 9; ++i) vShIrradiance[i] = uShIrradiance[i].rgb;
 #endif
 #endif

@@ -69,9 +69,19 @@ std::optional<Tonemap> parseTonemap(const std::string& name) {
     return std::nullopt;
 }
 
+// screen_pass.vert's outputs with the SH coefficients (SH_FLAT_INPUTS): gl_Position 4, the clip-to-world
+// matrix 16, pixel scale 2, view direction 3, orthographic flag 1, exposure 1, tile grid 2, environment
+// rotation 9 and levels 3, nine coefficients 27. GL 4.5 guarantees 64 vertex output components
+// (desktop drivers and llvmpipe give 128); without room for them the coefficients stay uniforms.
+constexpr GLint SCREEN_PASS_COMPONENTS_WITH_SH = 68;
+
 Renderer::Renderer(std::filesystem::path shaderRoot)
     : shaderRoot_(std::move(shaderRoot)), emptyVertexArray_(gl::VertexArray::create()) {
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxLightTexels_);
+    GLint vertexOutputs = 0, fragmentInputs = 0;
+    glGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &vertexOutputs);
+    glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &fragmentInputs);
+    shFlatInputs_ = std::min(vertexOutputs, fragmentInputs) >= SCREEN_PASS_COMPONENTS_WITH_SH;
 }
 
 void Renderer::beginPass(const std::string& name) {
@@ -543,6 +553,8 @@ void Renderer::lightingPass(const CameraView& view, const LightSet& lights, cons
     if (environment) {
         const auto environmentDefines = environmentVariant(*environment);
         defines.insert(defines.end(), environmentDefines.begin(), environmentDefines.end());
+        // Up to order 2 the nine coefficients come from screen_pass.vert as flat inputs, where they fit.
+        addIf(defines, shFlatInputs_ && environment->shOrder() <= 2, "SH_FLAT_INPUTS");
     }
     defines.insert(defines.end(), lightDefines.begin(), lightDefines.end());
     addIf(defines, tiled, "TILED_CULLING");
@@ -603,8 +615,7 @@ std::vector<gl::ShaderDefine> Renderer::environmentVariant(const GpuEnvironment&
     addIf(defines, drawsBackground && environment.settings().background != EnvironmentBackground::None,
           "ENV_BACKGROUND");
     addIf(defines, environment.stats().specularFromSh, "ENV_SPECULAR_SH");
-    // The order compiled in: sh.glsl's loops unroll, and at order 2 or less the lighting pass takes the
-    // coefficients as flat inputs (screen_pass.vert).
+    // The order compiled in: sh.glsl's loops unroll.
     defines.push_back({"SH_ORDER", std::to_string(environment.shOrder())});
     return defines;
 }

@@ -148,8 +148,9 @@ class Renderer {
     const GpuScene* gbufferScene_ = nullptr;
     gl::VertexArray emptyVertexArray_;
     gl::Buffer lightBuffer_;
-    GLint maxLightTexels_ = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
-    gl::Texture lightTexels_;  // lightBuffer_ as RGBA32F texels (shaders' lightAt)
+    GLint maxLightTexels_ = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
+    bool shFlatInputs_ = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)
+    gl::Texture lightTexels_;   // lightBuffer_ as RGBA32F texels (shaders' lightAt)
     gl::Buffer tileLightBuffer_, tileStatsBuffer_;
     gl::Buffer lightBinBuffer_;     // binLightsToTiles's candidates, for light_cull.comp
     gl::Buffer lightSphereBuffer_;  // per light: centre, radius of influence (< 0: directional)

@@ -16,9 +16,10 @@ layout(std140, binding = 1) uniform EnvironmentSh {
 #else
 #define SH_LOOP_ORDER uShOrder
 #endif
-// Up to order 2 the lighting pass takes the nine irradiance coefficients from screen_pass.vert as flat
-// inputs: a uniform block's loads cost lane by lane in a fragment shader on llvmpipe (screen_pass.vert).
-#if defined(SCREEN_PASS_INPUTS) && defined(SH_ORDER) && SH_ORDER <= 2
+// SH_FLAT_INPUTS (order 2 or less, where the GL has room): the lighting pass takes the nine irradiance
+// coefficients from screen_pass.vert as flat inputs: a uniform block's loads cost lane by lane in a
+// fragment shader on llvmpipe (screen_pass.vert).
+#if defined(SCREEN_PASS_INPUTS) && defined(SH_FLAT_INPUTS)
 #define SH_IRRADIANCE_FROM_VERTEX_STAGE
 flat in vec3 vShIrradiance[9];
 #define SH_IRRADIANCE(i) vShIrradiance[i]

@@ -46,6 +46,17 @@ TEST_F(ProgramGLTest, EngineProgramsCompileWithAllFeatures) {
         {{"HAS_SPECULAR_TARGET"}, {"HAS_EMISSION_TARGET"}, {"OUTPUT_DISPLAY"}}));
     EXPECT_TRUE(gl::Program::build(
         root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}}, {}));
+    // The environment with the SH coefficients as flat inputs, and without (higher orders).
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        {{"OUTPUT_DISPLAY"},
+         {"HAS_ENVIRONMENT"},
+         {"ENV_BACKGROUND"},
+         {"SH_ORDER", "2"},
+         {"SH_FLAT_INPUTS"}}));
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        {{"HAS_ENVIRONMENT"}, {"ENV_SPECULAR_SH"}, {"SH_ORDER", "8"}}));
     EXPECT_TRUE(gl::Program::build(root,
                                    {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}},
                                    {{"HAS_EMISSION_TARGET"}}));
