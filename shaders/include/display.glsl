@@ -4,7 +4,7 @@
 // The tone mapper is compiled in (DISPLAY_PBR_NEUTRAL, DISPLAY_ACES, neither: clamp), not chosen by a
 // uniform: llvmpipe evaluates both sides of a branch on a uniform, so every pixel paid for both curves
 // (1.3 ms of the one-light frame at 1280x720, docs/lights.md).
-// SCREEN_PASS_INPUTS: the exposure comes from screen_pass.vert as a flat input (constants.glsl says why).
+// SCREEN_PASS_INPUTS: the exposure comes from screen_pass.vert as a flat input (screen_pass.vert says why).
 #ifndef NACRE_DISPLAY_GLSL
 #define NACRE_DISPLAY_GLSL
 

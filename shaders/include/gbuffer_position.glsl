@@ -11,7 +11,7 @@
 layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;
 
 #ifdef SCREEN_PASS_INPUTS
-// The full-screen passes get the matrix and scale from screen_pass.vert (uniforms cost more there).
+// The lighting pass gets the matrix and scale from screen_pass.vert (uniforms cost more there).
 flat in mat4 vClipToWorld;
 flat in vec2 vPixelToNdc;
 #define POSITION_CLIP_TO_WORLD vClipToWorld
