@@ -23,7 +23,7 @@ layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #endif
 
 #ifdef TILED_CULLING
-// The tile's light list (light_cull.comp): per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE tile, uTileStride uints: count, covered pixels,
+// The tile's light list (light_cull.comp): per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE tile, vTileGrid.y uints: count, covered pixels,
 // then the indices of the lights whose sphere of influence meets the tile's box, in ascending order.
 layout(std430, binding = 1) readonly buffer TileLights {
     uint tileLights[];

@@ -121,7 +121,7 @@ NACRE_CONSTANT(float, SRGB_OFFSET, 0.055)
 // L1 norm is clamped to this, so the zero vector encodes like (0, 0, -1) and decodes to a unit vector.
 NACRE_CONSTANT(float, MIN_OCT_L1_NORM, 1e-20)
 
-// ---- Render pipeline (gbuffer.frag, lighting.frag, tonemap.frag; engine/render) --------------------
+// ---- Render pipeline (gbuffer.frag, lighting.frag, display.glsl; engine/render) --------------------
 
 // A normal or tangent shorter than this (squared) after interpolation or normal mapping has lost its
 // direction (opposite vertex normals, a zero-length input); the shader falls back to the geometric
