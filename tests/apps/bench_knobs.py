@@ -17,7 +17,8 @@ import sys
 import xml.etree.ElementTree as ElementTree
 from pathlib import Path
 
-EXIT_NO_CONTEXT, EXIT_SKIP = 3, 77
+from shotlib import EXIT_NO_CONTEXT, TestSkipped, check, run_checks
+
 # Knobs on the project's own assets, and those on the shared ones (venice_sunset_1k, sample models).
 OWN = ["light_cutoff", "subdivision"]
 SHARED = {"sh_order": "hdr/venice_sunset_1k.hdr", "sh_window": "hdr/venice_sunset_1k.hdr",
@@ -26,15 +27,6 @@ SHARED = {"sh_order": "hdr/venice_sunset_1k.hdr", "sh_window": "hdr/venice_sunse
           "anisotropy": "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb"}
 # Knobs whose reference is a brute-force integral rather than one of their settings: no reference row.
 BRUTE_FORCE = {"sh_order", "sh_window"}
-
-
-class Failure(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise Failure(message)
 
 
 def number(text):
@@ -51,8 +43,7 @@ def run(args):
     result = subprocess.run([args.bench, "--knobs-only", "--size", "160x90", "--frames", "1", "--csv", str(table),
                              "--plot", str(plot)], capture_output=True, text=True, timeout=300, env=environment)
     if result.returncode == EXIT_NO_CONTEXT:
-        print(f"SKIPPED: no GL context: {result.stderr.strip()}")
-        return EXIT_SKIP
+        raise TestSkipped(f"no GL context: {result.stderr.strip()}")
     check(result.returncode == 0, f"exit {result.returncode}: {result.stderr}")
     check("knob:" in result.stdout, "no knob table on stdout")
 
@@ -141,7 +132,6 @@ def run(args):
           f"without shared assets, not three skip messages naming the folder: {result.stderr}")
     check(len(lone.read_text().splitlines()) == 1, "without shared assets, knob rows were written anyway")
     print(f"PASS: {len(rows)} rows, knobs {', '.join(sorted(knobs))}; shared-asset knobs skipped without them")
-    return 0
 
 
 def main():
@@ -150,11 +140,7 @@ def main():
     parser.add_argument("--shared", required=True)
     parser.add_argument("--work", required=True)
     args = parser.parse_args()
-    try:
-        return run(args)
-    except Failure as failure:
-        print(f"FAIL: {failure}", file=sys.stderr)
-        return 1
+    return run_checks(run, args)
 
 
 if __name__ == "__main__":

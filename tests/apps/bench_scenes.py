@@ -14,16 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-EXIT_NO_CONTEXT, EXIT_SKIP = 3, 77
-
-
-class Failure(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise Failure(message)
+from shotlib import EXIT_NO_CONTEXT, TestSkipped, check, run_checks
 
 
 def run(args):
@@ -35,8 +26,7 @@ def run(args):
     result = subprocess.run([args.bench, *map(str, scenes), "--no-knobs", "--size", "128x72", "--frames", "3",
                              "--csv", str(table)], capture_output=True, text=True, timeout=120)
     if result.returncode == EXIT_NO_CONTEXT:
-        print(f"SKIPPED: no GL context: {result.stderr.strip()}")
-        return EXIT_SKIP
+        raise TestSkipped(f"no GL context: {result.stderr.strip()}")
     check(result.returncode == 0, f"exit {result.returncode}: {result.stderr}")
     check("first scene (lights-1.gltf)" in result.stdout, f"the table does not name its first scene:\n{result.stdout}")
     rows = {row["scene"]: row for row in csv.DictReader(table.open())}
@@ -53,8 +43,7 @@ def run(args):
     check(tiled["culling"] == "tiled", f"lights-64 culling: {tiled['culling']}")
     check(1.0 <= float(tiled["lights_per_pixel_mean"]) <= 64.0, f"lights-64 lights a pixel: {tiled['lights_per_pixel_mean']}")
     check(float(rows["lights-64.gltf"]["ratio_to_floor"]) > 0.0, "lights-64: no ratio to the floor")
-    print(f"OK: {len(rows)} rows; lights-64 at {float(tiled['ratio_to_first']):.2f}x lights-1")
-    return 0
+    print(f"PASS: {len(rows)} rows; lights-64 at {float(tiled['ratio_to_first']):.2f}x lights-1")
 
 
 def main():
@@ -63,11 +52,7 @@ def main():
     parser.add_argument("--assets", required=True)
     parser.add_argument("--work", required=True)
     args = parser.parse_args()
-    try:
-        return run(args)
-    except Failure as failure:
-        print(f"FAIL: {failure}", file=sys.stderr)
-        return 1
+    return run_checks(run, args)
 
 
 if __name__ == "__main__":

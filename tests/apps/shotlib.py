@@ -65,6 +65,20 @@ def run_case(cases, args, make_env):
     return 0
 
 
+def run_checks(run, args):
+    """The exit status of a script that is one test rather than named cases: run(args) prints its own
+    PASS line; a TestFailure prints FAIL, a TestSkipped SKIPPED (EXIT_SKIP), as run_case does."""
+    try:
+        run(args)
+    except TestFailure as failure:
+        print(f"FAIL: {failure}", file=sys.stderr)
+        return 1
+    except TestSkipped as reason:
+        print(f"SKIPPED: {reason}")
+        return EXIT_SKIP
+    return 0
+
+
 class Result:
     def __init__(self, command, completed):
         self.command = command
