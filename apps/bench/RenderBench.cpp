@@ -108,12 +108,13 @@ class FloorBench {
     gl::GpuTimer timer_;
 };
 
-// One scene ready to render: its GPU copy, camera, lights and renderer, warmed up (shaders compiled,
-// first-use costs paid) at construction.
+// One scene ready to render with one path: its camera, lights and renderer over the scene's GPU copy
+// (shared by the deferred and forward benches), warmed up (shaders compiled, first-use costs paid) at
+// construction.
 class SceneBench {
   public:
-    SceneBench(const app::LoadedScene& loaded, const render::FrameSettings& settings)
-        : gpu_(loaded.scene, loaded.flat), renderer_(gl::defaultShaderRoot()), settings_(settings) {
+    SceneBench(const app::LoadedScene& loaded, const render::GpuScene& gpu, const render::FrameSettings& settings)
+        : gpu_(gpu), renderer_(gl::defaultShaderRoot()), settings_(settings) {
         const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
         view_ = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
                                             : render::cameraFromScene(loaded.scene, loaded.flat, 0, aspect);
@@ -124,7 +125,7 @@ class SceneBench {
     render::FrameStats frame() { return renderer_.render(gpu_, view_, lights_, settings_); }
 
   private:
-    render::GpuScene gpu_;
+    const render::GpuScene& gpu_;
     render::CameraView view_;
     render::LightSet lights_;
     render::Renderer renderer_;
@@ -289,9 +290,12 @@ int main(int argc, char** argv) {
                 loadedScenes.push_back(std::move(loaded));
             }
             FloorBench floorBench(width, height);
+            std::vector<std::unique_ptr<render::GpuScene>> gpuScenes;
             std::vector<std::unique_ptr<SceneBench>> benches;
-            for (const app::LoadedScene& loaded : loadedScenes)
-                benches.push_back(std::make_unique<SceneBench>(loaded, settings));
+            for (const app::LoadedScene& loaded : loadedScenes) {
+                gpuScenes.push_back(std::make_unique<render::GpuScene>(loaded.scene, loaded.flat));
+                benches.push_back(std::make_unique<SceneBench>(loaded, *gpuScenes.back(), settings));
+            }
             std::vector<FloorFrame> floorFrames;
             std::vector<std::vector<render::FrameStats>> runs(benches.size());
             for (int round = 0; round < frames; ++round) {
@@ -341,7 +345,7 @@ int main(int argc, char** argv) {
                     // Forward and deferred alternate, frame by frame, for the same reason as the rounds.
                     render::FrameSettings forward = settings;
                     forward.path = render::RenderPath::Forward;
-                    SceneBench forwardBench(loadedScenes[i], forward);
+                    SceneBench forwardBench(loadedScenes[i], *gpuScenes[i], forward);
                     std::vector<double> forwardTimes, deferredTimes, ratios;
                     benches[i]->frame(); // an unmeasured pair first: the deferred frame right after the
                     forwardBench.frame(); // forward path's set-up was 4x slower once
