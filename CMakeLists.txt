@@ -23,6 +23,7 @@ option(NACRE_BUILD_BENCH "Build nacre-bench (Google Benchmark)" ON)
 
 include(cmake/NacreWarnings.cmake)
 include(cmake/NacreDependencies.cmake)
+include(cmake/NacrePython.cmake)
 
 enable_testing()
 

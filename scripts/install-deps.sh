@@ -17,6 +17,7 @@ packages=(
     libbenchmark-dev                         # nacre-bench
     xvfb xauth                               # window tests under xvfb-run
     x11-utils                                # xprop: the HiDPI window test sets Xft.dpi
+    python3-imath                            # only so that Imath's CMake package finds the library it names (else every configure warns)
 )
 
 missing=()

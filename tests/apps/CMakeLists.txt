@@ -6,16 +6,9 @@
 if(NOT TARGET nacre-shot)
     return()
 endif()
-find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
     message(STATUS "nacre-shot program tests off: no Python 3 interpreter")
     return()
-endif()
-# The interpreter itself rather than a launcher in front of it (a pyenv shim costs 0.2 s a start).
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sys; print(sys.executable)"
-    OUTPUT_VARIABLE NACRE_APPS_PYTHON OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE python_result)
-if(NOT python_result EQUAL 0 OR NOT EXISTS "${NACRE_APPS_PYTHON}")
-    set(NACRE_APPS_PYTHON ${Python3_EXECUTABLE})
 endif()
 
 # nacre-pixels IMAGE: every pixel as text, for the scripts (they read PNG and EXR through it).
@@ -30,7 +23,7 @@ function(nacre_add_shot_tests script)
     foreach(case IN LISTS ARGN)
         add_test(NAME apps.${group}.${case}
             # -B: no __pycache__ of shotlib.py in the source tree.
-            COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
+            COMMAND ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/${script}.py
                 --shot $<TARGET_FILE:nacre-shot>
                 --pixels $<TARGET_FILE:nacre-pixels>
                 --source ${PROJECT_SOURCE_DIR}
@@ -49,7 +42,7 @@ nacre_add_shot_tests(bad_input control missing-file malformed-json glb-bad-magic
 nacre_add_shot_tests(usage control unknown-option size-zero size-missing-value output-jpg aov-unknown aov-png
     forward-aov light-culling-unknown)
 # Rendered anyway, with a message on stderr.
-nacre_add_shot_tests(warnings clean optional-extension blend default-light no-default-light)
+nacre_add_shot_tests(render_warnings clean optional-extension blend default-light no-default-light)
 # No GL context: exit 3 naming every attempt; EGL and OSMesa render the same pixels.
 nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-works osmesa-without-dri
     backends-agree)
@@ -64,13 +57,13 @@ nacre_add_shot_tests(environment unreadable sanitized cache specular-from-sh lef
 # finite errors, 0 at the reference setting, the SH error falling with the order, one SVG panel per knob.
 if(TARGET nacre-bench)
     add_test(NAME apps.bench.knobs
-        COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_knobs.py
+        COMMAND ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_knobs.py
             --bench $<TARGET_FILE:nacre-bench> --shared ${NACRE_SHARED_ASSETS}
             --work ${NACRE_APPS_TEST_OUTPUT}/bench-knobs)
     set_tests_properties(apps.bench.knobs PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
     # Its scene rounds at 128x72 (docs/lights.md): rows, the ratios within a round, forward rows.
     add_test(NAME apps.bench.scenes
-        COMMAND ${NACRE_APPS_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.py
+        COMMAND ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/bench_scenes.py
             --bench $<TARGET_FILE:nacre-bench> --assets ${PROJECT_SOURCE_DIR}/assets
             --work ${NACRE_APPS_TEST_OUTPUT}/bench-scenes)
     set_tests_properties(apps.bench.scenes PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)

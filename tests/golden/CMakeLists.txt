@@ -2,10 +2,9 @@
 include(${PROJECT_SOURCE_DIR}/cmake/NacreGolden.cmake)
 
 # The committed assets must be exactly what scripts/make-assets.py generates (no hand edits).
-find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
     add_test(NAME assets.up-to-date
-        COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make-assets.py --check)
+        COMMAND ${NACRE_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/make-assets.py --check)
     set_tests_properties(assets.up-to-date PROPERTIES LABELS cpu)
 endif()
 

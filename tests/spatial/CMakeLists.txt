@@ -17,22 +17,21 @@ if(TARGET nacre-shot AND TARGET nacre-imgstats)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/RunCullCount.cmake)
     set_tests_properties(spatial.many-objects-culled PROPERTIES LABELS gl TIMEOUT 300)
 
-    find_package(Python3 COMPONENTS Interpreter)
     if(Python3_Interpreter_FOUND)
         set(pick_script ${CMAKE_CURRENT_SOURCE_DIR}/pick_test.py)
         set(pick_output ${CMAKE_BINARY_DIR}/test-output/spatial)
         # A sphere of the default scene and its ground; the analytic sphere and the empty corner
         # (orthographic camera); a tower of the city.
         add_test(NAME spatial.pick-default
-            COMMAND ${Python3_EXECUTABLE} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
+            COMMAND ${NACRE_PYTHON} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
                 ${PROJECT_SOURCE_DIR}/assets/default/default.gltf 400x300 ${pick_output}/default
                 200,150=dielectric-red-r050 5,5=ground 120,100=*)
         add_test(NAME spatial.pick-orthographic-and-nothing
-            COMMAND ${Python3_EXECUTABLE} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
+            COMMAND ${NACRE_PYTHON} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
                 ${PROJECT_SOURCE_DIR}/assets/analytic/metal-r03-directional.gltf 256x256 ${pick_output}/analytic
                 128,128=unit-sphere 40,200=unit-sphere 0,0=- 255,255=-)
         add_test(NAME spatial.pick-many
-            COMMAND ${Python3_EXECUTABLE} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
+            COMMAND ${NACRE_PYTHON} ${pick_script} $<TARGET_FILE:nacre-shot> $<TARGET_FILE:nacre-imgstats>
                 ${PROJECT_SOURCE_DIR}/assets/many/city.gltf 400x300 ${pick_output}/many
                 200,250=* 320,140=* 100,20=-)
         set_tests_properties(spatial.pick-default spatial.pick-orthographic-and-nothing spatial.pick-many

@@ -34,17 +34,16 @@ stability_gtest(loader-index-out-of-range scene_tests "Validation.IndexValueAtOr
 stability_gtest(geometry-degenerate geometry_tests
     "FlatNormals.ZeroAreaTrianglesGetAStableFiniteNormal:Sanitize.*:Tangents.DegenerateUvs*:Tangents.ZeroAreaTriangles*:SmoothNormals.IsolatedAndDegenerateVerticesStayFinite")
 stability_gtest(look-at-parallel-up math_tests "LookAtTest.UpParallelToViewDirectionStaysOrthonormal")
-find_package(Python3 COMPONENTS Interpreter)
 if(TARGET nacre-shot AND TARGET nacre-pixels AND Python3_Interpreter_FOUND)
     foreach(case index-out-of-range)
         add_test(NAME stability.bad-input.${case}
-            COMMAND ${Python3_EXECUTABLE} -B ${PROJECT_SOURCE_DIR}/tests/apps/bad_input.py --shot $<TARGET_FILE:nacre-shot>
+            COMMAND ${NACRE_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/apps/bad_input.py --shot $<TARGET_FILE:nacre-shot>
                 --pixels $<TARGET_FILE:nacre-pixels> --source ${PROJECT_SOURCE_DIR}
                 --work ${PROJECT_BINARY_DIR}/test-output/stability/bad-input ${case})
         set_tests_properties(stability.bad-input.${case} PROPERTIES LABELS "gl;stability" TIMEOUT 120 SKIP_RETURN_CODE 77)
     endforeach()
     add_test(NAME stability.environment-nan-texels
-        COMMAND ${Python3_EXECUTABLE} -B ${PROJECT_SOURCE_DIR}/tests/apps/environment.py --shot $<TARGET_FILE:nacre-shot>
+        COMMAND ${NACRE_PYTHON} -B ${PROJECT_SOURCE_DIR}/tests/apps/environment.py --shot $<TARGET_FILE:nacre-shot>
             --pixels $<TARGET_FILE:nacre-pixels> --source ${PROJECT_SOURCE_DIR}
             --work ${PROJECT_BINARY_DIR}/test-output/stability/environment sanitized)
     set_tests_properties(stability.environment-nan-texels PROPERTIES LABELS "gl;stability" TIMEOUT 120 SKIP_RETURN_CODE 77)

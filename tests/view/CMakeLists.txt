@@ -5,7 +5,6 @@
 if(NOT TARGET nacre-view OR NOT TARGET nacre-shot OR NOT TARGET nacre-pixels)
     return()
 endif()
-find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
     message(STATUS "nacre-view program tests off: no Python 3 interpreter")
     return()
@@ -16,7 +15,7 @@ set(NACRE_VIEW_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/view")
 foreach(case matches-shot matches-shot-options orbit-changes gbuffer-views broken-scene bad-script no-display
         pick-material light-edit fly-moves shader-reload no-scene drop hidpi idle light-count culling-overlay light-placement
         shader-reload-env)
-    set(script_command ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/viewer.py
+    set(script_command ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/viewer.py
         --view $<TARGET_FILE:nacre-view> --shot $<TARGET_FILE:nacre-shot> --pixels $<TARGET_FILE:nacre-pixels>
         --source ${PROJECT_SOURCE_DIR} --work ${NACRE_VIEW_TEST_OUTPUT})
     if(case STREQUAL "no-display" OR case STREQUAL "bad-script")
