@@ -2,7 +2,8 @@
 // Command-line options of nacre-shot (and, where they apply, of the other apps).
 
 #include "gl/Context.h"
-#include "render/Renderer.h"
+#include "render/EnvironmentSettings.h"
+#include "render/FrameSettings.h"
 
 #include <filesystem>
 #include <optional>

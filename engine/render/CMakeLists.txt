@@ -1,6 +1,7 @@
 nacre_add_library(render
     SOURCES
         CameraView.cpp
+        FrameSettings.cpp
         LightData.cpp
         GpuScene.cpp
         GBuffer.cpp

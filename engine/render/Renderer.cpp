@@ -44,31 +44,6 @@ enum TextureSlot {
 
 } // namespace
 
-std::optional<Aov> parseAov(const std::string& name) {
-    static const std::pair<const char*, Aov> names[] = {
-        {"position", Aov::Position},   {"normal", Aov::Normal},         {"albedo", Aov::Albedo},
-        {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic},     {"depth", Aov::Depth},
-        {"emissive", Aov::Emissive},   {"light-count", Aov::LightCount}};
-    for (const auto& [text, aov] : names)
-        if (name == text) return aov;
-    return std::nullopt;
-}
-
-std::optional<LightCulling> parseLightCulling(const std::string& name) {
-    if (name == "auto") return LightCulling::Auto;
-    if (name == "tiled") return LightCulling::Tiled;
-    if (name == "none") return LightCulling::None;
-    if (name == "volumes") return LightCulling::Volumes;
-    return std::nullopt;
-}
-
-std::optional<Tonemap> parseTonemap(const std::string& name) {
-    if (name == "neutral") return Tonemap::PbrNeutral;
-    if (name == "aces") return Tonemap::Aces;
-    if (name == "none") return Tonemap::None;
-    return std::nullopt;
-}
-
 // screen_pass.vert's outputs with the SH coefficients (SH_FLAT_INPUTS): gl_Position 4, the clip-to-world
 // matrix 16, pixel scale 2, view direction 3, orthographic flag 1, exposure 1, tile grid 2, environment
 // rotation 9 and levels 3, nine coefficients 27. GL 4.5 guarantees 64 vertex output components

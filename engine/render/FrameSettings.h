@@ -1,0 +1,69 @@
+#pragma once
+// What a frame is asked to be: its size, output, path, lighting mode and display transform. Plain
+// values with no GL, read by the frame plan (FramePlan.h) and parsed by the apps' options.
+
+#include "render/CameraView.h"
+#include "shading/Constants.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace nacre::render {
+
+enum class Tonemap { None = 0, PbrNeutral = 1, Aces = 2 };
+// LightCount: the lights the lighting pass evaluates at each pixel (the tile's list with tiled
+// culling; every light without), as a float.
+enum class Aov {
+    Position = 0,
+    Normal = 1,
+    Albedo = 2,
+    Roughness = 3,
+    Metallic = 4,
+    Depth = 5,
+    Emissive = 6,
+    LightCount = 7
+};
+std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
+std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"
+
+enum class Output {
+    Display,  // exposure, tone mapping, sRGB: 8-bit RGBA
+    Radiance, // linear scene-referred radiance, 32-bit float RGBA
+    AovImage, // one G-buffer channel, 32-bit float RGBA
+};
+
+// Deferred: G-buffer pass, then one lighting pass (the default). Forward: one pass over the geometry
+// shading every fragment with every light (gbuffer.frag with FORWARD; ForwardPass.cpp), no G-buffer
+// read, no tiled culling, no environment term; AOVs always come from the G-buffer.
+enum class RenderPath { Deferred, Forward };
+
+// Tiled light culling (light_cull.comp, docs/lights.md). Auto: tiled when the frame has at least
+// AUTO_TILED_CULLING_MIN_LIGHTS point or spot lights (and at most MAX_CULLED_LIGHTS lights).
+// Volumes: stenciled light volumes instead (LightVolumes.cpp), kept for the comparison docs/lights.md
+// makes: each point or spot light draws its sphere of influence twice (stencil, then lighting with
+// additive blending into the radiance target); never chosen by Auto.
+enum class LightCulling { Auto, Tiled, None, Volumes };
+std::optional<LightCulling> parseLightCulling(const std::string& name); // auto tiled none volumes
+inline constexpr std::size_t AUTO_TILED_CULLING_MIN_LIGHTS = 8;
+
+struct FrameSettings {
+    int width = 1280;
+    int height = 720;
+    Output output = Output::Display;
+    Aov aov = Aov::Position;
+    float exposureEv = 0.0f;
+    Tonemap tonemap = Tonemap::PbrNeutral;
+    LightCulling lightCulling = LightCulling::Auto;
+    // The radius-of-influence cut-off, as the radiance a dropped light may add to a white Lambertian
+    // surface at exposure 0 (scaled by 2^-EV); 0: no cut-off. It sizes each light's sphere of
+    // influence, which tiled culling bins and tests and the light volumes draw; an unculled loop
+    // evaluates every light at every pixel and never drops one.
+    float lightCutoff = shading::LIGHT_CUTOFF_RADIANCE;
+    RenderPath path = RenderPath::Deferred;
+    // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
+    // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
+    std::optional<CameraView> cullingView;
+};
+
+} // namespace nacre::render
