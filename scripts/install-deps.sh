@@ -18,6 +18,7 @@ packages=(
     xvfb xauth                               # window tests under xvfb-run
     x11-utils                                # xprop: the HiDPI window test sets Xft.dpi
     python3-imath                            # only so that Imath's CMake package finds the library it names (else every configure warns)
+    git clang-format                         # repo.format: the tree formatted as .clang-format says
 )
 
 missing=()

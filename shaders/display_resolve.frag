@@ -4,7 +4,7 @@
 #include "include/constants.glsl"
 #include "include/display.glsl"
 
-layout(binding = 0) uniform sampler2D uRadiance;
+layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uRadiance;
 
 layout(location = 0) out vec4 outColor;
 

@@ -16,5 +16,9 @@ uniform vec2 uImageSize;
 layout(location = 0) out vec4 outColor;
 
 void main() {
-    outColor = display(environmentBackground(ivec2(gl_FragCoord.xy), uImageSize, uOrthographic, uViewForward));
+    vec3 background = environmentBackground(ivec2(gl_FragCoord.xy), uImageSize, uOrthographic, uViewForward);
+    outColor = display(background);
+#ifdef KEEP_RADIANCE
+    outRadiance = linearRadiance(background);
+#endif
 }

@@ -8,8 +8,8 @@
 #include "include/cubemap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(binding = 0) uniform samplerCube uSource;
-layout(binding = 0, rgba16f) uniform writeonly imageCube uTarget;
+layout(binding = SOURCE_IMAGE_UNIT) uniform samplerCube uSource;
+layout(binding = TARGET_IMAGE_UNIT, rgba16f) uniform writeonly imageCube uTarget;
 uniform int uSize;             // this level's face size
 uniform int uSourceSize;       // level 0's face size
 uniform float uRoughness;      // perceptual

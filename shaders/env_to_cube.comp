@@ -3,8 +3,8 @@
 #include "include/cubemap.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(binding = 0) uniform sampler2D uEquirect;
-layout(binding = 0, rgba16f) uniform writeonly imageCube uCube;
+layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uEquirect;
+layout(binding = TARGET_IMAGE_UNIT, rgba16f) uniform writeonly imageCube uCube;
 uniform int uSize;
 
 void main() {

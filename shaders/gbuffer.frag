@@ -22,30 +22,32 @@ in vec2 vTexCoord1;
 in vec4 vColor0;
 #endif
 
-// Factors (glTF pbrMetallicRoughness and extensions), always present.
-uniform vec4 uBaseColorFactor;
-uniform float uMetallicFactor;
-uniform float uRoughnessFactor;
-uniform float uNormalScale;
-uniform float uOcclusionStrength;
-uniform vec3 uEmission;          // emissiveFactor * KHR_materials_emissive_strength
-uniform float uAlphaCutoff;
-uniform float uIorF0;            // ((ior-1)/(ior+1))^2, KHR_materials_ior (0.04 for ior 1.5)
-uniform vec3 uSpecularColorFactor;  // KHR_materials_specular
-uniform float uSpecularWeight;   // KHR_materials_specular specularFactor
+// The material, baked at load into one std140 block per material (render::MaterialBlock, uploaded
+// once by GpuScene; the layout is the same in every variant): glTF pbrMetallicRoughness and the
+// extensions' factors, and per texture slot its TEXCOORD set and KHR_texture_transform matrix.
+layout(std140, binding = MATERIAL_BLOCK) uniform Material {
+    vec4 uBaseColorFactor;
+    float uMetallicFactor;
+    float uRoughnessFactor;
+    float uNormalScale;
+    float uOcclusionStrength;
+    vec3 uEmission;            // emissiveFactor * KHR_materials_emissive_strength
+    float uAlphaCutoff;
+    float uIorF0;              // ((ior-1)/(ior+1))^2, KHR_materials_ior (0.04 for ior 1.5)
+    vec3 uSpecularColorFactor; // KHR_materials_specular
+    float uSpecularWeight;     // KHR_materials_specular specularFactor
+    int uTexCoord[MATERIAL_MAP_COUNT];
+    mat3 uUvTransform[MATERIAL_MAP_COUNT]; // identity for a map without one (read with HAS_UV_TRANSFORM)
+};
 
-// Each texture: its sampler, which TEXCOORD set, and its KHR_texture_transform matrix.
-layout(binding = 0) uniform sampler2D uBaseColorTexture;
-layout(binding = 1) uniform sampler2D uMetallicRoughnessTexture;
-layout(binding = 2) uniform sampler2D uNormalTexture;
-layout(binding = 3) uniform sampler2D uOcclusionTexture;
-layout(binding = 4) uniform sampler2D uEmissiveTexture;
-layout(binding = 5) uniform sampler2D uSpecularTexture;
-layout(binding = 6) uniform sampler2D uSpecularColorTexture;
-uniform int uTexCoord[7];
-#ifdef HAS_UV_TRANSFORM
-uniform mat3 uUvTransform[7];  // KHR_texture_transform (identity for a map without one)
-#endif
+// Each texture's sampler, on its MATERIAL_*_UNIT.
+layout(binding = MATERIAL_BASE_COLOR_UNIT) uniform sampler2D uBaseColorTexture;
+layout(binding = MATERIAL_METAL_ROUGH_UNIT) uniform sampler2D uMetallicRoughnessTexture;
+layout(binding = MATERIAL_NORMAL_UNIT) uniform sampler2D uNormalTexture;
+layout(binding = MATERIAL_OCCLUSION_UNIT) uniform sampler2D uOcclusionTexture;
+layout(binding = MATERIAL_EMISSIVE_UNIT) uniform sampler2D uEmissiveTexture;
+layout(binding = MATERIAL_SPECULAR_UNIT) uniform sampler2D uSpecularTexture;
+layout(binding = MATERIAL_SPECULAR_COLOR_UNIT) uniform sampler2D uSpecularColorTexture;
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"

@@ -19,17 +19,17 @@
 layout(local_size_x = LIGHT_CULL_TILES_PER_GROUP, local_size_y = 1) in;
 
 // Per tile, uTileStride uints: count, covered pixels, then up to uTileCapacity light indices.
-layout(std430, binding = 1) writeonly buffer TileLights {
+layout(std430, binding = TILE_LISTS_BINDING) writeonly buffer TileLights {
     uint tileLights[];
 };
 // Per tile: the number of lights that reach it (before the capacity clamp), covered pixels.
-layout(std430, binding = 2) writeonly buffer TileStats {
+layout(std430, binding = TILE_STATS_BINDING) writeonly buffer TileStats {
     uint tileStats[];
 };
 // The CPU's binning (LightBins, binLightsToTiles): [0] the number of global candidates (tested in
 // every tile), then their indices, then per tile the CSR offsets (from uOffsetsBase, tiles + 1 of
 // them) into the tiles' candidate indices (from uIndicesBase). Both lists are in ascending order.
-layout(std430, binding = 3) readonly buffer LightBinsBuffer {
+layout(std430, binding = LIGHT_BINS_BINDING) readonly buffer LightBinsBuffer {
     uint lightBins[];
 };
 // Per light: camera-relative centre and radius of influence (GpuLight.classic.w), radius < 0 for a

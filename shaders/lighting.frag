@@ -3,6 +3,7 @@
 // point sources, the course's slide "Equation du rendu"; BRDF of glTF 2.0 Appendix B in brdf.glsl).
 // OUTPUT_DISPLAY: the display transform (exposure, tone mapping, sRGB) is applied here, in the same
 // pass, and an 8-bit image is written; otherwise linear radiance goes to a 32-bit float target (EXR).
+// KEEP_RADIANCE: the display image and, beside it, the linear radiance (display.glsl).
 // LIGHT_COUNT (--aov light-count): instead of radiance, the number of lights evaluated at the pixel.
 // The vertex stage is screen_pass.vert, which hands over the per-frame values as inputs.
 #define SCREEN_PASS_INPUTS
@@ -25,7 +26,7 @@ layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #ifdef TILED_CULLING
 // The tile's light list (light_cull.comp): per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE tile, vTileGrid.y uints: count, covered pixels,
 // then the indices of the lights whose sphere of influence meets the tile's box, in ascending order.
-layout(std430, binding = 1) readonly buffer TileLights {
+layout(std430, binding = TILE_LISTS_BINDING) readonly buffer TileLights {
     uint tileLights[];
 };
 flat in ivec2 vTileGrid;  // tiles in a row, uints per tile list
@@ -40,13 +41,20 @@ void main() {
     vec4 position = readPosition(pixel);
     if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
 #ifdef ENV_BACKGROUND
-        outColor = display(environmentBackground(pixel, vec2(textureSize(gDepth, 0)), vOrthographic != 0, vViewForward));
+        vec3 background = environmentBackground(pixel, vec2(textureSize(gDepth, 0)), vOrthographic != 0, vViewForward);
+        outColor = display(background);
+#ifdef KEEP_RADIANCE
+        outRadiance = linearRadiance(background);
+#endif
         return;
 #endif
 #ifdef OUTPUT_DISPLAY
         outColor = vec4(0.0, 0.0, 0.0, 1.0);
 #else
         outColor = vec4(0.0);
+#endif
+#ifdef KEEP_RADIANCE
+        outRadiance = vec4(0.0);
 #endif
         return;
     }
@@ -89,4 +97,7 @@ void main() {
     radiance += environmentLight(material, n, v, albedo.a);  // albedo.a: ambient occlusion
 #endif
     outColor = display(radiance);
+#ifdef KEEP_RADIANCE
+    outRadiance = linearRadiance(radiance);
+#endif
 }

@@ -61,6 +61,9 @@ struct FrameSettings {
     // evaluates every light at every pixel and never drops one.
     float lightCutoff = shading::LIGHT_CUTOFF_RADIANCE;
     RenderPath path = RenderPath::Deferred;
+    // A display frame that also keeps its linear radiance, for readLinear() after it (the viewer's
+    // screenshot writes its PNG and its EXR from one frame); the radiance target is allocated then only.
+    bool keepRadiance = false;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
     std::optional<CameraView> cullingView;

@@ -1,9 +1,12 @@
 #pragma once
-// The G-buffer's textures and framebuffers, sized to the frame and allocated only for what the
+// The G-buffer's textures and framebuffer, sized to the frame and allocated only for what the
 // scene needs (see shaders/include/gbuffer_layout.glsl and docs/pipeline.md).
 
 #include "gl/Objects.h"
-#include "render/GpuScene.h"
+#include "render/FramePlan.h"
+
+#include <cstddef>
+#include <cstdint>
 
 namespace nacre::render {
 
@@ -34,44 +37,38 @@ constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
 // With stenciled light volumes only (LightCulling::Volumes): the same depth and an 8-bit stencil.
 constexpr GLenum DEPTH_STENCIL_FORMAT = GL_DEPTH32F_STENCIL8;
 
+// Bytes a pixel of a target format takes (Mesa stores DEPTH32F_STENCIL8 in 64 bits).
+std::size_t bytesPerPixel(GLenum format);
+
+// A frame target: one texture, its bytes added to a running total (the frame's memory, --json).
+gl::Texture makeTarget(GLenum format, int width, int height, std::size_t& bytes);
+
+// The G-buffer proper: what the geometry pass writes and the lighting, AOV and volume passes read.
+// The output targets (display, radiance, AOV) are FrameTargets'.
 class GBuffer {
   public:
-    // depthOnly: the forward path's frame, which needs the depth buffer and an output target only.
-    GBuffer(int width, int height, const SceneFeatures& features, bool depthStencil = false,
-            bool depthOnly = false);
+    // targets: the plan's TargetBit set; its G-buffer bits decide which of these exist. Depth alone
+    // (no color target) is the forward path's.
+    GBuffer(int width, int height, std::uint32_t targets);
 
     int width() const { return width_; }
     int height() const { return height_; }
+    // The G-buffer bits it was made for: a frame with other bits (or another size) needs a new one.
+    std::uint32_t layout() const { return layout_; }
     bool hasSpecular() const { return static_cast<bool>(specular); }
     bool hasEmission() const { return static_cast<bool>(emission); }
-    bool hasStencil() const { return depthStencil_; }
-    bool depthOnly() const { return depthOnly_; }
+    bool hasStencil() const { return (layout_ & TARGET_STENCIL) != 0; }
     std::size_t bytes() const { return bytes_; }
-    // The output targets exist only for the outputs a frame asks for (8-bit display, float AOV).
-    void ensureDisplayTarget();
-    void ensureRadianceTarget();
-    void ensureLinearTarget();
-    // The forward path's target: display (RGBA8) or radiance (RGBA32F) with the depth buffer.
-    GLuint ensureForwardTarget(bool toDisplay);
-    // Stenciled light volumes' target: radiance with the G-buffer's depth and stencil; and an R32F copy
-    // of the depth for the volumes' shaders to read.
-    GLuint ensureVolumeTarget();
-    GLuint ensureDepthCopyTarget();
 
-    gl::Texture surface, albedo, specular, emission, radiance, display, linearOutput, depth, depthCopy;
-    gl::Framebuffer geometryPass;                            // surface, albedo, [specular], [emission], depth
-    gl::Framebuffer radiancePass;                            // radiance (RGBA32F)
-    gl::Framebuffer displayPass;                             // display (RGBA8)
-    gl::Framebuffer linearPass;                              // linearOutput (RGBA32F): AOVs
-    gl::Framebuffer forwardDisplayPass, forwardRadiancePass; // display or radiance, depth (forward path)
-    gl::Framebuffer volumePass;                              // radiance, depth and stencil (light volumes)
-    gl::Framebuffer depthCopyPass;                           // depthCopy (R32F, light volumes)
+    // The bits of a plan's targets that GBuffer holds.
+    static std::uint32_t layoutOf(std::uint32_t targets);
+
+    gl::Texture depth, surface, albedo, specular, emission;
+    gl::Framebuffer geometryPass; // surface, albedo, [specular], [emission], depth (not with depth alone)
 
   private:
-    gl::Framebuffer singleTarget(const gl::Texture& texture, const char* what);
     int width_, height_;
-    bool depthStencil_ = false;
-    bool depthOnly_ = false;
+    std::uint32_t layout_;
     std::size_t bytes_ = 0;
 };
 

@@ -1,5 +1,8 @@
 #include "render/GpuScene.h"
 
+#include "render/MaterialBlock.h"
+#include "render/ProgramVariants.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -29,7 +32,6 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
     GpuPrimitive gpu;
     gpu.vertexArray = gl::VertexArray::create();
     gpu.material = primitive.material;
-    gpu.objectBounds = math::Aabb::fromMinMax(primitive.boundsMin, primitive.boundsMax);
     attach(gpu, POSITION, uploadArray(primitive.positions, bytes), 3, sizeof(glm::vec3));
     attach(gpu, NORMAL, uploadArray(primitive.normals, bytes), 3, sizeof(glm::vec3));
     if (!primitive.tangents.empty()) {
@@ -76,6 +78,55 @@ gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) 
     return sampler;
 }
 
+// The G-buffer program's features of a primitive drawn with this material in this scene. Texture
+// coordinates and tangents are interpolated only where a sampled map needs them (a varying costs its
+// interpolation at every fragment), and KHR_texture_transform only where a sampled map has one (the
+// identity's matrix product per map and fragment cost DamagedHelmet's G-buffer pass 4.5 ms).
+std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Material& material,
+                               const MaterialTextures& textures, const SceneFeatures& features) {
+    const std::uint32_t vertex = primitive.vertexFeatures;
+    const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
+    const bool baseColorMap = hasUv && textures.baseColor;
+    const bool metalRoughMap = hasUv && textures.metallicRoughness;
+    const bool normalMap = hasUv && textures.normal && (vertex & VERTEX_TANGENTS);
+    const bool occlusionMap = hasUv && textures.occlusion;
+    const bool emissiveMap = features.emission && hasUv && textures.emissive;
+    const bool specularMap = features.specularTarget && hasUv && textures.specular;
+    const bool specularColorMap = features.specularTarget && hasUv && textures.specularColor;
+    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap, metalRoughMap, normalMap,       occlusionMap,
+                                                    emissiveMap,  specularMap,   specularColorMap};
+    const auto maps = materialMaps(material);
+    bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
+    for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
+        const scene::TextureRef& ref = *maps[static_cast<std::size_t>(slot)];
+        anyMap |= used[slot];
+        anyMapOnUv1 |= used[slot] && ref.effectiveTexCoord() == 1;
+        anyTransform |= used[slot] && ref.transform.has_value();
+    }
+    const std::pair<bool, std::uint32_t> bits[] = {
+        {normalMap, variantBit("gbuffer", "HAS_TANGENTS")},
+        {anyMap && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
+        {anyMapOnUv1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
+        {anyTransform && anyMap, variantBit("gbuffer", "HAS_UV_TRANSFORM")},
+        {(vertex & VERTEX_COLOR0) != 0, variantBit("gbuffer", "HAS_COLOR0")},
+        {baseColorMap, variantBit("gbuffer", "BASECOLOR_MAP")},
+        {metalRoughMap, variantBit("gbuffer", "METALROUGH_MAP")},
+        {normalMap, variantBit("gbuffer", "NORMAL_MAP")},
+        {occlusionMap, variantBit("gbuffer", "OCCLUSION_MAP")},
+        {emissiveMap, variantBit("gbuffer", "EMISSIVE_MAP")},
+        {material.alphaMode == scene::AlphaMode::Mask, variantBit("gbuffer", "ALPHA_MASK")},
+        {material.doubleSided, variantBit("gbuffer", "DOUBLE_SIDED")},
+        {features.specularTarget, variantBit("gbuffer", "WRITE_SPECULAR")},
+        {specularMap, variantBit("gbuffer", "SPECULAR_MAP")},
+        {specularColorMap, variantBit("gbuffer", "SPECULAR_COLOR_MAP")},
+        {features.emission, variantBit("gbuffer", "WRITE_EMISSION")},
+    };
+    std::uint32_t variant = 0;
+    for (const auto& [on, bit] : bits)
+        if (on) variant |= bit;
+    return variant;
+}
+
 } // namespace
 
 GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
@@ -116,7 +167,6 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             }
             drawable.worldBoundsMin = lo;
             drawable.worldBoundsMax = hi;
-            drawable.worldBounds = math::Aabb::fromMinMax(glm::vec3(lo), glm::vec3(hi));
             drawables_.push_back(drawable);
             const int material = primitive.material;
             materialUsed[material < 0 ? scene.materials.size() : static_cast<std::size_t>(material)] = true;
@@ -163,6 +213,18 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         }
         minimumRoughness_ = std::min(minimumRoughness_, material.roughnessFactor * leastGreen);
     }
+
+    // Each used material's block, once; each primitive's program features, now that the scene's are known.
+    materialBlocks_.resize(scene.materials.size() + 1);
+    for (std::size_t m = 0; m <= scene.materials.size(); ++m) {
+        if (!materialUsed[m]) continue;
+        const MaterialBlock block = makeMaterialBlock(m < scene.materials.size() ? scene.materials[m] : defaultMaterial_);
+        materialBlocks_[m] = gl::Buffer::create(sizeof(MaterialBlock), &block);
+    }
+    for (auto& mesh : primitives_)
+        for (GpuPrimitive& primitive : mesh)
+            primitive.variantBits =
+                primitiveVariant(primitive, material(primitive.material), textures(primitive.material), features_);
 }
 
 GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
@@ -200,6 +262,10 @@ const scene::Material& GpuScene::material(int index) const {
 
 const MaterialTextures& GpuScene::textures(int material) const {
     return materialTextures_.at(material < 0 ? scene_->materials.size() : static_cast<std::size_t>(material));
+}
+
+GLuint GpuScene::materialBlock(int material) const {
+    return materialBlocks_.at(material < 0 ? scene_->materials.size() : static_cast<std::size_t>(material)).name();
 }
 
 GLuint GpuScene::sampler(int texture) const {

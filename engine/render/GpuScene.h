@@ -4,7 +4,7 @@
 // Built once at load; a frame only reads it.
 
 #include "gl/Objects.h"
-#include "math/Aabb.h"
+#include "render/SceneFeatures.h"
 #include "scene/Scene.h"
 #include "spatial/ObjectBvh.h"
 
@@ -33,7 +33,10 @@ struct GpuPrimitive {
     bool indexed = false;
     std::uint32_t vertexFeatures = 0;
     int material = -1;
-    math::Aabb objectBounds;
+    // The G-buffer program's features this primitive draws with (variantBit("gbuffer", ...)): its vertex
+    // attributes, the maps its material samples, its alpha and face modes, the scene's optional targets.
+    // Baked at load: a draw only looks its program up.
+    std::uint32_t variantBits = 0;
 };
 
 struct Drawable {
@@ -41,15 +44,8 @@ struct Drawable {
     int mesh = -1;
     int primitive = -1;
     glm::dmat4 world{1.0};
-    math::Aabb worldBounds; // conservative, float (culling compares against the camera-relative box)
-    glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0};
+    glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0}; // the object box's corners, transformed in double
     bool mirrored = false; // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
-};
-
-// What the scene's materials use, which decides the G-buffer targets and lighting variant.
-struct SceneFeatures {
-    bool specularTarget = false; // any material with KHR_materials_ior/specular away from defaults
-    bool emission = false;       // any material that emits
 };
 
 struct MaterialTextures {
@@ -77,6 +73,8 @@ class GpuScene {
     const scene::Material& material(int index) const; // -1: the glTF default material
     const MaterialTextures& textures(int material) const;
     GLuint sampler(int texture) const; // the GL sampler of a glTF texture
+    // The material's std140 block (MaterialBlock.h), uploaded once; -1: the glTF default material.
+    GLuint materialBlock(int material) const;
     const SceneFeatures& features() const { return features_; }
     std::size_t textureBytes() const { return textureBytes_; }
     // The least perceptual roughness a drawn material can reach: roughnessFactor times the least green
@@ -95,6 +93,7 @@ class GpuScene {
     std::map<std::pair<int, bool>, gl::Texture> textures_; // (image, sRGB) -> texture
     std::vector<gl::Sampler> samplers_;                    // per glTF sampler, then the default one
     std::vector<MaterialTextures> materialTextures_;       // per material, then the default material
+    std::vector<gl::Buffer> materialBlocks_;               // per material, then the default material
     scene::Material defaultMaterial_;
     SceneFeatures features_;
     std::size_t textureBytes_ = 0, bufferBytes_ = 0;

@@ -88,8 +88,7 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
     for (std::size_t i = 0; i < lights.size(); ++i) {
         const GpuLight& light = lights[i];
         const double radius = light.classic.w;
-        if (static_cast<int>(light.directionType.w) == static_cast<int>(LightType::Directional) ||
-            !(radius < 1e15) ||
+        if (lightType(light) == LightType::Directional || !(radius < 1e15) ||
             !std::isfinite(light.positionRange.x + light.positionRange.y + light.positionRange.z)) {
             bins.global.push_back(static_cast<std::uint32_t>(i));
             continue;

@@ -87,6 +87,34 @@ NACRE_CONSTANT(int, ENV_DFG_UNIT, 9)
 // The cull pass's spheres of influence (light_cull.comp): one RGBA32F texel per light.
 NACRE_CONSTANT(int, LIGHT_SPHERES_UNIT, 10)
 
+// ---- Binding points (every texture unit, image unit and buffer binding, named once) -------------
+// The G-buffer's units (GBUFFER_DEPTH ... GBUFFER_EMISSION, 0-4) are in gbuffer_layout.glsl, where
+// they double as the fragment output locations.
+
+// The material maps (gbuffer.frag), in the order of the material block's texture slots.
+NACRE_CONSTANT(int, MATERIAL_BASE_COLOR_UNIT, 0)
+NACRE_CONSTANT(int, MATERIAL_METAL_ROUGH_UNIT, 1)
+NACRE_CONSTANT(int, MATERIAL_NORMAL_UNIT, 2)
+NACRE_CONSTANT(int, MATERIAL_OCCLUSION_UNIT, 3)
+NACRE_CONSTANT(int, MATERIAL_EMISSIVE_UNIT, 4)
+NACRE_CONSTANT(int, MATERIAL_SPECULAR_UNIT, 5)
+NACRE_CONSTANT(int, MATERIAL_SPECULAR_COLOR_UNIT, 6)
+NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 7)
+// The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
+// environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
+NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)
+NACRE_CONSTANT(int, TARGET_IMAGE_UNIT, 0)
+// Shader storage buffers: the tiles' light lists and their statistics (light_cull.comp writes them,
+// lighting.frag reads the lists), the CPU's light bins (light_cull.comp reads them).
+NACRE_CONSTANT(int, TILE_LISTS_BINDING, 1)
+NACRE_CONSTANT(int, TILE_STATS_BINDING, 2)
+NACRE_CONSTANT(int, LIGHT_BINS_BINDING, 3)
+// Uniform blocks: the environment's SH irradiance and SH radiance (sh.glsl).
+NACRE_CONSTANT(int, ENV_SH_BLOCK, 1)
+NACRE_CONSTANT(int, ENV_SH_RADIANCE_BLOCK, 2)
+// The material's factors and texture slots (gbuffer.frag, render::MaterialBlock).
+NACRE_CONSTANT(int, MATERIAL_BLOCK, 3)
+
 // ---- Tone mapping and color (tonemap.glsl, engine/shading/Tonemap.h, ColorSpace.h) ---------------
 
 // Tone mappers clamp their input to [0, MAX_TONEMAP_INPUT] first: Inf (or a huge value whose square

@@ -23,6 +23,15 @@ uniform float uExposureEv;
 #endif
 #endif
 
+// KEEP_RADIANCE (a display frame that keeps its radiance, FrameSettings::keepRadiance): the linear
+// radiance goes to a second target at location 1, exactly as a radiance frame writes it.
+#ifdef KEEP_RADIANCE
+layout(location = 1) out vec4 outRadiance;
+#endif
+
+// What a radiance frame writes: linear radiance, clamped to MAX_RADIANCE, coverage 1.
+vec4 linearRadiance(vec3 radiance) { return vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0); }
+
 vec4 display(vec3 radiance) {
 #ifdef OUTPUT_DISPLAY
     vec3 color = applyExposure(radiance, DISPLAY_EXPOSURE_EV);
@@ -35,7 +44,7 @@ vec4 display(vec3 radiance) {
     // curve (linearToSrgb's twin within one 8-bit step; engine/render/GBuffer.h).
     return vec4(clamp(color, 0.0, 1.0), 1.0);
 #else
-    return vec4(min(radiance, vec3(MAX_RADIANCE)), 1.0);
+    return linearRadiance(radiance);
 #endif
 }
 

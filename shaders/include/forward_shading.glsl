@@ -31,6 +31,9 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
     radiance += environmentLight(material, n, v, occlusion);
 #endif
     outColor = display(radiance);
+#ifdef KEEP_RADIANCE
+    outRadiance = linearRadiance(radiance);
+#endif
 }
 
 #endif  // NACRE_FORWARD_SHADING_GLSL

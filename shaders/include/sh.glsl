@@ -5,7 +5,7 @@
 // (shading::shaderIrradianceCoefficients), so the sum below is E(n) / pi directly. CPU twin:
 // shading::shIrradianceOverPi (same recurrence, line for line).
 
-layout(std140, binding = 1) uniform EnvironmentSh {
+layout(std140, binding = ENV_SH_BLOCK) uniform EnvironmentSh {
     vec4 uShIrradiance[81];  // (order + 1)^2 used, index l*l + l + m
     int uShOrder;
 };
@@ -28,7 +28,7 @@ flat in vec3 vShIrradiance[9];
 #endif
 
 #ifdef ENV_SPECULAR_SH
-layout(std140, binding = 2) uniform EnvironmentShRadiance {
+layout(std140, binding = ENV_SH_RADIANCE_BLOCK) uniform EnvironmentShRadiance {
     vec4 uShRadiance[81];        // radiance coefficients times the basis normalization
     vec4 uGgxZonal[16 * 9 / 4];  // g_l(r) at r = i / 15, [step * 9 + l], packed four to a vec4
 };

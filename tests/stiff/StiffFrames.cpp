@@ -83,20 +83,20 @@ glm::vec3 cpuRadiance(const Frame& frame, int x, int y) {
     const glm::vec3 v = frame.view.orthographic ? -frame.view.forward() : glm::normalize(-position);
     glm::vec3 radiance(0.0f);
     for (const render::GpuLight& light : frame.lights.lights) {
-        const int type = static_cast<int>(light.directionType.w);
+        const render::LightType type = render::lightType(light);
         glm::vec3 l;
         float attenuation = 1.0f;
-        if (type == LIGHT_DIRECTIONAL) {
+        if (type == render::LightType::Directional) {
             l = -glm::vec3(light.directionType);
         } else {
             const glm::vec3 toLight = glm::vec3(light.positionRange) - position;
             const float distance = glm::length(toLight);
             l = distance > 0.0f ? toLight * (1.0f / distance) : n;
-            attenuation = light.intensityModel.w > 0.5f
+            attenuation = render::usesClassicAttenuation(light)
                               ? classicAttenuation(distance, glm::vec3(light.classic))
                               : inverseSquareAttenuation(distance, light.positionRange.w);
-            if (light.intensityModel.w > 0.5f) attenuation *= rangeWindow(distance, light.positionRange.w);
-            if (type == LIGHT_SPOT)
+            if (render::usesClassicAttenuation(light)) attenuation *= rangeWindow(distance, light.positionRange.w);
+            if (type == render::LightType::Spot)
                 attenuation *= spotAttenuation(toLight, glm::vec3(light.directionType), light.spotCones.x,
                                                light.spotCones.y);
         }

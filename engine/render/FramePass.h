@@ -1,0 +1,109 @@
+#pragma once
+// What every pass of the frame sees. A pass is one class in its own file (GeometryPass.cpp,
+// LightingPass.cpp, ...) that owns its own GPU objects and runs once per frame whose plan lists it
+// (FramePlan::passes), reading and writing what passIo() declares. Passes hand data to each other
+// only through FrameResources (the targets, the light texels, the tile lists), never through the
+// Renderer's members.
+
+#include "gl/Objects.h"
+#include "gl/Program.h"
+#include "render/CameraView.h"
+#include "render/FrameLights.h"
+#include "render/FramePlan.h"
+#include "render/FrameStats.h"
+#include "render/FrameTargets.h"
+#include "render/GBuffer.h"
+#include "render/GpuEnvironment.h"
+#include "render/GpuScene.h"
+#include "render/PassTimer.h"
+#include "render/PipelineState.h"
+#include "render/ProgramCache.h"
+
+#include <memory>
+#include <vector>
+
+namespace nacre::render {
+
+// The lights as the shaders read them: RGBA32F texels over a light buffer (light_loop.glsl's lightAt),
+// bound to LIGHT_TEXELS_UNIT. Written by LightUploadPass.
+struct LightTexels {
+    gl::Buffer buffer;
+    gl::Texture texels;
+};
+
+// The tiles' light lists (light_cull.comp writes them, lighting.frag reads them): per tile `stride`
+// uints (count, covered pixels, then at most `capacity` light indices), and per tile the statistics
+// FrameStats reports.
+struct TileLists {
+    gl::Buffer lists, statistics;
+    int countX = 0, countY = 0;
+    int stride = 2, capacity = 1;
+    bool statisticsPending = false;
+};
+
+// What outlives a frame and the passes share.
+struct FrameResources {
+    explicit FrameResources(std::filesystem::path shaderRoot);
+
+    std::unique_ptr<GBuffer> gbuffer;
+    std::unique_ptr<FrameTargets> targets; // borrows gbuffer's depth
+    const GpuScene* gbufferScene = nullptr; // the scene the G-buffer was made for
+    ProgramCache programs;
+    PassTimer timer;
+    PipelineStateCache state;
+    gl::VertexArray emptyVertexArray; // full-screen passes draw a triangle from gl_VertexID
+    LightTexels lights;
+    TileLists tiles;
+    // The GL's limits, queried once.
+    GLint maxLightTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
+    bool shFlatInputs = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)
+};
+
+// One frame's inputs, its plan and what it accumulates.
+struct FrameContext {
+    const FramePlan& plan;
+    const FrameSettings& settings;
+    const GpuScene& scene;
+    const CameraView& view;
+    const FrameLights& lights;
+    const GpuEnvironment* environment; // null: the frame has no environment
+    const std::vector<const Drawable*>& visible;
+    FrameResources& resources;
+    FrameStats& stats;
+
+    GBuffer& gbuffer() const { return *resources.gbuffer; }
+    FrameTargets& targets() const { return *resources.targets; }
+    const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
+                               const std::vector<gl::ShaderDefine>& defines) const {
+        return resources.programs.get(kind, stages, defines, stats);
+    }
+    // Binds the pass's framebuffer, then starts its timer (PassTimer::begin says why in that order).
+    void beginPass(const char* name, GLuint framebuffer) const;
+    void endPass() const { resources.timer.end(stats); }
+    // fullscreen.vert's (or screen_pass.vert's) one triangle over the viewport.
+    void drawFullScreen() const;
+};
+
+class FramePass {
+  public:
+    virtual ~FramePass() = default;
+    virtual void run(const FrameContext& frame) = 0;
+};
+
+// ---- What several passes do alike -----------------------------------------------------------------
+
+// uClipToWorld (clip_to_world.glsl): the view-projection's inverse, computed in double.
+glm::mat4 clipToWorld(const CameraView& view);
+// uClipToWorld and uPixelToNdc of a program that reads positions (gbuffer_position.glsl).
+void setPositionReconstruction(const gl::Program& program, const CameraView& view, int width, int height);
+// The environment's textures and blocks (bound once a pass) and its uniforms for a program built with
+// them (environment_light.glsl).
+void bindEnvironmentResources(const GpuEnvironment& environment);
+void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& environment,
+                            const CameraView& view);
+// The G-buffer's targets a full-screen pass reads, on their GBUFFER_* units: `depth` (the G-buffer's,
+// or the volumes' copy of it), surface and albedo, and the specular and emission targets where the
+// pass reads them and the G-buffer has them.
+void bindGBufferInputs(const GBuffer& gbuffer, GLuint depth, bool specular, bool emission);
+
+} // namespace nacre::render

@@ -1,0 +1,219 @@
+#include "render/FramePlan.h"
+
+#include "shading/Constants.h"
+
+#include <algorithm>
+#include <string>
+
+namespace nacre::render {
+namespace {
+
+void addIf(std::vector<gl::ShaderDefine>& defines, bool condition, const char* name) {
+    if (condition) defines.push_back({name});
+}
+
+void append(std::vector<gl::ShaderDefine>& defines, const std::vector<gl::ShaderDefine>& more) {
+    defines.insert(defines.end(), more.begin(), more.end());
+}
+
+// FIXED_LIGHT_COUNT = n for an unculled loop over at most MAX_FIXED_LIGHT_COUNT lights
+// (shaders/include/constants.glsl says why).
+void addFixedLightCount(std::vector<gl::ShaderDefine>& defines, bool tiled, std::size_t lightCount) {
+    if (!tiled && lightCount <= static_cast<std::size_t>(shading::MAX_FIXED_LIGHT_COUNT))
+        defines.push_back({"FIXED_LIGHT_COUNT", std::to_string(lightCount)});
+}
+
+// Tiled culling (docs/lights.md): asked for, or chosen by Auto from AUTO_TILED_CULLING_MIN_LIGHTS local
+// lights; never above MAX_CULLED_LIGHTS lights, and pointless without a local light.
+bool choosesTiledCulling(const FrameSettings& settings, const LightSummary& lights) {
+    return lights.count <= static_cast<std::size_t>(shading::MAX_CULLED_LIGHTS) && lights.local > 0 &&
+           (settings.lightCulling == LightCulling::Tiled ||
+            (settings.lightCulling == LightCulling::Auto && lights.local >= AUTO_TILED_CULLING_MIN_LIGHTS));
+}
+
+// The G-buffer's targets for this scene (the optional ones only where a material needs them).
+std::uint32_t gbufferTargets(const SceneFeatures& features) {
+    return TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO | (features.specularTarget ? TARGET_SPECULAR : 0u) |
+           (features.emission ? TARGET_EMISSION : 0u);
+}
+
+// lighting.frag's defines: the G-buffer's optional targets, the display transform, the environment,
+// the light types, the culling and the loop's count, in this order (the order names the variant).
+std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, const LightSummary& lights,
+                                                 bool toDisplay, bool environment, bool tiled,
+                                                 bool lightCount, bool keepRadiance) {
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
+    addIf(defines, in.features.emission, "HAS_EMISSION_TARGET");
+    if (toDisplay) append(defines, displayDefines(in.settings.tonemap));
+    addIf(defines, keepRadiance, "KEEP_RADIANCE");
+    if (environment) {
+        append(defines, environmentDefines(*in.environment, true));
+        // Up to order 2 the nine coefficients come from screen_pass.vert as flat inputs, where they fit.
+        addIf(defines, in.shFlatInputs && in.environment->shOrder <= 2, "SH_FLAT_INPUTS");
+    }
+    append(defines, lightTypeDefines(lights));
+    addIf(defines, tiled, "TILED_CULLING");
+    addFixedLightCount(defines, tiled, lights.count);
+    addIf(defines, lightCount, "LIGHT_COUNT");
+    return defines;
+}
+
+} // namespace
+
+const char* passKindName(PassKind kind) {
+    static const char* const names[PASS_KIND_COUNT] = {"Geometry",  "LightUpload",  "LightCull", "Lighting",
+                                                       "Aov",       "DepthCopy",    "LightVolumes",
+                                                       "Resolve",   "Forward",      "Background"};
+    return names[static_cast<int>(kind)];
+}
+
+std::vector<gl::ShaderDefine> displayDefines(Tonemap tonemap) {
+    std::vector<gl::ShaderDefine> defines = {{"OUTPUT_DISPLAY"}};
+    addIf(defines, tonemap == Tonemap::PbrNeutral, "DISPLAY_PBR_NEUTRAL");
+    addIf(defines, tonemap == Tonemap::Aces, "DISPLAY_ACES");
+    return defines;
+}
+
+std::vector<gl::ShaderDefine> lightTypeDefines(const LightSummary& lights) {
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, lights.directional, "HAS_DIRECTIONAL");
+    addIf(defines, lights.point, "HAS_POINT");
+    addIf(defines, lights.spot, "HAS_SPOT");
+    addIf(defines, lights.classic, "HAS_CLASSIC");
+    return defines;
+}
+
+std::vector<gl::ShaderDefine> environmentDefines(const EnvironmentSummary& environment, bool drawsBackground) {
+    std::vector<gl::ShaderDefine> defines = {{"HAS_ENVIRONMENT"}};
+    addIf(defines, drawsBackground && environment.background, "ENV_BACKGROUND");
+    addIf(defines, environment.specularFromSh, "ENV_SPECULAR_SH");
+    // The order compiled in: sh.glsl's loops unroll.
+    defines.push_back({"SH_ORDER", std::to_string(environment.shOrder)});
+    return defines;
+}
+
+bool FramePlan::has(PassKind kind) const {
+    return std::find(passes.begin(), passes.end(), kind) != passes.end();
+}
+
+const char* FramePlan::lightCullingName() const {
+    if (lighting == LightingMode::Volumes) return "volumes";
+    return has(PassKind::LightCull) ? "tiled" : "none";
+}
+
+FramePlan planFrame(const FramePlanInputs& in) {
+    const FrameSettings& settings = in.settings;
+    FramePlan plan;
+    plan.output = settings.output;
+    const bool aov = settings.output == Output::AovImage;
+    const bool toDisplay = settings.output == Output::Display;
+    // AOVs always come from the G-buffer, whatever the path.
+    plan.path = aov ? RenderPath::Deferred : settings.path;
+    plan.keepRadiance = toDisplay && settings.keepRadiance;
+    const std::uint32_t output = toDisplay ? TARGET_DISPLAY : aov ? TARGET_AOV : TARGET_RADIANCE;
+    const std::uint32_t kept = plan.keepRadiance ? TARGET_RADIANCE : 0u;
+
+    if (plan.path == RenderPath::Forward) {
+        // Depth and the output only; every light at every fragment; the environment's background drawn
+        // after, where no surface is.
+        plan.lighting = LightingMode::Unculled;
+        plan.targets = TARGET_DEPTH | output | kept;
+        plan.passes = {PassKind::LightUpload, PassKind::Forward};
+        plan.forwardDefines = {{"FORWARD"}};
+        if (toDisplay) append(plan.forwardDefines, displayDefines(settings.tonemap));
+        addIf(plan.forwardDefines, plan.keepRadiance, "KEEP_RADIANCE");
+        append(plan.forwardDefines, lightTypeDefines(in.lights));
+        addFixedLightCount(plan.forwardDefines, false, in.lights.count);
+        if (in.environment) {
+            append(plan.forwardDefines, environmentDefines(*in.environment, false)); // Background draws it
+            if (in.environment->background) {
+                plan.passes.push_back(PassKind::Background);
+                plan.backgroundDefines = environmentDefines(*in.environment, true);
+                if (toDisplay) append(plan.backgroundDefines, displayDefines(settings.tonemap));
+                addIf(plan.backgroundDefines, plan.keepRadiance, "KEEP_RADIANCE");
+            }
+        }
+        return plan;
+    }
+
+    plan.targets = gbufferTargets(in.features) | output | kept;
+    if (aov && settings.aov != Aov::LightCount) {
+        plan.lighting = LightingMode::None;
+        plan.passes = {PassKind::Geometry, PassKind::Aov};
+        addIf(plan.aovDefines, in.features.emission, "HAS_EMISSION_TARGET");
+        return plan;
+    }
+    if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
+        const bool tiled = choosesTiledCulling(settings, in.lights);
+        plan.lighting = LightingMode::LightCount;
+        plan.passes = {PassKind::Geometry, PassKind::LightUpload};
+        if (tiled) plan.passes.push_back(PassKind::LightCull);
+        plan.passes.push_back(PassKind::Lighting);
+        plan.lightingDefines = lightingDefinesFor(in, in.lights, false, false, tiled, true, false);
+        return plan;
+    }
+    if (settings.lightCulling == LightCulling::Volumes) {
+        // The full-screen lights into the radiance, the volumes added to it, then (PNG) the display
+        // transform of the sum.
+        plan.lighting = LightingMode::Volumes;
+        plan.uploadsFullScreenLightsOnly = true;
+        plan.targets |= TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY;
+        plan.passes = {PassKind::Geometry, PassKind::LightUpload, PassKind::Lighting, PassKind::DepthCopy,
+                       PassKind::LightVolumes};
+        if (toDisplay) plan.passes.push_back(PassKind::Resolve);
+        plan.lightingDefines = lightingDefinesFor(in, in.fullScreenLights, false, in.environment.has_value(),
+                                                  false, false, false);
+        addIf(plan.volumeDefines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
+        addIf(plan.volumeDefines, in.volumeLights.point, "HAS_POINT");
+        addIf(plan.volumeDefines, in.volumeLights.spot, "HAS_SPOT");
+        addIf(plan.volumeDefines, in.volumeLights.classic, "HAS_CLASSIC");
+        if (toDisplay) plan.resolveDefines = displayDefines(settings.tonemap);
+        return plan;
+    }
+    const bool tiled = choosesTiledCulling(settings, in.lights);
+    plan.lighting = tiled ? LightingMode::Tiled : LightingMode::Unculled;
+    plan.passes = {PassKind::Geometry, PassKind::LightUpload};
+    if (tiled) plan.passes.push_back(PassKind::LightCull);
+    plan.passes.push_back(PassKind::Lighting);
+    plan.lightingDefines = lightingDefinesFor(in, in.lights, toDisplay, in.environment.has_value(), tiled,
+                                              false, plan.keepRadiance);
+    return plan;
+}
+
+PassIo passIo(PassKind kind, const FramePlan& plan) {
+    const std::uint32_t gbuffer = plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO |
+                                                  TARGET_SPECULAR | TARGET_EMISSION);
+    const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
+                                 : plan.output == Output::AovImage ? TARGET_AOV
+                                                                   : TARGET_RADIANCE;
+    const std::uint32_t kept = plan.keepRadiance ? TARGET_RADIANCE : 0u;
+    const bool tiled = plan.has(PassKind::LightCull);
+    switch (kind) {
+    case PassKind::Geometry:
+        return {0u, gbuffer};
+    case PassKind::LightUpload:
+        return {0u, RESOURCE_LIGHTS};
+    case PassKind::LightCull:
+        return {TARGET_DEPTH | RESOURCE_LIGHTS, RESOURCE_TILE_LISTS};
+    case PassKind::Lighting:
+        return {gbuffer | RESOURCE_LIGHTS | (tiled ? RESOURCE_TILE_LISTS : 0u),
+                plan.lighting == LightingMode::Volumes ? TARGET_RADIANCE : output | kept};
+    case PassKind::Aov:
+        return {gbuffer, TARGET_AOV};
+    case PassKind::DepthCopy:
+        return {TARGET_DEPTH, TARGET_DEPTH_COPY};
+    case PassKind::LightVolumes:
+        return {TARGET_DEPTH_COPY | TARGET_DEPTH | (gbuffer & ~TARGET_EMISSION) | TARGET_RADIANCE,
+                TARGET_RADIANCE | TARGET_STENCIL};
+    case PassKind::Resolve:
+        return {TARGET_RADIANCE, TARGET_DISPLAY};
+    case PassKind::Forward:
+        return {RESOURCE_LIGHTS, TARGET_DEPTH | output | kept};
+    case PassKind::Background:
+        return {TARGET_DEPTH, output | kept};
+    }
+    return {};
+}
+
+} // namespace nacre::render

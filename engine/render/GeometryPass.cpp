@@ -1,0 +1,107 @@
+#include "render/GeometryPass.h"
+
+#include "render/Bindings.h"
+#include "render/MaterialBlock.h"
+#include "render/ProgramVariants.h"
+
+#include <algorithm>
+
+namespace nacre::render {
+void GeometryPass::run(const FrameContext& frame) {
+    const GLuint framebuffer = frame.gbuffer().geometryPass.name();
+    frame.beginPass("gbuffer", framebuffer);
+    // Only the depth is cleared: its clear value 0 marks the background, and every later pass reads the
+    // color targets only where a surface was drawn, so clearing them would be bandwidth for nothing.
+    const float farDepth = 0.0f;
+    glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
+    drawGeometry(frame, nullptr);
+    frame.endPass();
+}
+
+void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
+    const GpuScene& scene = frame.scene;
+    const CameraView& view = frame.view;
+    FrameStats& stats = frame.stats;
+    // Writes to the SRGB8_ALPHA8 targets (albedo; the forward path's display) are sRGB-encoded by the
+    // store; the other targets are not sRGB formats, which GL_FRAMEBUFFER_SRGB leaves alone.
+    PipelineState state;
+    state.depthTest = true;
+    state.framebufferSrgb = true;
+
+    // Draws sorted by program, then material (stable: the scene's order within one), so that each
+    // program's frame uniforms are set once and each material's block and maps are bound once.
+    std::vector<const Drawable*> order = frame.visible;
+    const auto primitiveOf = [&](const Drawable* d) -> const GpuPrimitive& { return scene.primitive(d->mesh, d->primitive); };
+    std::stable_sort(order.begin(), order.end(), [&](const Drawable* a, const Drawable* b) {
+        const GpuPrimitive &pa = primitiveOf(a), &pb = primitiveOf(b);
+        return pa.variantBits != pb.variantBits ? pa.variantBits < pb.variantBits : pa.material < pb.material;
+    });
+
+    const glm::mat4 viewProjection = view.viewProjection();
+    const char* kind = forward ? "forward" : "gbuffer";
+    const std::vector<gl::ShaderStage> stages = {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
+    const gl::Program* program = nullptr;
+    std::uint32_t programBits = 0;
+    int boundMaterial = -2; // none yet (-1 is the default material)
+    for (const Drawable* drawable : order) {
+        const GpuPrimitive& primitive = primitiveOf(drawable);
+        if (!program || primitive.variantBits != programBits) {
+            std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", primitive.variantBits);
+            if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
+            program = &frame.program(kind, stages, defines);
+            programBits = primitive.variantBits;
+            boundMaterial = -2;
+            // The frame's values, once per program.
+            program->set("uViewProjection", viewProjection);
+            if (forward) {
+                program->set("uLightCount", static_cast<int>(frame.lights.all.size()));
+                program->set("uOrthographic", view.orthographic ? 1 : 0);
+                program->set("uViewForward", view.forward());
+                if (forward->toDisplay) program->set("uExposureEv", frame.settings.exposureEv);
+                if (frame.environment) setEnvironmentUniforms(*program, *frame.environment, view);
+            }
+            glUseProgram(program->name());
+        }
+        const scene::Material& material = scene.material(primitive.material);
+        if (primitive.material != boundMaterial) {
+            boundMaterial = primitive.material;
+            glBindBufferBase(GL_UNIFORM_BUFFER, unit(shading::MATERIAL_BLOCK), scene.materialBlock(primitive.material));
+            const MaterialTextures& textures = scene.textures(primitive.material);
+            const GLuint names[shading::MATERIAL_MAP_COUNT] = {
+                textures.baseColor, textures.metallicRoughness, textures.normal,       textures.occlusion,
+                textures.emissive,  textures.specular,          textures.specularColor};
+            const auto maps = materialMaps(material);
+            for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
+                if (names[slot] == 0) continue;
+                glBindTextureUnit(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot), names[slot]);
+                glBindSampler(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot),
+                              scene.sampler(maps[static_cast<std::size_t>(slot)]->texture));
+            }
+        }
+
+        // Model matrix relative to the eye, composed in double before the cast to float.
+        glm::dmat4 relative = drawable->world;
+        relative[3] = glm::dvec4(glm::dvec3(drawable->world[3]) - view.eye, 1.0);
+        program->set("uModelRelative", glm::mat4(relative));
+        program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));
+
+        // glTF 2.0 §3.9.6: single-sided materials cull back faces; a mirroring transform flips the
+        // winding of front faces (§3.7.4).
+        state.cull = material.doubleSided ? CullMode::None : CullMode::Back;
+        state.frontFace = drawable->mirrored ? GL_CW : GL_CCW;
+        frame.resources.state.apply(state);
+
+        glBindVertexArray(primitive.vertexArray.name());
+        if (primitive.indexed)
+            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+        else
+            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+        ++stats.drawCalls;
+        stats.triangles += static_cast<std::size_t>(primitive.elementCount) / 3;
+    }
+    frame.resources.state.apply(PipelineState{});
+    for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot)
+        glBindSampler(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot), 0);
+}
+
+} // namespace nacre::render

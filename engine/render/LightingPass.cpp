@@ -1,0 +1,50 @@
+#include "render/LightingPass.h"
+
+#include "render/Bindings.h"
+
+namespace nacre::render {
+
+void LightingPass::run(const FrameContext& frame) {
+    const FramePlan& plan = frame.plan;
+    const CameraView& view = frame.view;
+    const bool volumes = plan.lighting == LightingMode::Volumes;
+    const bool lightCount = plan.lighting == LightingMode::LightCount;
+    const bool toDisplay = plan.output == Output::Display && !volumes;
+    // Volumes: the full-screen lights into the radiance, which the volumes then add to.
+    const GLuint framebuffer = lightCount ? frame.targets().aovFramebuffer()
+                               : toDisplay ? frame.targets().displayFramebuffer(plan.keepRadiance)
+                                           : frame.targets().radianceFramebuffer();
+    frame.beginPass("lighting", framebuffer);
+    const bool tiled = plan.has(PassKind::LightCull);
+    const GpuEnvironment* environment = lightCount ? nullptr : frame.environment;
+    const gl::Program& lighting =
+        frame.program("lighting", {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+                      plan.lightingDefines);
+    const std::size_t lightCountUploaded = volumes ? frame.lights.fullScreen.size() : frame.lights.all.size();
+    lighting.set("uLightCount", static_cast<int>(lightCountUploaded));
+    if (tiled) {
+        const TileLists& tiles = frame.resources.tiles;
+        lighting.set("uTileCountX", tiles.countX);
+        lighting.set("uTileStride", tiles.stride);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::TILE_LISTS_BINDING), tiles.lists.name());
+    }
+    lighting.set("uOrthographic", view.orthographic ? 1 : 0);
+    lighting.set("uViewForward", view.forward());
+    if (toDisplay) lighting.set("uExposureEv", frame.settings.exposureEv);
+    // Every pixel is written (background included), so the target needs no clear.
+    setPositionReconstruction(lighting, view, frame.settings.width, frame.settings.height);
+    bindGBufferInputs(frame.gbuffer(), frame.gbuffer().depth.name(), true, true);
+    if (environment) {
+        bindEnvironmentResources(*environment);
+        setEnvironmentUniforms(lighting, *environment, view);
+    }
+    glUseProgram(lighting.name());
+    PipelineState state;
+    state.framebufferSrgb = true; // the display target's store applies the sRGB curve (GBuffer.h)
+    frame.resources.state.apply(state);
+    frame.drawFullScreen();
+    frame.resources.state.apply(PipelineState{});
+    frame.endPass();
+}
+
+} // namespace nacre::render

@@ -1,0 +1,12 @@
+#pragma once
+// What a scene's materials use, which decides the G-buffer's optional targets and the lighting
+// variant (GpuScene::features, read by the frame plan). A scene without a feature pays nothing for it.
+
+namespace nacre::render {
+
+struct SceneFeatures {
+    bool specularTarget = false; // any material with KHR_materials_ior/specular away from defaults
+    bool emission = false;       // any material that emits
+};
+
+} // namespace nacre::render

@@ -1,0 +1,260 @@
+// The frame plan without a GL context (engine/render/FramePlan.h): for each combination of output,
+// path, culling, lights and environment, which passes run in which order, which targets exist, and
+// which frame-level variant defines the programs get; and that every pass reads only what an earlier
+// pass of the same plan wrote.
+#include "render/FramePlan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+namespace nacre::render {
+namespace {
+
+using Passes = std::vector<PassKind>;
+constexpr PassKind G = PassKind::Geometry, U = PassKind::LightUpload, C = PassKind::LightCull,
+                   L = PassKind::Lighting, A = PassKind::Aov, D = PassKind::DepthCopy, V = PassKind::LightVolumes,
+                   R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background;
+
+LightSummary pointLights(std::size_t count) {
+    LightSummary lights;
+    lights.count = lights.local = count;
+    lights.point = count > 0;
+    return lights;
+}
+LightSummary oneDirectional() {
+    LightSummary lights;
+    lights.count = 1;
+    lights.directional = true;
+    return lights;
+}
+
+// As variantName writes them: a value of "1" is the bare name (FIXED_LIGHT_COUNT=1 reads FIXED_LIGHT_COUNT).
+std::vector<std::string> names(const std::vector<gl::ShaderDefine>& defines) {
+    std::vector<std::string> result;
+    for (const auto& define : defines) result.push_back(define.value == "1" ? define.name : define.name + "=" + define.value);
+    return result;
+}
+
+struct PlanCase {
+    const char* name;
+    Output output;
+    RenderPath path;
+    LightCulling culling;
+    LightSummary lights;
+    bool environment;
+    Passes passes;
+    std::uint32_t targets;
+    LightingMode lighting;
+    const char* culledName;
+    Aov aov = Aov::Position;
+    bool keepRadiance = false;
+};
+
+constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO;
+
+const PlanCase CASES[] = {
+    {"display, one light", Output::Display, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
+     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
+    {"radiance, one light", Output::Radiance, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
+     {G, U, L}, GB | TARGET_RADIANCE, LightingMode::Unculled, "none"},
+    {"auto culls from 8 local lights", Output::Display, RenderPath::Deferred, LightCulling::Auto, pointLights(8), false,
+     {G, U, C, L}, GB | TARGET_DISPLAY, LightingMode::Tiled, "tiled"},
+    {"auto leaves 7 unculled", Output::Display, RenderPath::Deferred, LightCulling::Auto, pointLights(7), false,
+     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
+    {"tiled needs a local light", Output::Display, RenderPath::Deferred, LightCulling::Tiled, oneDirectional(), false,
+     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
+    {"tiled asked for", Output::Display, RenderPath::Deferred, LightCulling::Tiled, pointLights(1), false,
+     {G, U, C, L}, GB | TARGET_DISPLAY, LightingMode::Tiled, "tiled"},
+    {"none asked for", Output::Display, RenderPath::Deferred, LightCulling::None, pointLights(64), false,
+     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
+    {"volumes, display", Output::Display, RenderPath::Deferred, LightCulling::Volumes, pointLights(4), true,
+     {G, U, L, D, V, R}, GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE | TARGET_DEPTH_COPY,
+     LightingMode::Volumes, "volumes"},
+    {"volumes, radiance: no resolve", Output::Radiance, RenderPath::Deferred, LightCulling::Volumes, pointLights(4),
+     false, {G, U, L, D, V}, GB | TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY, LightingMode::Volumes,
+     "volumes"},
+    {"aov: no lighting", Output::AovImage, RenderPath::Deferred, LightCulling::Auto, pointLights(64), true, {G, A},
+     GB | TARGET_AOV, LightingMode::None, "none", Aov::Normal},
+    {"aov through forward is deferred", Output::AovImage, RenderPath::Forward, LightCulling::Auto, oneDirectional(),
+     false, {G, A}, GB | TARGET_AOV, LightingMode::None, "none", Aov::Depth},
+    {"aov light-count, tiled", Output::AovImage, RenderPath::Deferred, LightCulling::Auto, pointLights(64), true,
+     {G, U, C, L}, GB | TARGET_AOV, LightingMode::LightCount, "tiled", Aov::LightCount},
+    {"aov light-count, volumes asked: counts unculled", Output::AovImage, RenderPath::Deferred,
+     LightCulling::Volumes, pointLights(4), false, {G, U, L}, GB | TARGET_AOV, LightingMode::LightCount, "none",
+     Aov::LightCount},
+    {"forward, display", Output::Display, RenderPath::Forward, LightCulling::Auto, pointLights(64), false, {U, F},
+     TARGET_DEPTH | TARGET_DISPLAY, LightingMode::Unculled, "none"},
+    {"forward with a background", Output::Radiance, RenderPath::Forward, LightCulling::Auto, oneDirectional(), true,
+     {U, F, B}, TARGET_DEPTH | TARGET_RADIANCE, LightingMode::Unculled, "none"},
+    {"display keeping radiance", Output::Display, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
+     {G, U, L}, GB | TARGET_DISPLAY | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position, true},
+    {"forward display keeping radiance", Output::Display, RenderPath::Forward, LightCulling::Auto, oneDirectional(),
+     true, {U, F, B}, TARGET_DEPTH | TARGET_DISPLAY | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position,
+     true},
+    {"radiance ignores keepRadiance", Output::Radiance, RenderPath::Deferred, LightCulling::Auto, oneDirectional(),
+     false, {G, U, L}, GB | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position, true},
+};
+
+FramePlanInputs inputsOf(const PlanCase& c) {
+    FramePlanInputs in;
+    in.settings.output = c.output;
+    in.settings.path = c.path;
+    in.settings.lightCulling = c.culling;
+    in.settings.aov = c.aov;
+    in.settings.keepRadiance = c.keepRadiance;
+    in.lights = c.lights;
+    in.fullScreenLights = LightSummary{};
+    in.volumeLights = c.lights;
+    if (c.environment) in.environment = EnvironmentSummary{true, false, 2};
+    return in;
+}
+
+class FramePlanTable : public testing::TestWithParam<PlanCase> {};
+
+TEST_P(FramePlanTable, PassesTargetsAndMode) {
+    const PlanCase& c = GetParam();
+    const FramePlan plan = planFrame(inputsOf(c));
+    EXPECT_EQ(plan.passes, c.passes);
+    EXPECT_EQ(plan.targets, c.targets);
+    EXPECT_EQ(plan.lighting, c.lighting);
+    EXPECT_STREQ(plan.lightCullingName(), c.culledName);
+    EXPECT_EQ(plan.keepRadiance, c.keepRadiance && c.output == Output::Display);
+}
+
+TEST_P(FramePlanTable, EveryPassReadsWhatAnEarlierPassWrote) {
+    const FramePlan plan = planFrame(inputsOf(GetParam()));
+    std::uint32_t written = 0;
+    for (const PassKind kind : plan.passes) {
+        const PassIo io = passIo(kind, plan);
+        EXPECT_EQ(io.reads & ~written, 0u) << passKindName(kind) << " reads what no earlier pass wrote";
+        EXPECT_EQ(io.writes & ~plan.targets & ~(RESOURCE_LIGHTS | RESOURCE_TILE_LISTS), 0u)
+            << passKindName(kind) << " writes a target the plan does not allocate";
+        written |= io.writes;
+    }
+    // The output the frame is read back from was written.
+    const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
+                                 : plan.output == Output::AovImage ? TARGET_AOV
+                                                                   : TARGET_RADIANCE;
+    EXPECT_NE(written & output, 0u);
+    if (plan.keepRadiance) {
+        EXPECT_NE(written & TARGET_RADIANCE, 0u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Combinations, FramePlanTable, testing::ValuesIn(CASES),
+                         [](const testing::TestParamInfo<PlanCase>& row) {
+                             std::string name = row.param.name;
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return name;
+                         });
+
+TEST(FramePlan, LightingDefinesInTheirOrder) {
+    FramePlanInputs in;
+    in.settings.tonemap = Tonemap::Aces;
+    in.features.emission = true;
+    in.lights = pointLights(3);
+    in.lights.classic = true;
+    in.environment = EnvironmentSummary{true, true, 2};
+    in.shFlatInputs = true;
+    const FramePlan plan = planFrame(in);
+    EXPECT_EQ(names(plan.lightingDefines),
+              (std::vector<std::string>{"HAS_EMISSION_TARGET", "OUTPUT_DISPLAY", "DISPLAY_ACES", "HAS_ENVIRONMENT",
+                                        "ENV_BACKGROUND", "ENV_SPECULAR_SH", "SH_ORDER=2", "SH_FLAT_INPUTS",
+                                        "HAS_POINT", "HAS_CLASSIC", "FIXED_LIGHT_COUNT=3"}));
+}
+
+TEST(FramePlan, ShFlatInputsOnlyUpToOrderTwoAndWhereTheGlHasRoom) {
+    FramePlanInputs in;
+    in.lights = oneDirectional();
+    in.environment = EnvironmentSummary{false, false, 4};
+    in.shFlatInputs = true;
+    EXPECT_EQ(names(planFrame(in).lightingDefines),
+              (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL", "HAS_ENVIRONMENT", "SH_ORDER=4",
+                                        "HAS_DIRECTIONAL", "FIXED_LIGHT_COUNT"}));
+    in.environment->shOrder = 2;
+    in.shFlatInputs = false;
+    const auto defines = names(planFrame(in).lightingDefines);
+    EXPECT_EQ(std::count(defines.begin(), defines.end(), "SH_FLAT_INPUTS"), 0);
+}
+
+TEST(FramePlan, TiledLoopHasNoFixedCountAndManyLightsNone) {
+    FramePlanInputs in;
+    in.lights = pointLights(64);
+    const auto tiled = names(planFrame(in).lightingDefines);
+    EXPECT_NE(std::find(tiled.begin(), tiled.end(), "TILED_CULLING"), tiled.end());
+    EXPECT_EQ(std::find_if(tiled.begin(), tiled.end(), [](const std::string& d) { return d.rfind("FIXED", 0) == 0; }),
+              tiled.end());
+    in.settings.lightCulling = LightCulling::None;
+    const auto unculled = names(planFrame(in).lightingDefines);
+    EXPECT_EQ(std::find_if(unculled.begin(), unculled.end(),
+                           [](const std::string& d) { return d.rfind("FIXED", 0) == 0; }),
+              unculled.end()); // 64 lights: more than MAX_FIXED_LIGHT_COUNT
+    // Above MAX_CULLED_LIGHTS lights the frame is shaded unculled, even when tiling is asked for.
+    in.settings.lightCulling = LightCulling::Tiled;
+    in.lights = pointLights(static_cast<std::size_t>(shading::MAX_CULLED_LIGHTS) + 1);
+    EXPECT_EQ(planFrame(in).lighting, LightingMode::Unculled);
+}
+
+TEST(FramePlan, LightCountHasNoEnvironmentAndNoDisplay) {
+    FramePlanInputs in;
+    in.settings.output = Output::AovImage;
+    in.settings.aov = Aov::LightCount;
+    in.lights = pointLights(2);
+    in.environment = EnvironmentSummary{true, false, 2};
+    EXPECT_EQ(names(planFrame(in).lightingDefines),
+              (std::vector<std::string>{"HAS_POINT", "FIXED_LIGHT_COUNT=2", "LIGHT_COUNT"}));
+}
+
+TEST(FramePlan, ForwardDefinesLeaveTheBackgroundToItsPass) {
+    FramePlanInputs in;
+    in.settings.path = RenderPath::Forward;
+    in.lights = pointLights(2);
+    in.environment = EnvironmentSummary{true, false, 3};
+    const FramePlan plan = planFrame(in);
+    EXPECT_EQ(names(plan.forwardDefines),
+              (std::vector<std::string>{"FORWARD", "OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL", "HAS_POINT",
+                                        "FIXED_LIGHT_COUNT=2", "HAS_ENVIRONMENT", "SH_ORDER=3"}));
+    EXPECT_EQ(names(plan.backgroundDefines),
+              (std::vector<std::string>{"HAS_ENVIRONMENT", "ENV_BACKGROUND", "SH_ORDER=3", "OUTPUT_DISPLAY",
+                                        "DISPLAY_PBR_NEUTRAL"}));
+    // Without a background, no background pass.
+    in.environment->background = false;
+    EXPECT_FALSE(planFrame(in).has(PassKind::Background));
+}
+
+TEST(FramePlan, VolumesShadeTheFullScreenLightsThenTheVolumeLights) {
+    FramePlanInputs in;
+    in.settings.lightCulling = LightCulling::Volumes;
+    in.features.specularTarget = true;
+    in.lights.count = 3;
+    in.fullScreenLights = oneDirectional();
+    in.volumeLights.count = in.volumeLights.local = 2;
+    in.volumeLights.spot = in.volumeLights.classic = true;
+    const FramePlan plan = planFrame(in);
+    EXPECT_TRUE(plan.uploadsFullScreenLightsOnly);
+    EXPECT_EQ(names(plan.lightingDefines),
+              (std::vector<std::string>{"HAS_SPECULAR_TARGET", "HAS_DIRECTIONAL", "FIXED_LIGHT_COUNT"}));
+    EXPECT_EQ(names(plan.volumeDefines),
+              (std::vector<std::string>{"HAS_SPECULAR_TARGET", "HAS_SPOT", "HAS_CLASSIC"}));
+    EXPECT_EQ(names(plan.resolveDefines), (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL"}));
+}
+
+TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {
+    FramePlanInputs in;
+    in.lights = oneDirectional();
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_SPECULAR));
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_EMISSION));
+    in.features.specularTarget = in.features.emission = true;
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_SPECULAR));
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_EMISSION));
+    in.settings.path = RenderPath::Forward; // the forward path keeps no G-buffer target
+    EXPECT_EQ(planFrame(in).targets, TARGET_DEPTH | TARGET_DISPLAY);
+}
+
+} // namespace
+} // namespace nacre::render
