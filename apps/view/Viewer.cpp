@@ -1,0 +1,358 @@
+#include "view/Viewer.h"
+
+#include "gl/GL.h"
+#include "gl/ShaderSource.h"
+#include "image/Image.h"
+
+#include <algorithm>
+#include <iostream>
+#include <stdexcept>
+
+namespace nacre::view {
+
+std::optional<int> viewFromName(const std::string& name) {
+    for (std::size_t i = 0; i < VIEW_NAMES.size(); ++i)
+        if (name == VIEW_NAMES[i]) return static_cast<int>(i);
+    return std::nullopt;
+}
+
+Viewer::Viewer(ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap)
+    : options_(std::move(options)), window_(window), environmentMap_(std::move(environmentMap)),
+      shaderRoot_(gl::defaultShaderRoot()), renderer_(std::make_unique<render::Renderer>(shaderRoot_)),
+      overlay_(std::make_unique<render::CullingOverlay>(shaderRoot_)) {
+    // As nacre-shot's frame (--forward: the G-buffer views still come from the G-buffer); the size
+    // is the framebuffer's, set per frame.
+    state_.settings = app::frameSettingsFrom(options_.shot);
+    state_.environmentSettings = options_.shot.environmentSettings;
+    if (options_.shot.aov) state_.view = 1 + static_cast<int>(*options_.shot.aov);
+    presentFramebuffer_ = gl::Framebuffer::create();
+}
+
+// ---- the scene ------------------------------------------------------------------------------------
+void Viewer::dropped(const std::filesystem::path& file) {
+    std::cerr << "nacre-view: dropped " << file.string() << "\n";
+    load(file);
+}
+
+std::optional<std::string> Viewer::load(const std::filesystem::path& file) {
+    try {
+        adopt(file, app::loadScene(file, options_.shot.sceneIndex, options_.shot.maxTriangles));
+    } catch (const std::exception& error) {
+        error_ = error.what();
+        std::cerr << "nacre-view: " << error_ << "\n";
+        touched();
+        return error_;
+    }
+    return std::nullopt;
+}
+
+void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
+    for (const auto& warning : loaded.warnings) std::cerr << "nacre-view: warning: " << warning << "\n";
+    auto next = std::make_unique<SceneState>();
+    next->file = file;
+    next->loaded = std::move(loaded);
+    next->gpu = std::make_unique<render::GpuScene>(next->loaded.scene, next->loaded.flat,
+                                                   render::TextureSettings{options_.shot.anisotropy});
+    next->picker = std::make_unique<app::ScenePicker>(next->loaded, *next->gpu);
+    next->lights = lightEditsOf(next->loaded);
+    scene_ = std::move(next);
+    state_.cullingLock.reset();  // a frozen frustum of the previous scene means nothing here
+    error_.clear();
+    sceneCamera_ = options_.shot.cameraIndex;
+    if (sceneCamera_ && *sceneCamera_ >= static_cast<int>(scene_->loaded.flat.cameras.size())) sceneCamera_.reset();
+    rebuildEnvironment();
+    resetCamera();
+}
+
+// ---- the camera -----------------------------------------------------------------------------------
+// --camera as nacre-shot reads it: a camera the file lacks is bad input (std::out_of_range).
+void Viewer::resetCamera() {
+    if (!scene_) return;
+    const float aspect = aspectRatio();
+    const auto& loaded = scene_->loaded;
+    render::CameraView chosen;
+    if (!sceneCamera_) {
+        chosen = render::defaultCamera(loaded.scene, loaded.flat, aspect);
+    } else {
+        try {
+            chosen = render::cameraFromScene(loaded.scene, loaded.flat, *sceneCamera_, aspect);
+        } catch (const std::out_of_range& error) {
+            throw std::out_of_range(scene_->file.string() + ": " + error.what());
+        }
+    }
+    camera_.reset(chosen, 0.5 * (loaded.flat.boundsMin + loaded.flat.boundsMax));
+    changed();
+}
+
+void Viewer::useSceneCamera(std::optional<int> index) {
+    sceneCamera_ = index;
+    resetCamera();
+}
+
+void Viewer::nextSceneCamera() {
+    if (!scene_) return;
+    const int count = static_cast<int>(scene_->loaded.flat.cameras.size());
+    if (count == 0) return;
+    sceneCamera_ = sceneCamera_ ? (*sceneCamera_ + 1) % count : (count > 1 ? 1 : 0);
+    resetCamera();
+}
+
+void Viewer::frameScene() {
+    if (!scene_) return;
+    const auto& flat = scene_->loaded.flat;
+    camera_.frame(flat.boundsMin, flat.boundsMax, aspectRatio());
+    changed();
+}
+
+// Freeze (or release) the culling camera where the view is now: moving away then shows what that
+// frustum drops (the Renderer culls with it, the overlay colours the dropped).
+void Viewer::toggleCullingLock() {
+    if (state_.cullingLock) state_.cullingLock.reset();
+    else state_.cullingLock = camera_.view();
+    changed();
+}
+
+float Viewer::aspectRatio() const {
+    const auto [width, height] = window_.framebufferSize();
+    return width > 0 && height > 0 ? static_cast<float>(width) / static_cast<float>(height)
+                                    : static_cast<float>(options_.shot.width) / static_cast<float>(options_.shot.height);
+}
+
+void Viewer::changed() {
+    dirty_ = true;
+    pickStale_ = true;
+    framesToDraw_ = FRAMES_AFTER_EVENT;
+}
+
+void Viewer::touched() { framesToDraw_ = FRAMES_AFTER_EVENT; }
+
+// ---- what is under the cursor -----------------------------------------------------------------------
+void Viewer::setCursor(double x, double y) {
+    cursor_ = {x, y};
+    pickStale_ = true;
+    touched();
+}
+
+const app::PickResult* Viewer::picked() {
+    if (!scene_ || !cursor_) return nullptr;
+    if (pickStale_) {
+        const auto [width, height] = window_.framebufferSize();
+        pick_ = scene_->picker->pick(camera_.view(), std::max(width, 1), std::max(height, 1), cursor_->x, cursor_->y);
+        pickStale_ = false;
+    }
+    return &pick_;
+}
+
+void Viewer::printPick(std::ostream& out) {
+    const app::PickResult* pick = picked();
+    if (!pick) {
+        out << "pick: no cursor (script event 'cursor X Y') or no scene\n";
+        return;
+    }
+    out << "pick " << cursor_->x << " " << cursor_->y << ": " << (*pick ? "hit" : "nothing") << "\n";
+    if (!*pick) return;
+    out << "node " << pick->node << " " << pick->nodeName << "\n";
+    out << "mesh " << pick->mesh << " " << pick->meshName << " primitive " << pick->primitive << "\n";
+    out << "material " << pick->material << " " << pick->materialName << "\n";
+    for (const auto& line : app::describeMaterial(*pick->materialData)) out << line << "\n";
+    out << "position " << pick->position.x << " " << pick->position.y << " " << pick->position.z << "\n";
+}
+
+std::vector<std::string> Viewer::takeGlErrors() {
+    std::vector<std::string> errors = std::move(glErrors_);
+    glErrors_.clear();
+    for (auto& error : debug_.takeErrors()) errors.push_back(std::move(error));
+    return errors;
+}
+
+// ---- shaders and the environment --------------------------------------------------------------------
+// A new render::Renderer (its programs compile on first use) and CullingOverlay render the current
+// frame; when an environment shader (env_*, or an include) changed, the GpuEnvironment is rebuilt
+// too, its programs compiled from the new files (and the preprocessing cache bypassed from then on,
+// or it would hand back results of the old shaders). When a shader fails to compile or link, the
+// previous objects stay and the message is shown.
+void Viewer::reloadShaders(bool environmentTouched) {
+    for (auto& error : debug_.takeErrors()) glErrors_.push_back(std::move(error));
+    auto previous = std::move(renderer_);
+    auto previousOverlay = std::move(overlay_);
+    auto previousEnvironment = std::move(environment_);
+    const bool previousEdited = environmentShadersEdited_;
+    renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
+    try {
+        overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_);  // compiles its program now
+        if (environmentTouched && environmentMap_) {
+            environmentShadersEdited_ = true;
+            rebuildEnvironment();
+        } else {
+            environment_ = std::move(previousEnvironment);
+        }
+        const auto [width, height] = window_.framebufferSize();
+        if (width > 0 && height > 0) renderImage(width, height);
+        shaderError_.clear();
+        message_ = "shaders reloaded from " + shaderRoot_.string();
+        std::cerr << "nacre-view: " << message_ << "\n";
+    } catch (const std::exception& error) {
+        renderer_ = std::move(previous);
+        overlay_ = std::move(previousOverlay);
+        if (previousEnvironment) environment_ = std::move(previousEnvironment);
+        environmentShadersEdited_ = previousEdited;
+        shaderError_ = std::string("shader reload failed, the previous shaders stay: ") + error.what();
+        std::cerr << "nacre-view: " << shaderError_ << "\n";
+        debug_.takeErrors();  // the compiler's message, said above: not an internal error
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glUseProgram(0);
+    }
+    changed();
+}
+
+void Viewer::rebuildEnvironment() {
+    environment_.reset();
+    if (!environmentMap_ || !state_.environmentOn || !scene_) return;
+    render::EnvironmentSettings settings = state_.environmentSettings;
+    settings.sceneMinimumRoughness = scene_->gpu->minimumRoughness();
+    if (environmentShadersEdited_) settings.useCache = false;
+    environment_ = std::make_unique<render::GpuEnvironment>(*environmentMap_, settings, shaderRoot_);
+    changed();
+}
+
+// ---- one frame ------------------------------------------------------------------------------------
+void Viewer::setFrameHooks(std::function<void()> beforeFrame, std::function<void()> drawPanel) {
+    beforeFrame_ = std::move(beforeFrame);
+    drawPanel_ = std::move(drawPanel);
+}
+
+void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
+    if (beforeFrame_) beforeFrame_();
+    auto [width, height] = window_.framebufferSize();
+    if (framesToDraw_ > 0) --framesToDraw_;
+    if (width <= 0 || height <= 0) return;  // minimized
+    if (width != imageWidth_ || height != imageHeight_) {
+        camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
+        dirty_ = true;
+    }
+    if (dirty_) renderImage(width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // Rows are top to bottom in the image, bottom to top in GL: the blit flips them.
+    glBlitNamedFramebuffer(presentFramebuffer_.name(), 0, 0, 0, imageWidth_, imageHeight_, 0, imageHeight_,
+                           imageWidth_, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    if (!screenshotFile.empty() || screenshotRequested_) {
+        std::filesystem::path file = screenshotFile;
+        if (file.empty()) file = "nacre-view-" + std::to_string(++screenshotCount_) + ".png";
+        screenshotRequested_ = false;
+        saveScreenshot(file);
+    }
+    if (options_.panel && state_.panelVisible && drawPanel_) drawPanel_();
+    window_.swapBuffers();
+    ++framesDrawn_;
+}
+
+// The scene's lights as nacre-shot makes them, with the edits; the default light follows the
+// current camera.
+render::LightSet Viewer::lights(const render::CameraView& view) const {
+    render::LightSet set = render::lightsFromScene(scene_->loaded.scene, scene_->loaded.flat, view);
+    applyLightEdits(set, scene_->lights, view);
+    if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
+        set.lights.push_back(render::defaultDirectionalLight(view));
+        set.hasDirectional = true;
+        set.isDefault = true;
+    }
+    return set;
+}
+
+render::FrameSettings Viewer::frameSettings(int width, int height, render::Output output) const {
+    render::FrameSettings settings = state_.settings;
+    settings.width = width;
+    settings.height = height;
+    settings.output = output;
+    settings.cullingView = state_.cullingLock;
+    return settings;
+}
+
+void Viewer::renderImage(int width, int height) {
+    dirty_ = false;
+    if (width != imageWidth_ || height != imageHeight_) {
+        image_ = gl::Texture::create2D(GL_RGBA8, width, height);
+        glNamedFramebufferTexture(presentFramebuffer_.name(), GL_COLOR_ATTACHMENT0, image_.name(), 0);
+        imageWidth_ = width;
+        imageHeight_ = height;
+    }
+    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (!scene_) {  // no scene yet: the G-buffer views' dark grey, uncovered
+        std::vector<std::uint8_t> pixels(count * 4, 32);
+        for (std::size_t i = 0; i < count; ++i) pixels[4 * i + 3] = 255;
+        glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        alpha_.assign(count, 0);
+        return;
+    }
+    const render::CameraView& view = camera_.view();
+    const bool final = state_.view == 0;
+    render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
+    if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
+    stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+    const std::vector<std::uint8_t> pixels =
+        final ? renderer_->readDisplay()
+              : channelToDisplay(settings.aov, renderer_->readLinear(), width, height, &channelRange_);
+    glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    alpha_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+    for (std::size_t i = 0; i < alpha_.size(); ++i) alpha_[i] = pixels[4 * i + 3];
+    overlayDrawn_ = false;
+    if (state_.overlayOn) {
+        // Over the uploaded frame (rows top first, hence the flip), seen through the current camera,
+        // visibility from the frozen culling camera when there is one.
+        const render::CameraView& culling = state_.cullingLock ? *state_.cullingLock : view;
+        overlayStats_ = overlay_->draw(*scene_->gpu, view, culling, presentFramebuffer_.name(), width, height,
+                                       state_.overlaySettings, true);
+        overlayDrawn_ = true;
+    }
+}
+
+// The PNG is the window's back buffer as presented (the panel not yet drawn); where the window has
+// no alpha channel, alpha is the frame's coverage, as nacre-shot writes it. The EXR beside it is
+// the frame's linear radiance (or the G-buffer channel's floats), rendered by the same Renderer.
+void Viewer::saveScreenshot(const std::filesystem::path& file) {
+    const int width = imageWidth_, height = imageHeight_;
+    std::vector<std::uint8_t> rows(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    std::vector<std::uint8_t> pixels(rows.size());
+    const std::size_t stride = static_cast<std::size_t>(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
+                    pixels.data() + static_cast<std::size_t>(y) * stride);
+    if (window_.alphaBits() == 0 || state_.view != 0) {
+        std::vector<std::uint8_t> alpha = alpha_;
+        if (overlayDrawn_) {  // the overlay's lines are opaque: the presented image's alpha has them
+            std::vector<std::uint8_t> presented(pixels.size());
+            glGetTextureImage(image_.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(presented.size()),
+                              presented.data());
+            for (std::size_t i = 0; i < alpha.size(); ++i) alpha[i] = presented[4 * i + 3];
+        }
+        for (std::size_t i = 0; i < alpha.size(); ++i) pixels[4 * i + 3] = alpha[i];
+    }
+    image::writePng8(file, width, height, 4, pixels.data());
+
+    std::filesystem::path exr = file;
+    exr.replace_extension(".exr");
+    if (scene_) {
+        const render::CameraView& view = camera_.view();
+        const bool final = state_.view == 0;
+        render::FrameSettings settings =
+            frameSettings(width, height, final ? render::Output::Radiance : render::Output::AovImage);
+        if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
+        renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+        image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_->readLinear()});
+    } else {
+        image::writeExrFloat(exr, image::ImageF{width, height, 4, std::vector<float>(alpha_.size() * 4, 0.0f)});
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    std::cerr << "nacre-view: wrote " << file.string() << " and " << exr.string() << "\n";
+    message_ = "wrote " + file.string() + " and " + exr.string();
+}
+
+}  // namespace nacre::view
