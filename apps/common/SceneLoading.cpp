@@ -44,4 +44,25 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
     return loaded;
 }
 
+std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file, const char* program) {
+    if (file.empty()) return std::nullopt;
+    environment::EnvironmentMap map = environment::loadEnvironmentMap(file);
+    const environment::SanitizeReport& sanitized = map.sanitized;
+    if (sanitized.total() > 0)
+        std::cerr << program << ": warning: " << file.string() << ": " << sanitized.total()
+                  << " texel channel(s) were NaN, infinite or negative (" << sanitized.nan << " NaN, "
+                  << sanitized.positiveInf << " +Inf, " << sanitized.negativeInf << " -Inf, " << sanitized.negative
+                  << " negative): replaced\n";
+    return map;
+}
+
+bool addDefaultLight(render::LightSet& lights, const render::CameraView& view, bool defaultLight,
+                     bool hasEnvironment) {
+    if (!lights.lights.empty() || !defaultLight || hasEnvironment) return false;
+    lights.lights.push_back(render::defaultDirectionalLight(view));
+    lights.hasDirectional = true;
+    lights.isDefault = true;
+    return true;
+}
+
 } // namespace nacre::app

@@ -1,7 +1,11 @@
 #pragma once
 // From a file name to a scene ready to upload: load, complete the vertex data (flat normals,
-// tangents), choose the glTF scene and flatten its node tree.
+// tangents), choose the glTF scene and flatten its node tree. Beside it, what nacre-shot and the
+// viewer must do alike to light that scene: the environment map of --env, and the default light.
 
+#include "environment/EnvironmentMap.h"
+#include "render/CameraView.h"
+#include "render/LightData.h"
 #include "scene/Scene.h"
 
 #include <cstdint>
@@ -26,5 +30,16 @@ struct LoadedScene {
 // any allocation); its progress goes to stderr when a primitive takes over a second.
 LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
                       std::uint64_t maxTriangles = 20'000'000);
+
+// --env FILE (none when `file` is empty): environment::loadEnvironmentMap, which throws for an
+// unreadable map (bad input); texels that were NaN, infinite or negative, replaced, are counted on
+// stderr as "PROGRAM: warning: FILE: N texel channel(s) were NaN, infinite or negative (...): replaced".
+std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file, const char* program);
+
+// The default-light policy: an environment lights the scene by itself, so only a frame with neither
+// lights nor an environment gets the default directional light (made from `view`, so that it follows
+// the camera), and only when `defaultLight` (no --no-default-light). Returns whether it was added.
+bool addDefaultLight(render::LightSet& lights, const render::CameraView& view, bool defaultLight,
+                     bool hasEnvironment);
 
 } // namespace nacre::app

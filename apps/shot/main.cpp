@@ -91,17 +91,8 @@ int run(const nacre::app::ShotOptions& options) {
     const render::CameraView view = chooseCamera(options, loaded, aspect);
 
     // The environment map is read before the context too: an unreadable map is bad input.
-    std::optional<environment::EnvironmentMap> environmentMap;
-    if (!options.environment.empty()) {
-        environmentMap = environment::loadEnvironmentMap(options.environment);
-        if (environmentMap->sanitized.total() > 0)
-            std::cerr << "nacre-shot: warning: " << options.environment.string() << ": "
-                      << environmentMap->sanitized.total()
-                      << " texel channel(s) were NaN, infinite or negative (" << environmentMap->sanitized.nan
-                      << " NaN, " << environmentMap->sanitized.positiveInf << " +Inf, "
-                      << environmentMap->sanitized.negativeInf << " -Inf, "
-                      << environmentMap->sanitized.negative << " negative): replaced\n";
-    }
+    const std::optional<environment::EnvironmentMap> environmentMap =
+        app::loadEnvironment(options.environment, "nacre-shot");
 
     auto start = std::chrono::steady_clock::now();
     auto context = gl::createHeadlessContext({options.backend, true});
@@ -119,15 +110,9 @@ int run(const nacre::app::ShotOptions& options) {
     }
 
     render::LightSet lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
-    // An environment lights the scene by itself; only a scene with neither lights nor an environment
-    // gets the default light.
-    if (lights.lights.empty() && options.defaultLight && !environmentMap) {
-        lights.lights.push_back(render::defaultDirectionalLight(view));
-        lights.hasDirectional = true;
-        lights.isDefault = true;
+    if (app::addDefaultLight(lights, view, options.defaultLight, environmentMap.has_value()))
         std::cerr << "nacre-shot: the scene has no lights: added one directional light (--no-default-light: "
                      "none)\n";
-    }
 
     render::FrameSettings settings = app::frameSettingsFrom(options);
     const bool exr = options.output.extension() == ".exr";

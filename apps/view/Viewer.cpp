@@ -255,11 +255,7 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
 render::LightSet Viewer::lights(const render::CameraView& view) const {
     render::LightSet set = render::lightsFromScene(scene_->loaded.scene, scene_->loaded.flat, view);
     applyLightEdits(set, scene_->lights, view);
-    if (set.lights.empty() && options_.shot.defaultLight && !environment_) {
-        set.lights.push_back(render::defaultDirectionalLight(view));
-        set.hasDirectional = true;
-        set.isDefault = true;
-    }
+    app::addDefaultLight(set, view, options_.shot.defaultLight, environment_ != nullptr);
     return set;
 }
 

@@ -48,13 +48,7 @@ int run(const view::ViewOptions& options) {
             throw std::out_of_range(options.shot.scene.string() + ": " + error.what());
         }
     }
-    std::optional<environment::EnvironmentMap> environmentMap;
-    if (!options.shot.environment.empty()) {
-        environmentMap = environment::loadEnvironmentMap(options.shot.environment);
-        if (environmentMap->sanitized.total() > 0)
-            std::cerr << "nacre-view: warning: " << options.shot.environment.string() << ": "
-                      << environmentMap->sanitized.total() << " texel channel(s) were NaN, infinite or negative: replaced\n";
-    }
+    std::optional<environment::EnvironmentMap> environmentMap = app::loadEnvironment(options.shot.environment, "nacre-view");
 
     gl::Window window({options.shot.width, options.shot.height, options.noScene ? std::string("nacre-view (drop a glTF)") : "nacre-view " + options.shot.scene.filename().string(),
                        !options.hidden, options.vsync, true});
