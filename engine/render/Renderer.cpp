@@ -667,6 +667,16 @@ std::vector<std::uint8_t> Renderer::readDisplay() const {
     return pixels;
 }
 
+GLuint Renderer::outputTexture() const {
+    if (!gbuffer_) return 0;
+    switch (lastOutput_) {
+    case Output::Display: return gbuffer_->display.name();
+    case Output::AovImage: return gbuffer_->linearOutput.name();
+    case Output::Radiance: return gbuffer_->radiance.name();
+    }
+    return 0;
+}
+
 std::vector<float> Renderer::readLinear() const {
     const int w = gbuffer_->width(), h = gbuffer_->height();
     const GLuint texture =

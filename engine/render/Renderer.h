@@ -34,6 +34,10 @@ class Renderer {
     // Results of the last frame, rows top to bottom.
     std::vector<std::uint8_t> readDisplay() const;                                // RGBA8
     std::vector<float> readLinear() const;                                        // RGBA32F (radiance or AOV)
+    // The last frame's output texture (rows bottom-first as GL stores them): the SRGB8_ALPHA8 display
+    // target for Output::Display, the RGBA32F target for Output::AovImage / Output::Radiance; 0 before
+    // any frame.
+    GLuint outputTexture() const;
     std::size_t gbufferBytes() const { return gbuffer_ ? gbuffer_->bytes() : 0; } // every frame target
 
   private:
