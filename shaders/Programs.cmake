@@ -16,4 +16,6 @@ set(NACRE_SHADER_PROGRAMS
     "display_resolve|fullscreen.vert display_resolve.frag|OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES"
     "env_background|fullscreen.vert env_background.frag|OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES ENV_SPECULAR_SH SH_ORDER"
     "depth_copy|fullscreen.vert depth_copy.frag|"
+    "channel_range|channel_range.comp|"
+    "channel_view|fullscreen.vert channel_view.frag|"
 )

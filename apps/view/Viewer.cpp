@@ -25,7 +25,6 @@ Viewer::Viewer(ViewOptions options, gl::Window& window, std::optional<environmen
     state_.settings = app::frameSettingsFrom(options_.shot);
     state_.environmentSettings = options_.shot.environmentSettings;
     if (options_.shot.aov) state_.view = 1 + static_cast<int>(*options_.shot.aov);
-    presentFramebuffer_ = gl::Framebuffer::create();
 }
 
 // ---- the scene ------------------------------------------------------------------------------------
@@ -176,10 +175,12 @@ void Viewer::reloadShaders(bool environmentTouched) {
     auto previous = std::move(renderer_);
     auto previousOverlay = std::move(overlay_);
     auto previousEnvironment = std::move(environment_);
+    auto previousChannelPass = std::move(channelPass_);
     const bool previousEdited = environmentShadersEdited_;
     renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
     try {
         overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_);  // compiles its program now
+        if (previousChannelPass) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_);  // and its own
         if (environmentTouched && environmentMap_) {
             environmentShadersEdited_ = true;
             rebuildEnvironment();
@@ -194,6 +195,7 @@ void Viewer::reloadShaders(bool environmentTouched) {
     } catch (const std::exception& error) {
         renderer_ = std::move(previous);
         overlay_ = std::move(previousOverlay);
+        channelPass_ = std::move(previousChannelPass);
         if (previousEnvironment) environment_ = std::move(previousEnvironment);
         environmentShadersEdited_ = previousEdited;
         shaderError_ = std::string("shader reload failed, the previous shaders stay: ") + error.what();
@@ -226,7 +228,7 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
     auto [width, height] = window_.framebufferSize();
     if (framesToDraw_ > 0) --framesToDraw_;
     if (width <= 0 || height <= 0) return;  // minimized
-    if (width != imageWidth_ || height != imageHeight_) {
+    if (width != presenter_.width() || height != presenter_.height()) {
         camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
         dirty_ = true;
     }
@@ -236,9 +238,7 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    // Rows are top to bottom in the image, bottom to top in GL: the blit flips them.
-    glBlitNamedFramebuffer(presentFramebuffer_.name(), 0, 0, 0, imageWidth_, imageHeight_, 0, imageHeight_,
-                           imageWidth_, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    presenter_.blitToWindow();
     if (!screenshotFile.empty() || screenshotRequested_) {
         std::filesystem::path file = screenshotFile;
         if (file.empty()) file = "nacre-view-" + std::to_string(++screenshotCount_) + ".png";
@@ -268,20 +268,13 @@ render::FrameSettings Viewer::frameSettings(int width, int height, render::Outpu
     return settings;
 }
 
+// The frame never leaves the GPU: the final image is shown straight from the Renderer's display
+// texture, a channel view remapped from its AOV texture into the presenter's image.
 void Viewer::renderImage(int width, int height) {
     dirty_ = false;
-    if (width != imageWidth_ || height != imageHeight_) {
-        image_ = gl::Texture::create2D(GL_RGBA8, width, height);
-        glNamedFramebufferTexture(presentFramebuffer_.name(), GL_COLOR_ATTACHMENT0, image_.name(), 0);
-        imageWidth_ = width;
-        imageHeight_ = height;
-    }
-    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    presenter_.resize(width, height);
     if (!scene_) {  // no scene yet: the G-buffer views' dark grey, uncovered
-        std::vector<std::uint8_t> pixels(count * 4, 32);
-        for (std::size_t i = 0; i < count; ++i) pixels[4 * i + 3] = 255;
-        glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-        alpha_.assign(count, 0);
+        presenter_.showEmpty();
         return;
     }
     const render::CameraView& view = camera_.view();
@@ -289,28 +282,29 @@ void Viewer::renderImage(int width, int height) {
     render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
     if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
     stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
-    const std::vector<std::uint8_t> pixels =
-        final ? renderer_->readDisplay()
-              : channelToDisplay(settings.aov, renderer_->readLinear(), width, height, &channelRange_);
-    glTextureSubImage2D(image_.name(), 0, 0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    alpha_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-    for (std::size_t i = 0; i < alpha_.size(); ++i) alpha_[i] = pixels[4 * i + 3];
+    if (final) {
+        presenter_.showTexture(renderer_->outputTexture());
+    } else {
+        if (!channelPass_) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_);
+        channelRange_ = channelPass_->draw(settings.aov, renderer_->outputTexture(), presenter_.drawTarget(), width, height);
+    }
     overlayDrawn_ = false;
     if (state_.overlayOn) {
-        // Over the uploaded frame (rows top first, hence the flip), seen through the current camera,
-        // visibility from the frozen culling camera when there is one.
+        // Over a copy of the frame, seen through the current camera, visibility from the frozen
+        // culling camera when there is one.
         const render::CameraView& culling = state_.cullingLock ? *state_.cullingLock : view;
-        overlayStats_ = overlay_->draw(*scene_->gpu, view, culling, presentFramebuffer_.name(), width, height,
-                                       state_.overlaySettings, true);
+        overlayStats_ = overlay_->draw(*scene_->gpu, view, culling, presenter_.drawTarget(true), width, height,
+                                       state_.overlaySettings);
         overlayDrawn_ = true;
     }
 }
 
 // The PNG is the window's back buffer as presented (the panel not yet drawn); where the window has
-// no alpha channel, alpha is the frame's coverage, as nacre-shot writes it. The EXR beside it is
-// the frame's linear radiance (or the G-buffer channel's floats), rendered by the same Renderer.
+// no alpha channel, alpha is the presented image's: the frame's coverage, as nacre-shot writes it
+// (and the overlay's opaque lines). The EXR beside it is the frame's linear radiance, rendered by the
+// same Renderer, or the G-buffer channel's floats, which the channel view's frame holds already.
 void Viewer::saveScreenshot(const std::filesystem::path& file) {
-    const int width = imageWidth_, height = imageHeight_;
+    const int width = presenter_.width(), height = presenter_.height();
     std::vector<std::uint8_t> rows(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -322,13 +316,7 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
         std::copy_n(rows.data() + static_cast<std::size_t>(height - 1 - y) * stride, stride,
                     pixels.data() + static_cast<std::size_t>(y) * stride);
     if (window_.alphaBits() == 0 || state_.view != 0) {
-        std::vector<std::uint8_t> alpha = alpha_;
-        if (overlayDrawn_) {  // the overlay's lines are opaque: the presented image's alpha has them
-            std::vector<std::uint8_t> presented(pixels.size());
-            glGetTextureImage(image_.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(presented.size()),
-                              presented.data());
-            for (std::size_t i = 0; i < alpha.size(); ++i) alpha[i] = presented[4 * i + 3];
-        }
+        const std::vector<std::uint8_t> alpha = presenter_.presentedAlpha();
         for (std::size_t i = 0; i < alpha.size(); ++i) pixels[4 * i + 3] = alpha[i];
     }
     image::writePng8(file, width, height, 4, pixels.data());
@@ -336,15 +324,14 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
     std::filesystem::path exr = file;
     exr.replace_extension(".exr");
     if (scene_) {
-        const render::CameraView& view = camera_.view();
-        const bool final = state_.view == 0;
-        render::FrameSettings settings =
-            frameSettings(width, height, final ? render::Output::Radiance : render::Output::AovImage);
-        if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
-        renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+        if (state_.view == 0) {  // a second frame: the displayed one kept no radiance
+            const render::CameraView& view = camera_.view();
+            renderer_->render(*scene_->gpu, view, lights(view), frameSettings(width, height, render::Output::Radiance),
+                              environment_.get());
+        }
         image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_->readLinear()});
     } else {
-        image::writeExrFloat(exr, image::ImageF{width, height, 4, std::vector<float>(alpha_.size() * 4, 0.0f)});
+        image::writeExrFloat(exr, image::ImageF{width, height, 4, std::vector<float>(rows.size(), 0.0f)});
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     std::cerr << "nacre-view: wrote " << file.string() << " and " << exr.string() << "\n";

@@ -1,7 +1,7 @@
 #pragma once
 // The viewer's core: the scene (loaded, uploaded, pickable, its light edits), the camera, the
-// Renderer and what it renders with, and one frame: render when something changed, present, save a
-// screenshot, draw the panel, swap. Input (Input.h), the panel (Panel.h), the script player
+// Renderer and what it renders with, and one frame: render when something changed, present it on the
+// GPU (Presenter.h, ChannelViewPass.h), save a screenshot, draw the panel, swap. Input (Input.h), the panel (Panel.h), the script player
 // (ScriptPlayer.h) and the shader watcher (ShaderWatcher.h) act on it through the handlers below.
 
 #include "common/SceneLoading.h"
@@ -13,8 +13,10 @@
 #include "render/CullingOverlay.h"
 #include "render/Renderer.h"
 #include "view/ChannelView.h"
+#include "view/ChannelViewPass.h"
 #include "view/LightEdits.h"
 #include "view/OrbitCamera.h"
+#include "view/Presenter.h"
 #include "view/ViewOptions.h"
 
 #include <array>
@@ -114,7 +116,7 @@ public:
     const std::string& error() const { return error_; }
     const std::string& shaderError() const { return shaderError_; }
     const std::string& message() const { return message_; }
-    std::pair<int, int> imageSize() const { return {imageWidth_, imageHeight_}; }
+    std::pair<int, int> imageSize() const { return {presenter_.width(), presenter_.height()}; }
     float aspectRatio() const;
 
 private:
@@ -155,10 +157,8 @@ private:
     int framesDrawn_ = 0;
     std::string error_, message_;
     std::function<void()> beforeFrame_, drawPanel_;
-    gl::Texture image_;
-    gl::Framebuffer presentFramebuffer_;
-    int imageWidth_ = 0, imageHeight_ = 0;
-    std::vector<std::uint8_t> alpha_;
+    Presenter presenter_;
+    std::unique_ptr<ChannelViewPass> channelPass_;  // made on the first channel view
     ChannelRange channelRange_;  // what the last channel view's mapping spanned (the legend)
 };
 
