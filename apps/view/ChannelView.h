@@ -1,6 +1,8 @@
 #pragma once
 // How the viewer shows one G-buffer channel: the AOV the Renderer resolved (Output::AovImage, the
 // floats nacre-shot --aov writes) mapped to 8-bit sRGB for the screen. No shading: a value remap only.
+// The viewer maps on the GPU (ChannelViewPass.h, shaders/channel_view.frag); this is the same mapping
+// on the CPU, its twin and reference, and the heat ramp the panel's legend draws.
 
 #include "render/Renderer.h"
 
