@@ -1,5 +1,7 @@
-# One library per folder, each with a narrow header. Dependencies only flow down the road
-# file -> scene -> geometry -> render (see docs/architecture.md).
+# One library per folder, each with a narrow header; each folder's DEPS say what it builds on, and
+# they never loop back (render, on top, builds on gl, scene, spatial, environment, shading and math;
+# only the apps build on render). The README's Layout table says what each holds, docs/pipeline.md
+# how render runs a frame.
 function(nacre_add_library name)
     cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
     add_library(nacre_${name} STATIC ${ARG_SOURCES})

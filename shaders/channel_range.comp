@@ -4,13 +4,14 @@
 // CHANNEL_RANGE_BLOCK x CHANNEL_RANGE_BLOCK pixel block, reduced in registers, then merged into the
 // buffer with atomics on order-preserving keys of the floats; no shared memory and no barriers, which
 // llvmpipe runs slowly (light_cull.comp says why).
+#include "include/constants.glsl"
 layout(local_size_x = 8, local_size_y = 8) in;
 
 const int CHANNEL_RANGE_BLOCK = 16;
 
-layout(binding = 0) uniform sampler2D uLinear;
+layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uLinear;
 // Cleared by the CPU to lo = 0xffffffff, hi = 0, covered = 0 before the dispatch.
-layout(std430, binding = 0) buffer ChannelRange {
+layout(std430, binding = CHANNEL_RANGE_BINDING) buffer ChannelRange {
     uint rangeLo[3];
     uint rangeHi[3];
     uint rangeCovered;

@@ -8,8 +8,9 @@
 //  light-count                 count / (the frame's largest count) through the inferno heat ramp
 // Background (alpha 0): dark grey. Alpha is 1 everywhere. Each value is rounded to its byte here, so
 // that the RGBA8 target stores the byte channelToDisplay computes.
-layout(binding = 0) uniform sampler2D uLinear;
-layout(std430, binding = 0) readonly buffer ChannelRange {
+#include "include/constants.glsl"
+layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uLinear;
+layout(std430, binding = CHANNEL_RANGE_BINDING) readonly buffer ChannelRange {
     uint rangeLo[3];
     uint rangeHi[3];
     uint rangeCovered;

@@ -473,7 +473,6 @@ void anisotropyKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTab
     view.worldFromCamera = turn * view.worldFromCamera;
     render::LightSet lights;
     lights.lights.push_back(render::defaultDirectionalLight(view));
-    lights.hasDirectional = true;
     render::Renderer renderer(gl::defaultShaderRoot());
     render::FrameSettings settings;
     settings.width = o.knobWidth;

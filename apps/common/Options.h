@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options of nacre-shot (and, where they apply, of the other apps).
 
+#include "geometry/Displacement.h"
 #include "gl/Context.h"
 #include "render/EnvironmentSettings.h"
 #include "render/FrameSettings.h"
@@ -35,8 +36,8 @@ struct ShotOptions {
     bool defaultLight = true;
     std::optional<std::pair<int, int>> pick; // --pick X,Y: print what lies under that pixel (JSON)
     float anisotropy = 1.0f;                 // texture anisotropic filtering, 1 = off
-    std::uint64_t maxTriangles =
-        20'000'000; // --max-triangles: refuse a displaced scene above (docs/displacement.md)
+    // --max-triangles: refuse a displaced scene above (docs/displacement.md)
+    std::uint64_t maxTriangles = geometry::kDefaultMaxTriangles;
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;

@@ -60,8 +60,6 @@ bool addDefaultLight(render::LightSet& lights, const render::CameraView& view, b
                      bool hasEnvironment) {
     if (!lights.lights.empty() || !defaultLight || hasEnvironment) return false;
     lights.lights.push_back(render::defaultDirectionalLight(view));
-    lights.hasDirectional = true;
-    lights.isDefault = true;
     return true;
 }
 

@@ -4,6 +4,7 @@
 // viewer must do alike to light that scene: the environment map of --env, and the default light.
 
 #include "environment/EnvironmentMap.h"
+#include "geometry/Displacement.h"
 #include "render/CameraView.h"
 #include "render/LightData.h"
 #include "scene/Scene.h"
@@ -29,7 +30,7 @@ struct LoadedScene {
 // Displacement (docs/displacement.md) may make at most `maxTriangles` triangles (else LoadError, before
 // any allocation); its progress goes to stderr when a primitive takes over a second.
 LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
-                      std::uint64_t maxTriangles = 20'000'000);
+                      std::uint64_t maxTriangles = geometry::kDefaultMaxTriangles);
 
 // --env FILE (none when `file` is empty): environment::loadEnvironmentMap, which throws for an
 // unreadable map (bad input); texels that were NaN, infinite or negative, replaced, are counted on

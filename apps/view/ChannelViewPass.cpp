@@ -1,5 +1,7 @@
 #include "view/ChannelViewPass.h"
 
+#include "render/Bindings.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -37,8 +39,8 @@ ChannelRange ChannelViewPass::draw(render::Aov aov, GLuint linear, GLuint frameb
     const bool ranged = aov == render::Aov::Position || aov == render::Aov::Depth || heat;
     const RangeBlock cleared{{0xffffffffu, 0xffffffffu, 0xffffffffu}, {0u, 0u, 0u}, 0u};
     glNamedBufferSubData(rangeBuffer_.name(), 0, sizeof cleared, &cleared);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, rangeBuffer_.name());
-    glBindTextureUnit(0, linear);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, render::unit(shading::CHANNEL_RANGE_BINDING), rangeBuffer_.name());
+    glBindTextureUnit(render::unit(shading::SOURCE_IMAGE_UNIT), linear);
     if (ranged) {
         const int span = RANGE_GROUP * RANGE_BLOCK;
         glUseProgram(range_.name());

@@ -232,14 +232,18 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
         camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
         dirty_ = true;
     }
-    if (dirty_) renderImage(width, height);
+    const bool screenshotDue = !screenshotFile.empty() || screenshotRequested_;
+    // A screenshot of the final image writes its PNG and its EXR from one frame: the frame shown keeps
+    // its radiance (FrameSettings::keepRadiance), rendered again only if the one on screen did not.
+    if (screenshotDue && state_.view == 0 && scene_ && !keptRadiance_) dirty_ = true;
+    if (dirty_) renderImage(width, height, screenshotDue);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     presenter_.blitToWindow();
-    if (!screenshotFile.empty() || screenshotRequested_) {
+    if (screenshotDue) {
         std::filesystem::path file = screenshotFile;
         if (file.empty()) file = "nacre-view-" + std::to_string(++screenshotCount_) + ".png";
         screenshotRequested_ = false;
@@ -270,8 +274,9 @@ render::FrameSettings Viewer::frameSettings(int width, int height, render::Outpu
 
 // The frame never leaves the GPU: the final image is shown straight from the Renderer's display
 // texture, a channel view remapped from its AOV texture into the presenter's image.
-void Viewer::renderImage(int width, int height) {
+void Viewer::renderImage(int width, int height, bool keepRadiance) {
     dirty_ = false;
+    keptRadiance_ = false;
     presenter_.resize(width, height);
     if (!scene_) {  // no scene yet: the G-buffer views' dark grey, uncovered
         presenter_.showEmpty();
@@ -281,7 +286,9 @@ void Viewer::renderImage(int width, int height) {
     const bool final = state_.view == 0;
     render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
     if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
+    settings.keepRadiance = final && keepRadiance;
     stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
+    keptRadiance_ = settings.keepRadiance;
     if (final) {
         presenter_.showTexture(renderer_->outputTexture());
     } else {
@@ -324,11 +331,7 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
     std::filesystem::path exr = file;
     exr.replace_extension(".exr");
     if (scene_) {
-        if (state_.view == 0) {  // a second frame: the displayed one kept no radiance
-            const render::CameraView& view = camera_.view();
-            renderer_->render(*scene_->gpu, view, lights(view), frameSettings(width, height, render::Output::Radiance),
-                              environment_.get());
-        }
+        // The frame shown: its AOV floats, or the radiance it kept (drawFrame).
         image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_->readLinear()});
     } else {
         image::writeExrFloat(exr, image::ImageF{width, height, 4, std::vector<float>(rows.size(), 0.0f)});

@@ -126,7 +126,8 @@ private:
     void resetCamera();
     render::LightSet lights(const render::CameraView& view) const;
     render::FrameSettings frameSettings(int width, int height, render::Output output) const;
-    void renderImage(int width, int height);
+    // keepRadiance: the final image's frame also keeps its radiance, for a screenshot's EXR.
+    void renderImage(int width, int height, bool keepRadiance = false);
     void saveScreenshot(const std::filesystem::path& file);
 
     ViewOptions options_;
@@ -151,6 +152,7 @@ private:
     ViewState state_;
     render::FrameStats stats_;
     bool dirty_ = true;
+    bool keptRadiance_ = false; // the image on screen was rendered with FrameSettings::keepRadiance
     int framesToDraw_ = FRAMES_AFTER_EVENT;
     bool screenshotRequested_ = false;
     int screenshotCount_ = 0;

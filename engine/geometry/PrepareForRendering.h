@@ -2,6 +2,7 @@
 // Brings every primitive of a loaded scene to what the renderer needs: normals, sane vectors, and
 // tangents where a normal map is sampled.
 
+#include "geometry/Displacement.h"
 #include "scene/Scene.h"
 
 #include <cstddef>
@@ -24,7 +25,7 @@ struct PreparationReport {
 struct PreparationOptions {
     // The scene's triangle count after displacement may not exceed this (checked before any
     // subdivision allocates): geometry::kDefaultMaxTriangles, nacre-shot --max-triangles.
-    std::uint64_t maxTriangles = 20'000'000;
+    std::uint64_t maxTriangles = kDefaultMaxTriangles;
     std::ostream* progress = nullptr;  // displacement progress lines (after a second), e.g. &std::cerr
 };
 

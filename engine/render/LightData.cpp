@@ -11,12 +11,6 @@ namespace {
 // not clipped after the PBR Neutral tone mapper at 0 EV.
 constexpr float DEFAULT_LIGHT_LUX = 3.0f;
 
-void noteType(LightSet& set, LightType type) {
-    set.hasDirectional |= type == LightType::Directional;
-    set.hasPoint |= type == LightType::Point;
-    set.hasSpot |= type == LightType::Spot;
-}
-
 } // namespace
 
 // color * intensity per channel, saturating at the largest float, and 0 where the color is 0: an
@@ -61,8 +55,6 @@ LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat
             glm::vec4(radiantIntensity(light.color, light.intensity), light.classicAttenuation ? 1.0f : 0.0f);
         gpu.spotCones = glm::vec4(std::cos(light.outerConeAngle), std::cos(light.innerConeAngle), 0.0f, 0.0f);
         gpu.classic = glm::vec4(light.classicAttenuation.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
-        set.hasClassic |= light.classicAttenuation.has_value();
-        noteType(set, type);
         set.lights.push_back(gpu);
     }
     return set;

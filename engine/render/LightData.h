@@ -26,9 +26,7 @@ inline LightType lightType(const GpuLight& light) { return static_cast<LightType
 inline bool usesClassicAttenuation(const GpuLight& light) { return light.intensityModel.w > 0.5f; }
 
 struct LightSet {
-    std::vector<GpuLight> lights;
-    bool hasDirectional = false, hasPoint = false, hasSpot = false, hasClassic = false;
-    bool isDefault = false; // the scene had none and the default light was added
+    std::vector<GpuLight> lights; // the light-type variants come from these (render::summarizeLights)
 };
 
 // The scene's lights, relative to the view's eye (world positions composed in double).

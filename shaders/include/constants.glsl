@@ -109,6 +109,8 @@ NACRE_CONSTANT(int, TARGET_IMAGE_UNIT, 0)
 NACRE_CONSTANT(int, TILE_LISTS_BINDING, 1)
 NACRE_CONSTANT(int, TILE_STATS_BINDING, 2)
 NACRE_CONSTANT(int, LIGHT_BINS_BINDING, 3)
+// The viewer's channel range (channel_range.comp writes it, channel_view.frag reads it).
+NACRE_CONSTANT(int, CHANNEL_RANGE_BINDING, 4)
 // Uniform blocks: the environment's SH irradiance and SH radiance (sh.glsl).
 NACRE_CONSTANT(int, ENV_SH_BLOCK, 1)
 NACRE_CONSTANT(int, ENV_SH_RADIANCE_BLOCK, 2)

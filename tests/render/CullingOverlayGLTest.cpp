@@ -52,7 +52,6 @@ struct Frame {
 Frame renderDisplay(render::Renderer& renderer, const TwoSpheres& s, const render::CameraView* culling) {
     render::LightSet lights;
     lights.lights.push_back(render::defaultDirectionalLight(s.observer));
-    lights.hasDirectional = true;
     render::FrameSettings settings;
     settings.width = settings.height = SIZE;
     if (culling) settings.cullingView = *culling;

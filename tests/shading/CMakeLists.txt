@@ -14,5 +14,5 @@ nacre_add_gtest(NAME shading_tests
 # every function, and glslangValidator checks it as OpenGL GLSL 4.50.
 nacre_add_gtest(NAME shading_glsl_tests
     SOURCES GlslIncludesTest.cpp
-    DEPS nacre::shading)
+    DEPS nacre::shading nacre::gl)
 target_compile_definitions(shading_glsl_tests PRIVATE GLSLANG_VALIDATOR="${GLSLANG_VALIDATOR}")

@@ -6,6 +6,8 @@
 //     matching .glsl with the identical body, and the .glsl defines no function the C++ lacks, so a fix
 //     made on one side only fails here.
 
+#include "gl/ShaderSource.h"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -29,23 +31,7 @@ std::string readFile(const std::filesystem::path& file) {
     return text.str();
 }
 
-void appendResolved(const std::filesystem::path& file, std::set<std::filesystem::path>& seen,
-                    std::string& out) {
-    if (!seen.insert(std::filesystem::weakly_canonical(file)).second) return;
-    static const std::regex includeLine(R"re(^\s*#\s*include\s+"([^"]+)"\s*$)re");
-    std::istringstream lines(readFile(file));
-    std::string line;
-    while (std::getline(lines, line)) {
-        std::smatch match;
-        if (std::regex_match(line, match, includeLine)) {
-            appendResolved(SHADER_ROOT / match[1].str(), seen, out);
-        } else {
-            out += line + "\n";
-        }
-    }
-}
-
-// Calls every function of the five include files, each included twice to exercise the guards.
+// Calls every function of the five include files.
 constexpr const char* TEST_SHADER_BODY = R"(
 layout(location = 0) in vec3 inNormal;
 layout(location = 0) out vec4 outColor;
@@ -65,19 +51,19 @@ void main() {
 )";
 
 TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
-    std::string source =
-        "#version 450 core\n#define NACRE_CONSTANT(type, name, value) const type name = value;\n";
-    std::set<std::filesystem::path> seen;
-    for (int pass = 0; pass < 2; ++pass) {
-        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"}) {
-            appendResolved(SHADER_ROOT / "include" / include, seen, source);
-        }
-        seen.clear(); // the second pass really includes every file again: only the guards protect it
-    }
-    source += TEST_SHADER_BODY;
-
     const std::filesystem::path outputDir = std::filesystem::path(NACRE_TEST_OUTPUT_DIR) / "shading";
     std::filesystem::create_directories(outputDir);
+    // The includes resolved by the engine's own assembler (gl::assembleShader: `#version`, the
+    // constants, each file once), exactly as a program's stage is.
+    const std::filesystem::path body = outputDir / "all_includes_body.frag";
+    {
+        std::ofstream out(body);
+        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"})
+            out << "#include \"include/" << include << "\"\n";
+        out << TEST_SHADER_BODY;
+    }
+    const std::string source = gl::assembleShader(SHADER_ROOT, std::filesystem::absolute(body), {}).text;
+
     const std::filesystem::path shader = outputDir / "all_includes.frag";
     const std::filesystem::path log = outputDir / "all_includes.log";
     std::ofstream(shader) << source;
