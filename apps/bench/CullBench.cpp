@@ -18,9 +18,8 @@
 #include "spatial/ObjectBvh.h"
 
 #include <benchmark/benchmark.h>
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <map>
 #include <memory>
 #include <random>
@@ -32,7 +31,9 @@ namespace {
 using nacre::spatial::BoxD;
 
 enum class Layout { Uniform, Clustered };
-const char* layoutName(Layout layout) { return layout == Layout::Uniform ? "uniform" : "clustered"; }
+const char* layoutName(Layout layout) {
+    return layout == Layout::Uniform ? "uniform" : "clustered";
+}
 
 std::vector<BoxD> makeBoxes(Layout layout, std::size_t n) {
     std::mt19937_64 rng(0x5eed + n + (layout == Layout::Clustered ? 1 : 0));
@@ -41,14 +42,16 @@ std::vector<BoxD> makeBoxes(Layout layout, std::size_t n) {
     std::vector<glm::dvec3> centers;
     if (layout == Layout::Clustered) {
         const auto clusters = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
-        for (std::size_t c = 0; c < clusters; ++c) centers.push_back({position(rng), position(rng), position(rng)});
+        for (std::size_t c = 0; c < clusters; ++c)
+            centers.push_back({position(rng), position(rng), position(rng)});
     }
     std::normal_distribution<double> spread(0.0, extent / 20.0);
     std::vector<BoxD> boxes(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const glm::dvec3 c = layout == Layout::Uniform
-                                 ? glm::dvec3(position(rng), position(rng), position(rng))
-                                 : centers[i % centers.size()] + glm::dvec3(spread(rng), spread(rng), spread(rng));
+        const glm::dvec3 c =
+            layout == Layout::Uniform
+                ? glm::dvec3(position(rng), position(rng), position(rng))
+                : centers[i % centers.size()] + glm::dvec3(spread(rng), spread(rng), spread(rng));
         const glm::dvec3 half(size(rng), size(rng), size(rng));
         boxes[i] = {c - half, c + half};
     }
@@ -63,10 +66,12 @@ struct Camera {
 Camera cameraWithFov(double extent, float yfov) {
     Camera camera;
     camera.eye = glm::dvec3(0.1 * extent, 0.05 * extent, 1.2 * extent);
-    const glm::dmat4 rotation = glm::rotate(glm::rotate(glm::dmat4(1.0), 0.12, glm::dvec3(0, 1, 0)), -0.07, glm::dvec3(1, 0, 0));
+    const glm::dmat4 rotation =
+        glm::rotate(glm::rotate(glm::dmat4(1.0), 0.12, glm::dvec3(0, 1, 0)), -0.07, glm::dvec3(1, 0, 0));
     const glm::mat3 cameraFromWorld(glm::transpose(glm::dmat3(rotation)));
     const glm::mat4 viewProjection =
-        nacre::math::perspectiveReversedZ(yfov, 16.0f / 9.0f, 0.1f, std::nullopt) * glm::mat4(cameraFromWorld);
+        nacre::math::perspectiveReversedZ(yfov, 16.0f / 9.0f, 0.1f, std::nullopt) *
+        glm::mat4(cameraFromWorld);
     camera.frustum = nacre::math::frustumFromViewProjection(viewProjection);
     return camera;
 }
@@ -84,8 +89,10 @@ Camera cameraForFraction(const std::vector<BoxD>& boxes, double fraction) {
     float lo = 1e-4f, hi = 3.13f;
     for (int i = 0; i < 40; ++i) {
         const float mid = 0.5f * (lo + hi);
-        if (bruteCount(boxes, cameraWithFov(extent, mid)) >= target) hi = mid;
-        else lo = mid;
+        if (bruteCount(boxes, cameraWithFov(extent, mid)) >= target)
+            hi = mid;
+        else
+            lo = mid;
     }
     return cameraWithFov(extent, hi);
 }
@@ -93,7 +100,7 @@ Camera cameraForFraction(const std::vector<BoxD>& boxes, double fraction) {
 struct Scene {
     std::vector<BoxD> boxes;
     nacre::spatial::ObjectBvh bvh;
-    std::map<int, Camera> cameras;  // by visible percentage
+    std::map<int, Camera> cameras; // by visible percentage
 };
 
 Scene& scene(Layout layout, std::size_t n) {
@@ -109,7 +116,8 @@ Scene& scene(Layout layout, std::size_t n) {
 
 const Camera& camera(Scene& s, int percent) {
     auto found = s.cameras.find(percent);
-    if (found == s.cameras.end()) found = s.cameras.emplace(percent, cameraForFraction(s.boxes, percent / 100.0)).first;
+    if (found == s.cameras.end())
+        found = s.cameras.emplace(percent, cameraForFraction(s.boxes, percent / 100.0)).first;
     return found->second;
 }
 
@@ -134,8 +142,10 @@ void cullBenchmark(benchmark::State& state, Layout layout, std::size_t n, int pe
     nacre::spatial::CullStats stats;
     for (auto _ : state) {
         visible.clear();
-        if (useBvh) s.bvh.cull(c.frustum, c.eye, visible, &stats);
-        else nacre::spatial::cullBruteForce(s.boxes, c.frustum, c.eye, visible);
+        if (useBvh)
+            s.bvh.cull(c.frustum, c.eye, visible, &stats);
+        else
+            nacre::spatial::cullBruteForce(s.boxes, c.frustum, c.eye, visible);
         benchmark::DoNotOptimize(visible.data());
         benchmark::ClobberMemory();
     }
@@ -147,7 +157,7 @@ void cullBenchmark(benchmark::State& state, Layout layout, std::size_t n, int pe
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(n));
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     const std::size_t sizes[] = {1000, 10000, 100000, 1000000};
@@ -155,11 +165,13 @@ int main(int argc, char** argv) {
     for (Layout layout : {Layout::Uniform, Layout::Clustered}) {
         for (std::size_t n : sizes) {
             const std::string suffix = std::string(layoutName(layout)) + "/" + std::to_string(n);
-            benchmark::RegisterBenchmark(("build/" + suffix).c_str(), buildBenchmark, layout, n)->Unit(benchmark::kMillisecond);
+            benchmark::RegisterBenchmark(("build/" + suffix).c_str(), buildBenchmark, layout, n)
+                ->Unit(benchmark::kMillisecond);
             for (int percent : percents)
                 for (bool useBvh : {false, true})
                     benchmark::RegisterBenchmark(
-                        ("cull/" + suffix + "/" + std::to_string(percent) + "%/" + (useBvh ? "bvh" : "brute")).c_str(),
+                        ("cull/" + suffix + "/" + std::to_string(percent) + "%/" + (useBvh ? "bvh" : "brute"))
+                            .c_str(),
                         cullBenchmark, layout, n, percent, useBvh)
                         ->Unit(benchmark::kMicrosecond);
         }

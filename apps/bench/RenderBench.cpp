@@ -34,11 +34,12 @@ namespace {
 using namespace nacre;
 
 using bench::cell;
-using bench::Summary;
 using bench::summarize;
+using bench::Summary;
 
 double nowMs() {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 // The floor: the conventional 4-target G-buffer (the brief's yardstick): write position (RGBA32F), surface
@@ -58,8 +59,9 @@ class FloorBench {
           surface_(gl::Texture::create2D(render::SURFACE_FORMAT, width, height)),
           albedo_(gl::Texture::create2D(render::ALBEDO_FORMAT, width, height)),
           depth_(gl::Texture::create2D(render::DEPTH_FORMAT, width, height)),
-          display_(gl::Texture::create2D(render::DISPLAY_FORMAT, width, height)), write_(gl::Framebuffer::create()),
-          read_(gl::Framebuffer::create()), empty_(gl::VertexArray::create()) {
+          display_(gl::Texture::create2D(render::DISPLAY_FORMAT, width, height)),
+          write_(gl::Framebuffer::create()), read_(gl::Framebuffer::create()),
+          empty_(gl::VertexArray::create()) {
         glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT0, position_.name(), 0);
         glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT1, surface_.name(), 0);
         glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT2, albedo_.name(), 0);
@@ -68,8 +70,10 @@ class FloorBench {
         glNamedFramebufferDrawBuffers(write_.name(), 3, buffers);
         glNamedFramebufferTexture(read_.name(), GL_COLOR_ATTACHMENT0, display_.name(), 0);
         const auto root = gl::defaultShaderRoot();
-        writer_ = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
-        reader_ = gl::Program::build(root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
+        writer_ = gl::Program::build(
+            root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
+        reader_ = gl::Program::build(
+            root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
         frame(); // warm-up
     }
 
@@ -77,7 +81,8 @@ class FloorBench {
         glBindVertexArray(empty_.name());
         glViewport(0, 0, width_, height_);
         const double start = nowMs();
-        glBindFramebuffer(GL_FRAMEBUFFER, write_.name()); // before the query: llvmpipe loses its start otherwise
+        glBindFramebuffer(GL_FRAMEBUFFER,
+                          write_.name()); // before the query: llvmpipe loses its start otherwise
         timer_.begin("write");
         const float zero[4] = {0, 0, 0, 0};
         glClearNamedFramebufferfv(write_.name(), GL_COLOR, 0, zero);
@@ -113,7 +118,8 @@ class FloorBench {
 // construction.
 class SceneBench {
   public:
-    SceneBench(const app::LoadedScene& loaded, const render::GpuScene& gpu, const render::FrameSettings& settings)
+    SceneBench(const app::LoadedScene& loaded, const render::GpuScene& gpu,
+               const render::FrameSettings& settings)
         : gpu_(gpu), renderer_(gl::defaultShaderRoot()), settings_(settings) {
         const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
         view_ = loaded.flat.cameras.empty() ? render::defaultCamera(loaded.scene, loaded.flat, aspect)
@@ -174,27 +180,31 @@ struct ForwardRow {
 };
 
 int usage(const char* message) {
-    std::cerr << "nacre-bench: " << message
-              << "\nusage: nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] "
-                 "[--backend egl|osmesa]\n"
-                 "                   [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] [--max-subdivision N]\n"
-                 "                   [--shared-assets DIR]\n"
-                 "  SCENES            glTF files (default: the benchmark set, docs/lights.md)\n"
-                 "  --size WxH        frame size of the scenes and the light cut-off knob (default 1280x720)\n"
-                 "  --frames N        measured frames per scene or setting, after a warm-up (default 5)\n"
-                 "  --csv FILE        every row: scenes, then \"knob:<name>=<value>\" rows\n"
-                 "  --plot FILE.svg   one panel per knob: radiance error (log) against time\n"
-                 "  --knobs-only      only the quality knobs (docs/quality-knobs.md), no scenes\n"
-                 "  --no-knobs        only the scenes\n"
-                 "  --knobs LIST      knob groups, comma-separated, of: " << bench::KNOB_GROUPS << "\n"
-                 "  --knob-size WxH   size of every knob but the cut-off (default: --size, at most 640x360)\n"
-                 "  --max-subdivision N  highest subdivision level, the reference (default 5)\n"
-                 "  --shared-assets DIR  the sample models and HDR maps (default NACRE_SHARED_ASSETS); what needs\n"
-                 "                    them is skipped, with a message, where they are absent\n";
+    std::cerr
+        << "nacre-bench: " << message
+        << "\nusage: nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] "
+           "[--backend egl|osmesa]\n"
+           "                   [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] "
+           "[--max-subdivision N]\n"
+           "                   [--shared-assets DIR]\n"
+           "  SCENES            glTF files (default: the benchmark set, docs/lights.md)\n"
+           "  --size WxH        frame size of the scenes and the light cut-off knob (default 1280x720)\n"
+           "  --frames N        measured frames per scene or setting, after a warm-up (default 5)\n"
+           "  --csv FILE        every row: scenes, then \"knob:<name>=<value>\" rows\n"
+           "  --plot FILE.svg   one panel per knob: radiance error (log) against time\n"
+           "  --knobs-only      only the quality knobs (docs/quality-knobs.md), no scenes\n"
+           "  --no-knobs        only the scenes\n"
+           "  --knobs LIST      knob groups, comma-separated, of: "
+        << bench::KNOB_GROUPS
+        << "\n"
+           "  --knob-size WxH   size of every knob but the cut-off (default: --size, at most 640x360)\n"
+           "  --max-subdivision N  highest subdivision level, the reference (default 5)\n"
+           "  --shared-assets DIR  the sample models and HDR maps (default NACRE_SHARED_ASSETS); what needs\n"
+           "                    them is skipped, with a message, where they are absent\n";
     return 2;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::string> scenes;
@@ -219,16 +229,23 @@ int main(int argc, char** argv) {
             } else if (a == "--frames") {
                 frames = std::stoi(value());
                 if (frames < 1) return usage("--frames takes N >= 1");
-            } else if (a == "--csv") csvFile = value();
-            else if (a == "--plot") plotFile = value();
-            else if (a == "--backend") backend = gl::parseBackend(value());
-            else if (a == "--shared-assets") sharedAssets = value();
-            else if (a == "--knobs-only") knobsOnly = true;
-            else if (a == "--no-knobs") noKnobs = true;
+            } else if (a == "--csv")
+                csvFile = value();
+            else if (a == "--plot")
+                plotFile = value();
+            else if (a == "--backend")
+                backend = gl::parseBackend(value());
+            else if (a == "--shared-assets")
+                sharedAssets = value();
+            else if (a == "--knobs-only")
+                knobsOnly = true;
+            else if (a == "--no-knobs")
+                noKnobs = true;
             else if (a == "--knobs") {
                 std::stringstream list(value());
                 for (std::string group; std::getline(list, group, ',');) {
-                    if (("," + std::string(bench::KNOB_GROUPS) + ",").find("," + group + ",") == std::string::npos)
+                    if (("," + std::string(bench::KNOB_GROUPS) + ",").find("," + group + ",") ==
+                        std::string::npos)
                         return usage(("--knobs: unknown knob group " + group).c_str());
                     knobs.only.push_back(group);
                 }
@@ -240,11 +257,14 @@ int main(int argc, char** argv) {
                 knobSize = {w, h};
             } else if (a == "--max-subdivision") {
                 knobs.maxSubdivision = std::stoi(value());
-                if (knobs.maxSubdivision < 1 || knobs.maxSubdivision > 6) return usage("--max-subdivision takes 1..6");
-            }
-            else if (a == "--help") return usage("renders scenes and prints their per-pass times"), 0;
-            else if (!a.empty() && a[0] == '-') return usage(("unknown option " + a).c_str());
-            else scenes.push_back(a);
+                if (knobs.maxSubdivision < 1 || knobs.maxSubdivision > 6)
+                    return usage("--max-subdivision takes 1..6");
+            } else if (a == "--help")
+                return usage("renders scenes and prints their per-pass times"), 0;
+            else if (!a.empty() && a[0] == '-')
+                return usage(("unknown option " + a).c_str());
+            else
+                scenes.push_back(a);
         } catch (const std::exception& e) {
             return usage(e.what());
         }
@@ -254,20 +274,25 @@ int main(int argc, char** argv) {
     const std::filesystem::path source = NACRE_SOURCE_DIR;
     bool defaultSet = scenes.empty() && !knobsOnly;
     if (defaultSet) {
-        for (int n : {1, 8, 64, 512, 4096}) scenes.push_back((source / "assets/bench" / ("lights-" + std::to_string(n) + ".gltf")).string());
-        const std::filesystem::path helmet = sharedAssets / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
-        if (std::filesystem::exists(helmet)) scenes.push_back(helmet.string());
-        else std::cerr << "nacre-bench: " << helmet.string() << " is absent: DamagedHelmet skipped\n";
+        for (int n : {1, 8, 64, 512, 4096})
+            scenes.push_back((source / "assets/bench" / ("lights-" + std::to_string(n) + ".gltf")).string());
+        const std::filesystem::path helmet =
+            sharedAssets / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+        if (std::filesystem::exists(helmet))
+            scenes.push_back(helmet.string());
+        else
+            std::cerr << "nacre-bench: " << helmet.string() << " is absent: DamagedHelmet skipped\n";
         scenes.push_back((source / "assets/many/city.gltf").string());
     }
     try {
         auto context = gl::createHeadlessContext({backend, false});
-        std::cout << "nacre-bench: " << context->renderer() << ", " << width << "x" << height << ", " << frames
-                  << " frames after a warm-up; times in ms: median (min-max)\n";
+        std::cout << "nacre-bench: " << context->renderer() << ", " << width << "x" << height << ", "
+                  << frames << " frames after a warm-up; times in ms: median (min-max)\n";
         std::ofstream csv;
         if (!csvFile.empty()) {
             csv.open(csvFile);
-            csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,lighting_median,"
+            csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,"
+                   "lighting_median,"
                    "floor_median,ratio_to_floor,ratio_to_first,lights_per_pixel_mean,lights_per_pixel_max,"
                 << bench::KNOB_CSV_COLUMNS << "\n";
         }
@@ -309,13 +334,15 @@ int main(int argc, char** argv) {
                 floorReads.push_back(f.readMs);
             }
             const Summary floor = summarize(floorTimes);
-            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor) << "; GPU: write "
-                      << cell(summarize(floorWrites)) << ", read " << cell(summarize(floorReads)) << "\n";
-            std::cout << "rounds: " << frames << ", each the floor then every scene once; /floor and /first: the "
+            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor)
+                      << "; GPU: write " << cell(summarize(floorWrites)) << ", read "
+                      << cell(summarize(floorReads)) << "\n";
+            std::cout << "rounds: " << frames
+                      << ", each the floor then every scene once; /floor and /first: the "
                          "median over the rounds of the frame's ratio to that round's floor and first scene ("
                       << names.front() << ")\n\n";
-            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %7s %9s %5s\n", "scene", "lights", "cull", "frame",
-                        "gbuffer", "light_cull", "lighting", "/floor", "/first", "lpp mean", "max");
+            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %7s %9s %5s\n", "scene", "lights", "cull",
+                        "frame", "gbuffer", "light_cull", "lighting", "/floor", "/first", "lpp mean", "max");
             std::vector<ForwardRow> forwardRows;
             for (std::size_t i = 0; i < benches.size(); ++i) {
                 const auto& run = runs[i];
@@ -327,19 +354,21 @@ int main(int argc, char** argv) {
                     toFirst.push_back(ms / runs[0][static_cast<std::size_t>(round)].frameMs);
                 }
                 const Summary frame = summarize(frameTimes);
-                const double ratioToFloor = summarize(toFloor).median, ratioToFirst = summarize(toFirst).median;
+                const double ratioToFloor = summarize(toFloor).median,
+                             ratioToFirst = summarize(toFirst).median;
                 const auto& last = run.back();
                 const std::string& name = names[i];
                 std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %7.2f %9.2f %5zu\n", name.c_str(),
                             last.lightsTotal, last.lightCulling.c_str(), cell(frame).c_str(),
                             cell(passTime(run, "gbuffer")).c_str(), cell(passTime(run, "light_cull")).c_str(),
-                            cell(passTime(run, "lighting")).c_str(), ratioToFloor, ratioToFirst, last.lightsPerPixelMean,
-                            last.lightsPerPixelMax);
+                            cell(passTime(run, "lighting")).c_str(), ratioToFloor, ratioToFirst,
+                            last.lightsPerPixelMean, last.lightsPerPixelMax);
                 if (csv)
-                    csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median << "," << frame.min
-                        << "," << frame.max << "," << passTime(run, "gbuffer").median << ","
-                        << passTime(run, "light_cull").median << "," << passTime(run, "lighting").median << ","
-                        << floor.median << "," << ratioToFloor << "," << ratioToFirst << "," << last.lightsPerPixelMean << ","
+                    csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median
+                        << "," << frame.min << "," << frame.max << "," << passTime(run, "gbuffer").median
+                        << "," << passTime(run, "light_cull").median << ","
+                        << passTime(run, "lighting").median << "," << floor.median << "," << ratioToFloor
+                        << "," << ratioToFirst << "," << last.lightsPerPixelMean << ","
                         << last.lightsPerPixelMax << knobColumns << "\n";
                 if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
                     // Forward and deferred alternate, frame by frame, for the same reason as the rounds.
@@ -347,7 +376,7 @@ int main(int argc, char** argv) {
                     forward.path = render::RenderPath::Forward;
                     SceneBench forwardBench(loadedScenes[i], *gpuScenes[i], forward);
                     std::vector<double> forwardTimes, deferredTimes, ratios;
-                    benches[i]->frame(); // an unmeasured pair first: the deferred frame right after the
+                    benches[i]->frame();  // an unmeasured pair first: the deferred frame right after the
                     forwardBench.frame(); // forward path's set-up was 4x slower once
                     for (int round = 0; round < frames; ++round) {
                         const double deferredMs = benches[i]->frame().frameMs;
@@ -356,23 +385,26 @@ int main(int argc, char** argv) {
                         forwardTimes.push_back(forwardMs);
                         ratios.push_back(forwardMs / deferredMs);
                     }
-                    forwardRows.push_back({name, last.lightsTotal, summarize(deferredTimes), summarize(forwardTimes),
-                                           summarize(ratios).median});
+                    forwardRows.push_back({name, last.lightsTotal, summarize(deferredTimes),
+                                           summarize(forwardTimes), summarize(ratios).median});
                     if (csv)
-                        csv << "forward:" << name << "," << last.lightsTotal << ",none," << forwardRows.back().forward.median
-                            << "," << forwardRows.back().forward.min << "," << forwardRows.back().forward.max << ",,,,"
-                            << floor.median << ",," << forwardRows.back().ratio << "," << last.lightsTotal << ","
-                            << last.lightsTotal << knobColumns << "\n";
+                        csv << "forward:" << name << "," << last.lightsTotal << ",none,"
+                            << forwardRows.back().forward.median << "," << forwardRows.back().forward.min
+                            << "," << forwardRows.back().forward.max << ",,,," << floor.median << ",,"
+                            << forwardRows.back().ratio << "," << last.lightsTotal << "," << last.lightsTotal
+                            << knobColumns << "\n";
                 }
             }
             if (!forwardRows.empty()) {
                 // Forward: one pass, every light at every shaded fragment (overdraw included), no culling.
-                std::cout << "\nforward vs deferred (frame ms, the two alternating frame by frame; forward: one pass, every "
+                std::cout << "\nforward vs deferred (frame ms, the two alternating frame by frame; forward: "
+                             "one pass, every "
                              "light at every fragment; fwd/def: median of the frame pairs' ratios)\n";
-                std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward", "fwd/def");
+                std::printf("%-22s %6s %-22s %-22s %9s\n", "scene", "lights", "deferred", "forward",
+                            "fwd/def");
                 for (const ForwardRow& row : forwardRows)
-                    std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights, cell(row.deferred).c_str(),
-                                cell(row.forward).c_str(), row.ratio);
+                    std::printf("%-22s %6zu %-22s %-22s %9.2f\n", row.name.c_str(), row.lights,
+                                cell(row.deferred).c_str(), cell(row.forward).c_str(), row.ratio);
             }
         }
 
@@ -381,8 +413,10 @@ int main(int argc, char** argv) {
             knobs.height = height;
             // The knobs render many settings each: at most 640x360 unless asked (docs/quality-knobs.md).
             const double scale = std::min({1.0, 640.0 / width, 360.0 / height});
-            knobs.knobWidth = knobSize ? knobSize->first : std::max(1, static_cast<int>(std::lround(width * scale)));
-            knobs.knobHeight = knobSize ? knobSize->second : std::max(1, static_cast<int>(std::lround(height * scale)));
+            knobs.knobWidth =
+                knobSize ? knobSize->first : std::max(1, static_cast<int>(std::lround(width * scale)));
+            knobs.knobHeight =
+                knobSize ? knobSize->second : std::max(1, static_cast<int>(std::lround(height * scale)));
             knobs.frames = frames;
             knobs.source = source;
             knobs.sharedAssets = sharedAssets;

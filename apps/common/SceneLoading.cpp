@@ -44,15 +44,16 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
     return loaded;
 }
 
-std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file, const char* program) {
+std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,
+                                                           const char* program) {
     if (file.empty()) return std::nullopt;
     environment::EnvironmentMap map = environment::loadEnvironmentMap(file);
     const environment::SanitizeReport& sanitized = map.sanitized;
     if (sanitized.total() > 0)
         std::cerr << program << ": warning: " << file.string() << ": " << sanitized.total()
                   << " texel channel(s) were NaN, infinite or negative (" << sanitized.nan << " NaN, "
-                  << sanitized.positiveInf << " +Inf, " << sanitized.negativeInf << " -Inf, " << sanitized.negative
-                  << " negative): replaced\n";
+                  << sanitized.positiveInf << " +Inf, " << sanitized.negativeInf << " -Inf, "
+                  << sanitized.negative << " negative): replaced\n";
     return map;
 }
 

@@ -35,7 +35,8 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
 // --env FILE (none when `file` is empty): environment::loadEnvironmentMap, which throws for an
 // unreadable map (bad input); texels that were NaN, infinite or negative, replaced, are counted on
 // stderr as "PROGRAM: warning: FILE: N texel channel(s) were NaN, infinite or negative (...): replaced".
-std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file, const char* program);
+std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,
+                                                           const char* program);
 
 // The default-light policy: an environment lights the scene by itself, so only a frame with neither
 // lights nor an environment gets the default directional light (made from `view`, so that it follows

@@ -21,18 +21,18 @@ float srgbEncode(float linear) {
 
 // matplotlib's inferno (Smith and van der Walt, 2015) sampled at t = 0, 0.1, ..., 1, as 8-bit sRGB.
 constexpr std::array<std::array<std::uint8_t, 3>, 11> INFERNO = {{{0, 0, 4},
-                                                                   {22, 11, 57},
-                                                                   {66, 10, 104},
-                                                                   {106, 23, 110},
-                                                                   {147, 38, 103},
-                                                                   {188, 55, 84},
-                                                                   {221, 81, 58},
-                                                                   {243, 120, 25},
-                                                                   {252, 165, 10},
-                                                                   {246, 215, 70},
-                                                                   {252, 255, 164}}};
+                                                                  {22, 11, 57},
+                                                                  {66, 10, 104},
+                                                                  {106, 23, 110},
+                                                                  {147, 38, 103},
+                                                                  {188, 55, 84},
+                                                                  {221, 81, 58},
+                                                                  {243, 120, 25},
+                                                                  {252, 165, 10},
+                                                                  {246, 215, 70},
+                                                                  {252, 255, 164}}};
 
-}  // namespace
+} // namespace
 
 std::array<std::uint8_t, 3> heatRamp(float t) {
     const float x = std::clamp(std::isfinite(t) ? t : 0.0f, 0.0f, 1.0f) * 10.0f;
@@ -47,8 +47,8 @@ std::array<std::uint8_t, 3> heatRamp(float t) {
     return rgb;
 }
 
-std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<float>& linear, int width, int height,
-                                           ChannelRange* range) {
+std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<float>& linear, int width,
+                                           int height, ChannelRange* range) {
     const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     std::vector<std::uint8_t> out(count * 4, BACKGROUND);
     std::array<float, 3> lo{}, hi{};
@@ -65,7 +65,7 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
             }
         }
     }
-    if (heat) {  // counts are >= 0: the ramp starts at 0 lights, not at the frame's least count
+    if (heat) { // counts are >= 0: the ramp starts at 0 lights, not at the frame's least count
         lo.fill(0.0f);
         hi.fill(std::max(hi[0], 0.0f));
     }
@@ -73,7 +73,7 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
         range->ranged = ranged;
         range->lo = lo;
         range->hi = hi;
-        if (ranged && hi[0] < lo[0]) range->lo = range->hi = {};  // nothing covered
+        if (ranged && hi[0] < lo[0]) range->lo = range->hi = {}; // nothing covered
     }
     for (std::size_t i = 0; i < count; ++i) {
         out[4 * i + 3] = 255;
@@ -87,12 +87,19 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
             const float v = linear[4 * i + c];
             float shown = v;
             switch (aov) {
-            case render::Aov::Normal: shown = v * 0.5f + 0.5f; break;
+            case render::Aov::Normal:
+                shown = v * 0.5f + 0.5f;
+                break;
             case render::Aov::Albedo:
-            case render::Aov::Emissive: shown = srgbEncode(v); break;
+            case render::Aov::Emissive:
+                shown = srgbEncode(v);
+                break;
             case render::Aov::Position:
-            case render::Aov::Depth: shown = hi[c] > lo[c] ? (v - lo[c]) / (hi[c] - lo[c]) : 0.5f; break;
-            default: break;
+            case render::Aov::Depth:
+                shown = hi[c] > lo[c] ? (v - lo[c]) / (hi[c] - lo[c]) : 0.5f;
+                break;
+            default:
+                break;
             }
             out[4 * i + c] = toByte(shown);
         }
@@ -100,4 +107,4 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
     return out;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

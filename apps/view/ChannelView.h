@@ -14,7 +14,7 @@ namespace nacre::view {
 
 // What a ranged mapping spanned (the panel's legend): per channel, the covered pixels' min and max.
 struct ChannelRange {
-    bool ranged = false;  // position, depth and light-count only
+    bool ranged = false; // position, depth and light-count only
     std::array<float, 3> lo{}, hi{};
 };
 
@@ -25,8 +25,8 @@ struct ChannelRange {
 //  position, depth             per channel, from the covered pixels' min to max
 //  light-count                 count / (the frame's largest count) through heatRamp: 0 lights is
 //                              the ramp's near-black, the largest count its pale yellow
-std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<float>& linear, int width, int height,
-                                           ChannelRange* range = nullptr);
+std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<float>& linear, int width,
+                                           int height, ChannelRange* range = nullptr);
 
 // The heat map's ramp: matplotlib's "inferno" at 11 stops (t = 0, 0.1, ..., 1), interpolated
 // linearly between them in sRGB. Perceptually uniform and monotonic in lightness, so a brighter pixel
@@ -34,4 +34,4 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
 // than the background's grey, so covered pixels with no light still read as covered.
 std::array<std::uint8_t, 3> heatRamp(float t);
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -10,8 +10,8 @@
 namespace nacre::view {
 namespace {
 
-constexpr int RANGE_GROUP = 8;    // channel_range.comp's local size
-constexpr int RANGE_BLOCK = 16;   // and the pixels a side of one invocation's block
+constexpr int RANGE_GROUP = 8;  // channel_range.comp's local size
+constexpr int RANGE_BLOCK = 16; // and the pixels a side of one invocation's block
 struct RangeBlock {
     std::array<std::uint32_t, 3> lo, hi;
     std::uint32_t covered;
@@ -25,26 +25,30 @@ float fromKey(std::uint32_t key) {
     return value;
 }
 
-}  // namespace
+} // namespace
 
 ChannelViewPass::ChannelViewPass(const std::filesystem::path& shaderRoot)
     : range_(gl::Program::build(shaderRoot, {{GL_COMPUTE_SHADER, "channel_range.comp"}}, {})),
-      view_(gl::Program::build(shaderRoot,
-                               {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "channel_view.frag"}}, {})),
+      view_(gl::Program::build(
+          shaderRoot, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "channel_view.frag"}},
+          {})),
       rangeBuffer_(gl::Buffer::create(sizeof(RangeBlock), nullptr, GL_DYNAMIC_STORAGE_BIT)),
       emptyVertexArray_(gl::VertexArray::create()) {}
 
-ChannelRange ChannelViewPass::draw(render::Aov aov, GLuint linear, GLuint framebuffer, int width, int height) {
+ChannelRange ChannelViewPass::draw(render::Aov aov, GLuint linear, GLuint framebuffer, int width,
+                                   int height) {
     const bool heat = aov == render::Aov::LightCount;
     const bool ranged = aov == render::Aov::Position || aov == render::Aov::Depth || heat;
     const RangeBlock cleared{{0xffffffffu, 0xffffffffu, 0xffffffffu}, {0u, 0u, 0u}, 0u};
     glNamedBufferSubData(rangeBuffer_.name(), 0, sizeof cleared, &cleared);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, render::unit(shading::CHANNEL_RANGE_BINDING), rangeBuffer_.name());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, render::unit(shading::CHANNEL_RANGE_BINDING),
+                     rangeBuffer_.name());
     glBindTextureUnit(render::unit(shading::SOURCE_IMAGE_UNIT), linear);
     if (ranged) {
         const int span = RANGE_GROUP * RANGE_BLOCK;
         glUseProgram(range_.name());
-        glDispatchCompute(static_cast<GLuint>((width + span - 1) / span), static_cast<GLuint>((height + span - 1) / span), 1);
+        glDispatchCompute(static_cast<GLuint>((width + span - 1) / span),
+                          static_cast<GLuint>((height + span - 1) / span), 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -67,16 +71,16 @@ ChannelRange ChannelViewPass::draw(render::Aov aov, GLuint linear, GLuint frameb
     if (!ranged) return range;
     RangeBlock found{};
     glGetNamedBufferSubData(rangeBuffer_.name(), 0, sizeof found, &found);
-    if (found.covered == 0) return range;  // nothing covered: 0 to 0
+    if (found.covered == 0) return range; // nothing covered: 0 to 0
     for (std::size_t c = 0; c < 3; ++c) {
         range.lo[c] = fromKey(found.lo[c]);
         range.hi[c] = fromKey(found.hi[c]);
     }
-    if (heat) {  // counts are >= 0: the ramp starts at 0 lights
+    if (heat) { // counts are >= 0: the ramp starts at 0 lights
         range.lo.fill(0.0f);
         range.hi.fill(std::max(range.hi[0], 0.0f));
     }
     return range;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -15,7 +15,7 @@
 namespace nacre::view {
 
 class ChannelViewPass {
-public:
+  public:
     // Builds both programs now (gl::ShaderCompileError on failure), as the culling overlay does: a
     // shader reload finds a broken one when it makes the pass.
     explicit ChannelViewPass(const std::filesystem::path& shaderRoot);
@@ -24,10 +24,10 @@ public:
     // attachment 0 of `framebuffer`, the same size; returns what a ranged mapping spanned.
     ChannelRange draw(render::Aov aov, GLuint linear, GLuint framebuffer, int width, int height);
 
-private:
+  private:
     gl::Program range_, view_;
     gl::Buffer rangeBuffer_;
     gl::VertexArray emptyVertexArray_;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

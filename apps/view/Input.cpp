@@ -2,15 +2,16 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
-
 #include <algorithm>
+#include <imgui.h>
 
 namespace nacre::view {
 
 void Input::orbit(double dx, double dy) {
-    if (flyMode_) viewer_.camera().look(dx, dy);
-    else viewer_.camera().orbit(dx, dy);
+    if (flyMode_)
+        viewer_.camera().look(dx, dy);
+    else
+        viewer_.camera().orbit(dx, dy);
     viewer_.changed();
 }
 
@@ -63,13 +64,20 @@ void Input::key(int glfwKey) {
 
 std::optional<glm::dvec3> Input::flyDirection(int glfwKey) {
     switch (glfwKey) {
-    case GLFW_KEY_W: return glm::dvec3(1, 0, 0);
-    case GLFW_KEY_S: return glm::dvec3(-1, 0, 0);
-    case GLFW_KEY_D: return glm::dvec3(0, 1, 0);
-    case GLFW_KEY_A: return glm::dvec3(0, -1, 0);
-    case GLFW_KEY_E: return glm::dvec3(0, 0, 1);
-    case GLFW_KEY_Q: return glm::dvec3(0, 0, -1);
-    default: return std::nullopt;
+    case GLFW_KEY_W:
+        return glm::dvec3(1, 0, 0);
+    case GLFW_KEY_S:
+        return glm::dvec3(-1, 0, 0);
+    case GLFW_KEY_D:
+        return glm::dvec3(0, 1, 0);
+    case GLFW_KEY_A:
+        return glm::dvec3(0, -1, 0);
+    case GLFW_KEY_E:
+        return glm::dvec3(0, 0, 1);
+    case GLFW_KEY_Q:
+        return glm::dvec3(0, 0, -1);
+    default:
+        return std::nullopt;
     }
 }
 
@@ -77,7 +85,8 @@ double Input::flyStep() const {
     const SceneState* scene = viewer_.scene();
     if (!scene) return 0.1;
     const auto& flat = scene->loaded.flat;
-    const double diagonal = flat.boundsMin.x <= flat.boundsMax.x ? glm::length(flat.boundsMax - flat.boundsMin) : 1.0;
+    const double diagonal =
+        flat.boundsMin.x <= flat.boundsMax.x ? glm::length(flat.boundsMax - flat.boundsMin) : 1.0;
     return std::max(diagonal, 1e-3) * 0.02;
 }
 
@@ -100,7 +109,9 @@ std::vector<std::filesystem::path> Input::takeDropped() {
     return files;
 }
 
-Input& Input::of(GLFWwindow* window) { return *static_cast<Input*>(glfwGetWindowUserPointer(window)); }
+Input& Input::of(GLFWwindow* window) {
+    return *static_cast<Input*>(glfwGetWindowUserPointer(window));
+}
 
 void Input::installCallbacks(GLFWwindow* window) {
     glfwSetWindowUserPointer(window, this);
@@ -109,12 +120,14 @@ void Input::installCallbacks(GLFWwindow* window) {
         const double dx = x - input.lastX_, dy = y - input.lastY_;
         input.lastX_ = x;
         input.lastY_ = y;
-        if (input.orbiting_) input.orbit(dx, dy);
-        else if (input.panning_) input.pan(dx, dy);
+        if (input.orbiting_)
+            input.orbit(dx, dy);
+        else if (input.panning_)
+            input.pan(dx, dy);
         int windowWidth = 0, windowHeight = 0, fbWidth = 0, fbHeight = 0;
         glfwGetWindowSize(w, &windowWidth, &windowHeight);
         glfwGetFramebufferSize(w, &fbWidth, &fbHeight);
-        if (windowWidth > 0 && windowHeight > 0)  // window coordinates to framebuffer pixels (HiDPI)
+        if (windowWidth > 0 && windowHeight > 0) // window coordinates to framebuffer pixels (HiDPI)
             input.viewer_.setCursor(x * fbWidth / windowWidth, y * fbHeight / windowHeight);
     });
     glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
@@ -150,4 +163,4 @@ void Input::installCallbacks(GLFWwindow* window) {
     glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int) { of(w).viewer_.touched(); });
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

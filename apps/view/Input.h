@@ -6,10 +6,9 @@
 
 #include "view/Viewer.h"
 
-#include <glm/glm.hpp>
-
 #include <chrono>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
 
@@ -18,7 +17,7 @@ struct GLFWwindow;
 namespace nacre::view {
 
 class Input {
-public:
+  public:
     explicit Input(Viewer& viewer) : viewer_(viewer) {}
 
     // Sets the window's user pointer to this and installs the callbacks; before
@@ -30,7 +29,7 @@ public:
     void pan(double dx, double dy);
     void zoom(double steps);
     void fly(double forward, double right, double up);
-    void key(int glfwKey);  // a key press (GLFW_KEY_*)
+    void key(int glfwKey); // a key press (GLFW_KEY_*)
     // Held fly keys move the camera continuously (interactive mode); before each frame.
     void flyHeldKeys();
 
@@ -40,7 +39,7 @@ public:
     // Files dropped since the last call (the drop callback's queue).
     std::vector<std::filesystem::path> takeDropped();
 
-private:
+  private:
     // Fly mode's keys: (forward, right, up) of one press.
     static std::optional<glm::dvec3> flyDirection(int glfwKey);
     static Input& of(GLFWwindow* window);
@@ -53,4 +52,4 @@ private:
     std::vector<std::filesystem::path> dropped_;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

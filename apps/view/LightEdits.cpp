@@ -21,10 +21,12 @@ std::vector<LightEdit> lightEditsOf(const app::LoadedScene& loaded) {
     return edits;
 }
 
-void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits, const render::CameraView& view) {
+void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits,
+                     const render::CameraView& view) {
     for (std::size_t i = 0; i < set.lights.size() && i < edits.size(); ++i) {
         const LightEdit& edit = edits[i];
-        set.lights[i].intensityModel = glm::vec4(render::radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
+        set.lights[i].intensityModel =
+            glm::vec4(render::radiantIntensity(edit.color, edit.intensity), set.lights[i].intensityModel.w);
         set.lights[i].positionRange = glm::vec4(glm::vec3(edit.position - view.eye), edit.range);
         set.lights[i].directionType = glm::vec4(glm::vec3(edit.direction), set.lights[i].directionType.w);
         set.lights[i].spotCones = glm::vec4(std::cos(edit.outerCone), std::cos(edit.innerCone), 0.0f, 0.0f);
@@ -38,7 +40,9 @@ void clampCones(LightEdit& light) {
 }
 
 const char* lightTypeName(scene::Light::Type type) {
-    return type == scene::Light::Type::Directional ? "directional" : type == scene::Light::Type::Spot ? "spot" : "point";
+    return type == scene::Light::Type::Directional ? "directional"
+           : type == scene::Light::Type::Spot      ? "spot"
+                                                   : "point";
 }
 
 void editLight(std::vector<LightEdit>* edits, const ScriptEvent& event) {
@@ -50,8 +54,10 @@ void editLight(std::vector<LightEdit>* edits, const ScriptEvent& event) {
     LightEdit& light = (*edits)[static_cast<std::size_t>(index)];
     const std::string& what = event.arguments[1];
     const std::size_t count = event.arguments.size();
-    if (what == "intensity" && count == 3) light.intensity = static_cast<float>(event.number(2));
-    else if (what == "range" && count == 3) light.range = static_cast<float>(event.number(2));
+    if (what == "intensity" && count == 3)
+        light.intensity = static_cast<float>(event.number(2));
+    else if (what == "range" && count == 3)
+        light.range = static_cast<float>(event.number(2));
     else if (what == "color" && count == 5)
         light.color = glm::vec3(static_cast<float>(event.number(2)), static_cast<float>(event.number(3)),
                                 static_cast<float>(event.number(4)));
@@ -71,4 +77,4 @@ void editLight(std::vector<LightEdit>* edits, const ScriptEvent& event) {
     clampCones(light);
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -10,7 +10,6 @@
 #include "view/Script.h"
 
 #include <glm/glm.hpp>
-
 #include <string>
 #include <vector>
 
@@ -21,7 +20,7 @@ struct LightEdit {
     scene::Light::Type type = scene::Light::Type::Point;
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
-    float range = 0.0f;  // <= 0: infinite
+    float range = 0.0f; // <= 0: infinite
     // World position and the direction the light points to, as lightsFromScene derives them from the
     // node (-Z of its frame); cone angles in radians (spot), glTF's 0 <= inner <= outer <= pi/2.
     glm::dvec3 position{0.0};
@@ -33,7 +32,8 @@ struct LightEdit {
 std::vector<LightEdit> lightEditsOf(const app::LoadedScene& loaded);
 
 // Writes the edits over `set` (lightsFromScene's, seen from `view`), light by light.
-void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits, const render::CameraView& view);
+void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits,
+                     const render::CameraView& view);
 
 // glTF's bounds (KHR_lights_punctual): 0 <= inner <= outer <= pi/2.
 void clampCones(LightEdit& light);
@@ -44,4 +44,4 @@ const char* lightTypeName(scene::Light::Type type);
 // for a light the scene lacks, a direction of length 0 or an unknown form.
 void editLight(std::vector<LightEdit>* edits, const ScriptEvent& event);
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -1,19 +1,20 @@
 #include "view/OrbitCamera.h"
 
-#include <glm/gtx/rotate_vector.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtx/rotate_vector.hpp>
 
 namespace nacre::view {
 namespace {
 
 constexpr double ORBIT_RADIANS_PER_PIXEL = 0.01;
-constexpr double ZOOM_FACTOR_PER_STEP = 0.9;  // one wheel step closer: 90 % of the distance
+constexpr double ZOOM_FACTOR_PER_STEP = 0.9; // one wheel step closer: 90 % of the distance
 constexpr double MIN_DISTANCE = 1e-6;
-constexpr double MAX_ABS_UP_DOT_BACK = 0.995;  // orbit stops short of the poles (no flip over the top)
+constexpr double MAX_ABS_UP_DOT_BACK = 0.995; // orbit stops short of the poles (no flip over the top)
 
-glm::dmat3 rotation(double angle, const glm::dvec3& axis) { return glm::dmat3(glm::rotate(glm::dmat4(1.0), angle, axis)); }
+glm::dmat3 rotation(double angle, const glm::dvec3& axis) {
+    return glm::dmat3(glm::rotate(glm::dmat4(1.0), angle, axis));
+}
 
 glm::dmat3 orthonormalize(const glm::dmat3& m) {
     const glm::dvec3 back = glm::normalize(m[2]);
@@ -21,7 +22,7 @@ glm::dmat3 orthonormalize(const glm::dmat3& m) {
     return glm::dmat3(right, glm::cross(back, right), back);
 }
 
-}  // namespace
+} // namespace
 
 void OrbitCamera::reset(const render::CameraView& view, const glm::dvec3& sceneCenter) {
     view_ = view;
@@ -31,7 +32,9 @@ void OrbitCamera::reset(const render::CameraView& view, const glm::dvec3& sceneC
     target_ = view.eye + forward * distance_;
 }
 
-void OrbitCamera::placeEye() { view_.eye = target_ + view_.worldFromCamera[2] * distance_; }
+void OrbitCamera::placeEye() {
+    view_.eye = target_ + view_.worldFromCamera[2] * distance_;
+}
 
 // Yaw about world +Y, then pitch about the camera's right axis unless that would pass the pole.
 void OrbitCamera::turn(double dxPixels, double dyPixels) {
@@ -50,15 +53,17 @@ void OrbitCamera::orbit(double dxPixels, double dyPixels) {
 void OrbitCamera::pan(double dxPixels, double dyPixels, int imageHeight) {
     // projection[1][1] is 1 / tan(yfov / 2) (perspective) or 1 / ymag (orthographic).
     const double halfHeight = 1.0 / static_cast<double>(view_.projection[1][1]);
-    const double worldPerPixel = (view_.orthographic ? 1.0 : distance_) * 2.0 * halfHeight / std::max(imageHeight, 1);
-    const glm::dvec3 move = (-dxPixels * view_.worldFromCamera[0] + dyPixels * view_.worldFromCamera[1]) * worldPerPixel;
+    const double worldPerPixel =
+        (view_.orthographic ? 1.0 : distance_) * 2.0 * halfHeight / std::max(imageHeight, 1);
+    const glm::dvec3 move =
+        (-dxPixels * view_.worldFromCamera[0] + dyPixels * view_.worldFromCamera[1]) * worldPerPixel;
     target_ += move;
     view_.eye += move;
 }
 
 void OrbitCamera::zoom(double wheelSteps) {
     const double factor = std::pow(ZOOM_FACTOR_PER_STEP, wheelSteps);
-    if (view_.orthographic) {  // the box seen shrinks: scale the projection
+    if (view_.orthographic) { // the box seen shrinks: scale the projection
         view_.projection[0][0] /= static_cast<float>(factor);
         view_.projection[1][1] /= static_cast<float>(factor);
         return;
@@ -95,4 +100,4 @@ void OrbitCamera::setAspect(float aspect) {
     view_.projection[0][0] = view_.projection[1][1] / aspect;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

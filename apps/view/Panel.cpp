@@ -2,17 +2,16 @@
 
 #include "shading/ShIrradiance.h"
 
+#include <algorithm>
+#include <array>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include <algorithm>
-#include <array>
-
 namespace nacre::view {
 namespace {
-constexpr std::array<const char*, 3> TONEMAP_NAMES = {"none", "neutral", "aces"};  // render::Tonemap order
-}  // namespace
+constexpr std::array<const char*, 3> TONEMAP_NAMES = {"none", "neutral", "aces"}; // render::Tonemap order
+} // namespace
 
 void Panel::draw() {
     ViewState& state = viewer_.state();
@@ -24,14 +23,18 @@ void Panel::draw() {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.8f);
     ImGui::Begin("nacre-view");
-    if (scene) ImGui::TextUnformatted(scene->file.filename().string().c_str());
-    else ImGui::TextColored(ImVec4(1, 0.9f, 0.4f, 1), "no scene: drop a glTF file (.gltf, .glb) on this window");
+    if (scene)
+        ImGui::TextUnformatted(scene->file.filename().string().c_str());
+    else
+        ImGui::TextColored(ImVec4(1, 0.9f, 0.4f, 1),
+                           "no scene: drop a glTF file (.gltf, .glb) on this window");
     if (!viewer_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", viewer_.error().c_str());
-    if (!viewer_.shaderError().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", viewer_.shaderError().c_str());
+    if (!viewer_.shaderError().empty())
+        ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", viewer_.shaderError().c_str());
     if (!viewer_.message().empty()) ImGui::TextUnformatted(viewer_.message().c_str());
     const auto [imageWidth, imageHeight] = viewer_.imageSize();
-    ImGui::Text("%dx%d  frame %.2f ms (%.0f fps if every frame rendered)", imageWidth, imageHeight, stats.frameMs,
-                stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0);
+    ImGui::Text("%dx%d  frame %.2f ms (%.0f fps if every frame rendered)", imageWidth, imageHeight,
+                stats.frameMs, stats.frameMs > 0 ? 1000.0 / stats.frameMs : 0.0);
     ImGui::Text("cull %.3f ms", stats.cullMs);
     if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_SizingFixedFit)) {
         ImGui::TableSetupColumn("pass");
@@ -40,15 +43,19 @@ void Panel::draw() {
         ImGui::TableHeadersRow();
         for (const auto& pass : stats.passes) {
             ImGui::TableNextRow();
-            ImGui::TableNextColumn(); ImGui::TextUnformatted(pass.name.c_str());
-            ImGui::TableNextColumn(); ImGui::Text("%.3f", pass.gpuMs);
-            ImGui::TableNextColumn(); ImGui::Text("%.3f", pass.cpuMs);
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(pass.name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", pass.gpuMs);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", pass.cpuMs);
         }
         ImGui::EndTable();
     }
     ImGui::Text("objects %zu drawn / %zu (%zu culled)", stats.objectsVisible, stats.objectsTotal,
                 stats.objectsTotal - stats.objectsVisible);
-    ImGui::Text("triangles %zu  draw calls %zu  lights %zu", stats.triangles, stats.drawCalls, stats.lightsTotal);
+    ImGui::Text("triangles %zu  draw calls %zu  lights %zu", stats.triangles, stats.drawCalls,
+                stats.lightsTotal);
     int view = state.view;
     if (ImGui::Combo("view", &view, VIEW_NAMES.data(), static_cast<int>(VIEW_NAMES.size()))) {
         state.view = view;
@@ -82,9 +89,11 @@ void Panel::draw() {
     drawLights();
     drawCulling();
     const auto& target = viewer_.camera().target();
-    ImGui::Text("target %.3g %.3g %.3g  distance %.3g", target.x, target.y, target.z, viewer_.camera().distance());
+    ImGui::Text("target %.3g %.3g %.3g  distance %.3g", target.x, target.y, target.z,
+                viewer_.camera().distance());
     if (input_.flyMode()) ImGui::TextUnformatted("fly mode (G): WASD move, E/Q up/down, drag looks");
-    ImGui::TextUnformatted("F frame  R reset  C camera  G fly  1-9 view  B boxes  L freeze culling  P screenshot  H panel");
+    ImGui::TextUnformatted(
+        "F frame  R reset  C camera  G fly  1-9 view  B boxes  L freeze culling  P screenshot  H panel");
     ImGui::End();
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -109,8 +118,8 @@ void Panel::drawLegend() {
             const auto b = heatRamp(static_cast<float>(i + 1) / STEPS);
             const ImU32 left = IM_COL32(a[0], a[1], a[2], 255), right = IM_COL32(b[0], b[1], b[2], 255);
             draw->AddRectFilledMultiColor(ImVec2(at.x + width * i / STEPS, at.y),
-                                          ImVec2(at.x + width * (i + 1) / STEPS, at.y + height), left, right, right,
-                                          left);
+                                          ImVec2(at.x + width * (i + 1) / STEPS, at.y + height), left, right,
+                                          right, left);
         }
         ImGui::Dummy(ImVec2(width, height));
         ImGui::SameLine();
@@ -120,8 +129,8 @@ void Panel::drawLegend() {
     } else if (aov == render::Aov::Depth) {
         ImGui::Text("depth %.4g to %.4g", range.lo[0], range.hi[0]);
     } else {
-        ImGui::Text("x %.4g..%.4g  y %.4g..%.4g  z %.4g..%.4g", range.lo[0], range.hi[0], range.lo[1], range.hi[1],
-                    range.lo[2], range.hi[2]);
+        ImGui::Text("x %.4g..%.4g  y %.4g..%.4g  z %.4g..%.4g", range.lo[0], range.hi[0], range.lo[1],
+                    range.hi[1], range.lo[2], range.hi[2]);
     }
 }
 
@@ -134,7 +143,8 @@ void Panel::drawPick() {
     ImGui::Text("mesh %d %s, primitive %d", pick->mesh, pick->meshName.c_str(), pick->primitive);
     ImGui::Text("material %d %s", pick->material, pick->materialName.c_str());
     for (const auto& line : app::describeMaterial(*pick->materialData)) ImGui::BulletText("%s", line.c_str());
-    ImGui::Text("at %.4g %.4g %.4g, %.4g away", pick->position.x, pick->position.y, pick->position.z, pick->hit.distance);
+    ImGui::Text("at %.4g %.4g %.4g, %.4g away", pick->position.x, pick->position.y, pick->position.z,
+                pick->hit.distance);
 }
 
 void Panel::drawLights() {
@@ -144,17 +154,21 @@ void Panel::drawLights() {
     for (std::size_t i = 0; i < scene->lights.size(); ++i) {
         LightEdit& light = scene->lights[i];
         ImGui::PushID(static_cast<int>(i));
-        ImGui::Text("%zu %s (%s)", i, light.name.empty() ? "(unnamed)" : light.name.c_str(), lightTypeName(light.type));
+        ImGui::Text("%zu %s (%s)", i, light.name.empty() ? "(unnamed)" : light.name.c_str(),
+                    lightTypeName(light.type));
         bool edited = ImGui::ColorEdit3("color", &light.color.x);
-        edited |= ImGui::DragFloat("intensity", &light.intensity, 0.01f * std::max(light.intensity, 1.0f), 0.0f, 1e9f);
+        edited |= ImGui::DragFloat("intensity", &light.intensity, 0.01f * std::max(light.intensity, 1.0f),
+                                   0.0f, 1e9f);
         if (light.type != scene::Light::Type::Directional) {
             edited |= ImGui::DragFloat("range (0: infinite)", &light.range, 0.05f, 0.0f, 1e9f);
-            edited |= ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position.x, 3,
-                                         static_cast<float>(input_.flyStep() * 0.5), nullptr, nullptr, "%.3f");
+            edited |=
+                ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position.x, 3,
+                                   static_cast<float>(input_.flyStep() * 0.5), nullptr, nullptr, "%.3f");
         }
         if (light.type != scene::Light::Type::Point) {
             glm::dvec3 direction = light.direction;
-            if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &direction.x, 3, 0.01f, nullptr, nullptr, "%.3f") &&
+            if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &direction.x, 3, 0.01f, nullptr,
+                                   nullptr, "%.3f") &&
                 glm::length(direction) > 0.0) {
                 light.direction = glm::normalize(direction);
                 edited = true;
@@ -180,8 +194,10 @@ void Panel::drawCulling() {
     if (ImGui::Checkbox("BVH and object boxes (B)", &state.overlayOn)) viewer_.changed();
     bool locked = state.cullingLock.has_value();
     if (ImGui::Checkbox("freeze the culling camera (L)", &locked)) {
-        if (locked) state.cullingLock = viewer_.camera().view();
-        else state.cullingLock.reset();
+        if (locked)
+            state.cullingLock = viewer_.camera().view();
+        else
+            state.cullingLock.reset();
         viewer_.changed();
     }
     render::CullingOverlaySettings& overlay = state.overlaySettings;
@@ -190,11 +206,13 @@ void Panel::drawCulling() {
     if (ImGui::Checkbox("object boxes", &overlay.objects)) viewer_.changed();
     ImGui::SameLine();
     if (ImGui::Checkbox("frustum", &overlay.frustum)) viewer_.changed();
-    if (ImGui::SliderInt("BVH depth", &overlay.maxDepth, -1, 32, overlay.maxDepth < 0 ? "all" : "%d")) viewer_.changed();
+    if (ImGui::SliderInt("BVH depth", &overlay.maxDepth, -1, 32, overlay.maxDepth < 0 ? "all" : "%d"))
+        viewer_.changed();
     if (const render::CullingOverlayStats* drawn = viewer_.overlayStats())
-        ImGui::Text("%zu visible (green), %zu culled (red); %zu nodes drawn, tree depth %zu", drawn->objectsVisible,
-                    drawn->objectsCulled, drawn->nodesDrawn, drawn->treeDepth);
-    if (state.cullingLock) ImGui::TextUnformatted("frozen: the image shows only what the frozen frustum (white) keeps");
+        ImGui::Text("%zu visible (green), %zu culled (red); %zu nodes drawn, tree depth %zu",
+                    drawn->objectsVisible, drawn->objectsCulled, drawn->nodesDrawn, drawn->treeDepth);
+    if (state.cullingLock)
+        ImGui::TextUnformatted("frozen: the image shows only what the frozen frustum (white) keeps");
 }
 
 std::string Panel::lightsTotalText() const {
@@ -203,4 +221,4 @@ std::string Panel::lightsTotalText() const {
                : "no lights";
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -10,12 +10,12 @@
 namespace nacre::view {
 
 class Panel {
-public:
+  public:
     Panel(Viewer& viewer, const Input& input) : viewer_(viewer), input_(input) {}
 
-    void draw();  // one ImGui frame, rendered into the bound (default) framebuffer
+    void draw(); // one ImGui frame, rendered into the bound (default) framebuffer
 
-private:
+  private:
     // The light-count heat map's scale (0 to the frame's largest count, the ramp drawn beside it), or
     // the min..max a position or depth view spans.
     void drawLegend();
@@ -28,4 +28,4 @@ private:
     const Input& input_;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -15,7 +15,7 @@
 namespace nacre::view {
 
 class Presenter {
-public:
+  public:
     Presenter();
 
     // Sizes the presenter's image (width x height, the frame's size); a new size drops what was shown.
@@ -36,15 +36,15 @@ public:
     // The alpha of what is shown, rows top to bottom (a screenshot's coverage); 0 for showEmpty.
     std::vector<std::uint8_t> presentedAlpha() const;
 
-private:
+  private:
     void attach(GLuint texture);
 
-    gl::Texture image_;       // RGBA8, the presenter's own
-    gl::Texture outputView_;  // RGBA8 view of the Renderer's display texture
+    gl::Texture image_;      // RGBA8, the presenter's own
+    gl::Texture outputView_; // RGBA8 view of the Renderer's display texture
     gl::Framebuffer framebuffer_;
-    GLuint shown_ = 0;        // image_ or outputView_
+    GLuint shown_ = 0; // image_ or outputView_
     bool empty_ = true;
     int width_ = 0, height_ = 0;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

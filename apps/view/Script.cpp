@@ -17,7 +17,8 @@ double ScriptEvent::number(std::size_t index) const {
         used = 0;
     }
     if (used != text.size() || !std::isfinite(value))
-        throw ScriptError("line " + std::to_string(line) + ": " + verb + ": expected a number, got '" + text + "'");
+        throw ScriptError("line " + std::to_string(line) + ": " + verb + ": expected a number, got '" + text +
+                          "'");
     return value;
 }
 
@@ -26,9 +27,10 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
     if (!in) throw ScriptError(file.string() + ": cannot be read");
     // verb -> (least, most) arguments
     static const std::map<std::string, std::pair<std::size_t, std::size_t>> ARITY = {
-        {"orbit", {2, 2}},    {"pan", {2, 2}},    {"zoom", {1, 1}},   {"key", {1, 1}},    {"view", {1, 1}},
-        {"exposure", {1, 1}}, {"tonemap", {1, 1}}, {"camera", {1, 1}}, {"cursor", {2, 2}}, {"light", {3, 5}},
-        {"fly", {3, 3}},      {"frame", {0, 0}},  {"drop", {1, 16}},  {"wait-shaders", {1, 1}}, {"bvh-depth", {1, 1}}};
+        {"orbit", {2, 2}},  {"pan", {2, 2}},          {"zoom", {1, 1}},     {"key", {1, 1}},
+        {"view", {1, 1}},   {"exposure", {1, 1}},     {"tonemap", {1, 1}},  {"camera", {1, 1}},
+        {"cursor", {2, 2}}, {"light", {3, 5}},        {"fly", {3, 3}},      {"frame", {0, 0}},
+        {"drop", {1, 16}},  {"wait-shaders", {1, 1}}, {"bvh-depth", {1, 1}}};
     std::vector<ScriptEvent> events;
     std::string text;
     for (int line = 1; std::getline(in, text); ++line) {
@@ -40,15 +42,17 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
         for (std::string word; words >> word;) event.arguments.push_back(word);
         const auto arity = ARITY.find(event.verb);
         if (arity == ARITY.end())
-            throw ScriptError(file.string() + ":" + std::to_string(line) + ": unknown event '" + event.verb + "'");
+            throw ScriptError(file.string() + ":" + std::to_string(line) + ": unknown event '" + event.verb +
+                              "'");
         const auto [least, most] = arity->second;
         if (event.arguments.size() < least || event.arguments.size() > most)
             throw ScriptError(file.string() + ":" + std::to_string(line) + ": " + event.verb + " takes " +
-                              (least == most ? std::to_string(least) : std::to_string(least) + " to " + std::to_string(most)) +
+                              (least == most ? std::to_string(least)
+                                             : std::to_string(least) + " to " + std::to_string(most)) +
                               " argument(s)");
         events.push_back(std::move(event));
     }
     return events;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

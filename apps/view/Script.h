@@ -29,11 +29,11 @@ struct ScriptEvent {
     std::string verb;
     std::vector<std::string> arguments;
     int line = 0;
-    double number(std::size_t index) const;  // throws ScriptError
+    double number(std::size_t index) const; // throws ScriptError
 };
 
 class ScriptError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -41,4 +41,4 @@ public:
 // argument count.
 std::vector<ScriptEvent> readScript(const std::filesystem::path& file);
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -2,7 +2,6 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-
 #include <chrono>
 #include <iostream>
 #include <string>
@@ -12,34 +11,50 @@ namespace nacre::view {
 
 void ScriptPlayer::play(const ScriptEvent& event) {
     ViewState& state = viewer_.state();
-    if (event.verb == "orbit") input_.orbit(event.number(0), event.number(1));
-    else if (event.verb == "pan") input_.pan(event.number(0), event.number(1));
-    else if (event.verb == "zoom") input_.zoom(event.number(0));
-    else if (event.verb == "exposure") { state.settings.exposureEv = static_cast<float>(event.number(0)); viewer_.changed(); }
-    else if (event.verb == "camera") viewer_.useSceneCamera(static_cast<int>(event.number(0)));
-    else if (event.verb == "cursor") viewer_.setCursor(event.number(0), event.number(1));
-    else if (event.verb == "fly") input_.fly(event.number(0), event.number(1), event.number(2));
-    else if (event.verb == "frame") { viewer_.changed(); viewer_.drawFrame(); }
-    else if (event.verb == "drop") { for (const auto& file : event.arguments) viewer_.dropped(file); }
-    else if (event.verb == "wait-shaders") waitForShaders(event.number(0));
+    if (event.verb == "orbit")
+        input_.orbit(event.number(0), event.number(1));
+    else if (event.verb == "pan")
+        input_.pan(event.number(0), event.number(1));
+    else if (event.verb == "zoom")
+        input_.zoom(event.number(0));
+    else if (event.verb == "exposure") {
+        state.settings.exposureEv = static_cast<float>(event.number(0));
+        viewer_.changed();
+    } else if (event.verb == "camera")
+        viewer_.useSceneCamera(static_cast<int>(event.number(0)));
+    else if (event.verb == "cursor")
+        viewer_.setCursor(event.number(0), event.number(1));
+    else if (event.verb == "fly")
+        input_.fly(event.number(0), event.number(1), event.number(2));
+    else if (event.verb == "frame") {
+        viewer_.changed();
+        viewer_.drawFrame();
+    } else if (event.verb == "drop") {
+        for (const auto& file : event.arguments) viewer_.dropped(file);
+    } else if (event.verb == "wait-shaders")
+        waitForShaders(event.number(0));
     else if (event.verb == "light") {
         SceneState* scene = viewer_.scene();
         editLight(scene ? &scene->lights : nullptr, event);
         viewer_.changed();
-    }
-    else if (event.verb == "bvh-depth") { state.overlaySettings.maxDepth = static_cast<int>(event.number(0)); viewer_.changed(); }
-    else if (event.verb == "view" || event.verb == "tonemap" || event.verb == "key") {
+    } else if (event.verb == "bvh-depth") {
+        state.overlaySettings.maxDepth = static_cast<int>(event.number(0));
+        viewer_.changed();
+    } else if (event.verb == "view" || event.verb == "tonemap" || event.verb == "key") {
         const std::string& name = event.arguments[0];
         if (event.verb == "view") {
             const auto index = viewFromName(name);
-            if (!index) throw ScriptError("line " + std::to_string(event.line) + ": unknown view '" + name + "'");
+            if (!index)
+                throw ScriptError("line " + std::to_string(event.line) + ": unknown view '" + name + "'");
             state.view = *index;
         } else if (event.verb == "tonemap") {
             const auto tonemap = render::parseTonemap(name);
-            if (!tonemap) throw ScriptError("line " + std::to_string(event.line) + ": unknown tone map '" + name + "'");
+            if (!tonemap)
+                throw ScriptError("line " + std::to_string(event.line) + ": unknown tone map '" + name + "'");
             state.settings.tonemap = *tonemap;
         } else {
-            if (name.size() != 1 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '1' && name[0] <= '9')))
+            if (name.size() != 1 ||
+                !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= '1' && name[0] <= '9')))
                 throw ScriptError("line " + std::to_string(event.line) + ": unknown key '" + name + "'");
             input_.key(name[0] >= 'A' ? GLFW_KEY_A + (name[0] - 'A') : GLFW_KEY_1 + (name[0] - '1'));
         }
@@ -62,4 +77,4 @@ void ScriptPlayer::waitForShaders(double seconds) {
     std::cerr << "nacre-view: no shader changed in " << seconds << " s\n";
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

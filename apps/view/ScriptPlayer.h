@@ -11,14 +11,14 @@
 namespace nacre::view {
 
 class ScriptPlayer {
-public:
+  public:
     ScriptPlayer(Viewer& viewer, Input& input, ShaderWatcher& shaders)
         : viewer_(viewer), input_(input), shaders_(shaders) {}
 
     // Throws ScriptError for a bad argument (an unknown view, tone map, key or light).
     void play(const ScriptEvent& event);
 
-private:
+  private:
     // wait-shaders S: draws a frame, then waits up to S seconds for a shader file to change and
     // reloads the shaders.
     void waitForShaders(double seconds);
@@ -28,4 +28,4 @@ private:
     ShaderWatcher& shaders_;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -6,7 +6,8 @@
 namespace nacre::view {
 namespace {
 
-std::map<std::filesystem::path, std::filesystem::file_time_type> shaderTimes(const std::filesystem::path& root) {
+std::map<std::filesystem::path, std::filesystem::file_time_type>
+shaderTimes(const std::filesystem::path& root) {
     std::map<std::filesystem::path, std::filesystem::file_time_type> times;
     std::error_code error;
     for (auto it = std::filesystem::recursive_directory_iterator(root, error);
@@ -17,7 +18,7 @@ std::map<std::filesystem::path, std::filesystem::file_time_type> shaderTimes(con
     return times;
 }
 
-}  // namespace
+} // namespace
 
 ShaderWatcher::ShaderWatcher(std::filesystem::path root)
     : root_(std::move(root)), times_(shaderTimes(root_)), lastPoll_(std::chrono::steady_clock::now()) {}
@@ -34,7 +35,8 @@ bool ShaderWatcher::changed() {
     if (times == times_) return false;
     changedFiles_.clear();
     for (const auto& [file, time] : times)
-        if (auto old = times_.find(file); old == times_.end() || old->second != time) changedFiles_.push_back(file);
+        if (auto old = times_.find(file); old == times_.end() || old->second != time)
+            changedFiles_.push_back(file);
     for (const auto& [file, time] : times_)
         if (!times.count(file)) changedFiles_.push_back(file);
     times_ = std::move(times);
@@ -50,4 +52,4 @@ bool ShaderWatcher::environmentTouched() const {
     return touched;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -11,8 +11,8 @@
 namespace nacre::view {
 
 class ShaderWatcher {
-public:
-    explicit ShaderWatcher(std::filesystem::path root);  // scans now: the files as they are count as unchanged
+  public:
+    explicit ShaderWatcher(std::filesystem::path root); // scans now: the files as they are count as unchanged
 
     // At most once a second: changed(); false in between.
     bool poll();
@@ -22,11 +22,11 @@ public:
     bool environmentTouched() const;
     const std::filesystem::path& root() const { return root_; }
 
-private:
+  private:
     std::filesystem::path root_;
     std::map<std::filesystem::path, std::filesystem::file_time_type> times_;
-    std::vector<std::filesystem::path> changedFiles_;  // by the last changed()
+    std::vector<std::filesystem::path> changedFiles_; // by the last changed()
     std::chrono::steady_clock::time_point lastPoll_;
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

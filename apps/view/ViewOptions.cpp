@@ -11,18 +11,23 @@ std::string viewUsage() {
            "  nacre-shot's options apply: --size WxH (window size), --scene N, --camera N, --exposure EV,\n"
            "  --tonemap neutral|aces|none, --aov NAME (first view), --no-default-light, --anisotropy N,\n"
            "  --max-triangles N, --env FILE, --env-intensity X, --env-rotation DEG, --env-background B,\n"
-           "  --sh-order L, --sh-window W (see nacre-shot --help); not -o, --json, --repeat, --pick, --backend\n"
+           "  --sh-order L, --sh-window W (see nacre-shot --help); not -o, --json, --repeat, --pick, "
+           "--backend\n"
            "  --frames N              scripted mode: render N frames, save --screenshot, exit\n"
-           "  --screenshot FILE.png   with --frames: the window's last frame as PNG (FILE.exr beside it: radiance)\n"
+           "  --screenshot FILE.png   with --frames: the window's last frame as PNG (FILE.exr beside it: "
+           "radiance)\n"
            "  --script FILE           with --frames: input events played first (docs/viewer.md)\n"
            "  --no-vsync              swap without waiting for the vertical blank\n"
            "  --no-panel              no Dear ImGui panel\n"
            "  --hidden                no visible window (scripted mode)\n"
-           "  --print-pick            with --frames: print what is under the cursor (script 'cursor X Y') on stdout\n"
-           "  --quit-after S          interactive mode: close the window after S seconds (tests of the idle loop)\n"
+           "  --print-pick            with --frames: print what is under the cursor (script 'cursor X Y') on "
+           "stdout\n"
+           "  --quit-after S          interactive mode: close the window after S seconds (tests of the idle "
+           "loop)\n"
            "fly mode (G): W/S forward and back, A/D sideways, E/Q up and down, left drag looks\n"
            "keys: F frame the scene, R reset the camera, C next glTF camera, 1-9 views (final, position,\n"
-           "  normal, albedo, roughness, metallic, depth, emissive, light-count), B culling overlay (BVH and\n"
+           "  normal, albedo, roughness, metallic, depth, emissive, light-count), B culling overlay (BVH "
+           "and\n"
            "  object boxes), L freeze the culling camera, P screenshot, H panel, Esc quit;\n"
            "  left drag orbit, middle drag or shift+left drag pan, wheel zoom; drop a glTF on the window\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no window or GL context\n";
@@ -49,7 +54,8 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
         } else if (argument == "--screenshot") {
             options.screenshot = value();
             if (options.screenshot.extension() != ".png")
-                throw app::UsageError("--screenshot: the file must end in .png (the .exr is written beside it)");
+                throw app::UsageError(
+                    "--screenshot: the file must end in .png (the .exr is written beside it)");
         } else if (argument == "--script") {
             options.script = value();
         } else if (argument == "--no-vsync") {
@@ -67,8 +73,8 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
             if (end != text.c_str() + text.size() || !(seconds > 0.0) || !std::isfinite(seconds))
                 throw app::UsageError("--quit-after: expected a number of seconds > 0, got '" + text + "'");
             options.quitAfter = seconds;
-        } else if (argument == "-o" || argument == "--output" || argument == "--json" || argument == "--repeat" ||
-                   argument == "--pick" || argument == "--backend") {
+        } else if (argument == "-o" || argument == "--output" || argument == "--json" ||
+                   argument == "--repeat" || argument == "--pick" || argument == "--backend") {
             throw app::UsageError(argument + ": a nacre-shot option that does not apply to the viewer");
         } else {
             shotArguments.push_back(argument);
@@ -92,4 +98,4 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
     return options;
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -11,16 +11,17 @@
 namespace nacre::view {
 
 struct ViewOptions {
-    app::ShotOptions shot;              // scene, --size, --camera, --scene, --exposure, --tonemap, --env...
-    int frames = 0;                     // --frames N: scripted mode, render N frames then exit (0: interactive)
-    std::filesystem::path screenshot;   // --screenshot FILE.png: written after the last scripted frame
-    std::filesystem::path script;       // --script FILE: input events played before the frames
-    bool vsync = true;                  // --no-vsync
-    bool panel = true;                  // --no-panel
-    bool hidden = false;                // --hidden: no visible window (scripted runs)
-    bool printPick = false;             // --print-pick: with --frames, what is under the cursor on stdout
-    double quitAfter = 0.0;             // --quit-after S: the interactive loop closes the window after S seconds (0: never)
-    bool noScene = false;               // no SCENE: an empty window, waiting for a dropped glTF
+    app::ShotOptions shot;            // scene, --size, --camera, --scene, --exposure, --tonemap, --env...
+    int frames = 0;                   // --frames N: scripted mode, render N frames then exit (0: interactive)
+    std::filesystem::path screenshot; // --screenshot FILE.png: written after the last scripted frame
+    std::filesystem::path script;     // --script FILE: input events played before the frames
+    bool vsync = true;                // --no-vsync
+    bool panel = true;                // --no-panel
+    bool hidden = false;              // --hidden: no visible window (scripted runs)
+    bool printPick = false;           // --print-pick: with --frames, what is under the cursor on stdout
+    double quitAfter =
+        0.0;              // --quit-after S: the interactive loop closes the window after S seconds (0: never)
+    bool noScene = false; // no SCENE: an empty window, waiting for a dropped glTF
     bool help = false;
 };
 
@@ -28,4 +29,4 @@ struct ViewOptions {
 ViewOptions parseViewOptions(const std::vector<std::string>& arguments);
 std::string viewUsage();
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -16,7 +16,8 @@ std::optional<int> viewFromName(const std::string& name) {
     return std::nullopt;
 }
 
-Viewer::Viewer(ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap)
+Viewer::Viewer(ViewOptions options, gl::Window& window,
+               std::optional<environment::EnvironmentMap> environmentMap)
     : options_(std::move(options)), window_(window), environmentMap_(std::move(environmentMap)),
       shaderRoot_(gl::defaultShaderRoot()), renderer_(std::make_unique<render::Renderer>(shaderRoot_)),
       overlay_(std::make_unique<render::CullingOverlay>(shaderRoot_)) {
@@ -55,10 +56,11 @@ void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
     next->picker = std::make_unique<app::ScenePicker>(next->loaded, *next->gpu);
     next->lights = lightEditsOf(next->loaded);
     scene_ = std::move(next);
-    state_.cullingLock.reset();  // a frozen frustum of the previous scene means nothing here
+    state_.cullingLock.reset(); // a frozen frustum of the previous scene means nothing here
     error_.clear();
     sceneCamera_ = options_.shot.cameraIndex;
-    if (sceneCamera_ && *sceneCamera_ >= static_cast<int>(scene_->loaded.flat.cameras.size())) sceneCamera_.reset();
+    if (sceneCamera_ && *sceneCamera_ >= static_cast<int>(scene_->loaded.flat.cameras.size()))
+        sceneCamera_.reset();
     rebuildEnvironment();
     resetCamera();
 }
@@ -106,15 +108,18 @@ void Viewer::frameScene() {
 // Freeze (or release) the culling camera where the view is now: moving away then shows what that
 // frustum drops (the Renderer culls with it, the overlay colours the dropped).
 void Viewer::toggleCullingLock() {
-    if (state_.cullingLock) state_.cullingLock.reset();
-    else state_.cullingLock = camera_.view();
+    if (state_.cullingLock)
+        state_.cullingLock.reset();
+    else
+        state_.cullingLock = camera_.view();
     changed();
 }
 
 float Viewer::aspectRatio() const {
     const auto [width, height] = window_.framebufferSize();
-    return width > 0 && height > 0 ? static_cast<float>(width) / static_cast<float>(height)
-                                    : static_cast<float>(options_.shot.width) / static_cast<float>(options_.shot.height);
+    return width > 0 && height > 0
+               ? static_cast<float>(width) / static_cast<float>(height)
+               : static_cast<float>(options_.shot.width) / static_cast<float>(options_.shot.height);
 }
 
 void Viewer::changed() {
@@ -123,7 +128,9 @@ void Viewer::changed() {
     framesToDraw_ = FRAMES_AFTER_EVENT;
 }
 
-void Viewer::touched() { framesToDraw_ = FRAMES_AFTER_EVENT; }
+void Viewer::touched() {
+    framesToDraw_ = FRAMES_AFTER_EVENT;
+}
 
 // ---- what is under the cursor -----------------------------------------------------------------------
 void Viewer::setCursor(double x, double y) {
@@ -136,7 +143,8 @@ const app::PickResult* Viewer::picked() {
     if (!scene_ || !cursor_) return nullptr;
     if (pickStale_) {
         const auto [width, height] = window_.framebufferSize();
-        pick_ = scene_->picker->pick(camera_.view(), std::max(width, 1), std::max(height, 1), cursor_->x, cursor_->y);
+        pick_ = scene_->picker->pick(camera_.view(), std::max(width, 1), std::max(height, 1), cursor_->x,
+                                     cursor_->y);
         pickStale_ = false;
     }
     return &pick_;
@@ -179,8 +187,8 @@ void Viewer::reloadShaders(bool environmentTouched) {
     const bool previousEdited = environmentShadersEdited_;
     renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
     try {
-        overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_);  // compiles its program now
-        if (previousChannelPass) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_);  // and its own
+        overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_); // compiles its program now
+        if (previousChannelPass) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_); // and its own
         if (environmentTouched && environmentMap_) {
             environmentShadersEdited_ = true;
             rebuildEnvironment();
@@ -200,7 +208,7 @@ void Viewer::reloadShaders(bool environmentTouched) {
         environmentShadersEdited_ = previousEdited;
         shaderError_ = std::string("shader reload failed, the previous shaders stay: ") + error.what();
         std::cerr << "nacre-view: " << shaderError_ << "\n";
-        debug_.takeErrors();  // the compiler's message, said above: not an internal error
+        debug_.takeErrors(); // the compiler's message, said above: not an internal error
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glUseProgram(0);
     }
@@ -227,7 +235,7 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
     if (beforeFrame_) beforeFrame_();
     auto [width, height] = window_.framebufferSize();
     if (framesToDraw_ > 0) --framesToDraw_;
-    if (width <= 0 || height <= 0) return;  // minimized
+    if (width <= 0 || height <= 0) return; // minimized
     if (width != presenter_.width() || height != presenter_.height()) {
         camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
         dirty_ = true;
@@ -278,13 +286,14 @@ void Viewer::renderImage(int width, int height, bool keepRadiance) {
     dirty_ = false;
     keptRadiance_ = false;
     presenter_.resize(width, height);
-    if (!scene_) {  // no scene yet: the G-buffer views' dark grey, uncovered
+    if (!scene_) { // no scene yet: the G-buffer views' dark grey, uncovered
         presenter_.showEmpty();
         return;
     }
     const render::CameraView& view = camera_.view();
     const bool final = state_.view == 0;
-    render::FrameSettings settings = frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
+    render::FrameSettings settings =
+        frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
     if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
     settings.keepRadiance = final && keepRadiance;
     stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
@@ -293,15 +302,16 @@ void Viewer::renderImage(int width, int height, bool keepRadiance) {
         presenter_.showTexture(renderer_->outputTexture());
     } else {
         if (!channelPass_) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_);
-        channelRange_ = channelPass_->draw(settings.aov, renderer_->outputTexture(), presenter_.drawTarget(), width, height);
+        channelRange_ = channelPass_->draw(settings.aov, renderer_->outputTexture(), presenter_.drawTarget(),
+                                           width, height);
     }
     overlayDrawn_ = false;
     if (state_.overlayOn) {
         // Over a copy of the frame, seen through the current camera, visibility from the frozen
         // culling camera when there is one.
         const render::CameraView& culling = state_.cullingLock ? *state_.cullingLock : view;
-        overlayStats_ = overlay_->draw(*scene_->gpu, view, culling, presenter_.drawTarget(true), width, height,
-                                       state_.overlaySettings);
+        overlayStats_ = overlay_->draw(*scene_->gpu, view, culling, presenter_.drawTarget(true), width,
+                                       height, state_.overlaySettings);
         overlayDrawn_ = true;
     }
 }
@@ -341,4 +351,4 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
     message_ = "wrote " + file.string() + " and " + exr.string();
 }
 
-}  // namespace nacre::view
+} // namespace nacre::view

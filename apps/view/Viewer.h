@@ -1,8 +1,9 @@
 #pragma once
 // The viewer's core: the scene (loaded, uploaded, pickable, its light edits), the camera, the
 // Renderer and what it renders with, and one frame: render when something changed, present it on the
-// GPU (Presenter.h, ChannelViewPass.h), save a screenshot, draw the panel, swap. Input (Input.h), the panel (Panel.h), the script player
-// (ScriptPlayer.h) and the shader watcher (ShaderWatcher.h) act on it through the handlers below.
+// GPU (Presenter.h, ChannelViewPass.h), save a screenshot, draw the panel, swap. Input (Input.h), the panel
+// (Panel.h), the script player (ScriptPlayer.h) and the shader watcher (ShaderWatcher.h) act on it through
+// the handlers below.
 
 #include "common/SceneLoading.h"
 #include "common/ScenePick.h"
@@ -32,33 +33,34 @@
 namespace nacre::view {
 
 // View 0 is the final image, view 1 + k the G-buffer channel render::Aov(k).
-inline constexpr std::array<const char*, 9> VIEW_NAMES = {"final",     "position", "normal",   "albedo",     "roughness",
-                                                          "metallic",  "depth",    "emissive", "light-count"};
+inline constexpr std::array<const char*, 9> VIEW_NAMES = {
+    "final", "position", "normal", "albedo", "roughness", "metallic", "depth", "emissive", "light-count"};
 std::optional<int> viewFromName(const std::string& name);
 
 // What the user changes besides the camera (keys, the panel, a script): after an edit, changed().
 struct ViewState {
-    int view = 0;                     // VIEW_NAMES
-    render::FrameSettings settings;   // exposure, tone map, ...: nacre-shot's; size and output per frame
-    bool overlayOn = false;           // B: the culling overlay
+    int view = 0;                   // VIEW_NAMES
+    render::FrameSettings settings; // exposure, tone map, ...: nacre-shot's; size and output per frame
+    bool overlayOn = false;         // B: the culling overlay
     render::CullingOverlaySettings overlaySettings;
-    std::optional<render::CameraView> cullingLock;  // L: the frozen culling camera
-    bool environmentOn = true;        // edits of these two: rebuildEnvironment()
+    std::optional<render::CameraView> cullingLock; // L: the frozen culling camera
+    bool environmentOn = true;                     // edits of these two: rebuildEnvironment()
     render::EnvironmentSettings environmentSettings;
-    bool panelVisible = true;         // H
+    bool panelVisible = true; // H
 };
 
 struct SceneState {
     std::filesystem::path file;
     app::LoadedScene loaded;
     std::unique_ptr<render::GpuScene> gpu;
-    std::unique_ptr<app::ScenePicker> picker;  // reads `loaded` and `gpu`
+    std::unique_ptr<app::ScenePicker> picker; // reads `loaded` and `gpu`
     std::vector<LightEdit> lights;
 };
 
 class Viewer {
-public:
-    Viewer(ViewOptions options, gl::Window& window, std::optional<environment::EnvironmentMap> environmentMap);
+  public:
+    Viewer(ViewOptions options, gl::Window& window,
+           std::optional<environment::EnvironmentMap> environmentMap);
 
     // A file dropped on the window (the drop callback's queue, or a script's `drop`): it replaces the
     // scene, or, when it fails to load, the previous scene stays and the panel shows the error.
@@ -73,13 +75,13 @@ public:
     // The scene's camera `index` (nullopt: the default camera); throws std::out_of_range naming the
     // file for a camera it lacks, as nacre-shot's --camera.
     void useSceneCamera(std::optional<int> index);
-    void useCommandLineCamera() { useSceneCamera(options_.shot.cameraIndex); }  // R
-    void nextSceneCamera();                                                     // C
-    void frameScene();                                                          // F
-    void toggleCullingLock();                                                   // L
+    void useCommandLineCamera() { useSceneCamera(options_.shot.cameraIndex); } // R
+    void nextSceneCamera();                                                    // C
+    void frameScene();                                                         // F
+    void toggleCullingLock();                                                  // L
 
-    void changed();                     // the image must be rendered again
-    void touched();                     // the panel may change, not the image
+    void changed(); // the image must be rendered again
+    void touched(); // the panel may change, not the image
     bool wantsFrame() const { return framesToDraw_ > 0 || dirty_; }
 
     // Renders when something changed, presents, saves the screenshot when one is due (`file`, or P's
@@ -87,7 +89,10 @@ public:
     // first (held fly keys), `drawPanel` draws the panel.
     void drawFrame(const std::filesystem::path& screenshotFile = {});
     void setFrameHooks(std::function<void()> beforeFrame, std::function<void()> drawPanel);
-    void requestScreenshot() { screenshotRequested_ = true; changed(); }
+    void requestScreenshot() {
+        screenshotRequested_ = true;
+        changed();
+    }
 
     // A new Renderer and CullingOverlay (and GpuEnvironment when an environment shader changed) from
     // the shader files; on a compile or link failure the previous ones stay and the message is shown.
@@ -97,7 +102,7 @@ public:
     // The cursor in framebuffer pixels (y down): what is under it shows in the panel.
     void setCursor(double x, double y);
     const app::PickResult* picked();
-    void printPick(std::ostream& out);  // --print-pick: the node, mesh and material, one item a line
+    void printPick(std::ostream& out); // --print-pick: the node, mesh and material, one item a line
 
     std::vector<std::string> takeGlErrors();
     int framesDrawn() const { return framesDrawn_; }
@@ -112,14 +117,16 @@ public:
     const render::GpuEnvironment* environment() const { return environment_.get(); }
     const render::FrameStats& stats() const { return stats_; }
     const ChannelRange& channelRange() const { return channelRange_; }
-    const render::CullingOverlayStats* overlayStats() const { return overlayDrawn_ ? &overlayStats_ : nullptr; }
+    const render::CullingOverlayStats* overlayStats() const {
+        return overlayDrawn_ ? &overlayStats_ : nullptr;
+    }
     const std::string& error() const { return error_; }
     const std::string& shaderError() const { return shaderError_; }
     const std::string& message() const { return message_; }
     std::pair<int, int> imageSize() const { return {presenter_.width(), presenter_.height()}; }
     float aspectRatio() const;
 
-private:
+  private:
     // Frames drawn after an input event, so that the panel settles (Dear ImGui lays out over two frames).
     static constexpr int FRAMES_AFTER_EVENT = 3;
 
@@ -140,7 +147,7 @@ private:
     std::unique_ptr<render::CullingOverlay> overlay_;
     bool overlayDrawn_ = false;
     render::CullingOverlayStats overlayStats_;
-    bool environmentShadersEdited_ = false;  // an env shader was reloaded: the cache would hide the edit
+    bool environmentShadersEdited_ = false; // an env shader was reloaded: the cache would hide the edit
     std::string shaderError_;
     std::vector<std::string> glErrors_;
     std::optional<glm::dvec2> cursor_;
@@ -160,8 +167,8 @@ private:
     std::string error_, message_;
     std::function<void()> beforeFrame_, drawPanel_;
     Presenter presenter_;
-    std::unique_ptr<ChannelViewPass> channelPass_;  // made on the first channel view
-    ChannelRange channelRange_;  // what the last channel view's mapping spanned (the legend)
+    std::unique_ptr<ChannelViewPass> channelPass_; // made on the first channel view
+    ChannelRange channelRange_; // what the last channel view's mapping spanned (the legend)
 };
 
-}  // namespace nacre::view
+} // namespace nacre::view

@@ -23,7 +23,6 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
-
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -40,37 +39,46 @@ int run(const view::ViewOptions& options) {
     std::vector<view::ScriptEvent> script;
     if (!options.script.empty()) script = view::readScript(options.script);
     app::LoadedScene loaded;
-    if (!options.noScene) loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
-    if (options.shot.cameraIndex && !options.noScene) {  // a camera the file lacks: std::out_of_range naming the file, exit 2
+    if (!options.noScene)
+        loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
+    if (options.shot.cameraIndex &&
+        !options.noScene) { // a camera the file lacks: std::out_of_range naming the file, exit 2
         try {
             render::cameraFromScene(loaded.scene, loaded.flat, *options.shot.cameraIndex, 1.0f);
         } catch (const std::out_of_range& error) {
             throw std::out_of_range(options.shot.scene.string() + ": " + error.what());
         }
     }
-    std::optional<environment::EnvironmentMap> environmentMap = app::loadEnvironment(options.shot.environment, "nacre-view");
+    std::optional<environment::EnvironmentMap> environmentMap =
+        app::loadEnvironment(options.shot.environment, "nacre-view");
 
-    gl::Window window({options.shot.width, options.shot.height, options.noScene ? std::string("nacre-view (drop a glTF)") : "nacre-view " + options.shot.scene.filename().string(),
+    gl::Window window({options.shot.width, options.shot.height,
+                       options.noScene ? std::string("nacre-view (drop a glTF)")
+                                       : "nacre-view " + options.shot.scene.filename().string(),
                        !options.hidden, options.vsync, true});
     const auto [fbWidth, fbHeight] = window.framebufferSize();
     if (fbWidth != options.shot.width || fbHeight != options.shot.height)
         std::cerr << "nacre-view: the window's framebuffer is " << fbWidth << "x" << fbHeight << " (asked "
-                  << options.shot.width << "x" << options.shot.height << "): frames are rendered at its size\n";
+                  << options.shot.width << "x" << options.shot.height
+                  << "): frames are rendered at its size\n";
 
     view::Viewer viewer(options, window, std::move(environmentMap));
     view::ShaderWatcher shaders(viewer.shaderRoot());
-    if (options.noScene) std::cerr << "nacre-view: no scene: drop a glTF file (.gltf, .glb) on the window\n";
-    else viewer.adopt(options.shot.scene, std::move(loaded));
+    if (options.noScene)
+        std::cerr << "nacre-view: no scene: drop a glTF file (.gltf, .glb) on the window\n";
+    else
+        viewer.adopt(options.shot.scene, std::move(loaded));
 
     view::Input input(viewer);
-    input.installCallbacks(window.handle());  // before ImGui_ImplGlfw_InitForOpenGL(window, true), which chains to them
+    input.installCallbacks(
+        window.handle()); // before ImGui_ImplGlfw_InitForOpenGL(window, true), which chains to them
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini left in the working folder
     const auto [scaleX, scaleY] = window.contentScale();
     ImGui::GetStyle().ScaleAllSizes(scaleY);
     ImGui::GetIO().FontGlobalScale = scaleY;
-    if (scaleX != 1.0f || scaleY != 1.0f)  // HiDPI: the panel is scaled, frames keep the framebuffer's size
+    if (scaleX != 1.0f || scaleY != 1.0f) // HiDPI: the panel is scaled, frames keep the framebuffer's size
         std::cerr << "nacre-view: content scale " << scaleX << " x " << scaleY << ": panel scaled\n";
     ImGui_ImplGlfw_InitForOpenGL(window.handle(), true);
     ImGui_ImplOpenGL3_Init("#version 450");
@@ -90,7 +98,7 @@ int run(const view::ViewOptions& options) {
         for (const auto& event : script) player.play(event);
         for (int frame = 0; frame < options.frames; ++frame) {
             glfwPollEvents();
-            viewer.changed();  // scripted frames are all drawn
+            viewer.changed(); // scripted frames are all drawn
             viewer.drawFrame(frame + 1 == options.frames ? options.screenshot : std::filesystem::path());
         }
         if (options.printPick) viewer.printPick(std::cout);
@@ -98,8 +106,10 @@ int run(const view::ViewOptions& options) {
         const double quitAt = options.quitAfter > 0.0 ? glfwGetTime() + options.quitAfter : 0.0;
         while (!window.shouldClose()) {
             // No busy loop: sleep until an event when nothing is to be drawn.
-            if (viewer.wantsFrame()) glfwPollEvents();
-            else glfwWaitEventsTimeout(1.0);  // wakes up once a second to look for shader changes
+            if (viewer.wantsFrame())
+                glfwPollEvents();
+            else
+                glfwWaitEventsTimeout(1.0); // wakes up once a second to look for shader changes
             if (quitAt > 0.0 && glfwGetTime() >= quitAt) break;
             if (shaders.poll()) viewer.reloadShaders(shaders.environmentTouched());
             for (const auto& file : input.takeDropped()) viewer.dropped(file);
@@ -114,7 +124,7 @@ int run(const view::ViewOptions& options) {
     return status;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
     view::ViewOptions options;

@@ -1,10 +1,10 @@
 #include "geometry/Displacement.h"
 
+#include "VertexMath.h"
 #include "geometry/Normals.h"
 #include "geometry/Perlin.h"
 #include "geometry/Tangents.h"
 #include "scene/Gltf.h"
-#include "VertexMath.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,7 +19,7 @@ namespace {
 constexpr int kGlRepeat = 0x2901;
 constexpr int kGlClampToEdge = 0x812F;
 constexpr int kGlMirroredRepeat = 0x8370;
-constexpr double kProgressAfterSeconds = 1.0;  // quiet below: most loads take milliseconds
+constexpr double kProgressAfterSeconds = 1.0; // quiet below: most loads take milliseconds
 
 std::string grouped(std::uint64_t value) {
     const std::string digits = std::to_string(value);
@@ -43,7 +43,7 @@ std::int64_t wrapTexel(std::int64_t i, std::int64_t size, int mode) {
         if (m < 0) m += period;
         return m < size ? m : period - 1 - m;
     }
-    std::int64_t m = i % size;  // GL_REPEAT (and anything else: the loader only lets the three through)
+    std::int64_t m = i % size; // GL_REPEAT (and anything else: the loader only lets the three through)
     return m < 0 ? m + size : m;
 }
 
@@ -53,9 +53,12 @@ bool isNoOp(const scene::Displacement& d) {
 
 NormalWeighting weightingOf(scene::Displacement::Normals normals) {
     switch (normals) {
-    case scene::Displacement::Normals::Uniform: return NormalWeighting::Uniform;
-    case scene::Displacement::Normals::Area: return NormalWeighting::Area;
-    case scene::Displacement::Normals::Angle: break;
+    case scene::Displacement::Normals::Uniform:
+        return NormalWeighting::Uniform;
+    case scene::Displacement::Normals::Area:
+        return NormalWeighting::Area;
+    case scene::Displacement::Normals::Angle:
+        break;
     }
     return NormalWeighting::Angle;
 }
@@ -75,7 +78,8 @@ std::vector<glm::dvec3> weldedNormals(const WeldedMesh& mesh, NormalWeighting we
         const glm::dvec3 unit = glm::normalize(areaVector);
         for (int k = 0; k < 3; ++k) {
             double weight = 1.0;
-            if (weighting == NormalWeighting::Angle) weight = cornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+            if (weighting == NormalWeighting::Angle)
+                weight = cornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
             const glm::dvec3 vote = weighting == NormalWeighting::Area ? areaVector : unit * weight;
             if (glm::dot(first[v[k]], first[v[k]]) == 0.0) first[v[k]] = unit;
             sums[v[k]] += vote;
@@ -98,7 +102,8 @@ class Progress {
     Progress(std::ostream* out, std::string where) : out_(out), where_(std::move(where)) {}
     void step(const std::string& what) {
         if (!out_) return;
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         if (seconds < kProgressAfterSeconds) return;
         std::ostringstream line;
         line.precision(1);
@@ -116,13 +121,14 @@ class Progress {
 
 double sampleRed(const scene::Image& image, const scene::Sampler& sampler, glm::dvec2 uv) {
     if (image.width <= 0 || image.height <= 0 ||
-        image.rgba.size() < static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+        image.rgba.size() <
+            static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
         return 0.0;
     if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) return 0.0;
     // Texel centres at (i + 0.5) / width; glTF's v runs down the image, as its rows are stored.
     const double x = uv.x * image.width - 0.5, y = uv.y * image.height - 0.5;
     const double x0 = std::floor(x), y0 = std::floor(y);
-    if (std::abs(x0) > 1e15 || std::abs(y0) > 1e15) return 0.0;  // beyond exact integers in double
+    if (std::abs(x0) > 1e15 || std::abs(y0) > 1e15) return 0.0; // beyond exact integers in double
     const double fx = x - x0, fy = y - y0;
     const auto texel = [&](double i, double j) {
         const std::int64_t column = wrapTexel(static_cast<std::int64_t>(i), image.width, sampler.wrapS);
@@ -144,10 +150,10 @@ double displacementHeight(const scene::Displacement& displacement, const scene::
         const auto textureIndex = static_cast<std::size_t>(ref.texture);
         if (textureIndex < scene.textures.size()) {
             const scene::Texture& texture = scene.textures[textureIndex];
-            const scene::Sampler sampler = texture.sampler >= 0 && static_cast<std::size_t>(texture.sampler) <
-                                                                       scene.samplers.size()
-                                               ? scene.samplers[static_cast<std::size_t>(texture.sampler)]
-                                               : scene::Sampler{};
+            const scene::Sampler sampler =
+                texture.sampler >= 0 && static_cast<std::size_t>(texture.sampler) < scene.samplers.size()
+                    ? scene.samplers[static_cast<std::size_t>(texture.sampler)]
+                    : scene::Sampler{};
             if (texture.image >= 0 && static_cast<std::size_t>(texture.image) < scene.images.size())
                 t = sampleRed(scene.images[static_cast<std::size_t>(texture.image)], sampler, uv);
         }
@@ -161,7 +167,7 @@ DisplacementReport displacePrimitive(scene::Primitive& primitive, const scene::D
     DisplacementReport report;
     report.trianglesBefore = primitive.triangleCount();
     report.trianglesAfter = report.trianglesBefore;
-    if (isNoOp(displacement)) return report;  // costs nothing: not even a re-index
+    if (isNoOp(displacement)) return report; // costs nothing: not even a re-index
 
     // The limit first, from counts alone: nothing is allocated for a refused primitive.
     const std::uint64_t after = subdividedTriangleCount(primitive.triangleCount(), displacement.subdivisions);
@@ -174,13 +180,14 @@ DisplacementReport displacePrimitive(scene::Primitive& primitive, const scene::D
 
     Progress progress(options.progress, options.where);
     const bool hadTangents = !primitive.tangents.empty();
-    SubdivisionResult result = subdivide(
-        primitive,
-        displacement.scheme == scene::Displacement::Scheme::Loop ? SubdivisionScheme::Loop : SubdivisionScheme::Linear,
-        displacement.subdivisions, [&](int level, int levels, std::size_t triangles) {
-            progress.step("level " + std::to_string(level) + "/" + std::to_string(levels) + ", " +
-                          grouped(triangles) + " triangles");
-        });
+    SubdivisionResult result =
+        subdivide(primitive,
+                  displacement.scheme == scene::Displacement::Scheme::Loop ? SubdivisionScheme::Loop
+                                                                           : SubdivisionScheme::Linear,
+                  displacement.subdivisions, [&](int level, int levels, std::size_t triangles) {
+                      progress.step("level " + std::to_string(level) + "/" + std::to_string(levels) + ", " +
+                                    grouped(triangles) + " triangles");
+                  });
     report.droppedTriangles = result.droppedTriangles;
     if (result.droppedTriangles > 0)
         report.warnings.push_back(std::to_string(result.droppedTriangles) +
@@ -206,7 +213,7 @@ DisplacementReport displacePrimitive(scene::Primitive& primitive, const scene::D
         std::optional<PerlinNoise> noise;
         if (displacement.procedural) noise.emplace(displacement.procedural->seed);
         for (std::size_t v = 0; v < out.positions.size(); ++v) {
-            if (!referenced[v]) continue;  // isolated vertices stay where they are
+            if (!referenced[v]) continue; // isolated vertices stay where they are
             double h = displacement.offset;
             if (hasSet && sourced) {
                 const glm::dvec2 uv(out.texCoords[static_cast<std::size_t>(set)][v]);
@@ -224,19 +231,21 @@ DisplacementReport displacePrimitive(scene::Primitive& primitive, const scene::D
         for (std::size_t g = 0; g < welded.positions.size(); ++g) {
             if (counts[g] == 0) continue;
             double h = heights[g] / counts[g];
-            if (!std::isfinite(h)) h = h > 0 ? kMaxDisplacement : -kMaxDisplacement;  // inf; NaN cannot occur
+            if (!std::isfinite(h)) h = h > 0 ? kMaxDisplacement : -kMaxDisplacement; // inf; NaN cannot occur
             h = std::clamp(h, -kMaxDisplacement, kMaxDisplacement);
             glm::dvec3 p = welded.positions[g] + normals[g] * h;
             for (int i = 0; i < 3; ++i) p[i] = std::clamp(p[i], -kMaxDisplacement, kMaxDisplacement);
             welded.positions[g] = p;
         }
-        for (std::size_t v = 0; v < out.positions.size(); ++v) out.positions[v] = glm::vec3(welded.positions[welded.weldOf[v]]);
+        for (std::size_t v = 0; v < out.positions.size(); ++v)
+            out.positions[v] = glm::vec3(welded.positions[welded.weldOf[v]]);
         progress.step("displaced");
     }
 
     const std::vector<glm::dvec3> normals = weldedNormals(welded, weighting);
     out.normals.resize(out.positions.size());
-    for (std::size_t v = 0; v < out.positions.size(); ++v) out.normals[v] = glm::vec3(normals[welded.weldOf[v]]);
+    for (std::size_t v = 0; v < out.positions.size(); ++v)
+        out.normals[v] = glm::vec3(normals[welded.weldOf[v]]);
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const glm::vec3& p : out.positions) {
         lo = glm::min(lo, p);
@@ -264,13 +273,16 @@ std::uint64_t triangleCountAfterDisplacement(const scene::Scene& scene) {
     for (const auto& mesh : scene.meshes)
         for (const auto& primitive : mesh.primitives) {
             std::uint64_t count = primitive.triangleCount();
-            if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) < scene.materials.size()) {
-                const auto& displacement = scene.materials[static_cast<std::size_t>(primitive.material)].displacement;
+            if (primitive.material >= 0 &&
+                static_cast<std::size_t>(primitive.material) < scene.materials.size()) {
+                const auto& displacement =
+                    scene.materials[static_cast<std::size_t>(primitive.material)].displacement;
                 if (displacement && !isNoOp(*displacement))
                     count = subdividedTriangleCount(count, displacement->subdivisions);
             }
-            total = count > std::numeric_limits<std::uint64_t>::max() - total ? std::numeric_limits<std::uint64_t>::max()
-                                                                                : total + count;
+            total = count > std::numeric_limits<std::uint64_t>::max() - total
+                        ? std::numeric_limits<std::uint64_t>::max()
+                        : total + count;
         }
     return total;
 }
@@ -283,15 +295,19 @@ void checkTriangleBudget(const scene::Scene& scene, std::uint64_t maxTriangles) 
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
         for (std::size_t p = 0; p < scene.meshes[m].primitives.size(); ++p) {
             const auto& primitive = scene.meshes[m].primitives[p];
-            if (primitive.material < 0 || static_cast<std::size_t>(primitive.material) >= scene.materials.size()) continue;
-            const auto& displacement = scene.materials[static_cast<std::size_t>(primitive.material)].displacement;
+            if (primitive.material < 0 ||
+                static_cast<std::size_t>(primitive.material) >= scene.materials.size())
+                continue;
+            const auto& displacement =
+                scene.materials[static_cast<std::size_t>(primitive.material)].displacement;
             if (!displacement || isNoOp(*displacement)) continue;
-            const std::uint64_t count = subdividedTriangleCount(primitive.triangleCount(), displacement->subdivisions);
+            const std::uint64_t count =
+                subdividedTriangleCount(primitive.triangleCount(), displacement->subdivisions);
             if (count >= largest) {
                 largest = count;
                 culprit = place(m, p) + ": " + grouped(primitive.triangleCount()) + " triangles x 4^" +
-                          std::to_string(displacement->subdivisions) + " = " + grouped(count) + ", materials[" +
-                          std::to_string(primitive.material) + "]";
+                          std::to_string(displacement->subdivisions) + " = " + grouped(count) +
+                          ", materials[" + std::to_string(primitive.material) + "]";
             }
         }
     throw scene::LoadError(scene.sourcePath + ": displacement would make " + grouped(total) +
@@ -319,7 +335,9 @@ std::size_t bakeProceduralTextures(scene::Scene& scene) {
                                                source.noise.octaves);
                 const glm::dvec4 value = glm::mix(glm::dvec4(source.low), glm::dvec4(source.high), t);
                 std::uint8_t* texel = &image.rgba[(static_cast<std::size_t>(j) * size + i) * 4];
-                const auto byte = [](double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); };
+                const auto byte = [](double v) {
+                    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
+                };
                 if (color) {
                     texel[0] = byte(toSrgb(value.x));
                     texel[1] = byte(toSrgb(value.y));
@@ -349,7 +367,8 @@ std::size_t bakeProceduralTextures(scene::Scene& scene) {
         if (material.proceduralBaseColor)
             material.baseColorTexture = bake(*material.proceduralBaseColor, true, label + ".baseColor");
         if (material.proceduralRoughness)
-            material.metallicRoughnessTexture = bake(*material.proceduralRoughness, false, label + ".roughness");
+            material.metallicRoughnessTexture =
+                bake(*material.proceduralRoughness, false, label + ".roughness");
         material.proceduralBaseColor.reset();
         material.proceduralRoughness.reset();
     }

@@ -20,14 +20,14 @@ inline constexpr std::uint64_t kDefaultMaxTriangles = 20'000'000;
 inline constexpr double kMaxDisplacement = 1.0e30;
 
 struct DisplacementOptions {
-    std::uint64_t maxTriangles = kDefaultMaxTriangles;  // over it: refused before any allocation
-    std::ostream* progress = nullptr;  // progress lines, only once a primitive has taken over a second
-    std::string where = "primitive";   // names the primitive in messages
+    std::uint64_t maxTriangles = kDefaultMaxTriangles; // over it: refused before any allocation
+    std::ostream* progress = nullptr; // progress lines, only once a primitive has taken over a second
+    std::string where = "primitive";  // names the primitive in messages
 };
 
 struct DisplacementReport {
-    bool applied = false;  // false: the material is a no-op (0 levels, factor 0, offset 0)
-    std::size_t droppedTriangles = 0;  // corners coincided after welding
+    bool applied = false;             // false: the material is a no-op (0 levels, factor 0, offset 0)
+    std::size_t droppedTriangles = 0; // corners coincided after welding
     std::size_t trianglesBefore = 0;
     std::size_t trianglesAfter = 0;
     std::vector<std::string> warnings;

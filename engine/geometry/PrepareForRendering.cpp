@@ -17,11 +17,12 @@ void applyDisplacement(scene::Scene& scene, const PreparationOptions& options, P
     bool any = false;
     for (const auto& material : scene.materials) any = any || material.displacement.has_value();
     if (!any) return;
-    checkTriangleBudget(scene, options.maxTriangles);  // counts only: refused before any allocation
+    checkTriangleBudget(scene, options.maxTriangles); // counts only: refused before any allocation
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         for (std::size_t p = 0; p < scene.meshes[m].primitives.size(); ++p) {
             scene::Primitive& primitive = scene.meshes[m].primitives[p];
-            if (primitive.material < 0 || static_cast<std::size_t>(primitive.material) >= scene.materials.size())
+            if (primitive.material < 0 ||
+                static_cast<std::size_t>(primitive.material) >= scene.materials.size())
                 continue;
             const scene::Material& material = scene.materials[static_cast<std::size_t>(primitive.material)];
             if (!material.displacement) continue;
@@ -29,14 +30,15 @@ void applyDisplacement(scene::Scene& scene, const PreparationOptions& options, P
             displacementOptions.maxTriangles = options.maxTriangles;
             displacementOptions.progress = options.progress;
             displacementOptions.where = place(m, p);
-            const int normalSet = material.normalTexture.present() ? material.normalTexture.effectiveTexCoord() : -1;
+            const int normalSet =
+                material.normalTexture.present() ? material.normalTexture.effectiveTexCoord() : -1;
             const DisplacementReport done =
                 displacePrimitive(primitive, *material.displacement, scene, normalSet, displacementOptions);
             if (done.applied) ++report.displacedPrimitives;
             report.warnings.insert(report.warnings.end(), done.warnings.begin(), done.warnings.end());
         }
     }
-    for (auto& material : scene.materials) material.displacement.reset();  // consumed: never applied twice
+    for (auto& material : scene.materials) material.displacement.reset(); // consumed: never applied twice
 }
 
 } // namespace

@@ -26,7 +26,7 @@ struct PreparationOptions {
     // The scene's triangle count after displacement may not exceed this (checked before any
     // subdivision allocates): geometry::kDefaultMaxTriangles, nacre-shot --max-triangles.
     std::uint64_t maxTriangles = kDefaultMaxTriangles;
-    std::ostream* progress = nullptr;  // displacement progress lines (after a second), e.g. &std::cerr
+    std::ostream* progress = nullptr; // displacement progress lines (after a second), e.g. &std::cerr
 };
 
 // For every primitive: flat normals if it has none (glTF 2.0 §3.7.2.1 MUST), sanitizeVertexData, and

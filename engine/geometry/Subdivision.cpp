@@ -16,11 +16,11 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
 // The edges of a triangle list. Half-edge 3f+k runs from corner k to corner k+1 of face f.
 struct EdgeTable {
-    std::vector<std::uint32_t> edgeOf;       // per half-edge
-    std::vector<std::uint32_t> ends;         // 2 per edge
-    std::vector<std::uint32_t> firstHalf;    // per edge: its first half-edge
-    std::vector<std::uint32_t> faceCount;    // per edge (only when asked)
-    std::vector<std::uint32_t> opposite;     // 2 per edge: the opposite corners of its first two faces
+    std::vector<std::uint32_t> edgeOf;    // per half-edge
+    std::vector<std::uint32_t> ends;      // 2 per edge
+    std::vector<std::uint32_t> firstHalf; // per edge: its first half-edge
+    std::vector<std::uint32_t> faceCount; // per edge (only when asked)
+    std::vector<std::uint32_t> opposite;  // 2 per edge: the opposite corners of its first two faces
     std::size_t size() const { return firstHalf.size(); }
 };
 
@@ -39,11 +39,12 @@ EdgeTable buildEdges(const std::vector<std::uint32_t>& triangles, std::size_t ve
     std::vector<std::uint32_t> bucket(halfEdges);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t h = 0; h < halfEdges; ++h) bucket[fill[endsOf(h).first]++] = static_cast<std::uint32_t>(h);
+        for (std::size_t h = 0; h < halfEdges; ++h)
+            bucket[fill[endsOf(h).first]++] = static_cast<std::uint32_t>(h);
     }
     EdgeTable table;
     table.edgeOf.assign(halfEdges, kNone);
-    table.ends.reserve(halfEdges);  // about 2/3 of that is used on a closed mesh
+    table.ends.reserve(halfEdges); // about 2/3 of that is used on a closed mesh
     table.firstHalf.reserve(halfEdges / 2 + 1);
     for (std::size_t v = 0; v < vertexCount; ++v) {
         for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
@@ -109,7 +110,7 @@ void subdivideWeldedLevel(WeldedMesh& mesh, const EdgeTable& edges, SubdivisionS
             }
         }
         for (std::size_t v = 0; v < V; ++v) {
-            next[v] = p[v];  // isolated, non-manifold and corner vertices stay
+            next[v] = p[v]; // isolated, non-manifold and corner vertices stay
             if (valence[v] == 0) continue;
             if (creases[v] == 0) {
                 const double beta = loopBeta(valence[v]);
@@ -151,8 +152,7 @@ std::vector<std::uint32_t> splitFaces(const std::vector<std::uint32_t>& triangle
     return children;
 }
 
-template <typename T>
-void appendMidpoints(std::vector<T>& values, const EdgeTable& edges) {
+template <typename T> void appendMidpoints(std::vector<T>& values, const EdgeTable& edges) {
     if (values.empty()) return;
     const std::size_t old = values.size();
     values.resize(old + edges.size());
@@ -174,7 +174,8 @@ struct Vec3Hash {
 std::uint64_t subdividedTriangleCount(std::uint64_t triangles, int levels) {
     std::uint64_t count = triangles;
     for (int i = 0; i < levels; ++i) {
-        if (count > std::numeric_limits<std::uint64_t>::max() / 4) return std::numeric_limits<std::uint64_t>::max();
+        if (count > std::numeric_limits<std::uint64_t>::max() / 4)
+            return std::numeric_limits<std::uint64_t>::max();
         count *= 4;
     }
     return count;
@@ -197,7 +198,8 @@ WeldedMesh weldByPosition(const scene::Primitive& primitive) {
             glm::vec3 key = primitive.positions[v];
             for (int i = 0; i < 3; ++i)
                 if (key[i] == 0.0f) key[i] = 0.0f;
-            const auto [it, inserted] = groupOf.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
+            const auto [it, inserted] =
+                groupOf.emplace(key, static_cast<std::uint32_t>(mesh.positions.size()));
             if (inserted) mesh.positions.push_back(glm::dvec3(primitive.positions[v]));
             mesh.weldOf[v] = it->second;
         }
@@ -239,7 +241,8 @@ WeldedMesh weldByPosition(const scene::Primitive& primitive) {
     }
     mesh.triangles.reserve(primitive.triangleCount() * 3);
     for (std::size_t t = 0; t < primitive.triangleCount(); ++t)
-        for (std::size_t k = 0; k < 3; ++k) mesh.triangles.push_back(mesh.weldOf[cornerVertex(primitive, t, k)]);
+        for (std::size_t k = 0; k < 3; ++k)
+            mesh.triangles.push_back(mesh.weldOf[cornerVertex(primitive, t, k)]);
     return mesh;
 }
 
@@ -252,11 +255,11 @@ SubdivisionResult subdivide(const scene::Primitive& input, SubdivisionScheme sch
 
     scene::Primitive& out = result.primitive;
     out.material = input.material;
-    out.positions = input.positions;  // replaced from the welded mesh at the end
+    out.positions = input.positions; // replaced from the welded mesh at the end
     out.texCoords = input.texCoords;
     out.colors = input.colors;
     out.tangents = input.tangents;
-    std::vector<std::uint32_t>& corners = out.indices;  // the attribute (unwelded) faces
+    std::vector<std::uint32_t>& corners = out.indices; // the attribute (unwelded) faces
 
     // Faces whose corners coincide once welded have no edges to split: dropped.
     {
@@ -289,14 +292,17 @@ SubdivisionResult subdivide(const scene::Primitive& input, SubdivisionScheme sch
         if (!out.tangents.empty()) {
             out.tangents.resize(A + cornerEdges.size());
             for (std::size_t e = 0; e < cornerEdges.size(); ++e) {
-                const glm::vec4 a = out.tangents[cornerEdges.ends[2 * e]], b = out.tangents[cornerEdges.ends[2 * e + 1]];
-                out.tangents[A + e] = glm::vec4(0.5f * (glm::vec3(a) + glm::vec3(b)), a.w + b.w >= 0.0f ? 1.0f : -1.0f);
+                const glm::vec4 a = out.tangents[cornerEdges.ends[2 * e]],
+                                b = out.tangents[cornerEdges.ends[2 * e + 1]];
+                out.tangents[A + e] =
+                    glm::vec4(0.5f * (glm::vec3(a) + glm::vec3(b)), a.w + b.w >= 0.0f ? 1.0f : -1.0f);
             }
         }
         welded.weldOf.resize(A + cornerEdges.size());
         for (std::size_t e = 0; e < cornerEdges.size(); ++e)
-            welded.weldOf[A + e] = static_cast<std::uint32_t>(V) + weldedEdges.edgeOf[cornerEdges.firstHalf[e]];
-        out.positions.resize(A + cornerEdges.size());  // filled below
+            welded.weldOf[A + e] =
+                static_cast<std::uint32_t>(V) + weldedEdges.edgeOf[cornerEdges.firstHalf[e]];
+        out.positions.resize(A + cornerEdges.size()); // filled below
         corners = splitFaces(corners, cornerEdges, static_cast<std::uint32_t>(A));
         if (progress) progress(level + 1, levels, corners.size() / 3);
     }

@@ -3,10 +3,10 @@
 // rules, or linear (each triangle split in four, old vertices kept where they are).
 //
 // A glTF primitive splits vertices along UV seams and hard normals. The topology is taken on the
-// vertices welded by position (within kWeldTolerance of the model's size), so that both sides of a seam move together (no cracks), while
-// the attributes (texture coordinates, colors, tangents) are interpolated per corner on the unwelded
-// vertices, so that seams stay seams in UV. Every level turns F faces into 4F: child 4f+0..3 of face f
-// are (a, m_ab, m_ca), (m_ab, b, m_bc), (m_ca, m_bc, c), (m_ab, m_bc, m_ca).
+// vertices welded by position (within kWeldTolerance of the model's size), so that both sides of a seam move
+// together (no cracks), while the attributes (texture coordinates, colors, tangents) are interpolated per
+// corner on the unwelded vertices, so that seams stay seams in UV. Every level turns F faces into 4F: child
+// 4f+0..3 of face f are (a, m_ab, m_ca), (m_ab, b, m_bc), (m_ca, m_bc, c), (m_ab, m_bc, m_ca).
 
 #include "scene/Scene.h"
 
@@ -22,14 +22,14 @@ enum class SubdivisionScheme { Loop, Linear };
 // The welded topology: one vertex per distinct position, the faces in the primitive's order.
 struct WeldedMesh {
     std::vector<glm::dvec3> positions;
-    std::vector<std::uint32_t> triangles;  // 3 per face, into positions
-    std::vector<std::uint32_t> weldOf;     // per primitive vertex: its welded vertex
+    std::vector<std::uint32_t> triangles; // 3 per face, into positions
+    std::vector<std::uint32_t> weldOf;    // per primitive vertex: its welded vertex
 };
 
 struct SubdivisionResult {
-    scene::Primitive primitive;  // indexed; positions from the welded mesh; no normals (caller's job)
+    scene::Primitive primitive; // indexed; positions from the welded mesh; no normals (caller's job)
     WeldedMesh welded;
-    std::size_t droppedTriangles = 0;  // input faces whose corners coincide after welding
+    std::size_t droppedTriangles = 0; // input faces whose corners coincide after welding
 };
 
 // F * 4^levels without overflow (saturates at UINT64_MAX): what a subdivision will produce, computed

@@ -8,9 +8,10 @@ void BackgroundPass::run(const FrameContext& frame) {
     const bool toDisplay = plan.output == Output::Display;
     // The forward pass's framebuffer stays bound: changing it would lose the timer query's start.
     frame.resources.timer.begin("background");
-    const gl::Program& background = frame.program(
-        "env_background", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}},
-        plan.backgroundDefines);
+    const gl::Program& background =
+        frame.program("env_background",
+                      {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "env_background.frag"}},
+                      plan.backgroundDefines);
     setEnvironmentUniforms(background, *frame.environment, view);
     background.set("uOrthographic", view.orthographic ? 1 : 0);
     background.set("uViewForward", view.forward());

@@ -4,13 +4,14 @@
 // shading::TILE_LISTS_BINDING, ...) and shaders/include/gbuffer_layout.glsl (GBUFFER_DEPTH ...
 // GBUFFER_EMISSION, included here as the shaders include it: plain #defines).
 
-#include "shading/Constants.h"
-
 #include "../../shaders/include/gbuffer_layout.glsl"
+#include "shading/Constants.h"
 
 namespace nacre::render {
 
 // glBindTextureUnit, glBindBufferBase and friends take GLuint; the constants are GLSL ints.
-constexpr unsigned unit(int binding) { return static_cast<unsigned>(binding); }
+constexpr unsigned unit(int binding) {
+    return static_cast<unsigned>(binding);
+}
 
 } // namespace nacre::render

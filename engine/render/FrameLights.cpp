@@ -28,11 +28,11 @@ std::vector<GpuLight> withRadii(const std::vector<GpuLight>& lights, const Frame
     for (GpuLight& light : result) {
         const float intensity =
             std::max({light.intensityModel.x, light.intensityModel.y, light.intensityModel.z});
-        light.classic.w = lightType(light) == LightType::Directional
-                              ? shading::MAX_LIGHT_RADIUS
-                              : shading::lightRadius(intensity, light.positionRange.w,
-                                                     usesClassicAttenuation(light), glm::vec3(light.classic),
-                                                     cutoff);
+        light.classic.w =
+            lightType(light) == LightType::Directional
+                ? shading::MAX_LIGHT_RADIUS
+                : shading::lightRadius(intensity, light.positionRange.w, usesClassicAttenuation(light),
+                                       glm::vec3(light.classic), cutoff);
     }
     return result;
 }

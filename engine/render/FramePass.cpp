@@ -30,7 +30,9 @@ void FrameContext::drawFullScreen() const {
     ++stats.drawCalls;
 }
 
-glm::mat4 clipToWorld(const CameraView& view) { return glm::mat4(glm::inverse(glm::dmat4(view.viewProjection()))); }
+glm::mat4 clipToWorld(const CameraView& view) {
+    return glm::mat4(glm::inverse(glm::dmat4(view.viewProjection())));
+}
 
 void setPositionReconstruction(const gl::Program& program, const CameraView& view, int width, int height) {
     program.set("uClipToWorld", clipToWorld(view));
@@ -40,7 +42,8 @@ void setPositionReconstruction(const gl::Program& program, const CameraView& vie
 
 void bindEnvironmentResources(const GpuEnvironment& environment) {
     if (environment.stats().specularFromSh)
-        glBindBufferBase(GL_UNIFORM_BUFFER, unit(shading::ENV_SH_RADIANCE_BLOCK), environment.shRadianceBlock());
+        glBindBufferBase(GL_UNIFORM_BUFFER, unit(shading::ENV_SH_RADIANCE_BLOCK),
+                         environment.shRadianceBlock());
     else
         glBindTextureUnit(unit(shading::ENV_SPECULAR_UNIT), environment.specularCube());
     glBindTextureUnit(unit(shading::ENV_DFG_UNIT), environment.dfgTable());

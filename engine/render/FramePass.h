@@ -46,7 +46,7 @@ struct FrameResources {
     explicit FrameResources(std::filesystem::path shaderRoot);
 
     std::unique_ptr<GBuffer> gbuffer;
-    std::unique_ptr<FrameTargets> targets; // borrows gbuffer's depth
+    std::unique_ptr<FrameTargets> targets;  // borrows gbuffer's depth
     const GpuScene* gbufferScene = nullptr; // the scene the G-buffer was made for
     ProgramCache programs;
     PassTimer timer;
@@ -55,7 +55,7 @@ struct FrameResources {
     LightTexels lights;
     TileLists tiles;
     // The GL's limits, queried once.
-    GLint maxLightTexels = 0; // GL_MAX_TEXTURE_BUFFER_SIZE
+    GLint maxLightTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
     bool shFlatInputs = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)
 };
 

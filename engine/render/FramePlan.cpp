@@ -62,9 +62,9 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 } // namespace
 
 const char* passKindName(PassKind kind) {
-    static const char* const names[PASS_KIND_COUNT] = {"Geometry",  "LightUpload",  "LightCull", "Lighting",
-                                                       "Aov",       "DepthCopy",    "LightVolumes",
-                                                       "Resolve",   "Forward",      "Background"};
+    static const char* const names[PASS_KIND_COUNT] = {"Geometry", "LightUpload", "LightCull",    "Lighting",
+                                                       "Aov",      "DepthCopy",   "LightVolumes", "Resolve",
+                                                       "Forward",  "Background"};
     return names[static_cast<int>(kind)];
 }
 
@@ -84,7 +84,8 @@ std::vector<gl::ShaderDefine> lightTypeDefines(const LightSummary& lights) {
     return defines;
 }
 
-std::vector<gl::ShaderDefine> environmentDefines(const EnvironmentSummary& environment, bool drawsBackground) {
+std::vector<gl::ShaderDefine> environmentDefines(const EnvironmentSummary& environment,
+                                                 bool drawsBackground) {
     std::vector<gl::ShaderDefine> defines = {{"HAS_ENVIRONMENT"}};
     addIf(defines, drawsBackground && environment.background, "ENV_BACKGROUND");
     addIf(defines, environment.specularFromSh, "ENV_SPECULAR_SH");
@@ -182,8 +183,8 @@ FramePlan planFrame(const FramePlanInputs& in) {
 }
 
 PassIo passIo(PassKind kind, const FramePlan& plan) {
-    const std::uint32_t gbuffer = plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO |
-                                                  TARGET_SPECULAR | TARGET_EMISSION);
+    const std::uint32_t gbuffer =
+        plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO | TARGET_SPECULAR | TARGET_EMISSION);
     const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;

@@ -6,9 +6,9 @@
 // plain function, so tests/render/FramePlanTest.cpp checks every combination without a GL context.
 //
 //   deferred  Geometry -> LightUpload -> [LightCull] -> Lighting                       (display, radiance)
-//   AOV       Geometry -> Aov                   (light-count: Geometry -> LightUpload -> [LightCull] -> Lighting)
-//   volumes   Geometry -> LightUpload -> Lighting -> DepthCopy -> LightVolumes -> [Resolve]
-//   forward   LightUpload -> Forward -> [Background]
+//   AOV       Geometry -> Aov                   (light-count: Geometry -> LightUpload -> [LightCull] ->
+//   Lighting) volumes   Geometry -> LightUpload -> Lighting -> DepthCopy -> LightVolumes -> [Resolve] forward
+//   LightUpload -> Forward -> [Background]
 //
 // docs/pipeline.md draws the passes with what each reads and writes.
 
@@ -79,19 +79,19 @@ struct EnvironmentSummary {
 struct FramePlanInputs {
     FrameSettings settings;
     SceneFeatures features;
-    LightSummary lights;                   // every light of the frame
-    LightSummary fullScreenLights;         // with volumes: FrameLights::fullScreen
-    LightSummary volumeLights;             // with volumes: FrameLights::volumes
+    LightSummary lights;           // every light of the frame
+    LightSummary fullScreenLights; // with volumes: FrameLights::fullScreen
+    LightSummary volumeLights;     // with volumes: FrameLights::volumes
     std::optional<EnvironmentSummary> environment;
-    bool shFlatInputs = false;             // the GL has room for SH_FLAT_INPUTS (screen_pass.vert)
+    bool shFlatInputs = false; // the GL has room for SH_FLAT_INPUTS (screen_pass.vert)
 };
 
 struct FramePlan {
     RenderPath path = RenderPath::Deferred;
     LightingMode lighting = LightingMode::Unculled;
     Output output = Output::Display;
-    bool keepRadiance = false;   // a display frame that keeps its linear radiance (KEEP_RADIANCE)
-    std::uint32_t targets = 0;   // TargetBit set: what FrameTargets and GBuffer allocate
+    bool keepRadiance = false;    // a display frame that keeps its linear radiance (KEEP_RADIANCE)
+    std::uint32_t targets = 0;    // TargetBit set: what FrameTargets and GBuffer allocate
     std::vector<PassKind> passes; // in order
     // The lights LightUpload puts in the light texels: all of them, or the full-screen ones (volumes).
     bool uploadsFullScreenLightsOnly = false;

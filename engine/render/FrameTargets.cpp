@@ -7,7 +7,8 @@
 namespace nacre::render {
 
 gl::Framebuffer FrameTargets::colorTargets(std::initializer_list<const gl::Texture*> colors,
-                                           const gl::Texture* depth, GLenum depthAttachment, const char* what) {
+                                           const gl::Texture* depth, GLenum depthAttachment,
+                                           const char* what) {
     gl::Framebuffer framebuffer = gl::Framebuffer::create();
     std::vector<GLenum> drawBuffers;
     for (const gl::Texture* color : colors) {
@@ -46,7 +47,8 @@ void FrameTargets::ensure(const FramePlan& plan) {
     if (plan.keepRadiance && !forward && !displayKeepPass_)
         displayKeepPass_ = colorTargets({&display, &radiance}, nullptr, 0, "display and radiance target");
     if (forward && plan.output == Output::Display && !plan.keepRadiance && !forwardDisplayPass_)
-        forwardDisplayPass_ = colorTargets({&display}, &gbuffer_.depth, depthAttachment, "forward display target");
+        forwardDisplayPass_ =
+            colorTargets({&display}, &gbuffer_.depth, depthAttachment, "forward display target");
     if (forward && plan.keepRadiance && !forwardDisplayKeepPass_)
         forwardDisplayKeepPass_ = colorTargets({&display, &radiance}, &gbuffer_.depth, depthAttachment,
                                                "forward display and radiance target");
@@ -54,7 +56,8 @@ void FrameTargets::ensure(const FramePlan& plan) {
         forwardRadiancePass_ =
             colorTargets({&radiance}, &gbuffer_.depth, depthAttachment, "forward radiance target");
     if (plan.lighting == LightingMode::Volumes && !volumePass_)
-        volumePass_ = colorTargets({&radiance}, &gbuffer_.depth, GL_DEPTH_STENCIL_ATTACHMENT, "light volume target");
+        volumePass_ =
+            colorTargets({&radiance}, &gbuffer_.depth, GL_DEPTH_STENCIL_ATTACHMENT, "light volume target");
 }
 
 GLuint FrameTargets::displayFramebuffer(bool keepRadiance) const {

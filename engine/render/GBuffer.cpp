@@ -37,7 +37,9 @@ gl::Texture makeTarget(GLenum format, int width, int height, std::size_t& bytes)
     return gl::Texture::create2D(format, width, height, 1);
 }
 
-std::uint32_t GBuffer::layoutOf(std::uint32_t targets) { return targets & GBUFFER_BITS; }
+std::uint32_t GBuffer::layoutOf(std::uint32_t targets) {
+    return targets & GBUFFER_BITS;
+}
 
 GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     : width_(width), height_(height), layout_(layoutOf(targets)) {

@@ -31,7 +31,9 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     // Draws sorted by program, then material (stable: the scene's order within one), so that each
     // program's frame uniforms are set once and each material's block and maps are bound once.
     std::vector<const Drawable*> order = frame.visible;
-    const auto primitiveOf = [&](const Drawable* d) -> const GpuPrimitive& { return scene.primitive(d->mesh, d->primitive); };
+    const auto primitiveOf = [&](const Drawable* d) -> const GpuPrimitive& {
+        return scene.primitive(d->mesh, d->primitive);
+    };
     std::stable_sort(order.begin(), order.end(), [&](const Drawable* a, const Drawable* b) {
         const GpuPrimitive &pa = primitiveOf(a), &pb = primitiveOf(b);
         return pa.variantBits != pb.variantBits ? pa.variantBits < pb.variantBits : pa.material < pb.material;
@@ -39,7 +41,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
 
     const glm::mat4 viewProjection = view.viewProjection();
     const char* kind = forward ? "forward" : "gbuffer";
-    const std::vector<gl::ShaderStage> stages = {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
+    const std::vector<gl::ShaderStage> stages = {{GL_VERTEX_SHADER, "gbuffer.vert"},
+                                                 {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
     const gl::Program* program = nullptr;
     std::uint32_t programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
@@ -65,7 +68,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         const scene::Material& material = scene.material(primitive.material);
         if (primitive.material != boundMaterial) {
             boundMaterial = primitive.material;
-            glBindBufferBase(GL_UNIFORM_BUFFER, unit(shading::MATERIAL_BLOCK), scene.materialBlock(primitive.material));
+            glBindBufferBase(GL_UNIFORM_BUFFER, unit(shading::MATERIAL_BLOCK),
+                             scene.materialBlock(primitive.material));
             const MaterialTextures& textures = scene.textures(primitive.material);
             const GLuint names[shading::MATERIAL_MAP_COUNT] = {
                 textures.baseColor, textures.metallicRoughness, textures.normal,       textures.occlusion,

@@ -93,8 +93,8 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     const bool emissiveMap = features.emission && hasUv && textures.emissive;
     const bool specularMap = features.specularTarget && hasUv && textures.specular;
     const bool specularColorMap = features.specularTarget && hasUv && textures.specularColor;
-    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap, metalRoughMap, normalMap,       occlusionMap,
-                                                    emissiveMap,  specularMap,   specularColorMap};
+    const bool used[shading::MATERIAL_MAP_COUNT] = {
+        baseColorMap, metalRoughMap, normalMap, occlusionMap, emissiveMap, specularMap, specularColorMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -218,13 +218,14 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     materialBlocks_.resize(scene.materials.size() + 1);
     for (std::size_t m = 0; m <= scene.materials.size(); ++m) {
         if (!materialUsed[m]) continue;
-        const MaterialBlock block = makeMaterialBlock(m < scene.materials.size() ? scene.materials[m] : defaultMaterial_);
+        const MaterialBlock block =
+            makeMaterialBlock(m < scene.materials.size() ? scene.materials[m] : defaultMaterial_);
         materialBlocks_[m] = gl::Buffer::create(sizeof(MaterialBlock), &block);
     }
     for (auto& mesh : primitives_)
         for (GpuPrimitive& primitive : mesh)
-            primitive.variantBits =
-                primitiveVariant(primitive, material(primitive.material), textures(primitive.material), features_);
+            primitive.variantBits = primitiveVariant(primitive, material(primitive.material),
+                                                     textures(primitive.material), features_);
 }
 
 GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
@@ -265,7 +266,8 @@ const MaterialTextures& GpuScene::textures(int material) const {
 }
 
 GLuint GpuScene::materialBlock(int material) const {
-    return materialBlocks_.at(material < 0 ? scene_->materials.size() : static_cast<std::size_t>(material)).name();
+    return materialBlocks_.at(material < 0 ? scene_->materials.size() : static_cast<std::size_t>(material))
+        .name();
 }
 
 GLuint GpuScene::sampler(int texture) const {

@@ -13,7 +13,8 @@ void LightCullPass::run(const FrameContext& frame) {
     const int tile = shading::LIGHT_TILE_SIZE;
     tiles.countX = (settings.width + tile - 1) / tile;
     tiles.countY = (settings.height + tile - 1) / tile;
-    const std::size_t tileCount = static_cast<std::size_t>(tiles.countX) * static_cast<std::size_t>(tiles.countY);
+    const std::size_t tileCount =
+        static_cast<std::size_t>(tiles.countX) * static_cast<std::size_t>(tiles.countY);
 
     // Candidates per tile from the lights' projected spheres (CPU; docs/lights.md), one SSBO:
     // global count, global indices, tile offsets, tile indices.
@@ -28,7 +29,8 @@ void LightCullPass::run(const FrameContext& frame) {
         std::clamp<std::size_t>(mostCandidates, 1, static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
     tiles.stride = tiles.capacity + 2;
     const std::size_t listBytes = tileCount * static_cast<std::size_t>(tiles.stride) * sizeof(std::uint32_t);
-    if (!tiles.lists || tiles.lists.size() < listBytes) tiles.lists = gl::Buffer::create(listBytes, nullptr, 0);
+    if (!tiles.lists || tiles.lists.size() < listBytes)
+        tiles.lists = gl::Buffer::create(listBytes, nullptr, 0);
     if (!tiles.statistics || tiles.statistics.size() < tileCount * 2 * sizeof(std::uint32_t))
         tiles.statistics = gl::Buffer::create(tileCount * 2 * sizeof(std::uint32_t), nullptr, 0);
     std::vector<std::uint32_t> binData;
@@ -69,12 +71,14 @@ void LightCullPass::run(const FrameContext& frame) {
     cull.set("uIndicesBase", indicesBase);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::LIGHT_BINS_BINDING), binBuffer_.name());
     glBindTextureUnit(unit(shading::LIGHT_SPHERES_UNIT), sphereTexels_.name());
-    glBindTextureUnit(GBUFFER_DEPTH, frame.gbuffer().depth.name()); // gbuffer_position.glsl reconstructs positions
+    glBindTextureUnit(GBUFFER_DEPTH,
+                      frame.gbuffer().depth.name()); // gbuffer_position.glsl reconstructs positions
     setPositionReconstruction(cull, frame.view, settings.width, settings.height);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::TILE_LISTS_BINDING), tiles.lists.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::TILE_STATS_BINDING), tiles.statistics.name());
     glUseProgram(cull.name());
-    const int groupsX = (tiles.countX + shading::LIGHT_CULL_TILES_PER_GROUP - 1) / shading::LIGHT_CULL_TILES_PER_GROUP;
+    const int groupsX =
+        (tiles.countX + shading::LIGHT_CULL_TILES_PER_GROUP - 1) / shading::LIGHT_CULL_TILES_PER_GROUP;
     glDispatchCompute(static_cast<GLuint>(groupsX), static_cast<GLuint>(tiles.countY), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     frame.endPass();
@@ -84,10 +88,11 @@ void LightCullPass::run(const FrameContext& frame) {
 void LightCullPass::collect(TileLists& tiles, FrameStats& stats) {
     if (!tiles.statisticsPending) return;
     tiles.statisticsPending = false;
-    const std::size_t tileCount = static_cast<std::size_t>(tiles.countX) * static_cast<std::size_t>(tiles.countY);
+    const std::size_t tileCount =
+        static_cast<std::size_t>(tiles.countX) * static_cast<std::size_t>(tiles.countY);
     std::vector<std::uint32_t> values(tileCount * 2);
-    glGetNamedBufferSubData(tiles.statistics.name(), 0, static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)),
-                            values.data());
+    glGetNamedBufferSubData(tiles.statistics.name(), 0,
+                            static_cast<GLsizeiptr>(values.size() * sizeof(std::uint32_t)), values.data());
     double weighted = 0.0, covered = 0.0;
     std::size_t maxCount = 0, overflowed = 0;
     const auto capacity = static_cast<std::size_t>(tiles.capacity);

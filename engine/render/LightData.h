@@ -22,8 +22,12 @@ static_assert(sizeof(GpuLight) == 80, "GpuLight must match the std430 layout of 
 
 enum class LightType { Directional = 0, Point = 1, Spot = 2 };
 // The type and attenuation model a GpuLight carries as floats (directionType.w, intensityModel.w).
-inline LightType lightType(const GpuLight& light) { return static_cast<LightType>(static_cast<int>(light.directionType.w)); }
-inline bool usesClassicAttenuation(const GpuLight& light) { return light.intensityModel.w > 0.5f; }
+inline LightType lightType(const GpuLight& light) {
+    return static_cast<LightType>(static_cast<int>(light.directionType.w));
+}
+inline bool usesClassicAttenuation(const GpuLight& light) {
+    return light.intensityModel.w > 0.5f;
+}
 
 struct LightSet {
     std::vector<GpuLight> lights; // the light-type variants come from these (render::summarizeLights)

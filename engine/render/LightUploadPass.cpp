@@ -14,17 +14,20 @@ void LightUploadPass::run(const FrameContext& frame) {
     // The shaders index the lights as texels of a buffer texture, which GL bounds (at least 65536 texels:
     // 13107 lights; llvmpipe allows 2^27).
     const GLint maxTexels = frame.resources.maxLightTexels;
-    if (upload.size() * static_cast<std::size_t>(shading::LIGHT_TEXELS_PER_LIGHT) > static_cast<std::size_t>(maxTexels))
-        throw std::runtime_error(std::to_string(upload.size()) + " lights: more than this GL's buffer textures hold (" +
+    if (upload.size() * static_cast<std::size_t>(shading::LIGHT_TEXELS_PER_LIGHT) >
+        static_cast<std::size_t>(maxTexels))
+        throw std::runtime_error(std::to_string(upload.size()) +
+                                 " lights: more than this GL's buffer textures hold (" +
                                  std::to_string(maxTexels / shading::LIGHT_TEXELS_PER_LIGHT) + " lights)");
     if (!texels.buffer || texels.buffer.size() < upload.size() * sizeof(GpuLight)) {
-        texels.buffer = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight), nullptr,
-                                           GL_DYNAMIC_STORAGE_BIT);
-        texels.texels = gl::Texture::createBuffer(GL_RGBA32F, texels.buffer.name()); // light_loop.glsl's lightAt
+        texels.buffer = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight),
+                                           nullptr, GL_DYNAMIC_STORAGE_BIT);
+        texels.texels =
+            gl::Texture::createBuffer(GL_RGBA32F, texels.buffer.name()); // light_loop.glsl's lightAt
     }
     if (!upload.empty())
-        glNamedBufferSubData(texels.buffer.name(), 0, static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)),
-                             upload.data());
+        glNamedBufferSubData(texels.buffer.name(), 0,
+                             static_cast<GLsizeiptr>(upload.size() * sizeof(GpuLight)), upload.data());
     glBindTextureUnit(unit(shading::LIGHT_TEXELS_UNIT), texels.texels.name());
     frame.stats.lightsTotal = frame.lights.all.size();
     frame.stats.lightsShaded = frame.lights.all.size();

@@ -90,10 +90,11 @@ void LightVolumesPass::run(const FrameContext& frame) {
 
     const GLuint framebuffer = frame.targets().volumeFramebuffer();
     frame.beginPass("light_volumes", framebuffer);
-    const gl::Program& stencil = frame.program("light_volume_stencil", {{GL_VERTEX_SHADER, "light_volume.vert"}}, {});
-    const gl::Program& shade =
-        frame.program("light_volume", {{GL_VERTEX_SHADER, "light_volume.vert"}, {GL_FRAGMENT_SHADER, "light_volume.frag"}},
-                      frame.plan.volumeDefines);
+    const gl::Program& stencil =
+        frame.program("light_volume_stencil", {{GL_VERTEX_SHADER, "light_volume.vert"}}, {});
+    const gl::Program& shade = frame.program(
+        "light_volume", {{GL_VERTEX_SHADER, "light_volume.vert"}, {GL_FRAGMENT_SHADER, "light_volume.frag"}},
+        frame.plan.volumeDefines);
     const glm::mat4 viewProjection = view.viewProjection();
     stencil.set("uViewProjection", viewProjection);
     shade.set("uViewProjection", viewProjection);

@@ -11,15 +11,15 @@ void LightingPass::run(const FrameContext& frame) {
     const bool lightCount = plan.lighting == LightingMode::LightCount;
     const bool toDisplay = plan.output == Output::Display && !volumes;
     // Volumes: the full-screen lights into the radiance, which the volumes then add to.
-    const GLuint framebuffer = lightCount ? frame.targets().aovFramebuffer()
+    const GLuint framebuffer = lightCount  ? frame.targets().aovFramebuffer()
                                : toDisplay ? frame.targets().displayFramebuffer(plan.keepRadiance)
                                            : frame.targets().radianceFramebuffer();
     frame.beginPass("lighting", framebuffer);
     const bool tiled = plan.has(PassKind::LightCull);
     const GpuEnvironment* environment = lightCount ? nullptr : frame.environment;
-    const gl::Program& lighting =
-        frame.program("lighting", {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
-                      plan.lightingDefines);
+    const gl::Program& lighting = frame.program(
+        "lighting", {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
+        plan.lightingDefines);
     const std::size_t lightCountUploaded = volumes ? frame.lights.fullScreen.size() : frame.lights.all.size();
     lighting.set("uLightCount", static_cast<int>(lightCountUploaded));
     if (tiled) {

@@ -2,9 +2,10 @@
 
 namespace nacre::render {
 
-std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT> materialMaps(const scene::Material& material) {
-    return {&material.baseColorTexture, &material.metallicRoughnessTexture, &material.normalTexture,
-            &material.occlusionTexture, &material.emissiveTexture,          &material.specularTexture,
+std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT>
+materialMaps(const scene::Material& material) {
+    return {&material.baseColorTexture,    &material.metallicRoughnessTexture, &material.normalTexture,
+            &material.occlusionTexture,    &material.emissiveTexture,          &material.specularTexture,
             &material.specularColorTexture};
 }
 
@@ -27,7 +28,8 @@ MaterialBlock makeMaterialBlock(const scene::Material& material) {
         const scene::TextureRef& ref = *maps[static_cast<std::size_t>(slot)];
         block.texCoord[slot].x = ref.effectiveTexCoord();
         const glm::mat3 uv = ref.transform ? ref.transform->matrix() : glm::mat3(1.0f);
-        for (int column = 0; column < 3; ++column) block.uvTransform[slot][column] = glm::vec4(uv[column], 0.0f);
+        for (int column = 0; column < 3; ++column)
+            block.uvTransform[slot][column] = glm::vec4(uv[column], 0.0f);
     }
     return block;
 }

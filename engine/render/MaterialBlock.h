@@ -12,16 +12,16 @@
 namespace nacre::render {
 
 struct MaterialBlock {
-    glm::vec4 baseColorFactor{1.0f};                                          // offset 0
+    glm::vec4 baseColorFactor{1.0f}; // offset 0
     float metallicFactor = 1.0f, roughnessFactor = 1.0f, normalScale = 1.0f, occlusionStrength = 1.0f; // 16
-    glm::vec3 emission{0.0f};                                                 // 32
-    float alphaCutoff = 0.5f;                                                 // 44
-    float iorF0 = 0.04f;                                                      // 48
-    float padding[3] = {};                                                    // a vec3 starts on 16 bytes
-    glm::vec3 specularColorFactor{1.0f};                                      // 64
-    float specularWeight = 1.0f;                                              // 76
-    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};                    // 80: std140 int[] strides 16
-    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {};               // 192: mat3 columns as vec4
+    glm::vec3 emission{0.0f};                                                                          // 32
+    float alphaCutoff = 0.5f;                                                                          // 44
+    float iorF0 = 0.04f;                                                                               // 48
+    float padding[3] = {};                                      // a vec3 starts on 16 bytes
+    glm::vec3 specularColorFactor{1.0f};                        // 64
+    float specularWeight = 1.0f;                                // 76
+    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 80: std140 int[] strides 16
+    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 192: mat3 columns as vec4
 };
 static_assert(sizeof(MaterialBlock) == 528, "MaterialBlock must match gbuffer.frag's std140 Material block");
 
@@ -29,6 +29,7 @@ static_assert(sizeof(MaterialBlock) == 528, "MaterialBlock must match gbuffer.fr
 MaterialBlock makeMaterialBlock(const scene::Material& material);
 
 // The texture references of a material, in MATERIAL_*_UNIT order.
-std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT> materialMaps(const scene::Material& material);
+std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT>
+materialMaps(const scene::Material& material);
 
 } // namespace nacre::render

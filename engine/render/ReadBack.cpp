@@ -28,8 +28,8 @@ std::vector<std::uint8_t> readRgba8(const gl::Texture& texture, int width, int h
 std::vector<float> readRgba32f(const gl::Texture& texture, int width, int height) {
     std::vector<float> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(texture.name(), 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(pixels.size() * sizeof(float)),
-                      pixels.data());
+    glGetTextureImage(texture.name(), 0, GL_RGBA, GL_FLOAT,
+                      static_cast<GLsizei>(pixels.size() * sizeof(float)), pixels.data());
     flipRows(pixels, width, height);
     return pixels;
 }

@@ -19,16 +19,26 @@ namespace {
 // One object per pass kind, made once: a pass keeps its GPU objects from frame to frame.
 std::unique_ptr<FramePass> makePass(PassKind kind) {
     switch (kind) {
-    case PassKind::Geometry: return std::make_unique<GeometryPass>();
-    case PassKind::LightUpload: return std::make_unique<LightUploadPass>();
-    case PassKind::LightCull: return std::make_unique<LightCullPass>();
-    case PassKind::Lighting: return std::make_unique<LightingPass>();
-    case PassKind::Aov: return std::make_unique<AovPass>();
-    case PassKind::DepthCopy: return std::make_unique<DepthCopyPass>();
-    case PassKind::LightVolumes: return std::make_unique<LightVolumesPass>();
-    case PassKind::Resolve: return std::make_unique<ResolvePass>();
-    case PassKind::Forward: return std::make_unique<ForwardPass>();
-    case PassKind::Background: return std::make_unique<BackgroundPass>();
+    case PassKind::Geometry:
+        return std::make_unique<GeometryPass>();
+    case PassKind::LightUpload:
+        return std::make_unique<LightUploadPass>();
+    case PassKind::LightCull:
+        return std::make_unique<LightCullPass>();
+    case PassKind::Lighting:
+        return std::make_unique<LightingPass>();
+    case PassKind::Aov:
+        return std::make_unique<AovPass>();
+    case PassKind::DepthCopy:
+        return std::make_unique<DepthCopyPass>();
+    case PassKind::LightVolumes:
+        return std::make_unique<LightVolumesPass>();
+    case PassKind::Resolve:
+        return std::make_unique<ResolvePass>();
+    case PassKind::Forward:
+        return std::make_unique<ForwardPass>();
+    case PassKind::Background:
+        return std::make_unique<BackgroundPass>();
     }
     return nullptr;
 }
@@ -56,10 +66,10 @@ void Renderer::ensureTargets(const GpuScene& scene, const FrameSettings& setting
         resources_.gbufferScene = &scene;
     }
     resources_.targets->ensure(plan_);
-    resources_.timer.warmUp(plan_.path == RenderPath::Forward
-                                ? resources_.targets->forwardFramebuffer(plan_.output == Output::Display,
-                                                                         plan_.keepRadiance)
-                                : resources_.gbuffer->geometryPass.name());
+    resources_.timer.warmUp(
+        plan_.path == RenderPath::Forward
+            ? resources_.targets->forwardFramebuffer(plan_.output == Output::Display, plan_.keepRadiance)
+            : resources_.gbuffer->geometryPass.name());
 }
 
 FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const LightSet& lights,
@@ -85,7 +95,8 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     resources_.state.invalidate();
 
     const auto visible = visibleDrawables(scene, settings.cullingView ? *settings.cullingView : view, stats);
-    const FrameContext frame{plan_, settings, scene, view, frameLights, environment, visible, resources_, stats};
+    const FrameContext frame{plan_,       settings, scene,      view, frameLights,
+                             environment, visible,  resources_, stats};
     for (const PassKind kind : plan_.passes) pass(kind).run(frame);
     stats.lightCulling = plan_.lightCullingName();
     stats.path = plan_.path == RenderPath::Forward ? "forward" : "deferred";

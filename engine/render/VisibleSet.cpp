@@ -5,7 +5,8 @@
 
 namespace nacre::render {
 
-std::vector<const Drawable*> visibleDrawables(const GpuScene& scene, const CameraView& view, FrameStats& stats) {
+std::vector<const Drawable*> visibleDrawables(const GpuScene& scene, const CameraView& view,
+                                              FrameStats& stats) {
     const double start = nowMs();
     // Frustum planes in camera-relative space; the object BVH drops subtrees outside a plane, accepts
     // subtrees inside all of them, and tests the objects of the others as brute force would (boxes

@@ -11,6 +11,7 @@
 namespace nacre::render {
 
 // Fills stats.objectsTotal, objectsVisible and cullMs.
-std::vector<const Drawable*> visibleDrawables(const GpuScene& scene, const CameraView& view, FrameStats& stats);
+std::vector<const Drawable*> visibleDrawables(const GpuScene& scene, const CameraView& view,
+                                              FrameStats& stats);
 
 } // namespace nacre::render

@@ -12,7 +12,7 @@ namespace nacre::scene {
 // Thrown for any input that is not a valid glTF Nacre can render. what() reads
 // "<file>: <what is wrong> (<where: e.g. accessors[3], meshes[0].primitives[1].indices>)".
 class LoadError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -25,4 +25,4 @@ struct LoadOptions {
 // data: uris are decoded. Throws LoadError on any invalid input, never returns a half-filled scene.
 Scene loadGltf(const std::filesystem::path& file, const LoadOptions& options = {});
 
-}  // namespace nacre::scene
+} // namespace nacre::scene

@@ -2,10 +2,9 @@
 // The scene model: what a glTF file describes, in plain CPU data, validated and independent of GL.
 // Everything the renderer reads about a scene is here; the loader (Gltf.h) fills it.
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <optional>
 #include <string>
@@ -18,41 +17,43 @@ namespace nacre::scene {
 // Decoded pixels, always 8-bit RGBA (the PNG/JPEG sources glTF allows are 8 or 16 bits; 16-bit sources
 // are rounded to 8 bits, which is what the texture formats Nacre uploads hold anyway).
 struct Image {
-    std::string name;  // uri or name, for messages
+    std::string name; // uri or name, for messages
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> rgba;  // width * height * 4, rows top to bottom as stored in the file
+    std::vector<std::uint8_t> rgba; // width * height * 4, rows top to bottom as stored in the file
 };
 
 // GL enum values, as glTF stores them (glTF 2.0 §5.26).
 struct Sampler {
-    int magFilter = 0x2601;  // GL_LINEAR      (glTF: undefined -> implementation choice)
-    int minFilter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
-    int wrapS = 0x2901;      // GL_REPEAT
+    int magFilter = 0x2601; // GL_LINEAR      (glTF: undefined -> implementation choice)
+    int minFilter = 0x2703; // GL_LINEAR_MIPMAP_LINEAR
+    int wrapS = 0x2901;     // GL_REPEAT
     int wrapT = 0x2901;
 };
 
 struct Texture {
-    int image = -1;    // index into Scene::images
-    int sampler = -1;  // index into Scene::samplers, -1: default sampler
+    int image = -1;   // index into Scene::images
+    int sampler = -1; // index into Scene::samplers, -1: default sampler
 };
 
 // KHR_texture_transform: uv' = T * R * S * uv, applied before sampling.
 struct TextureTransform {
     glm::vec2 offset{0.0f};
-    float rotation = 0.0f;  // radians, counter-clockwise in UV space (see the extension's spec)
+    float rotation = 0.0f; // radians, counter-clockwise in UV space (see the extension's spec)
     glm::vec2 scale{1.0f};
-    std::optional<int> texCoord;  // overrides TextureRef::texCoord when present
+    std::optional<int> texCoord; // overrides TextureRef::texCoord when present
 
-    glm::mat3 matrix() const;  // the 3x3 UV matrix T * R * S
+    glm::mat3 matrix() const; // the 3x3 UV matrix T * R * S
 };
 
 struct TextureRef {
-    int texture = -1;  // index into Scene::textures; -1: no texture
-    int texCoord = 0;  // which TEXCOORD_n set
+    int texture = -1; // index into Scene::textures; -1: no texture
+    int texCoord = 0; // which TEXCOORD_n set
     std::optional<TextureTransform> transform;
     bool present() const { return texture >= 0; }
-    int effectiveTexCoord() const { return transform && transform->texCoord ? *transform->texCoord : texCoord; }
+    int effectiveTexCoord() const {
+        return transform && transform->texCoord ? *transform->texCoord : texCoord;
+    }
 };
 
 // ---- Materials (glTF 2.0 §3.9 and the KHR extensions Nacre supports) -----------------------------
@@ -63,9 +64,9 @@ enum class AlphaMode { Opaque, Mask, Blend };
 // octaves (frequency doubling, amplitude halving), evaluated over texture coordinates. Evaluated by
 // geometry/Perlin.h; see docs/displacement.md.
 struct PerlinNoiseParams {
-    float frequency = 4.0f;  // lattice cells per UV unit at the first octave (whole numbers tile)
-    int octaves = 4;         // 1..16
-    std::uint32_t seed = 0;  // permutation seed
+    float frequency = 4.0f; // lattice cells per UV unit at the first octave (whole numbers tile)
+    int octaves = 4;        // 1..16
+    std::uint32_t seed = 0; // permutation seed
 };
 
 // NACRE_materials_displacement (docs/displacement.md): the mesh is subdivided `subdivisions` times,
@@ -73,9 +74,9 @@ struct PerlinNoiseParams {
 // texture's red channel (linear) or the Perlin noise, in object units.
 struct Displacement {
     enum class Scheme { Loop, Linear };
-    enum class Normals { Uniform, Angle, Area };  // the course's weightings for the recomputed normals
-    TextureRef texture;                           // red channel, linear; absent when `procedural`
-    std::optional<PerlinNoiseParams> procedural;  // in place of the texture
+    enum class Normals { Uniform, Angle, Area }; // the course's weightings for the recomputed normals
+    TextureRef texture;                          // red channel, linear; absent when `procedural`
+    std::optional<PerlinNoiseParams> procedural; // in place of the texture
     float factor = 1.0f;
     float offset = 0.0f;
     int subdivisions = 0;
@@ -89,8 +90,8 @@ struct ProceduralTexture {
     PerlinNoiseParams noise;
     int texCoord = 0;
     int resolution = 256;
-    glm::vec4 low{0.0f};   // the value at t = 0 (base color: linear RGBA; roughness: x)
-    glm::vec4 high{1.0f};  // the value at t = 1
+    glm::vec4 low{0.0f};  // the value at t = 0 (base color: linear RGBA; roughness: x)
+    glm::vec4 high{1.0f}; // the value at t = 1
 };
 
 struct Material {
@@ -98,18 +99,18 @@ struct Material {
 
     // pbrMetallicRoughness
     glm::vec4 baseColorFactor{1.0f};
-    TextureRef baseColorTexture;  // sRGB, RGBA
+    TextureRef baseColorTexture; // sRGB, RGBA
     float metallicFactor = 1.0f;
     float roughnessFactor = 1.0f;
-    TextureRef metallicRoughnessTexture;  // linear; G = roughness, B = metallic
+    TextureRef metallicRoughnessTexture; // linear; G = roughness, B = metallic
 
-    TextureRef normalTexture;  // linear, tangent space
+    TextureRef normalTexture; // linear, tangent space
     float normalScale = 1.0f;
-    TextureRef occlusionTexture;  // linear, R channel
+    TextureRef occlusionTexture; // linear, R channel
     float occlusionStrength = 1.0f;
-    TextureRef emissiveTexture;  // sRGB
+    TextureRef emissiveTexture; // sRGB
     glm::vec3 emissiveFactor{0.0f};
-    float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+    float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
 
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
@@ -119,10 +120,10 @@ struct Material {
     float ior = 1.5f;
     // KHR_materials_specular
     float specularFactor = 1.0f;
-    TextureRef specularTexture;  // linear, A channel
+    TextureRef specularTexture; // linear, A channel
     glm::vec3 specularColorFactor{1.0f};
-    TextureRef specularColorTexture;  // sRGB, RGB
-    bool usesSpecularExtension = false;  // KHR_materials_specular or KHR_materials_ior present
+    TextureRef specularColorTexture;    // sRGB, RGB
+    bool usesSpecularExtension = false; // KHR_materials_specular or KHR_materials_ior present
 
     // emissiveFactor * emissiveStrength, per channel, saturating at the largest float and 0 where the
     // factor is 0 (an infinite strength must not make 0 * Inf = NaN).
@@ -156,7 +157,7 @@ struct Primitive {
     std::vector<std::uint32_t> indices;            // triangle list; empty: non-indexed (every 3 vertices)
     int material = -1;                             // -1: the glTF default material
 
-    glm::vec3 boundsMin{0.0f};  // object-space bounds of positions (from the data, not the accessor)
+    glm::vec3 boundsMin{0.0f}; // object-space bounds of positions (from the data, not the accessor)
     glm::vec3 boundsMax{0.0f};
 
     std::size_t vertexCount() const { return positions.size(); }
@@ -175,13 +176,13 @@ struct Camera {
     std::string name;
     Type type = Type::Perspective;
     // perspective
-    float yfov = 0.8f;                  // radians
-    std::optional<float> aspectRatio;   // absent: the image's aspect
+    float yfov = 0.8f;                // radians
+    std::optional<float> aspectRatio; // absent: the image's aspect
     // orthographic
     float xmag = 1.0f;
     float ymag = 1.0f;
     float znear = 0.01f;
-    std::optional<float> zfar;  // absent (perspective only): infinite projection
+    std::optional<float> zfar; // absent (perspective only): infinite projection
 };
 
 // KHR_lights_punctual. Intensity is in candela (point, spot) or lux (directional).
@@ -191,9 +192,9 @@ struct Light {
     Type type = Type::Point;
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
-    std::optional<float> range;  // absent: infinite
+    std::optional<float> range; // absent: infinite
     float innerConeAngle = 0.0f;
-    float outerConeAngle = 0.7853981633974483f;  // pi/4
+    float outerConeAngle = 0.7853981633974483f; // pi/4
     // Course attenuation 1/(kc + kl d + kq d^2), from extras {"nacre": {"attenuation": [kc, kl, kq]}}.
     // Absent: the physical inverse square law with the spec's range window.
     std::optional<glm::vec3> classicAttenuation;
@@ -203,7 +204,7 @@ struct Light {
 
 struct Node {
     std::string name;
-    glm::dmat4 local{1.0};  // TRS or matrix, composed in double (far from the origin stays exact)
+    glm::dmat4 local{1.0}; // TRS or matrix, composed in double (far from the origin stays exact)
     std::vector<int> children;
     int mesh = -1;
     int camera = -1;
@@ -225,16 +226,16 @@ struct MeshInstance {
 struct CameraInstance {
     int node = -1;
     int camera = -1;
-    glm::dmat4 world{1.0};  // the camera looks down -Z of this frame, +Y up (glTF 2.0 §3.10)
+    glm::dmat4 world{1.0}; // the camera looks down -Z of this frame, +Y up (glTF 2.0 §3.10)
 };
 struct LightInstance {
     int node = -1;
     int light = -1;
-    glm::dmat4 world{1.0};  // the light points down -Z of this frame (KHR_lights_punctual)
+    glm::dmat4 world{1.0}; // the light points down -Z of this frame (KHR_lights_punctual)
 };
 
 struct Scene {
-    std::string sourcePath;  // the file it was loaded from, for messages
+    std::string sourcePath; // the file it was loaded from, for messages
 
     std::vector<Image> images;
     std::vector<Sampler> samplers;
@@ -247,7 +248,7 @@ struct Scene {
     std::vector<SceneRoots> scenes;
     int defaultScene = 0;
 
-    std::vector<std::string> warnings;  // optional extensions ignored, BLEND drawn opaque, ...
+    std::vector<std::string> warnings; // optional extensions ignored, BLEND drawn opaque, ...
 };
 
 // The instances of one glTF scene: every node reachable from its roots, world transforms composed in
@@ -255,11 +256,11 @@ struct Scene {
 struct FlatScene {
     int sceneIndex = 0;
     std::vector<MeshInstance> meshes;
-    std::vector<CameraInstance> cameras;  // in traversal order: the first is `--camera 0`
+    std::vector<CameraInstance> cameras; // in traversal order: the first is `--camera 0`
     std::vector<LightInstance> lights;
-    glm::dvec3 boundsMin{0.0};  // world bounds of all mesh instances (empty scene: min > max)
+    glm::dvec3 boundsMin{0.0}; // world bounds of all mesh instances (empty scene: min > max)
     glm::dvec3 boundsMax{0.0};
 };
 FlatScene flatten(const Scene& scene, int sceneIndex);
 
-}  // namespace nacre::scene
+} // namespace nacre::scene

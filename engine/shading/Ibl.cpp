@@ -44,7 +44,8 @@ vec2 integrateDfg(float NdotV, float perceptualRoughness, int samples) {
     const vec3 v(std::sqrt(1.0f - NdotV * NdotV), 0.0f, NdotV);
     double a = 0.0, b = 0.0;
     for (int i = 0; i < samples; ++i) {
-        const vec3 h = importanceSampleGgx(hammersley(static_cast<unsigned>(i), static_cast<unsigned>(samples)), alpha);
+        const vec3 h =
+            importanceSampleGgx(hammersley(static_cast<unsigned>(i), static_cast<unsigned>(samples)), alpha);
         const vec3 l = 2.0f * dot(v, h) * h - v;
         const float NdotL = l.z, NdotH = max(h.z, 0.0f), VdotH = max(dot(v, h), 0.0f);
         if (NdotL <= 0.0f || NdotH <= 0.0f) continue;

@@ -51,7 +51,8 @@ struct Builder {
             const float scale = static_cast<float>(BVH_BINS) / extent[axis];
             for (std::uint32_t i = begin; i < end; ++i) {
                 const std::uint32_t item = result.order[i];
-                const int b = std::min(BVH_BINS - 1, static_cast<int>((centroids[item][axis] - centroidBox.min[axis]) * scale));
+                const int b = std::min(
+                    BVH_BINS - 1, static_cast<int>((centroids[item][axis] - centroidBox.min[axis]) * scale));
                 bins[static_cast<std::size_t>(b)].box.expand(boxes[item]);
                 ++bins[static_cast<std::size_t>(b)].count;
             }
@@ -63,7 +64,8 @@ struct Builder {
                 rightBox.expand(bins[static_cast<std::size_t>(b)].box);
                 rightCount += bins[static_cast<std::size_t>(b)].count;
                 rightAreaTimesCount[static_cast<std::size_t>(b)] =
-                    rightCount ? surfaceArea(rightBox.min, rightBox.max) * static_cast<float>(rightCount) : 0.0f;
+                    rightCount ? surfaceArea(rightBox.min, rightBox.max) * static_cast<float>(rightCount)
+                               : 0.0f;
             }
             math::Aabb leftBox;
             std::uint32_t leftCount = 0;
@@ -92,7 +94,8 @@ struct Builder {
         const float minimum = centroidBox.min[bestAxis];
         auto* order = result.order.data();
         auto* middle = std::partition(order + begin, order + end, [&](std::uint32_t item) {
-            const int b = std::min(BVH_BINS - 1, static_cast<int>((centroids[item][bestAxis] - minimum) * scale));
+            const int b =
+                std::min(BVH_BINS - 1, static_cast<int>((centroids[item][bestAxis] - minimum) * scale));
             return b <= bestSplit;
         });
         const auto split = static_cast<std::uint32_t>(middle - order);
@@ -127,7 +130,7 @@ struct Builder {
     }
 };
 
-}  // namespace
+} // namespace
 
 float surfaceArea(const glm::vec3& min, const glm::vec3& max) {
     const glm::vec3 d = glm::max(max - min, glm::vec3(0.0f));
@@ -178,4 +181,4 @@ double sahCost(std::span<const BvhNode> nodes, const BvhBuildSettings& settings)
     return cost;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

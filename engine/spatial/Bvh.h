@@ -18,16 +18,16 @@ namespace nacre::spatial {
 
 struct BvhNode {
     glm::vec3 min{0.0f};
-    std::uint32_t first = 0;  // first item of the subtree, in BuiltBvh::order
+    std::uint32_t first = 0; // first item of the subtree, in BuiltBvh::order
     glm::vec3 max{0.0f};
-    std::uint32_t count = 0;  // items in the subtree
-    std::uint32_t right = 0;  // index of the second child; 0 (the root, never a child) marks a leaf
+    std::uint32_t count = 0; // items in the subtree
+    std::uint32_t right = 0; // index of the second child; 0 (the root, never a child) marks a leaf
     bool isLeaf() const { return right == 0; }
 };
 
 enum class SplitMethod {
-    BinnedSah,  // the split of least SAH cost among BVH_BINS - 1 planes per axis, on all three axes
-    Median,     // half the items on each side, along the widest axis of their centroids
+    BinnedSah, // the split of least SAH cost among BVH_BINS - 1 planes per axis, on all three axes
+    Median,    // half the items on each side, along the widest axis of their centroids
 };
 
 struct BvhBuildSettings {
@@ -45,7 +45,7 @@ inline constexpr int MAX_SAH_DEPTH = 48;
 
 struct BuiltBvh {
     std::vector<BvhNode> nodes;
-    std::vector<std::uint32_t> order;  // item indices in leaf order
+    std::vector<std::uint32_t> order; // item indices in leaf order
 };
 
 // Builds over `boxes` (items with an empty box are still placed: the caller leaves them out first if
@@ -63,4 +63,4 @@ float surfaceArea(const glm::vec3& min, const glm::vec3& max);
 // max) after subtracting `origin`.
 math::Aabb outwardFloatBox(const glm::dvec3& min, const glm::dvec3& max, const glm::dvec3& origin);
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

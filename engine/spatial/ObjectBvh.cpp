@@ -22,9 +22,11 @@ math::Containment classifyWithMargin(const math::Plane& plane, const math::Aabb&
     return math::Containment::Intersecting;
 }
 
-double maxAbs(const glm::dvec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+double maxAbs(const glm::dvec3& v) {
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
 
-}  // namespace
+} // namespace
 
 bool BoxD::isFinite() const {
     for (int axis = 0; axis < 3; ++axis)
@@ -62,7 +64,9 @@ void sortObjectIndices(std::vector<std::uint32_t>& indices, std::size_t objectCo
         if (flags[i]) indices.push_back(static_cast<std::uint32_t>(i));
 }
 
-ObjectBvh::ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settings) { build(boxes, settings); }
+ObjectBvh::ObjectBvh(std::span<const BoxD> boxes, const BvhBuildSettings& settings) {
+    build(boxes, settings);
+}
 
 void ObjectBvh::build(std::span<const BoxD> boxes, const BvhBuildSettings& settings) {
     settings_ = settings;
@@ -113,18 +117,19 @@ std::size_t ObjectBvh::memoryBytes() const {
 
 const BoxD& ObjectBvh::box(std::uint32_t object) const {
     const std::uint32_t position = position_.at(object);
-    for (auto entry = unplaced_.rbegin(); entry != unplaced_.rend(); ++entry)  // newest first
+    for (auto entry = unplaced_.rbegin(); entry != unplaced_.rend(); ++entry) // newest first
         if (entry->first == object) return entry->second;
     if (position != NOT_PLACED) return orderedBoxes_[position];
     throw std::logic_error("ObjectBvh::box: object without a box");
 }
 
-void ObjectBvh::acceptRange(std::uint32_t first, std::uint32_t count, std::vector<std::uint32_t>& visible) const {
+void ObjectBvh::acceptRange(std::uint32_t first, std::uint32_t count,
+                            std::vector<std::uint32_t>& visible) const {
     visible.insert(visible.end(), order_.begin() + first, order_.begin() + first + count);
 }
 
-void ObjectBvh::cull(const math::Frustum& cameraRelative, const glm::dvec3& eye, std::vector<std::uint32_t>& visible,
-                     CullStats* stats) const {
+void ObjectBvh::cull(const math::Frustum& cameraRelative, const glm::dvec3& eye,
+                     std::vector<std::uint32_t>& visible, CullStats* stats) const {
     CullStats local;
     visible.insert(visible.end(), alwaysVisible_.begin(), alwaysVisible_.end());
     if (!nodes_.empty()) {
@@ -138,11 +143,11 @@ void ObjectBvh::cull(const math::Frustum& cameraRelative, const glm::dvec3& eye,
     if (stats) *stats = local;
 }
 
-void ObjectBvh::cullInner(const math::Frustum& frustum, const glm::dvec3& shift, const glm::dvec3& eye, float slack,
-                          std::vector<std::uint32_t>& visible, CullStats& stats) const {
+void ObjectBvh::cullInner(const math::Frustum& frustum, const glm::dvec3& shift, const glm::dvec3& eye,
+                          float slack, std::vector<std::uint32_t>& visible, CullStats& stats) const {
     struct Entry {
         std::uint32_t node;
-        std::uint32_t planes;  // bit i: the node's parent straddled plane i, so test it
+        std::uint32_t planes; // bit i: the node's parent straddled plane i, so test it
     };
     constexpr std::uint32_t ALL_PLANES = (1u << math::Frustum::SideCount) - 1u;
     Entry stack[BVH_STACK_SIZE];
@@ -179,7 +184,8 @@ void ObjectBvh::cullInner(const math::Frustum& frustum, const glm::dvec3& shift,
                 const math::Aabb objectBox = cameraRelativeBox(orderedBoxes_[i], eye);
                 bool drop = false;
                 for (std::uint32_t p = 0; p < math::Frustum::SideCount && !drop; ++p)
-                    if ((planes & (1u << p)) && math::classify(frustum.planes[p], objectBox) == math::Containment::Outside)
+                    if ((planes & (1u << p)) &&
+                        math::classify(frustum.planes[p], objectBox) == math::Containment::Outside)
                         drop = true;
                 if (!drop) visible.push_back(order_[i]);
             }
@@ -231,9 +237,9 @@ bool ObjectBvh::refitOrRebuild() {
     if (refit() <= REBUILD_COST_RATIO) return false;
     std::vector<BoxD> boxes(objectCount());
     for (std::size_t i = 0; i < order_.size(); ++i) boxes[order_[i]] = orderedBoxes_[i];
-    for (const auto& [index, box] : unplaced_) boxes[index] = box;  // in order: the last setBox wins
+    for (const auto& [index, box] : unplaced_) boxes[index] = box; // in order: the last setBox wins
     build(boxes, settings_);
     return true;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

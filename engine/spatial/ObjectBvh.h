@@ -50,8 +50,8 @@ struct Ray {
 
 struct CullStats {
     std::size_t nodesVisited = 0;
-    std::size_t objectsTested = 0;   // leaf objects tested one by one
-    std::size_t acceptedWhole = 0;   // subtrees accepted inside every plane
+    std::size_t objectsTested = 0; // leaf objects tested one by one
+    std::size_t acceptedWhole = 0; // subtrees accepted inside every plane
 };
 
 // Relative margin of the inner-node tests: an inner node is Outside (or Inside) a plane only when it
@@ -62,7 +62,7 @@ struct CullStats {
 inline constexpr float CULL_MARGIN = 1e-5f;
 
 class ObjectBvh {
-public:
+  public:
     // A refitted tree whose SAH cost grew past this factor of its cost right after its last build is
     // rebuilt by refitOrRebuild (Kopta et al. 2012 and Lauterbach et al. 2006 use the same measure:
     // the refitted tree's SAH cost against the built one's, both normalized by the root's area, so
@@ -104,11 +104,9 @@ public:
     // nearer subtrees first; visit returns the new tMax (the nearest hit so far, or tMax unchanged).
     // Subtrees entered only beyond tMax are skipped; equal distances are still visited, so ties can
     // be broken by the caller.
-    template <typename Visit>
-    void traverseRay(const Ray& ray, Visit&& visit) const;
+    template <typename Visit> void traverseRay(const Ray& ray, Visit&& visit) const;
 
-
-private:
+  private:
     void cullInner(const math::Frustum& frustum, const glm::dvec3& shift, const glm::dvec3& eye, float slack,
                    std::vector<std::uint32_t>& visible, CullStats& stats) const;
     void acceptRange(std::uint32_t first, std::uint32_t count, std::vector<std::uint32_t>& visible) const;
@@ -117,20 +115,19 @@ private:
     BvhBuildSettings settings_;
     glm::dvec3 origin_{0.0};
     std::vector<BvhNode> nodes_;
-    std::vector<std::uint32_t> order_;       // tree item -> object index
-    std::vector<BoxD> orderedBoxes_;         // boxes in tree item order (the leaves' tests read them in a row)
-    std::vector<std::uint32_t> position_;    // object index -> tree item (NOT_PLACED: not in the tree)
-    std::vector<std::uint32_t> alwaysVisible_;  // non-finite boxes: no place in the tree, always drawn
-    std::vector<std::pair<std::uint32_t, BoxD>> unplaced_;  // boxes of the objects not in the tree
+    std::vector<std::uint32_t> order_;    // tree item -> object index
+    std::vector<BoxD> orderedBoxes_;      // boxes in tree item order (the leaves' tests read them in a row)
+    std::vector<std::uint32_t> position_; // object index -> tree item (NOT_PLACED: not in the tree)
+    std::vector<std::uint32_t> alwaysVisible_; // non-finite boxes: no place in the tree, always drawn
+    std::vector<std::pair<std::uint32_t, BoxD>> unplaced_; // boxes of the objects not in the tree
     double builtCost_ = 0.0;
-    bool needsRebuild_ = false;  // an object entered or left the tree (became empty, non-finite or valid)
+    bool needsRebuild_ = false; // an object entered or left the tree (became empty, non-finite or valid)
     static constexpr std::uint32_t NOT_PLACED = 0xffffffffu;
 };
 
 // ---- template ------------------------------------------------------------------------------------
 
-template <typename Visit>
-void ObjectBvh::traverseRay(const Ray& ray, Visit&& visit) const {
+template <typename Visit> void ObjectBvh::traverseRay(const Ray& ray, Visit&& visit) const {
     double tMax = ray.tMax;
     for (std::uint32_t object : alwaysVisible_) tMax = visit(object, tMax);
     if (nodes_.empty()) return;
@@ -144,7 +141,8 @@ void ObjectBvh::traverseRay(const Ray& ray, Visit&& visit) const {
         const BvhNode& node = nodes_[stack[--top]];
         if (node.isLeaf()) {
             // The object's own test is its triangle tree's root box, in object space.
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) tMax = visit(order_[i], tMax);
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                tMax = visit(order_[i], tMax);
             continue;
         }
         const std::uint32_t children[2] = {static_cast<std::uint32_t>(&node - nodes_.data()) + 1, node.right};
@@ -159,4 +157,4 @@ void ObjectBvh::traverseRay(const Ray& ray, Visit&& visit) const {
     }
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

@@ -5,12 +5,13 @@
 
 namespace nacre::spatial {
 
-Ray pixelRay(const glm::dvec3& eye, const glm::dmat3& worldFromCamera, const glm::mat4& projection, bool orthographic,
-             int width, int height, double x, double y) {
+Ray pixelRay(const glm::dvec3& eye, const glm::dmat3& worldFromCamera, const glm::mat4& projection,
+             bool orthographic, int width, int height, double x, double y) {
     const double ndcX = (x + 0.5) / width * 2.0 - 1.0;
     const double ndcY = 1.0 - (y + 0.5) / height * 2.0;
     const glm::dmat4 cameraFromClip = glm::inverse(glm::dmat4(projection));
-    const glm::dvec4 nearClip = cameraFromClip * glm::dvec4(ndcX, ndcY, 1.0, 1.0);  // reversed Z: near at depth 1
+    const glm::dvec4 nearClip =
+        cameraFromClip * glm::dvec4(ndcX, ndcY, 1.0, 1.0); // reversed Z: near at depth 1
     const glm::dvec4 farClip = cameraFromClip * glm::dvec4(ndcX, ndcY, 0.0, 1.0);
     const glm::dvec3 nearPoint = glm::dvec3(nearClip) / nearClip.w;
     // An infinite far plane maps depth 0 to w = 0: a direction, not a point.
@@ -33,4 +34,4 @@ Ray pixelRay(const glm::dvec3& eye, const glm::dmat3& worldFromCamera, const glm
     return ray;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

@@ -14,7 +14,7 @@ namespace nacre::spatial {
 // perspective: from the eye, t from the near plane to the far plane (infinity for an infinite far
 // plane); orthographic: from the near plane's point, along the view direction, to the far plane.
 // `projection` is the reversed-Z projection the frame uses (depth 1 at near, 0 at far).
-Ray pixelRay(const glm::dvec3& eye, const glm::dmat3& worldFromCamera, const glm::mat4& projection, bool orthographic,
-             int width, int height, double x, double y);
+Ray pixelRay(const glm::dvec3& eye, const glm::dmat3& worldFromCamera, const glm::mat4& projection,
+             bool orthographic, int width, int height, double x, double y);
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

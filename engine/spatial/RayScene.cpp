@@ -23,8 +23,9 @@ bool RayScene::intersectInstance(const Ray& ray, std::uint32_t object, double tM
     const ObjectRay local = toObjectSpace(ray, objectFromWorld_[object]);
     const float tMin = static_cast<float>(ray.tMin);
     const float limit = static_cast<float>(tMax);
-    const TriangleHit hit = bruteForce ? shape.intersectBruteForce(local.origin, local.direction, tMin, limit, instance.culling)
-                                       : shape.intersect(local.origin, local.direction, tMin, limit, instance.culling);
+    const TriangleHit hit =
+        bruteForce ? shape.intersectBruteForce(local.origin, local.direction, tMin, limit, instance.culling)
+                   : shape.intersect(local.origin, local.direction, tMin, limit, instance.culling);
     if (!hit) return false;
     const double t = hit.intersection.t;
     if (best && (t > best.distance || (t == best.distance && object > best.object))) return false;
@@ -52,4 +53,4 @@ RayHit RayScene::intersectBruteForce(const Ray& ray) const {
     return best;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

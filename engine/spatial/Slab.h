@@ -5,22 +5,22 @@
 // they were cast to float, and the exit distance grows by 1 + 2 gamma(3) (pbrt-v3 §3.9.2, "Robust
 // bounds intersections").
 
-#include <glm/glm.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 
 namespace nacre::spatial {
 
-inline constexpr float SLAB_PADDING = 1e-6f;        // about 16 float ulps of the operands
-inline constexpr float SLAB_EXIT_SCALE = 1.0000004f; // 1 + 2 gamma(3), gamma(n) = n eps / (1 - n eps), eps = 2^-24
+inline constexpr float SLAB_PADDING = 1e-6f; // about 16 float ulps of the operands
+inline constexpr float SLAB_EXIT_SCALE =
+    1.0000004f; // 1 + 2 gamma(3), gamma(n) = n eps / (1 - n eps), eps = 2^-24
 // Deepest tree: MAX_SAH_DEPTH SAH levels, then halving splits of at most 2^32 items, plus the root.
 inline constexpr int BVH_STACK_SIZE = 128;
 
 struct SlabRay {
     glm::vec3 origin;
     glm::vec3 inverseDirection;
-    glm::bvec3 zero;  // direction component exactly 0: the ray never leaves that slab or never enters it
+    glm::bvec3 zero; // direction component exactly 0: the ray never leaves that slab or never enters it
 };
 
 inline SlabRay makeSlabRay(const glm::vec3& origin, const glm::vec3& direction) {
@@ -57,4 +57,4 @@ inline bool slab(const SlabRay& ray, const glm::vec3& min, const glm::vec3& max,
     return true;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

@@ -6,16 +6,18 @@
 
 namespace nacre::spatial {
 
-std::optional<TriangleIntersection> intersectTriangle(const glm::vec3& o, const glm::vec3& w, const glm::vec3& p0,
-                                                      const glm::vec3& p1, const glm::vec3& p2, float tMin,
-                                                      float tMax, FaceCulling culling) {
+std::optional<TriangleIntersection> intersectTriangle(const glm::vec3& o, const glm::vec3& w,
+                                                      const glm::vec3& p0, const glm::vec3& p1,
+                                                      const glm::vec3& p2, float tMin, float tMax,
+                                                      FaceCulling culling) {
     const glm::vec3 e0 = p1 - p0;
     const glm::vec3 e1 = p2 - p0;
     const glm::vec3 q = glm::cross(w, e1);
     const float a = glm::dot(e0, q);
     if (culling == FaceCulling::BackFaces && a <= 0.0f) return std::nullopt;
-    const float scale = PARALLEL_EPSILON * PARALLEL_EPSILON * glm::dot(e0, e0) * glm::dot(e1, e1) * glm::dot(w, w);
-    if (!(a * a > scale)) return std::nullopt;  // parallel, degenerate, or NaN
+    const float scale =
+        PARALLEL_EPSILON * PARALLEL_EPSILON * glm::dot(e0, e0) * glm::dot(e1, e1) * glm::dot(w, w);
+    if (!(a * a > scale)) return std::nullopt; // parallel, degenerate, or NaN
     const glm::vec3 s = (o - p0) / a;
     const glm::vec3 r = glm::cross(s, e0);
     const float b0 = glm::dot(s, q);
@@ -46,7 +48,8 @@ TriangleBvh::TriangleBvh(std::span<const glm::vec3> positions, std::span<const s
         // A triangle with a non-finite vertex can never be hit: give it a point box at the origin so
         // that it does not spoil the tree.
         bool finite = true;
-        for (int axis = 0; axis < 3; ++axis) finite = finite && std::isfinite(box.min[axis]) && std::isfinite(box.max[axis]);
+        for (int axis = 0; axis < 3; ++axis)
+            finite = finite && std::isfinite(box.min[axis]) && std::isfinite(box.max[axis]);
         if (!finite) box = math::Aabb::fromMinMax(glm::vec3(0.0f), glm::vec3(0.0f));
         boxes[k] = box;
     }
@@ -70,13 +73,14 @@ namespace {
 // Keeps the lexicographic minimum of (t, triangle index).
 void consider(TriangleHit& best, std::uint32_t index, const std::optional<TriangleIntersection>& candidate) {
     if (!candidate) return;
-    if (!best || candidate->t < best.intersection.t || (candidate->t == best.intersection.t && index < best.triangle)) {
+    if (!best || candidate->t < best.intersection.t ||
+        (candidate->t == best.intersection.t && index < best.triangle)) {
         best.triangle = index;
         best.intersection = *candidate;
     }
 }
 
-}  // namespace
+} // namespace
 
 TriangleHit TriangleBvh::intersect(const glm::vec3& o, const glm::vec3& w, float tMin, float tMax,
                                    FaceCulling culling) const {
@@ -95,12 +99,13 @@ TriangleHit TriangleBvh::intersect(const glm::vec3& o, const glm::vec3& w, float
     stack[top++] = {0, entry};
     while (top > 0) {
         const Entry current = stack[--top];
-        if (current.entry > limit()) continue;  // a nearer hit was found since it was pushed
+        if (current.entry > limit()) continue; // a nearer hit was found since it was pushed
         const BvhNode& node = nodes_[current.node];
         if (node.isLeaf()) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const Triangle& tri = triangles_[i];
-                consider(best, tri.index, intersectTriangle(o, w, tri.p0, tri.p1, tri.p2, tMin, limit(), culling));
+                consider(best, tri.index,
+                         intersectTriangle(o, w, tri.p0, tri.p1, tri.p2, tMin, limit(), culling));
             }
             continue;
         }
@@ -121,9 +126,11 @@ TriangleHit TriangleBvh::intersectBruteForce(const glm::vec3& o, const glm::vec3
     TriangleHit best;
     for (std::uint32_t k = 0; k < positionOf_.size(); ++k) {
         const Triangle& tri = triangles_[positionOf_[k]];
-        consider(best, k, intersectTriangle(o, w, tri.p0, tri.p1, tri.p2, tMin, best ? best.intersection.t : tMax, culling));
+        consider(best, k,
+                 intersectTriangle(o, w, tri.p0, tri.p1, tri.p2, tMin, best ? best.intersection.t : tMax,
+                                   culling));
     }
     return best;
 }
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

@@ -14,8 +14,8 @@
 namespace nacre::spatial {
 
 enum class FaceCulling {
-    None,       // both sides hit (double-sided materials)
-    BackFaces,  // the course's test: n . w >= 0 is no hit, n = e0 x e1 (counter-clockwise front faces)
+    None,      // both sides hit (double-sided materials)
+    BackFaces, // the course's test: n . w >= 0 is no hit, n = e0 x e1 (counter-clockwise front faces)
 };
 
 // |a| = |n . w| |e0 x e1| below this fraction of |e0| |e1| |w| is a ray parallel to the triangle's
@@ -25,8 +25,8 @@ inline constexpr float PARALLEL_EPSILON = 1e-6f;
 
 struct TriangleIntersection {
     float t = 0.0f;          // o + t w is the hit point
-    glm::vec3 barycentric{};  // weights of p0, p1, p2 (they sum to 1)
-    bool frontFace = true;    // n . w < 0
+    glm::vec3 barycentric{}; // weights of p0, p1, p2 (they sum to 1)
+    bool frontFace = true;   // n . w < 0
 };
 
 // The course's algorithm, step by step:
@@ -37,19 +37,20 @@ struct TriangleIntersection {
 // b0 multiplies e0 and b1 multiplies e1: the hit is p0 + b0 e0 + b1 e1 = b2 p0 + b0 p1 + b1 p2.
 // (The slide writes x = b0 p0 + b1 p1 + b2 p2, which mislabels the weights; `barycentric` here is
 // (b2, b0, b1), the weights of p0, p1, p2.)
-std::optional<TriangleIntersection> intersectTriangle(const glm::vec3& o, const glm::vec3& w, const glm::vec3& p0,
-                                                      const glm::vec3& p1, const glm::vec3& p2, float tMin,
-                                                      float tMax, FaceCulling culling);
+std::optional<TriangleIntersection> intersectTriangle(const glm::vec3& o, const glm::vec3& w,
+                                                      const glm::vec3& p0, const glm::vec3& p1,
+                                                      const glm::vec3& p2, float tMin, float tMax,
+                                                      FaceCulling culling);
 
 struct TriangleHit {
     static constexpr std::uint32_t NONE = 0xffffffffu;
-    std::uint32_t triangle = NONE;  // index in the primitive's triangle list
+    std::uint32_t triangle = NONE; // index in the primitive's triangle list
     TriangleIntersection intersection;
     explicit operator bool() const { return triangle != NONE; }
 };
 
 class TriangleBvh {
-public:
+  public:
     TriangleBvh() = default;
     // Triangles (indices[3k], indices[3k+1], indices[3k+2]) of `positions`; with no indices, every
     // three positions. Degenerate triangles are kept (the test never hits them).
@@ -65,19 +66,20 @@ public:
 
     // Nearest hit with t in [tMin, tMax] of the object-space ray o + t w; equal t: the lower triangle
     // index. No hit: a TriangleHit whose triangle is NONE.
-    TriangleHit intersect(const glm::vec3& o, const glm::vec3& w, float tMin, float tMax, FaceCulling culling) const;
+    TriangleHit intersect(const glm::vec3& o, const glm::vec3& w, float tMin, float tMax,
+                          FaceCulling culling) const;
     // The same answer, testing every triangle in index order.
     TriangleHit intersectBruteForce(const glm::vec3& o, const glm::vec3& w, float tMin, float tMax,
                                     FaceCulling culling) const;
 
-private:
+  private:
     struct Triangle {
         glm::vec3 p0, p1, p2;
         std::uint32_t index;
     };
     std::vector<BvhNode> nodes_;
-    std::vector<Triangle> triangles_;  // in leaf order
-    std::vector<std::uint32_t> positionOf_;  // triangle index -> place in triangles_
+    std::vector<Triangle> triangles_;       // in leaf order
+    std::vector<std::uint32_t> positionOf_; // triangle index -> place in triangles_
 };
 
-}  // namespace nacre::spatial
+} // namespace nacre::spatial

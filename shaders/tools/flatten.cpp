@@ -20,14 +20,17 @@ int main(int argc, char** argv) {
     std::vector<nacre::gl::ShaderDefine> defines;
     for (int i = 5; i < argc; ++i) {
         const std::string argument = argv[i];
-        if (argument == "-D" && i + 1 < argc) defines.push_back({argv[++i]});
-        else stages.push_back(argument);
+        if (argument == "-D" && i + 1 < argc)
+            defines.push_back({argv[++i]});
+        else
+            stages.push_back(argument);
     }
     try {
         std::filesystem::create_directories(outDir);
         for (const auto& stage : stages) {
             const auto source = nacre::gl::assembleShader(root, stage, defines);
-            const auto out = outDir / (name + "." + variant + std::filesystem::path(stage).extension().string());
+            const auto out =
+                outDir / (name + "." + variant + std::filesystem::path(stage).extension().string());
             std::ofstream file(out, std::ios::binary);
             file << source.text;
             if (!file) throw std::runtime_error(out.string() + ": cannot write");

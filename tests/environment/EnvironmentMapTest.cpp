@@ -2,9 +2,8 @@
 // solid angles (they sum to 4 pi), and sanitizing of NaN, Inf and negative texels.
 #include "environment/EnvironmentMap.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 namespace nacre::environment {
@@ -16,11 +15,11 @@ TEST(EnvironmentMapTest, DirectionConvention) {
         EXPECT_NEAR(a.y, b.y, 1e-6f);
         EXPECT_NEAR(a.z, b.z, 1e-6f);
     };
-    expectNear(directionFromUv(0.5f, 0.5f), {1, 0, 0});    // image center: +X
-    expectNear(directionFromUv(0.75f, 0.5f), {0, 0, 1});   // three quarters across: +Z
-    expectNear(directionFromUv(0.25f, 0.5f), {0, 0, -1});  // one quarter: -Z
-    expectNear(directionFromUv(0.0f, 0.5f), {-1, 0, 0});   // the left edge: -X
-    expectNear(directionFromUv(0.3f, 0.0f), {0, 1, 0});    // top row: up
+    expectNear(directionFromUv(0.5f, 0.5f), {1, 0, 0});   // image center: +X
+    expectNear(directionFromUv(0.75f, 0.5f), {0, 0, 1});  // three quarters across: +Z
+    expectNear(directionFromUv(0.25f, 0.5f), {0, 0, -1}); // one quarter: -Z
+    expectNear(directionFromUv(0.0f, 0.5f), {-1, 0, 0});  // the left edge: -X
+    expectNear(directionFromUv(0.3f, 0.0f), {0, 1, 0});   // top row: up
     for (glm::vec2 uv : {glm::vec2(0.1f, 0.2f), glm::vec2(0.6f, 0.7f), glm::vec2(0.9f, 0.45f)}) {
         const glm::vec2 back = uvFromDirection(directionFromUv(uv.x, uv.y));
         EXPECT_NEAR(back.x, uv.x, 1e-5f);
@@ -46,7 +45,7 @@ TEST(EnvironmentMapTest, SanitizesNanInfAndNegativeTexels) {
     EXPECT_EQ(map.sanitized.negativeInf, 1u);
     EXPECT_EQ(map.sanitized.negative, 1u);
     EXPECT_EQ(map.texels[0], glm::vec3(0.0f, 1.0f, 2.0f));
-    EXPECT_EQ(map.texels[1], glm::vec3(7.0f, 0.0f, 0.0f));  // +Inf becomes the largest finite value
+    EXPECT_EQ(map.texels[1], glm::vec3(7.0f, 0.0f, 0.0f)); // +Inf becomes the largest finite value
     for (const auto& texel : map.texels)
         for (int c = 0; c < 3; ++c) EXPECT_TRUE(std::isfinite(texel[c]) && texel[c] >= 0.0f);
 }
@@ -67,5 +66,5 @@ TEST(EnvironmentMapTest, RotationTurnsAboutUp) {
     EXPECT_NEAR(std::abs(turned.z), 1.0f, 1e-6f);
 }
 
-}  // namespace
-}  // namespace nacre::environment
+} // namespace
+} // namespace nacre::environment

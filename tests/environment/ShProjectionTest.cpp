@@ -3,13 +3,13 @@
 // rings negative and the default window fixes it, and the stiff maps (one texel of 1e6, all black)
 // give finite, non-negative irradiance.
 #include "environment/ShProjection.h"
-#include "math/SphericalHarmonics.h"
 
-#include <gtest/gtest.h>
+#include "math/SphericalHarmonics.h"
 
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <gtest/gtest.h>
 
 namespace nacre::environment {
 namespace {
@@ -35,9 +35,9 @@ TEST(ShProjectionTest, LinearLobeRecoversBandOne) {
     // L_1-1 = sqrt(4 pi / 3); all others 0.
     const auto sh = projectSh(mapOf([](glm::vec3 d) { return glm::vec3(1.0f + d.y); }), 2);
     for (std::size_t i = 0; i < sh.size(); ++i) {
-        const double expected = i == 0 ? std::sqrt(4.0 * PI)
+        const double expected = i == 0                                        ? std::sqrt(4.0 * PI)
                                 : static_cast<int>(i) == math::shIndex(1, -1) ? std::sqrt(4.0 * PI / 3.0)
-                                                                               : 0.0;
+                                                                              : 0.0;
         EXPECT_NEAR(sh[i].x, expected, 2e-4) << i;
     }
 }
@@ -60,23 +60,30 @@ TEST(ShProjectionTest, ClampedCosineRecoversItsZonalCoefficients) {
 
 double bandEnergy(const std::vector<glm::vec3>& sh, int l) {
     double energy = 0.0;
-    for (int m = -l; m <= l; ++m) energy += static_cast<double>(sh[static_cast<std::size_t>(math::shIndex(l, m))].x) * sh[static_cast<std::size_t>(math::shIndex(l, m))].x;
+    for (int m = -l; m <= l; ++m)
+        energy += static_cast<double>(sh[static_cast<std::size_t>(math::shIndex(l, m))].x) *
+                  sh[static_cast<std::size_t>(math::shIndex(l, m))].x;
     return energy;
 }
 
 TEST(ShProjectionTest, RotatingTheMapKeepsBandEnergy) {
     const auto lobe = [](glm::vec3 axis) {
-        return [axis](glm::vec3 d) { return glm::vec3(std::pow(std::max(0.0f, glm::dot(d, axis)), 4.0f) + 0.1f * d.x); };
+        return [axis](glm::vec3 d) {
+            return glm::vec3(std::pow(std::max(0.0f, glm::dot(d, axis)), 4.0f) + 0.1f * d.x);
+        };
     };
     const glm::vec3 axis = glm::normalize(glm::vec3(0.2f, 0.9f, 0.3f));
-    const glm::mat3 rotation = environmentRotation(70.0f) * glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0.6f, 0.8f), glm::vec3(0, -0.8f, 0.6f));
+    const glm::mat3 rotation =
+        environmentRotation(70.0f) *
+        glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0.6f, 0.8f), glm::vec3(0, -0.8f, 0.6f));
     const auto original = projectSh(mapOf(lobe(axis)), 4);
     // The rotated map: f'(d) = f(R^T d).
     const auto f = lobe(axis);
     const auto rotated = projectSh(mapOf([&](glm::vec3 d) { return f(glm::transpose(rotation) * d); }), 4);
     bool changed = false;
     for (int l = 0; l <= 4; ++l) {
-        EXPECT_NEAR(bandEnergy(rotated, l), bandEnergy(original, l), 2e-3 * (1.0 + bandEnergy(original, l))) << "band " << l;
+        EXPECT_NEAR(bandEnergy(rotated, l), bandEnergy(original, l), 2e-3 * (1.0 + bandEnergy(original, l)))
+            << "band " << l;
         for (int m = -l; m <= l; ++m)
             changed |= std::abs(rotated[static_cast<std::size_t>(math::shIndex(l, m))].x -
                                 original[static_cast<std::size_t>(math::shIndex(l, m))].x) > 1e-2f;
@@ -94,13 +101,18 @@ TEST(ShProjectionTest, UniformMapIrradianceIsPiTimesRadiance) {
 }
 
 TEST(ShProjectionTest, ShaderCoefficientsAgreeWithTheBasisAtEveryOrder) {
-    const auto f = [](glm::vec3 d) { return glm::vec3(std::pow(std::max(0.0f, d.y), 8.0f) * 5.0f + 0.2f, d.x * d.x, 1.0f); };
+    const auto f = [](glm::vec3 d) {
+        return glm::vec3(std::pow(std::max(0.0f, d.y), 8.0f) * 5.0f + 0.2f, d.x * d.x, 1.0f);
+    };
     const auto map = mapOf(f, 256);
     for (int order = 0; order <= math::MAX_SH_ORDER; ++order) {
         const auto sh = projectSh(map, order);
-        const auto c = shading::shaderIrradianceCoefficients(sh, order, shading::ShWindow{shading::ShWindowType::Hann});
+        const auto c =
+            shading::shaderIrradianceCoefficients(sh, order, shading::ShWindow{shading::ShWindowType::Hann});
         for (const auto& n : fibonacciDirections(32)) {
-            const glm::vec3 direct = shading::shIrradiance(sh, order, shading::ShWindow{shading::ShWindowType::Hann}, n) / static_cast<float>(PI);
+            const glm::vec3 direct =
+                shading::shIrradiance(sh, order, shading::ShWindow{shading::ShWindowType::Hann}, n) /
+                static_cast<float>(PI);
             const glm::vec3 folded = shading::shIrradianceOverPi(c, order, n);
             EXPECT_NEAR(folded.x, direct.x, 1e-4 * (1.0 + std::abs(direct.x))) << "order " << order;
             EXPECT_NEAR(folded.y, direct.y, 1e-4 * (1.0 + std::abs(direct.y))) << "order " << order;
@@ -152,7 +164,8 @@ TEST(ShProjectionTest, AllBlackMapGivesZeroNotNan) {
     const auto map = environmentFromTexels(64, 32, std::vector<glm::vec3>(64 * 32, glm::vec3(0.0f)), "black");
     const auto sh = projectSh(map, 8);
     const auto c = shading::shaderIrradianceCoefficients(sh, 8, defaultShWindow(sh, 8));
-    for (const auto& n : fibonacciDirections(64)) EXPECT_EQ(shading::shIrradianceOverPi(c, 8, n), glm::vec3(0.0f));
+    for (const auto& n : fibonacciDirections(64))
+        EXPECT_EQ(shading::shIrradianceOverPi(c, 8, n), glm::vec3(0.0f));
     BruteForceIrradiance brute(map);
     EXPECT_EQ(brute(glm::vec3(0, 1, 0)), glm::vec3(0.0f));
 }
@@ -168,8 +181,8 @@ TEST(ShProjectionTest, Order2IsCloseToBruteForceOnASmoothMap) {
     }
 }
 
-}  // namespace
-}  // namespace nacre::environment
+} // namespace
+} // namespace nacre::environment
 
 namespace nacre::environment {
 namespace {
@@ -184,25 +197,28 @@ struct MapBound {
 TEST(ShProjectionTest, SharedMapsAgainstBruteForceWithinTheStatedBound) {
     const std::filesystem::path folder = std::filesystem::path(NACRE_SHARED_ASSETS) / "hdr";
     if (!std::filesystem::exists(folder)) GTEST_SKIP() << folder << " not found (set NACRE_SHARED_ASSETS)";
-    const MapBound bounds[] = {{"empty_warehouse_01_1k.hdr", 3.0, 16.0},
-                               {"potsdamer_platz_1k.hdr", 2.5, 16.0},
-                               // A studio: small, strong softboxes over a dark floor, the hardest case for order 2.
-                               {"studio_small_03_1k.hdr", 30.0, 500.0},
-                               {"venice_sunset_1k.hdr", 2.5, 16.0}};
+    const MapBound bounds[] = {
+        {"empty_warehouse_01_1k.hdr", 3.0, 16.0},
+        {"potsdamer_platz_1k.hdr", 2.5, 16.0},
+        // A studio: small, strong softboxes over a dark floor, the hardest case for order 2.
+        {"studio_small_03_1k.hdr", 30.0, 500.0},
+        {"venice_sunset_1k.hdr", 2.5, 16.0}};
     const auto normals = fibonacciDirections(256);
     for (const auto& bound : bounds) {
         const auto map = loadEnvironmentMap(folder / bound.file);
         const auto reference = referenceLuminance(BruteForceIrradiance(map), normals);
-        const auto error = measureIrradianceError(projectSh(map, 2), 2, shading::NO_SH_WINDOW, normals, reference);
+        const auto error =
+            measureIrradianceError(projectSh(map, 2), 2, shading::NO_SH_WINDOW, normals, reference);
         EXPECT_LT(error.meanPercent, bound.meanPercent) << bound.file;
         EXPECT_LT(error.maxPercent, bound.maxPercent) << bound.file;
         // Order 8 is better still: the bound is for the default order.
-        const auto fine = measureIrradianceError(projectSh(map, 8), 8, shading::NO_SH_WINDOW, normals, reference);
+        const auto fine =
+            measureIrradianceError(projectSh(map, 8), 8, shading::NO_SH_WINDOW, normals, reference);
         EXPECT_LT(fine.meanPercent, error.meanPercent) << bound.file;
         RecordProperty(std::string(bound.file) + "_order2_mean_percent", std::to_string(error.meanPercent));
         RecordProperty(std::string(bound.file) + "_order2_max_percent", std::to_string(error.maxPercent));
     }
 }
 
-}  // namespace
-}  // namespace nacre::environment
+} // namespace
+} // namespace nacre::environment

@@ -62,8 +62,8 @@ inline scene::Primitive gridPlane(int n) {
     const auto at = [n](int i, int j) { return static_cast<std::uint32_t>(j * (n + 1) + i); };
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-            p.indices.insert(p.indices.end(),
-                             {at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)});
+            p.indices.insert(p.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j),
+                                               at(i, j + 1), at(i + 1, j + 1)});
     return p;
 }
 
@@ -78,7 +78,7 @@ inline scene::Primitive seamSphere(float radius, int segments, int rings) {
             glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
             if (r == 0) n = {0, 1, 0};
             if (r == rings) n = {0, -1, 0};
-            if (s == segments) n = p.normals[static_cast<std::size_t>(r * (segments + 1))];  // exact seam copy
+            if (s == segments) n = p.normals[static_cast<std::size_t>(r * (segments + 1))]; // exact seam copy
             p.positions.push_back(radius * n);
             p.normals.push_back(n);
             p.texCoords[0].push_back({static_cast<float>(s) / segments, static_cast<float>(r) / rings});
@@ -87,7 +87,8 @@ inline scene::Primitive seamSphere(float radius, int segments, int rings) {
     const int stride = segments + 1;
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {
-            const auto tl = static_cast<std::uint32_t>(r * stride + s), bl = tl + stride, br = bl + 1, tr = tl + 1;
+            const auto tl = static_cast<std::uint32_t>(r * stride + s), bl = tl + stride, br = bl + 1,
+                       tr = tl + 1;
             if (r != 0) p.indices.insert(p.indices.end(), {tl, bl, tr});
             if (r != rings - 1) p.indices.insert(p.indices.end(), {tr, bl, br});
         }
@@ -95,9 +96,9 @@ inline scene::Primitive seamSphere(float radius, int segments, int rings) {
 }
 
 struct Topology {
-    std::size_t vertices = 0;        // distinct positions
+    std::size_t vertices = 0; // distinct positions
     std::size_t edges = 0;
-    std::size_t boundaryEdges = 0;   // one face
+    std::size_t boundaryEdges = 0;    // one face
     std::size_t nonManifoldEdges = 0; // more than two faces
     bool consistentlyOriented = true; // every interior edge traversed once each way
     bool closed() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && consistentlyOriented; }
@@ -121,7 +122,8 @@ inline Topology topologyOf(const scene::Primitive& primitive) {
         if (count == 2) {
             const auto forward = directed.find(edge);
             const auto backward = directed.find({edge.second, edge.first});
-            if (forward == directed.end() || backward == directed.end()) topology.consistentlyOriented = false;
+            if (forward == directed.end() || backward == directed.end())
+                topology.consistentlyOriented = false;
         }
     }
     return topology;

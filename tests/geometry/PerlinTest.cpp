@@ -80,8 +80,10 @@ TEST(Perlin, WholeFrequenciesTileTheUnitSquare) {
     for (double frequency : {1.0, 3.0, 8.0})
         for (int i = 0; i < 50; ++i) {
             const double u = i * 0.0193, v = i * 0.0371;
-            EXPECT_NEAR(noise.fractal({u, v}, frequency, 5), noise.fractal({u + 1.0, v}, frequency, 5), 1e-12);
-            EXPECT_NEAR(noise.fractal({u, v}, frequency, 5), noise.fractal({u, v - 2.0}, frequency, 5), 1e-12);
+            EXPECT_NEAR(noise.fractal({u, v}, frequency, 5), noise.fractal({u + 1.0, v}, frequency, 5),
+                        1e-12);
+            EXPECT_NEAR(noise.fractal({u, v}, frequency, 5), noise.fractal({u, v - 2.0}, frequency, 5),
+                        1e-12);
         }
     EXPECT_NEAR(noise.noise2(0.3, 0.7, 5, 5), noise.noise2(5.3, -4.3, 5, 5), 1e-12);
     // The z = 0 slice without a period is the 3D noise at z = 0.

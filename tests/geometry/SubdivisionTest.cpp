@@ -10,8 +10,8 @@
 namespace nacre::test {
 namespace {
 
-using geometry::SubdivisionScheme;
 using geometry::subdivide;
+using geometry::SubdivisionScheme;
 
 TEST(Subdivision, FaceAndVertexCountsPerLevelOnAClosedMesh) {
     // Octahedron: V 6, E 12, F 8. Each level: V' = V + E, E' = 2E + 3F, F' = 4F (Euler stays 2).
@@ -52,7 +52,7 @@ TEST(Subdivision, FaceAndVertexCountsPerLevelOnAnOpenMesh) {
 }
 
 TEST(Subdivision, SeamsAreWeldedForTheTopologyAndKeptInUv) {
-    const scene::Primitive cube = splitCube();  // 24 vertices, 8 positions
+    const scene::Primitive cube = splitCube(); // 24 vertices, 8 positions
     for (int level = 1; level <= 3; ++level) {
         const auto result = subdivide(cube, SubdivisionScheme::Loop, level);
         const Topology topology = topologyOf(result.primitive);
@@ -93,12 +93,13 @@ TEST(Subdivision, SeamsAreWeldedForTheTopologyAndKeptInUv) {
 TEST(Subdivision, LinearKeepsEveryOriginalVertexAndSplitsEdgesAtTheirMiddle) {
     scene::Primitive bumpy = seamSphere(1.0f, 12, 6);
     for (std::size_t v = 0; v < bumpy.positions.size(); ++v)
-        bumpy.positions[v] *= 1.0f + 0.1f * static_cast<float>(v % 3);  // not a sphere any more
+        bumpy.positions[v] *= 1.0f + 0.1f * static_cast<float>(v % 3); // not a sphere any more
     // Keep the seam welded: same factor on both copies of a seam position.
     const auto welded = geometry::weldByPosition(seamSphere(1.0f, 12, 6));
     std::vector<float> factor(welded.positions.size(), 0.0f);
     for (std::size_t v = 0; v < bumpy.positions.size(); ++v)
-        if (factor[welded.weldOf[v]] == 0.0f) factor[welded.weldOf[v]] = 1.0f + 0.1f * static_cast<float>(v % 3);
+        if (factor[welded.weldOf[v]] == 0.0f)
+            factor[welded.weldOf[v]] = 1.0f + 0.1f * static_cast<float>(v % 3);
     bumpy = seamSphere(1.0f, 12, 6);
     for (std::size_t v = 0; v < bumpy.positions.size(); ++v) bumpy.positions[v] *= factor[welded.weldOf[v]];
 
@@ -133,7 +134,7 @@ TEST(Subdivision, LoopConvergesToItsLimitSurfaceAtTheStatedRate) {
     // |p_k - limit| <= (9/64)^k |p_0 - limit| (1 + 1e-9).
     const scene::Primitive mesh = octahedron();
     const glm::dvec3 p0(1, 0, 0);
-    const glm::dvec3 limit = loopLimit(p0, glm::dvec3(0.0), 4);  // the 4 neighbours of +X sum to 0
+    const glm::dvec3 limit = loopLimit(p0, glm::dvec3(0.0), 4); // the 4 neighbours of +X sum to 0
     EXPECT_NEAR(limit.x, 0.375 / (0.375 + 4 * (5.0 / 8.0 - 9.0 / 64.0) / 4), 1e-15);
     const double initial = glm::length(p0 - limit);
     double previousMesh = 0.0;
@@ -150,7 +151,8 @@ TEST(Subdivision, LoopConvergesToItsLimitSurfaceAtTheStatedRate) {
         std::vector<std::size_t> valence(w.positions.size(), 0);
         std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
         for (std::size_t f = 0; f < w.triangles.size() / 3; ++f)
-            for (int c = 0; c < 3; ++c) edges[std::minmax(w.triangles[3 * f + c], w.triangles[3 * f + (c + 1) % 3])]++;
+            for (int c = 0; c < 3; ++c)
+                edges[std::minmax(w.triangles[3 * f + c], w.triangles[3 * f + (c + 1) % 3])]++;
         for (const auto& [edge, count] : edges) {
             sums[edge.first] += w.positions[edge.second];
             sums[edge.second] += w.positions[edge.first];
@@ -159,7 +161,8 @@ TEST(Subdivision, LoopConvergesToItsLimitSurfaceAtTheStatedRate) {
         }
         double worst = 0.0;
         for (std::size_t v = 0; v < w.positions.size(); ++v)
-            worst = std::max(worst, glm::length(w.positions[v] - loopLimit(w.positions[v], sums[v], valence[v])));
+            worst =
+                std::max(worst, glm::length(w.positions[v] - loopLimit(w.positions[v], sums[v], valence[v])));
         if (k >= 2) {
             EXPECT_LE(worst, 0.25 * previousMesh * (1 + 1e-6)) << "level " << k;
         }
@@ -183,7 +186,8 @@ TEST(Subdivision, ABoundaryStaysABoundaryAndConvergesToItsCubicBSpline) {
         // The original boundary vertex converges to the cubic B-spline's (b- + 4 b + b+) / 6 at rate 1/4.
         const glm::dvec3 b(fan.positions[1]), before(fan.positions[6]), after(fan.positions[2]);
         const glm::dvec3 limit = (before + 4.0 * b + after) / 6.0;
-        EXPECT_LE(glm::length(result.welded.positions[1] - limit), std::pow(0.25, k) * glm::length(b - limit) * (1 + 1e-9));
+        EXPECT_LE(glm::length(result.welded.positions[1] - limit),
+                  std::pow(0.25, k) * glm::length(b - limit) * (1 + 1e-9));
         for (const auto& p : result.primitive.positions) EXPECT_EQ(p.z, 0.0f);
     }
 }
@@ -205,16 +209,16 @@ TEST(Subdivision, APlanarGridKeepsItsSquareAndItsParameterization) {
 
 TEST(Subdivision, DegenerateInputIsHandledWithoutNaN) {
     scene::Primitive p;
-    p.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},  // a quad
-                   {2, 0, 0}, {3, 0, 0}, {4, 0, 0},             // collinear: zero area
+    p.positions = {{0, 0, 0}, {1, 0, 0},  {0, 1, 0}, {1, 1, 0}, // a quad
+                   {2, 0, 0}, {3, 0, 0},  {4, 0, 0},            // collinear: zero area
                    {5, 5, 5},                                   // isolated
                    {0, 0, 1}, {0, 0, -1},                       // two fins on the quad's edge 0-1
-                   {7, 7, 7}, {7, 7, 7}, {7, 7, 7}};            // three coincident points
-    p.indices = {0, 1, 2, 2, 1, 3,  // quad
-                 4, 5, 6,           // zero area, distinct vertices: kept
-                 0, 1, 8, 1, 0, 9,  // edge 0-1 now has three faces: non-manifold
-                 10, 11, 12,        // coincident corners: dropped
-                 2, 2, 3};          // repeated index: dropped
+                   {7, 7, 7}, {7, 7, 7},  {7, 7, 7}};           // three coincident points
+    p.indices = {0,  1,  2,  2, 1, 3,                           // quad
+                 4,  5,  6,                                     // zero area, distinct vertices: kept
+                 0,  1,  8,  1, 0, 9,                           // edge 0-1 now has three faces: non-manifold
+                 10, 11, 12,                                    // coincident corners: dropped
+                 2,  2,  3};                                    // repeated index: dropped
     for (auto scheme : {SubdivisionScheme::Loop, SubdivisionScheme::Linear}) {
         const auto result = subdivide(p, scheme, 3);
         EXPECT_EQ(result.droppedTriangles, 2u);

@@ -2,9 +2,8 @@
 // sphere) up to order 8, and finiteness at the poles.
 #include "math/SphericalHarmonics.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::math {
 namespace {
@@ -82,5 +81,5 @@ TEST(SphericalHarmonicsTest, FiniteAtThePoles) {
     }
 }
 
-}  // namespace
-}  // namespace nacre::math
+} // namespace
+} // namespace nacre::math

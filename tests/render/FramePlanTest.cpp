@@ -4,10 +4,9 @@
 // pass of the same plan wrote.
 #include "render/FramePlan.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cctype>
+#include <gtest/gtest.h>
 #include <string>
 #include <vector>
 
@@ -16,8 +15,9 @@ namespace {
 
 using Passes = std::vector<PassKind>;
 constexpr PassKind G = PassKind::Geometry, U = PassKind::LightUpload, C = PassKind::LightCull,
-                   L = PassKind::Lighting, A = PassKind::Aov, D = PassKind::DepthCopy, V = PassKind::LightVolumes,
-                   R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background;
+                   L = PassKind::Lighting, A = PassKind::Aov, D = PassKind::DepthCopy,
+                   V = PassKind::LightVolumes, R = PassKind::Resolve, F = PassKind::Forward,
+                   B = PassKind::Background;
 
 LightSummary pointLights(std::size_t count) {
     LightSummary lights;
@@ -35,7 +35,8 @@ LightSummary oneDirectional() {
 // As variantName writes them: a value of "1" is the bare name (FIXED_LIGHT_COUNT=1 reads FIXED_LIGHT_COUNT).
 std::vector<std::string> names(const std::vector<gl::ShaderDefine>& defines) {
     std::vector<std::string> result;
-    for (const auto& define : defines) result.push_back(define.value == "1" ? define.name : define.name + "=" + define.value);
+    for (const auto& define : defines)
+        result.push_back(define.value == "1" ? define.name : define.name + "=" + define.value);
     return result;
 }
 
@@ -57,46 +58,196 @@ struct PlanCase {
 constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO;
 
 const PlanCase CASES[] = {
-    {"display, one light", Output::Display, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
-     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
-    {"radiance, one light", Output::Radiance, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
-     {G, U, L}, GB | TARGET_RADIANCE, LightingMode::Unculled, "none"},
-    {"auto culls from 8 local lights", Output::Display, RenderPath::Deferred, LightCulling::Auto, pointLights(8), false,
-     {G, U, C, L}, GB | TARGET_DISPLAY, LightingMode::Tiled, "tiled"},
-    {"auto leaves 7 unculled", Output::Display, RenderPath::Deferred, LightCulling::Auto, pointLights(7), false,
-     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
-    {"tiled needs a local light", Output::Display, RenderPath::Deferred, LightCulling::Tiled, oneDirectional(), false,
-     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
-    {"tiled asked for", Output::Display, RenderPath::Deferred, LightCulling::Tiled, pointLights(1), false,
-     {G, U, C, L}, GB | TARGET_DISPLAY, LightingMode::Tiled, "tiled"},
-    {"none asked for", Output::Display, RenderPath::Deferred, LightCulling::None, pointLights(64), false,
-     {G, U, L}, GB | TARGET_DISPLAY, LightingMode::Unculled, "none"},
-    {"volumes, display", Output::Display, RenderPath::Deferred, LightCulling::Volumes, pointLights(4), true,
-     {G, U, L, D, V, R}, GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE | TARGET_DEPTH_COPY,
-     LightingMode::Volumes, "volumes"},
-    {"volumes, radiance: no resolve", Output::Radiance, RenderPath::Deferred, LightCulling::Volumes, pointLights(4),
-     false, {G, U, L, D, V}, GB | TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY, LightingMode::Volumes,
+    {"display, one light",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     oneDirectional(),
+     false,
+     {G, U, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Unculled,
+     "none"},
+    {"radiance, one light",
+     Output::Radiance,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     oneDirectional(),
+     false,
+     {G, U, L},
+     GB | TARGET_RADIANCE,
+     LightingMode::Unculled,
+     "none"},
+    {"auto culls from 8 local lights",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     pointLights(8),
+     false,
+     {G, U, C, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Tiled,
+     "tiled"},
+    {"auto leaves 7 unculled",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     pointLights(7),
+     false,
+     {G, U, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Unculled,
+     "none"},
+    {"tiled needs a local light",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Tiled,
+     oneDirectional(),
+     false,
+     {G, U, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Unculled,
+     "none"},
+    {"tiled asked for",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Tiled,
+     pointLights(1),
+     false,
+     {G, U, C, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Tiled,
+     "tiled"},
+    {"none asked for",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::None,
+     pointLights(64),
+     false,
+     {G, U, L},
+     GB | TARGET_DISPLAY,
+     LightingMode::Unculled,
+     "none"},
+    {"volumes, display",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Volumes,
+     pointLights(4),
+     true,
+     {G, U, L, D, V, R},
+     GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE | TARGET_DEPTH_COPY,
+     LightingMode::Volumes,
      "volumes"},
-    {"aov: no lighting", Output::AovImage, RenderPath::Deferred, LightCulling::Auto, pointLights(64), true, {G, A},
-     GB | TARGET_AOV, LightingMode::None, "none", Aov::Normal},
-    {"aov through forward is deferred", Output::AovImage, RenderPath::Forward, LightCulling::Auto, oneDirectional(),
-     false, {G, A}, GB | TARGET_AOV, LightingMode::None, "none", Aov::Depth},
-    {"aov light-count, tiled", Output::AovImage, RenderPath::Deferred, LightCulling::Auto, pointLights(64), true,
-     {G, U, C, L}, GB | TARGET_AOV, LightingMode::LightCount, "tiled", Aov::LightCount},
-    {"aov light-count, volumes asked: counts unculled", Output::AovImage, RenderPath::Deferred,
-     LightCulling::Volumes, pointLights(4), false, {G, U, L}, GB | TARGET_AOV, LightingMode::LightCount, "none",
+    {"volumes, radiance: no resolve",
+     Output::Radiance,
+     RenderPath::Deferred,
+     LightCulling::Volumes,
+     pointLights(4),
+     false,
+     {G, U, L, D, V},
+     GB | TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY,
+     LightingMode::Volumes,
+     "volumes"},
+    {"aov: no lighting",
+     Output::AovImage,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     pointLights(64),
+     true,
+     {G, A},
+     GB | TARGET_AOV,
+     LightingMode::None,
+     "none",
+     Aov::Normal},
+    {"aov through forward is deferred",
+     Output::AovImage,
+     RenderPath::Forward,
+     LightCulling::Auto,
+     oneDirectional(),
+     false,
+     {G, A},
+     GB | TARGET_AOV,
+     LightingMode::None,
+     "none",
+     Aov::Depth},
+    {"aov light-count, tiled",
+     Output::AovImage,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     pointLights(64),
+     true,
+     {G, U, C, L},
+     GB | TARGET_AOV,
+     LightingMode::LightCount,
+     "tiled",
      Aov::LightCount},
-    {"forward, display", Output::Display, RenderPath::Forward, LightCulling::Auto, pointLights(64), false, {U, F},
-     TARGET_DEPTH | TARGET_DISPLAY, LightingMode::Unculled, "none"},
-    {"forward with a background", Output::Radiance, RenderPath::Forward, LightCulling::Auto, oneDirectional(), true,
-     {U, F, B}, TARGET_DEPTH | TARGET_RADIANCE, LightingMode::Unculled, "none"},
-    {"display keeping radiance", Output::Display, RenderPath::Deferred, LightCulling::Auto, oneDirectional(), false,
-     {G, U, L}, GB | TARGET_DISPLAY | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position, true},
-    {"forward display keeping radiance", Output::Display, RenderPath::Forward, LightCulling::Auto, oneDirectional(),
-     true, {U, F, B}, TARGET_DEPTH | TARGET_DISPLAY | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position,
+    {"aov light-count, volumes asked: counts unculled",
+     Output::AovImage,
+     RenderPath::Deferred,
+     LightCulling::Volumes,
+     pointLights(4),
+     false,
+     {G, U, L},
+     GB | TARGET_AOV,
+     LightingMode::LightCount,
+     "none",
+     Aov::LightCount},
+    {"forward, display",
+     Output::Display,
+     RenderPath::Forward,
+     LightCulling::Auto,
+     pointLights(64),
+     false,
+     {U, F},
+     TARGET_DEPTH | TARGET_DISPLAY,
+     LightingMode::Unculled,
+     "none"},
+    {"forward with a background",
+     Output::Radiance,
+     RenderPath::Forward,
+     LightCulling::Auto,
+     oneDirectional(),
+     true,
+     {U, F, B},
+     TARGET_DEPTH | TARGET_RADIANCE,
+     LightingMode::Unculled,
+     "none"},
+    {"display keeping radiance",
+     Output::Display,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     oneDirectional(),
+     false,
+     {G, U, L},
+     GB | TARGET_DISPLAY | TARGET_RADIANCE,
+     LightingMode::Unculled,
+     "none",
+     Aov::Position,
      true},
-    {"radiance ignores keepRadiance", Output::Radiance, RenderPath::Deferred, LightCulling::Auto, oneDirectional(),
-     false, {G, U, L}, GB | TARGET_RADIANCE, LightingMode::Unculled, "none", Aov::Position, true},
+    {"forward display keeping radiance",
+     Output::Display,
+     RenderPath::Forward,
+     LightCulling::Auto,
+     oneDirectional(),
+     true,
+     {U, F, B},
+     TARGET_DEPTH | TARGET_DISPLAY | TARGET_RADIANCE,
+     LightingMode::Unculled,
+     "none",
+     Aov::Position,
+     true},
+    {"radiance ignores keepRadiance",
+     Output::Radiance,
+     RenderPath::Deferred,
+     LightCulling::Auto,
+     oneDirectional(),
+     false,
+     {G, U, L},
+     GB | TARGET_RADIANCE,
+     LightingMode::Unculled,
+     "none",
+     Aov::Position,
+     true},
 };
 
 FramePlanInputs inputsOf(const PlanCase& c) {
@@ -162,10 +313,11 @@ TEST(FramePlan, LightingDefinesInTheirOrder) {
     in.environment = EnvironmentSummary{true, true, 2};
     in.shFlatInputs = true;
     const FramePlan plan = planFrame(in);
-    EXPECT_EQ(names(plan.lightingDefines),
-              (std::vector<std::string>{"HAS_EMISSION_TARGET", "OUTPUT_DISPLAY", "DISPLAY_ACES", "HAS_ENVIRONMENT",
-                                        "ENV_BACKGROUND", "ENV_SPECULAR_SH", "SH_ORDER=2", "SH_FLAT_INPUTS",
-                                        "HAS_POINT", "HAS_CLASSIC", "FIXED_LIGHT_COUNT=3"}));
+    EXPECT_EQ(
+        names(plan.lightingDefines),
+        (std::vector<std::string>{"HAS_EMISSION_TARGET", "OUTPUT_DISPLAY", "DISPLAY_ACES", "HAS_ENVIRONMENT",
+                                  "ENV_BACKGROUND", "ENV_SPECULAR_SH", "SH_ORDER=2", "SH_FLAT_INPUTS",
+                                  "HAS_POINT", "HAS_CLASSIC", "FIXED_LIGHT_COUNT=3"}));
 }
 
 TEST(FramePlan, ShFlatInputsOnlyUpToOrderTwoAndWhereTheGlHasRoom) {
@@ -174,8 +326,8 @@ TEST(FramePlan, ShFlatInputsOnlyUpToOrderTwoAndWhereTheGlHasRoom) {
     in.environment = EnvironmentSummary{false, false, 4};
     in.shFlatInputs = true;
     EXPECT_EQ(names(planFrame(in).lightingDefines),
-              (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL", "HAS_ENVIRONMENT", "SH_ORDER=4",
-                                        "HAS_DIRECTIONAL", "FIXED_LIGHT_COUNT"}));
+              (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL", "HAS_ENVIRONMENT",
+                                        "SH_ORDER=4", "HAS_DIRECTIONAL", "FIXED_LIGHT_COUNT"}));
     in.environment->shOrder = 2;
     in.shFlatInputs = false;
     const auto defines = names(planFrame(in).lightingDefines);
@@ -187,7 +339,8 @@ TEST(FramePlan, TiledLoopHasNoFixedCountAndManyLightsNone) {
     in.lights = pointLights(64);
     const auto tiled = names(planFrame(in).lightingDefines);
     EXPECT_NE(std::find(tiled.begin(), tiled.end(), "TILED_CULLING"), tiled.end());
-    EXPECT_EQ(std::find_if(tiled.begin(), tiled.end(), [](const std::string& d) { return d.rfind("FIXED", 0) == 0; }),
+    EXPECT_EQ(std::find_if(tiled.begin(), tiled.end(),
+                           [](const std::string& d) { return d.rfind("FIXED", 0) == 0; }),
               tiled.end());
     in.settings.lightCulling = LightCulling::None;
     const auto unculled = names(planFrame(in).lightingDefines);
@@ -241,7 +394,8 @@ TEST(FramePlan, VolumesShadeTheFullScreenLightsThenTheVolumeLights) {
               (std::vector<std::string>{"HAS_SPECULAR_TARGET", "HAS_DIRECTIONAL", "FIXED_LIGHT_COUNT"}));
     EXPECT_EQ(names(plan.volumeDefines),
               (std::vector<std::string>{"HAS_SPECULAR_TARGET", "HAS_SPOT", "HAS_CLASSIC"}));
-    EXPECT_EQ(names(plan.resolveDefines), (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL"}));
+    EXPECT_EQ(names(plan.resolveDefines),
+              (std::vector<std::string>{"OUTPUT_DISPLAY", "DISPLAY_PBR_NEUTRAL"}));
 }
 
 TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {

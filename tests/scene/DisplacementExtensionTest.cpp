@@ -48,7 +48,8 @@ TEST(DisplacementExtension, EveryFieldIsRead) {
 TEST(DisplacementExtension, ProceduralHeightAndDefaults) {
     GltfWriter writer = writerWith(
         {{"NACRE_materials_displacement",
-          {{"procedural", {{"type", "perlin"}, {"frequency", 6}, {"octaves", 5}, {"seed", 1234567}, {"texCoord", 1}}}}}});
+          {{"procedural",
+            {{"type", "perlin"}, {"frequency", 6}, {"octaves", 5}, {"seed", 1234567}, {"texCoord", 1}}}}}});
     const scene::Scene scene = writer.load(testFolder() / "procedural.gltf");
     const Displacement& d = *scene.materials[0].displacement;
     ASSERT_TRUE(d.procedural);
@@ -77,16 +78,21 @@ TEST(DisplacementExtension, InvalidValuesAreLoadErrorsNamingThePlace) {
     const std::string where = "(materials[0].extensions.NACRE_materials_displacement";
     const std::vector<std::pair<Json, std::string>> cases = {
         {Json::object(), "needs a height source: 'texture' or 'procedural' " + where + ")"},
-        {{{"texture", {{"index", 0}}}, {"procedural", {{"type", "perlin"}}}}, "give either 'texture' or 'procedural', not both"},
-        {{{"texture", {{"index", 3}}}}, "texture index 3 out of range (1 textures) " + where + ".texture.index)"},
-        {{{"texture", {{"index", 0}}}, {"subdivisions", -1}}, "subdivisions must be 0..12 " + where + ".subdivisions)"},
+        {{{"texture", {{"index", 0}}}, {"procedural", {{"type", "perlin"}}}},
+         "give either 'texture' or 'procedural', not both"},
+        {{{"texture", {{"index", 3}}}},
+         "texture index 3 out of range (1 textures) " + where + ".texture.index)"},
+        {{{"texture", {{"index", 0}}}, {"subdivisions", -1}},
+         "subdivisions must be 0..12 " + where + ".subdivisions)"},
         {{{"texture", {{"index", 0}}}, {"subdivisions", 13}}, "subdivisions must be 0..12"},
         {{{"texture", {{"index", 0}}}, {"subdivisions", 1.5}}, "'subdivisions' is not an integer"},
-        {{{"texture", {{"index", 0}}}, {"scheme", "catmull-clark"}}, "scheme \"catmull-clark\" is neither \"loop\" nor \"linear\""},
+        {{{"texture", {{"index", 0}}}, {"scheme", "catmull-clark"}},
+         "scheme \"catmull-clark\" is neither \"loop\" nor \"linear\""},
         {{{"texture", {{"index", 0}}}, {"normals", "max"}}, "normals \"max\" is not uniform, angle or area"},
         {{{"texture", {{"index", 0}}}, {"factor", "big"}}, "'factor' is not a number"},
         {{{"texture", {{"index", 0}}}, {"factor", 1e300}}, "factor is not a finite float"},
-        {{{"procedural", {{"type", "worley"}}}}, "procedural type \"worley\" is not supported (\"perlin\") " + where + ".procedural.type)"},
+        {{{"procedural", {{"type", "worley"}}}},
+         "procedural type \"worley\" is not supported (\"perlin\") " + where + ".procedural.type)"},
         {{{"procedural", {{"frequency", 2}}}}, "procedural has no 'type'"},
         {{{"procedural", {{"type", "perlin"}, {"octaves", 0}}}}, "octaves must be 1..16"},
         {{{"procedural", {{"type", "perlin"}, {"frequency", 0}}}}, "frequency must be in (0, 1e6]"},
@@ -101,11 +107,17 @@ TEST(DisplacementExtension, InvalidValuesAreLoadErrorsNamingThePlace) {
 }
 
 TEST(ProceduralTextureExtension, BaseColorAndRoughnessAreRead) {
-    GltfWriter writer = writerWith(
-        {{"NACRE_texture_procedural",
-          {{"baseColor", {{"type", "perlin"}, {"frequency", 3}, {"octaves", 2}, {"seed", 4}, {"resolution", 128},
-                          {"low", {0.1, 0.2, 0.3}}, {"high", {0.9, 0.8, 0.7}}}},
-           {"roughness", {{"type", "perlin"}, {"low", 0.25}, {"high", 0.75}, {"texCoord", 1}}}}}});
+    GltfWriter writer =
+        writerWith({{"NACRE_texture_procedural",
+                     {{"baseColor",
+                       {{"type", "perlin"},
+                        {"frequency", 3},
+                        {"octaves", 2},
+                        {"seed", 4},
+                        {"resolution", 128},
+                        {"low", {0.1, 0.2, 0.3}},
+                        {"high", {0.9, 0.8, 0.7}}}},
+                      {"roughness", {{"type", "perlin"}, {"low", 0.25}, {"high", 0.75}, {"texCoord", 1}}}}}});
     const scene::Scene scene = writer.load(testFolder() / "procedural-texture.gltf");
     const scene::Material& m = scene.materials[0];
     ASSERT_TRUE(m.proceduralBaseColor && m.proceduralRoughness);

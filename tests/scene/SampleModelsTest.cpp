@@ -21,7 +21,8 @@ struct Refusal {
 // KHR_texture_basisu: AnisotropyBarnLamp's textures point at KTX2 images directly, with no PNG or
 // JPEG to fall back to; Debian 12 has no KTX2 library, so it stays refused.
 const Refusal REFUSALS[] = {
-    {"KHR_materials_pbrSpecularGlossiness", "required extension KHR_materials_pbrSpecularGlossiness is not supported"},
+    {"KHR_materials_pbrSpecularGlossiness",
+     "required extension KHR_materials_pbrSpecularGlossiness is not supported"},
     {"KHR_materials_unlit", "required extension KHR_materials_unlit is not supported"},
     {"KHR_draco_mesh_compression", "required extension KHR_draco_mesh_compression is not supported"},
     {"KHR_texture_basisu", "KTX2 data (KHR_texture_basisu)"},
@@ -53,9 +54,10 @@ TEST(SampleModels, AllLoadOrAreRefusedForAListedReason) {
                 EXPECT_EQ(image.rgba.size(), static_cast<std::size_t>(image.width) * image.height * 4);
         } catch (const nacre::scene::LoadError& error) {
             const std::string message = error.what();
-            const auto listed = std::find_if(std::begin(REFUSALS), std::end(REFUSALS), [&](const Refusal& refusal) {
-                return message.find(refusal.message) != std::string::npos;
-            });
+            const auto listed =
+                std::find_if(std::begin(REFUSALS), std::end(REFUSALS), [&](const Refusal& refusal) {
+                    return message.find(refusal.message) != std::string::npos;
+                });
             if (listed == std::end(REFUSALS))
                 ADD_FAILURE() << "refused for a reason not listed: " << message;
             else

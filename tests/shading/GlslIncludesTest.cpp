@@ -58,7 +58,8 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     const std::filesystem::path body = outputDir / "all_includes_body.frag";
     {
         std::ofstream out(body);
-        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"})
+        for (const char* include :
+             {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }

@@ -33,8 +33,8 @@ TEST(LightRadiusTest, InverseSquareMeetsTheCutoffAtTheRadius) {
 }
 
 TEST(LightRadiusTest, ClassicMeetsTheCutoffAtTheRadius) {
-    const vec3 ks[] = {{1.0f, 0.09f, 0.032f}, {1.0f, 0.7f, 1.8f}, {0.0f, 0.0f, 1.0f}, {0.5f, 2.0f, 0.0f},
-                       {0.0f, 1.0f, 0.0f},   {0.0f, 0.0f, 1e-6f}, {2.0f, 1e6f, 1e-6f}};
+    const vec3 ks[] = {{1.0f, 0.09f, 0.032f}, {1.0f, 0.7f, 1.8f},  {0.0f, 0.0f, 1.0f}, {0.5f, 2.0f, 0.0f},
+                       {0.0f, 1.0f, 0.0f},    {0.0f, 0.0f, 1e-6f}, {2.0f, 1e6f, 1e-6f}};
     for (const vec3& k : ks) {
         for (float intensity : {0.5f, 10.0f, 1e5f}) {
             const float cutoff = 1e-3f;
@@ -56,7 +56,7 @@ TEST(LightRadiusTest, ClassicRootHasNoCancellation) {
     EXPECT_NEAR(r / reference, 1.0, 1e-6);
     const float a = k.z, b = k.y, c = -threshold;
     const float naive = (-b + std::sqrt(b * b - 4.0f * a * c)) / (2.0f * a);
-    EXPECT_GT(std::abs(naive / static_cast<float>(reference) - 1.0f), 1e-3f);  // the naive form is off
+    EXPECT_GT(std::abs(naive / static_cast<float>(reference) - 1.0f), 1e-3f); // the naive form is off
 }
 
 TEST(LightRadiusTest, ClassicDegenerateCases) {
@@ -71,7 +71,7 @@ TEST(LightRadiusTest, ClassicDegenerateCases) {
     // A falling denominator (kq < 0) never stays above the threshold: no finite radius.
     EXPECT_EQ(classicRadius(vec3(1.0f, 1.0f, -1.0f), 10.0f), MAX_LIGHT_RADIUS);
     // kl < 0 with kq > 0: the larger root, by the b < 0 formula.
-    EXPECT_NEAR(classicRadius(vec3(1.0f, -2.0f, 1.0f), 4.0f), 3.0f, 1e-6f);  // d^2 - 2d - 3 = 0
+    EXPECT_NEAR(classicRadius(vec3(1.0f, -2.0f, 1.0f), 4.0f), 3.0f, 1e-6f); // d^2 - 2d - 3 = 0
 }
 
 TEST(LightRadiusTest, ExtremesStayFinite) {
@@ -97,5 +97,5 @@ TEST(LightRadiusTest, CutoffFollowsExposure) {
     EXPECT_FLOAT_EQ(lightCutoffIlluminance(1.0f, 2.0f), PI / 4.0f);
 }
 
-}  // namespace
-}  // namespace nacre::shading
+} // namespace
+} // namespace nacre::shading

@@ -3,7 +3,6 @@
 #include "shading/Vectors.h"
 
 #include <gtest/gtest.h>
-
 #include <random>
 
 namespace nacre::shading {
@@ -26,8 +25,8 @@ TEST(VectorsTest, PerpendicularUnitForRandomDirections) {
 }
 
 TEST(VectorsTest, PerpendicularUnitAtThePolesAndAxes) {
-    for (vec3 n : {vec3(0, 0, 1), vec3(0, 0, -1), vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0),
-                   glm::normalize(vec3(1e-7f, 0.0f, -1.0f))})
+    for (vec3 n : {vec3(0, 0, 1), vec3(0, 0, -1), vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0),
+                   vec3(0, -1, 0), glm::normalize(vec3(1e-7f, 0.0f, -1.0f))})
         expectPerpendicularUnit(n);
 }
 

@@ -20,12 +20,14 @@ struct Scenario {
 
 // Random cameras around the scene (inside it and outside it); returns how many frusta accepted
 // something, so that a test can check it did not only compare empty sets.
-int compareWithBruteForce(const Scenario& scenario, const BvhBuildSettings& settings, int cameras, std::uint64_t seed) {
+int compareWithBruteForce(const Scenario& scenario, const BvhBuildSettings& settings, int cameras,
+                          std::uint64_t seed) {
     Rng rng(seed);
     const ObjectBvh bvh(scenario.boxes, settings);
     int nonEmpty = 0;
     for (int c = 0; c < cameras; ++c) {
-        const glm::dvec3 eye = scenario.center + uniformPoint(rng, glm::dvec3(-2.0 * scenario.scale), glm::dvec3(2.0 * scenario.scale));
+        const glm::dvec3 eye = scenario.center + uniformPoint(rng, glm::dvec3(-2.0 * scenario.scale),
+                                                              glm::dvec3(2.0 * scenario.scale));
         const TestCamera camera = randomCamera(rng, eye, 2.0 * scenario.scale);
         const math::Frustum frustum = camera.frustum();
         std::vector<std::uint32_t> expected, actual;
@@ -164,5 +166,5 @@ TEST(CullTest, InfiniteFarPlaneKeepsDistantObjects) {
     EXPECT_EQ(visible.size(), 1u);
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

@@ -1,7 +1,8 @@
 // The ray under a pixel projects back onto that pixel's center, from the near plane to the far plane.
 
-#include "SpatialTestSupport.h"
 #include "spatial/PixelRay.h"
+
+#include "SpatialTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,13 @@ TEST(PixelRayTest, RayProjectsOntoThePixelCenter) {
     Rng rng(4);
     constexpr int W = 640, H = 360;
     for (int c = 0; c < 60; ++c) {
-        const TestCamera camera = randomCamera(rng, uniformPoint(rng, glm::dvec3(-1e6), glm::dvec3(1e6)), 10.0);
+        const TestCamera camera =
+            randomCamera(rng, uniformPoint(rng, glm::dvec3(-1e6), glm::dvec3(1e6)), 10.0);
         const glm::dmat4 viewProjection(camera.viewProjection());
-        for (const auto& [x, y] : {std::pair{0, 0}, std::pair{W - 1, H - 1}, std::pair{123, 45}, std::pair{W / 2, H / 2}}) {
-            const Ray ray = pixelRay(camera.eye, camera.worldFromCamera, camera.projection, camera.orthographic, W, H, x, y);
+        for (const auto& [x, y] :
+             {std::pair{0, 0}, std::pair{W - 1, H - 1}, std::pair{123, 45}, std::pair{W / 2, H / 2}}) {
+            const Ray ray = pixelRay(camera.eye, camera.worldFromCamera, camera.projection,
+                                     camera.orthographic, W, H, x, y);
             EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-12);
             const double tEnd = std::isfinite(ray.tMax) ? ray.tMax : ray.tMin * 1e3;
             for (double f : {0.0, 0.3, 1.0}) {
@@ -51,5 +55,5 @@ TEST(PixelRayTest, CenterPixelLooksForward) {
     EXPECT_GT(corner.direction.y, 0.0);
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

@@ -26,10 +26,12 @@ Mesh grid(int n) {
         for (int x = 0; x <= n; ++x) mesh.positions.push_back(glm::vec3(x, y, 0));
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            const auto a = static_cast<std::uint32_t>(y * (n + 1) + x), b = a + 1, c = a + static_cast<std::uint32_t>(n) + 1,
-                       d = c + 1;
-            if ((x + y) % 2) mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
-            else mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
+            const auto a = static_cast<std::uint32_t>(y * (n + 1) + x), b = a + 1,
+                       c = a + static_cast<std::uint32_t>(n) + 1, d = c + 1;
+            if ((x + y) % 2)
+                mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+            else
+                mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
         }
     return mesh;
 }
@@ -38,9 +40,10 @@ Mesh triangleSoup(Rng& rng, int count, double extent, double size) {
     Mesh mesh;
     for (int i = 0; i < count; ++i) {
         const glm::dvec3 c = uniformPoint(rng, glm::dvec3(-extent), glm::dvec3(extent));
-        for (int k = 0; k < 3; ++k) mesh.positions.push_back(glm::vec3(c + uniformPoint(rng, glm::dvec3(-size), glm::dvec3(size))));
+        for (int k = 0; k < 3; ++k)
+            mesh.positions.push_back(glm::vec3(c + uniformPoint(rng, glm::dvec3(-size), glm::dvec3(size))));
     }
-    return mesh;  // non-indexed
+    return mesh; // non-indexed
 }
 
 Mesh sphere(int segments, int rings) {
@@ -48,11 +51,13 @@ Mesh sphere(int segments, int rings) {
     for (int r = 0; r <= rings; ++r)
         for (int s = 0; s <= segments; ++s) {
             const double theta = M_PI * r / rings, phi = 2.0 * M_PI * s / segments;
-            mesh.positions.push_back(glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)));
+            mesh.positions.push_back(glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                               -std::sin(theta) * std::sin(phi)));
         }
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {
-            const auto a = static_cast<std::uint32_t>(r * (segments + 1) + s), b = a + static_cast<std::uint32_t>(segments) + 1;
+            const auto a = static_cast<std::uint32_t>(r * (segments + 1) + s),
+                       b = a + static_cast<std::uint32_t>(segments) + 1;
             mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
         }
     return mesh;
@@ -74,11 +79,13 @@ TEST(RayTest, TriangleBvhMatchesBruteForceOnRandomRays) {
         int hits = 0;
         for (int i = 0; i < 2000; ++i) {
             const glm::vec3 o(uniformPoint(rng, glm::dvec3(-8.0), glm::dvec3(8.0)));
-            const glm::vec3 target(uniformPoint(rng, glm::dvec3(-3.0), glm::dvec3(3.0)) + (m == 2 ? glm::dvec3(8.0, 8.0, 0.0) : glm::dvec3(0.0)));
+            const glm::vec3 target(uniformPoint(rng, glm::dvec3(-3.0), glm::dvec3(3.0)) +
+                                   (m == 2 ? glm::dvec3(8.0, 8.0, 0.0) : glm::dvec3(0.0)));
             const glm::vec3 w = glm::normalize(target - o);
             for (FaceCulling culling : {FaceCulling::BackFaces, FaceCulling::None}) {
                 const TriangleHit expected = bvh.intersectBruteForce(o, w, 0.0f, INFINITY, culling);
-                expectSameHit(bvh.intersect(o, w, 0.0f, INFINITY, culling), expected, "mesh " + std::to_string(m) + " ray " + std::to_string(i));
+                expectSameHit(bvh.intersect(o, w, 0.0f, INFINITY, culling), expected,
+                              "mesh " + std::to_string(m) + " ray " + std::to_string(i));
                 hits += expected ? 1 : 0;
             }
             if (HasFailure()) return;
@@ -93,14 +100,17 @@ TEST(RayTest, RaysThroughVerticesAndEdgesOfAMeshHitIt) {
     int count = 0;
     // Straight down and tilted, through every inner vertex, edge midpoint and diagonal midpoint (on the
     // mesh's border a ray may rightly fall off by rounding).
-    for (const glm::vec3 tilt : {glm::vec3(0.0f), glm::vec3(0.25f, 0.5f, 0.0f), glm::vec3(-0.75f, 0.125f, 0.0f)}) {
+    for (const glm::vec3 tilt :
+         {glm::vec3(0.0f), glm::vec3(0.25f, 0.5f, 0.0f), glm::vec3(-0.75f, 0.125f, 0.0f)}) {
         for (int y2 = 1; y2 < 16; ++y2)
             for (int x2 = 1; x2 < 16; ++x2) {
                 const glm::vec3 target(0.5f * x2, 0.5f * y2, 0.0f);
                 const glm::vec3 w = glm::normalize(glm::vec3(0.0f, 0.0f, -1.0f) - tilt);
                 const glm::vec3 o = target - 4.0f * w;
-                const std::string what = "through (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")";
-                const TriangleHit expected = bvh.intersectBruteForce(o, w, 0.0f, INFINITY, FaceCulling::BackFaces);
+                const std::string what =
+                    "through (" + std::to_string(target.x) + ", " + std::to_string(target.y) + ")";
+                const TriangleHit expected =
+                    bvh.intersectBruteForce(o, w, 0.0f, INFINITY, FaceCulling::BackFaces);
                 EXPECT_TRUE(expected) << what << ": the ray slipped between triangles";
                 expectSameHit(bvh.intersect(o, w, 0.0f, INFINITY, FaceCulling::BackFaces), expected, what);
                 if (expected) {
@@ -155,10 +165,11 @@ void compareScene(const glm::dvec3& offset, std::uint64_t seed) {
     for (int i = 0; i < 300; ++i) {
         RayInstance instance;
         instance.shape = static_cast<std::uint32_t>(i % 3);
-        glm::dmat4 world = glm::translate(glm::dmat4(1.0), offset + uniformPoint(rng, glm::dvec3(-20.0), glm::dvec3(20.0)));
+        glm::dmat4 world =
+            glm::translate(glm::dmat4(1.0), offset + uniformPoint(rng, glm::dvec3(-20.0), glm::dvec3(20.0)));
         world = world * glm::dmat4(randomRotation(rng));
         glm::dvec3 scale = uniformPoint(rng, glm::dvec3(0.2), glm::dvec3(2.0));
-        if (i % 5 == 0) scale.x = -scale.x;  // mirrored
+        if (i % 5 == 0) scale.x = -scale.x; // mirrored
         world = glm::scale(world, scale);
         instance.world = world;
         instance.culling = i % 2 ? FaceCulling::BackFaces : FaceCulling::None;
@@ -171,8 +182,10 @@ void compareScene(const glm::dvec3& offset, std::uint64_t seed) {
     for (int r = 0; r < 1500; ++r) {
         Ray ray;
         ray.origin = offset + uniformPoint(rng, glm::dvec3(-30.0), glm::dvec3(30.0));
-        const glm::dvec3 target = 0.5 * (boxes[static_cast<std::size_t>(r) % boxes.size()].min + boxes[static_cast<std::size_t>(r) % boxes.size()].max);
-        ray.direction = glm::normalize(target + uniformPoint(rng, glm::dvec3(-0.5), glm::dvec3(0.5)) - ray.origin);
+        const glm::dvec3 target = 0.5 * (boxes[static_cast<std::size_t>(r) % boxes.size()].min +
+                                         boxes[static_cast<std::size_t>(r) % boxes.size()].max);
+        ray.direction =
+            glm::normalize(target + uniformPoint(rng, glm::dvec3(-0.5), glm::dvec3(0.5)) - ray.origin);
         if (r % 7 == 0) ray.tMin = 2.0;
         const RayHit expected = scene.intersectBruteForce(ray);
         const RayHit actual = scene.intersect(ray);
@@ -189,13 +202,18 @@ void compareScene(const glm::dvec3& offset, std::uint64_t seed) {
     EXPECT_GT(hits, 700);
 }
 
-TEST(RayTest, SceneQueryMatchesBruteForce) { compareScene(glm::dvec3(0.0), 21); }
-TEST(RayTest, SceneQueryMatchesBruteForceFarFromTheOrigin) { compareScene(glm::dvec3(1e7, 2e7, -1e7), 22); }
+TEST(RayTest, SceneQueryMatchesBruteForce) {
+    compareScene(glm::dvec3(0.0), 21);
+}
+TEST(RayTest, SceneQueryMatchesBruteForceFarFromTheOrigin) {
+    compareScene(glm::dvec3(1e7, 2e7, -1e7), 22);
+}
 
 TEST(RayTest, HitPointLiesOnTheRay) {
     const Mesh mesh = sphere(32, 16);
     const std::vector<TriangleBvh> shapes = {TriangleBvh(mesh.positions, mesh.indices)};
-    const glm::dmat4 world = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(3.0, 0.0, 0.0)), glm::dvec3(-2.0, 2.0, 2.0));
+    const glm::dmat4 world =
+        glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(3.0, 0.0, 0.0)), glm::dvec3(-2.0, 2.0, 2.0));
     const std::vector<RayInstance> instances = {{world, 0, FaceCulling::BackFaces}};
     const std::vector<BoxD> boxes = {worldBox(mesh, world)};
     const ObjectBvh objects(boxes);
@@ -206,7 +224,7 @@ TEST(RayTest, HitPointLiesOnTheRay) {
     const RayHit hit = scene.intersect(ray);
     ASSERT_TRUE(hit);
     EXPECT_TRUE(hit.frontFace) << "a mirrored instance keeps its front faces outward";
-    EXPECT_NEAR(hit.distance, 8.0, 0.02);  // the tessellated sphere of radius 2 is a little inside it
+    EXPECT_NEAR(hit.distance, 8.0, 0.02); // the tessellated sphere of radius 2 is a little inside it
     // Nothing when the sphere is behind the ray's range.
     ray.tMax = 7.0;
     EXPECT_FALSE(scene.intersect(ray));
@@ -215,5 +233,5 @@ TEST(RayTest, HitPointLiesOnTheRay) {
     EXPECT_FALSE(RayScene(none, {}, shapes).intersect(ray));
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

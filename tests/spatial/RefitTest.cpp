@@ -12,7 +12,8 @@ using namespace testing;
 
 void expectSameAsBruteForce(const ObjectBvh& bvh, const std::vector<BoxD>& boxes, Rng& rng) {
     for (int c = 0; c < 100; ++c) {
-        const TestCamera camera = randomCamera(rng, uniformPoint(rng, glm::dvec3(-20.0), glm::dvec3(20.0)), 20.0);
+        const TestCamera camera =
+            randomCamera(rng, uniformPoint(rng, glm::dvec3(-20.0), glm::dvec3(20.0)), 20.0);
         std::vector<std::uint32_t> expected, actual;
         cullBruteForce(boxes, camera.frustum(), camera.eye, expected);
         bvh.cull(camera.frustum(), camera.eye, actual);
@@ -48,7 +49,7 @@ TEST(RefitTest, ScatteredObjectsTriggerARebuild) {
     }
     const double refitted = bvh.refit();
     EXPECT_GT(refitted, ObjectBvh::REBUILD_COST_RATIO);
-    expectSameAsBruteForce(bvh, boxes, rng);  // worse, but still exact
+    expectSameAsBruteForce(bvh, boxes, rng); // worse, but still exact
     EXPECT_TRUE(bvh.refitOrRebuild());
     EXPECT_NEAR(bvh.costRatio(), 1.0, 1e-9);
     expectSameAsBruteForce(bvh, boxes, rng);
@@ -58,7 +59,7 @@ TEST(RefitTest, ObjectLeavingTheTreeForcesARebuild) {
     Rng rng(13);
     std::vector<BoxD> boxes = uniformBoxes(rng, 100, 10.0, 0.5);
     ObjectBvh bvh(boxes);
-    boxes[5] = BoxD{};  // now empty: never visible
+    boxes[5] = BoxD{}; // now empty: never visible
     bvh.setBox(5, boxes[5]);
     EXPECT_TRUE(bvh.box(5).isEmpty());
     EXPECT_EQ(bvh.box(6).min, boxes[6].min);
@@ -68,5 +69,5 @@ TEST(RefitTest, ObjectLeavingTheTreeForcesARebuild) {
     expectSameAsBruteForce(bvh, boxes, rng);
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

@@ -40,24 +40,30 @@ TEST(SahTest, SahTreeCostsLessThanMedianTreeOnMeshes) {
         for (int s = 0; s < 96; ++s) {
             const auto p = [](int rr, int ss) {
                 const double theta = M_PI * rr / 48, phi = 2.0 * M_PI * ss / 96;
-                return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+                return glm::vec3(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                 std::sin(theta) * std::sin(phi));
             };
-            positions.insert(positions.end(), {p(r, s), p(r + 1, s), p(r, s + 1), p(r, s + 1), p(r + 1, s), p(r + 1, s + 1)});
+            positions.insert(positions.end(),
+                             {p(r, s), p(r + 1, s), p(r, s + 1), p(r, s + 1), p(r + 1, s), p(r + 1, s + 1)});
         }
     Rng rng(5);
-    std::vector<glm::vec3> patchy = {{-50, 0, -50}, {50, 0, -50}, {0, 0, 50}, {-50, 1, -50}, {50, 1, -50}, {0, 1, 50}};
+    std::vector<glm::vec3> patchy = {{-50, 0, -50}, {50, 0, -50}, {0, 0, 50},
+                                     {-50, 1, -50}, {50, 1, -50}, {0, 1, 50}};
     for (int i = 0; i < 5000; ++i) {
         const glm::vec3 c(uniformPoint(rng, glm::dvec3(0.0), glm::dvec3(2.0)));
-        for (int k = 0; k < 3; ++k) patchy.push_back(c + glm::vec3(uniformPoint(rng, glm::dvec3(-0.05), glm::dvec3(0.05))));
+        for (int k = 0; k < 3; ++k)
+            patchy.push_back(c + glm::vec3(uniformPoint(rng, glm::dvec3(-0.05), glm::dvec3(0.05))));
     }
-    for (const auto& [name, mesh] : {std::pair<const char*, std::vector<glm::vec3>&>{"sphere", positions}, {"patchy", patchy}}) {
+    for (const auto& [name, mesh] :
+         {std::pair<const char*, std::vector<glm::vec3>&>{"sphere", positions}, {"patchy", patchy}}) {
         BvhBuildSettings sah = TriangleBvh::defaultSettings();
         BvhBuildSettings median = sah;
         median.method = SplitMethod::Median;
         const double sahCostValue = sahCost(TriangleBvh(mesh, {}, sah).nodes(), sah);
         const double medianCost = sahCost(TriangleBvh(mesh, {}, median).nodes(), sah);
         EXPECT_LT(sahCostValue, medianCost) << name;
-        std::cout << "[          ] " << name << ": SAH cost " << sahCostValue << ", median split " << medianCost << "\n";
+        std::cout << "[          ] " << name << ": SAH cost " << sahCostValue << ", median split "
+                  << medianCost << "\n";
     }
 }
 
@@ -70,11 +76,12 @@ TEST(SahTest, DegenerateInputsBuildValidTrees) {
             EXPECT_EQ(bvh.nodes()[0].count, n);
             for (const BvhNode& node : bvh.nodes())
                 if (node.isLeaf()) {
-                    EXPECT_LE(node.count, static_cast<std::uint32_t>(ObjectBvh::defaultSettings().maxLeafSize));
+                    EXPECT_LE(node.count,
+                              static_cast<std::uint32_t>(ObjectBvh::defaultSettings().maxLeafSize));
                 }
         }
     }
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

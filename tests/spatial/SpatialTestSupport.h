@@ -5,9 +5,8 @@
 #include "math/Projection.h"
 #include "spatial/ObjectBvh.h"
 
-#include <glm/gtc/quaternion.hpp>
-
 #include <algorithm>
+#include <glm/gtc/quaternion.hpp>
 #include <random>
 #include <vector>
 
@@ -15,13 +14,17 @@ namespace nacre::spatial::testing {
 
 using Rng = std::mt19937_64;
 
-inline double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+inline double uniform(Rng& rng, double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 inline glm::dvec3 uniformPoint(Rng& rng, const glm::dvec3& lo, const glm::dvec3& hi) {
     return {uniform(rng, lo.x, hi.x), uniform(rng, lo.y, hi.y), uniform(rng, lo.z, hi.z)};
 }
 
-inline BoxD boxAround(const glm::dvec3& center, const glm::dvec3& half) { return {center - half, center + half}; }
+inline BoxD boxAround(const glm::dvec3& center, const glm::dvec3& half) {
+    return {center - half, center + half};
+}
 
 // n boxes with centers uniform in [-extent, extent]^3 + offset, half sizes up to maxHalf.
 inline std::vector<BoxD> uniformBoxes(Rng& rng, std::size_t n, double extent, double maxHalf,
@@ -35,10 +38,11 @@ inline std::vector<BoxD> uniformBoxes(Rng& rng, std::size_t n, double extent, do
 }
 
 // n boxes in `clusters` Gaussian clusters (sigma = extent / 20) around uniform centers.
-inline std::vector<BoxD> clusteredBoxes(Rng& rng, std::size_t n, std::size_t clusters, double extent, double maxHalf,
-                                        const glm::dvec3& offset = glm::dvec3(0.0)) {
+inline std::vector<BoxD> clusteredBoxes(Rng& rng, std::size_t n, std::size_t clusters, double extent,
+                                        double maxHalf, const glm::dvec3& offset = glm::dvec3(0.0)) {
     std::vector<glm::dvec3> centers;
-    for (std::size_t c = 0; c < clusters; ++c) centers.push_back(offset + uniformPoint(rng, glm::dvec3(-extent), glm::dvec3(extent)));
+    for (std::size_t c = 0; c < clusters; ++c)
+        centers.push_back(offset + uniformPoint(rng, glm::dvec3(-extent), glm::dvec3(extent)));
     std::normal_distribution<double> normal(0.0, extent / 20.0);
     std::vector<BoxD> boxes;
     for (std::size_t i = 0; i < n; ++i) {
@@ -60,7 +64,9 @@ struct TestCamera {
     glm::mat4 projection{1.0};
     bool orthographic = false;
     // Camera-relative view-projection, as render::CameraView::viewProjection builds it.
-    glm::mat4 viewProjection() const { return projection * glm::mat4(glm::mat3(glm::transpose(worldFromCamera))); }
+    glm::mat4 viewProjection() const {
+        return projection * glm::mat4(glm::mat3(glm::transpose(worldFromCamera)));
+    }
     math::Frustum frustum() const { return math::frustumFromViewProjection(viewProjection()); }
 };
 
@@ -75,7 +81,8 @@ inline TestCamera randomCamera(Rng& rng, const glm::dvec3& eye, double scale) {
     if (kind == 2) {
         camera.orthographic = true;
         const float ymag = static_cast<float>(scale * uniform(rng, 0.05, 1.0));
-        camera.projection = math::orthographicReversedZ(ymag * aspect, ymag, znear, znear + static_cast<float>(scale * uniform(rng, 0.1, 3.0)));
+        camera.projection = math::orthographicReversedZ(
+            ymag * aspect, ymag, znear, znear + static_cast<float>(scale * uniform(rng, 0.1, 3.0)));
     } else {
         const float yfov = static_cast<float>(uniform(rng, 0.1, 2.5));
         std::optional<float> zfar;
@@ -90,4 +97,4 @@ inline std::vector<std::uint32_t> sorted(std::vector<std::uint32_t> v) {
     return v;
 }
 
-}  // namespace nacre::spatial::testing
+} // namespace nacre::spatial::testing

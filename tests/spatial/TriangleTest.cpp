@@ -1,18 +1,18 @@
 // The course's ray-triangle intersection (Moller-Trumbore) on known cases.
 
-#include "spatial/TriangleBvh.h"
-
 #include "math/Barycentric.h"
+#include "spatial/TriangleBvh.h"
 
 #include <gtest/gtest.h>
 
 namespace nacre::spatial {
 namespace {
 
-const glm::vec3 P0(0.0f, 0.0f, 0.0f), P1(2.0f, 0.0f, 0.0f), P2(0.0f, 2.0f, 0.0f);  // CCW seen from +Z
+const glm::vec3 P0(0.0f, 0.0f, 0.0f), P1(2.0f, 0.0f, 0.0f), P2(0.0f, 2.0f, 0.0f); // CCW seen from +Z
 constexpr float INF = std::numeric_limits<float>::infinity();
 
-std::optional<TriangleIntersection> shoot(glm::vec3 o, glm::vec3 w, FaceCulling culling = FaceCulling::BackFaces) {
+std::optional<TriangleIntersection> shoot(glm::vec3 o, glm::vec3 w,
+                                          FaceCulling culling = FaceCulling::BackFaces) {
     return intersectTriangle(o, w, P0, P1, P2, 0.0f, INF, culling);
 }
 
@@ -45,11 +45,13 @@ TEST(TriangleTest, BackFacesCulledOnlyWhenAsked) {
 }
 
 TEST(TriangleTest, MissesOutsideBehindAndBeyond) {
-    EXPECT_FALSE(shoot({1.5f, 1.5f, 3.0f}, {0.0f, 0.0f, -1.0f}));   // beyond the hypotenuse
-    EXPECT_FALSE(shoot({-0.1f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}));  // left of p0p2
-    EXPECT_FALSE(shoot({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, 1.0f}, FaceCulling::None));  // behind the origin
-    EXPECT_FALSE(intersectTriangle({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}, P0, P1, P2, 0.0f, 2.9f, FaceCulling::None));
-    EXPECT_TRUE(intersectTriangle({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}, P0, P1, P2, 0.0f, 3.0f, FaceCulling::None));
+    EXPECT_FALSE(shoot({1.5f, 1.5f, 3.0f}, {0.0f, 0.0f, -1.0f}));                   // beyond the hypotenuse
+    EXPECT_FALSE(shoot({-0.1f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}));                  // left of p0p2
+    EXPECT_FALSE(shoot({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, 1.0f}, FaceCulling::None)); // behind the origin
+    EXPECT_FALSE(intersectTriangle({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}, P0, P1, P2, 0.0f, 2.9f,
+                                   FaceCulling::None));
+    EXPECT_TRUE(intersectTriangle({0.5f, 0.5f, 3.0f}, {0.0f, 0.0f, -1.0f}, P0, P1, P2, 0.0f, 3.0f,
+                                  FaceCulling::None));
 }
 
 TEST(TriangleTest, ThroughVerticesAndEdgesHits) {
@@ -65,7 +67,7 @@ TEST(TriangleTest, ThroughVerticesAndEdgesHits) {
 TEST(TriangleTest, ParallelRaysMiss) {
     // In the triangle's plane, across it and along an edge; and above the plane.
     EXPECT_FALSE(shoot({-1.0f, 0.5f, 0.0f}, {1.0f, 0.0f, 0.0f}, FaceCulling::None));
-    EXPECT_FALSE(shoot({-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, FaceCulling::None));  // along the edge p0p1
+    EXPECT_FALSE(shoot({-1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, FaceCulling::None)); // along the edge p0p1
     EXPECT_FALSE(shoot({-1.0f, 0.5f, 1.0f}, {1.0f, 0.0f, 0.0f}, FaceCulling::None));
     // Almost parallel (1e-8 rad): inside the PARALLEL_EPSILON band.
     EXPECT_FALSE(shoot({-1.0f, 0.5f, 1e-8f}, {1.0f, 0.0f, -1e-8f}, FaceCulling::None));
@@ -73,10 +75,13 @@ TEST(TriangleTest, ParallelRaysMiss) {
 
 TEST(TriangleTest, DegenerateTrianglesNeverHit) {
     const glm::vec3 w(0.0f, 0.0f, -1.0f);
-    EXPECT_FALSE(intersectTriangle({0.5f, 0.0f, 1.0f}, w, P0, P1, P1, 0.0f, INF, FaceCulling::None));  // repeated vertex
-    EXPECT_FALSE(intersectTriangle({0.5f, 0.0f, 1.0f}, w, P0, 0.5f * P1, P1, 0.0f, INF, FaceCulling::None));  // collinear
-    EXPECT_FALSE(intersectTriangle({0.0f, 0.0f, 1.0f}, w, P0, P0, P0, 0.0f, INF, FaceCulling::None));  // a point
+    EXPECT_FALSE(intersectTriangle({0.5f, 0.0f, 1.0f}, w, P0, P1, P1, 0.0f, INF,
+                                   FaceCulling::None)); // repeated vertex
+    EXPECT_FALSE(intersectTriangle({0.5f, 0.0f, 1.0f}, w, P0, 0.5f * P1, P1, 0.0f, INF,
+                                   FaceCulling::None)); // collinear
+    EXPECT_FALSE(
+        intersectTriangle({0.0f, 0.0f, 1.0f}, w, P0, P0, P0, 0.0f, INF, FaceCulling::None)); // a point
 }
 
-}  // namespace
-}  // namespace nacre::spatial
+} // namespace
+} // namespace nacre::spatial

@@ -8,19 +8,17 @@
 // D = 1 / (pi alpha^2) = 7.8e4 at alpha = 0.045^2, so L = F0 * V * D * E = 0.896 * 0.25 * 7.8e4 * 1e5
 // = 1.7e9, which must come out finite, exact, and white on the display.
 #include "StiffFrames.h"
-
 #include "shading/Shading.h"
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
 
-constexpr int SIZE = 129;  // odd: pixel 64 is centered on the sphere's axis
+constexpr int SIZE = 129; // odd: pixel 64 is centered on the sphere's axis
 constexpr int CENTER = SIZE / 2;
 constexpr float YMAG = 1.25f;
 constexpr float SUN_LUX = 100000.0f;
@@ -29,9 +27,11 @@ constexpr float BASE_COLOR = 0.9f;
 struct Case {
     const char* name;
     float roughness, metallic;
-    float lightAngleDegrees;  // between the direction to the sun and the view direction, in the xz plane
+    float lightAngleDegrees; // between the direction to the sun and the view direction, in the xz plane
 };
-void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const Case& c, std::ostream* out) {
+    *out << c.name;
+}
 
 // The sun's frame: its -Z (the direction light travels) is -l, with l the direction to the sun.
 glm::dmat4 sunFrame(double angleDegrees) {
@@ -42,7 +42,7 @@ glm::dmat4 sunFrame(double angleDegrees) {
     glm::dmat4 world(1.0);
     world[0] = glm::dvec4(right, 0.0);
     world[1] = glm::dvec4(glm::cross(toSun, right), 0.0);
-    world[2] = glm::dvec4(toSun, 0.0);  // +Z towards the sun: the light travels along -Z
+    world[2] = glm::dvec4(toSun, 0.0); // +Z towards the sun: the light travels along -Z
     return world;
 }
 
@@ -84,8 +84,8 @@ TEST_P(MaterialExtremesGLTest, CenterPixelIsTheCpuBrdf) {
     const glm::vec3 expected = shading::brdfTimesCosine(inputs, v, v, l) * SUN_LUX;
     const glm::vec3 twin = shading::brdfTimesCosine(inputs, n, v, l) * SUN_LUX;
     const glm::vec3 measured = frame.rgb(frame.radiance, CENTER, CENTER);
-    std::cout << c.name << ": center expected " << expected.x << " (ideal n), " << twin.x << " (G-buffer n), measured "
-              << measured.x << "\n";
+    std::cout << c.name << ": center expected " << expected.x << " (ideal n), " << twin.x
+              << " (G-buffer n), measured " << measured.x << "\n";
     ASSERT_GT(expected.x, 0.0f);
     // fp32 on both sides, same formula: 2e-3 for rounding. At the mirror peak (roughness 0, l = v) D's
     // denominator 1 + (alpha^2 - 1) keeps ~1.5 % of fp32 rounding (docs/shading.md,
@@ -95,8 +95,10 @@ TEST_P(MaterialExtremesGLTest, CenterPixelIsTheCpuBrdf) {
     const float idealTolerance = twinTolerance + 2.2e-5f * std::tan(a) * 1.1f;
     for (int i = 0; i < 3; ++i) {
         ASSERT_TRUE(std::isfinite(measured[i]));
-        EXPECT_NEAR(measured[i], twin[i], twinTolerance * twin[i]) << c.name << " channel " << i << " vs G-buffer n";
-        EXPECT_NEAR(measured[i], expected[i], idealTolerance * expected[i]) << c.name << " channel " << i << " vs ideal n";
+        EXPECT_NEAR(measured[i], twin[i], twinTolerance * twin[i])
+            << c.name << " channel " << i << " vs G-buffer n";
+        EXPECT_NEAR(measured[i], expected[i], idealTolerance * expected[i])
+            << c.name << " channel " << i << " vs ideal n";
     }
     RecordProperty("expected", std::to_string(expected.x));
     RecordProperty("measured", std::to_string(measured.x));
@@ -109,7 +111,7 @@ TEST_P(MaterialExtremesGLTest, CenterPixelIsTheCpuBrdf) {
 
     // And every other pixel of the sphere: the CPU twin on the G-buffer's inputs.
     const TwinComparison t = compareWithCpuTwin(frame, 1e-2);
-    EXPECT_GT(t.covered, 8000);  // a disc of radius 1 in 2.5 units over 129 pixels: pi (129 / 2.5)^2 = 8365
+    EXPECT_GT(t.covered, 8000); // a disc of radius 1 in 2.5 units over 129 pixels: pi (129 / 2.5)^2 = 8365
     EXPECT_LT(t.covered, 8700);
     EXPECT_EQ(t.nonFinite, 0);
     EXPECT_EQ(t.negative, 0);
@@ -119,16 +121,17 @@ TEST_P(MaterialExtremesGLTest, CenterPixelIsTheCpuBrdf) {
 
 INSTANTIATE_TEST_SUITE_P(
     RoughnessMetallic, MaterialExtremesGLTest,
-    ::testing::Values(Case{"R0M0SunBehindCamera", 0.0f, 0.0f, 0.0f}, Case{"R0M1SunBehindCamera", 0.0f, 1.0f, 0.0f},
-                      Case{"R1M0SunBehindCamera", 1.0f, 0.0f, 0.0f}, Case{"R1M1SunBehindCamera", 1.0f, 1.0f, 0.0f},
-                      Case{"R0M0Sun60Degrees", 0.0f, 0.0f, 60.0f}, Case{"R0M1Sun60Degrees", 0.0f, 1.0f, 60.0f},
-                      Case{"R1M0Sun60Degrees", 1.0f, 0.0f, 60.0f}, Case{"R1M1Sun60Degrees", 1.0f, 1.0f, 60.0f},
-                      Case{"R0M0GrazingSun", 0.0f, 0.0f, 89.9f}, Case{"R0M1GrazingSun", 0.0f, 1.0f, 89.9f},
-                      Case{"R1M0GrazingSun", 1.0f, 0.0f, 89.9f}, Case{"R1M1GrazingSun", 1.0f, 1.0f, 89.9f}),
+    ::testing::Values(
+        Case{"R0M0SunBehindCamera", 0.0f, 0.0f, 0.0f}, Case{"R0M1SunBehindCamera", 0.0f, 1.0f, 0.0f},
+        Case{"R1M0SunBehindCamera", 1.0f, 0.0f, 0.0f}, Case{"R1M1SunBehindCamera", 1.0f, 1.0f, 0.0f},
+        Case{"R0M0Sun60Degrees", 0.0f, 0.0f, 60.0f}, Case{"R0M1Sun60Degrees", 0.0f, 1.0f, 60.0f},
+        Case{"R1M0Sun60Degrees", 1.0f, 0.0f, 60.0f}, Case{"R1M1Sun60Degrees", 1.0f, 1.0f, 60.0f},
+        Case{"R0M0GrazingSun", 0.0f, 0.0f, 89.9f}, Case{"R0M1GrazingSun", 0.0f, 1.0f, 89.9f},
+        Case{"R1M0GrazingSun", 1.0f, 0.0f, 89.9f}, Case{"R1M1GrazingSun", 1.0f, 1.0f, 89.9f}),
     [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test
 
 namespace nacre::test {
 namespace {
@@ -146,8 +149,8 @@ TEST_F(OverflowingLightGLTest, InfiniteIntensityLeavesTheUnlitSideBlack) {
     scene::Scene scene = singleObjectScene(uvSphere(1.0f, 96, 48), material, YMAG);
     scene::Light sun;
     sun.type = scene::Light::Type::Directional;
-    sun.intensity = static_cast<float>(1e39);  // what the loader makes of "intensity": 1e39
-    addLight(scene, sun, sunFrame(90.0));       // from +X: the left half of the disc is unlit
+    sun.intensity = static_cast<float>(1e39); // what the loader makes of "intensity": 1e39
+    addLight(scene, sun, sunFrame(90.0));     // from +X: the left half of the disc is unlit
     const Frame frame = renderScene(scene, SIZE, SIZE);
 
     int unlit = 0, unlitWrong = 0, lit = 0, litWrong = 0;
@@ -155,8 +158,9 @@ TEST_F(OverflowingLightGLTest, InfiniteIntensityLeavesTheUnlitSideBlack) {
     for (int y = 0; y < SIZE; ++y)
         for (int x = 0; x < SIZE; ++x) {
             if (!frame.covered(x, y)) continue;
-            const glm::vec3 unit = shading::brdfTimesCosine(gbufferMaterial(frame, x, y), frame.rgb(frame.normal, x, y),
-                                                            glm::vec3(0, 0, 1), glm::vec3(1, 0, 0));
+            const glm::vec3 unit =
+                shading::brdfTimesCosine(gbufferMaterial(frame, x, y), frame.rgb(frame.normal, x, y),
+                                         glm::vec3(0, 0, 1), glm::vec3(1, 0, 0));
             const glm::vec3 measured = frame.rgb(frame.radiance, x, y);
             if (unit.x == 0.0f) {
                 ++unlit;
@@ -183,7 +187,7 @@ TEST_F(OverflowingLightGLTest, InfiniteEmissiveStrengthKeepsTheEmitterRed) {
     scene::Material material;
     material.baseColorFactor = glm::vec4(glm::vec3(BASE_COLOR), 1.0f);
     material.emissiveFactor = glm::vec3(1.0f, 0.0f, 0.0f);
-    material.emissiveStrength = static_cast<float>(1e39);  // what the loader makes of 1e39
+    material.emissiveStrength = static_cast<float>(1e39); // what the loader makes of 1e39
     scene::Scene scene = singleObjectScene(uvSphere(1.0f, 96, 48), material, YMAG);
     const Frame frame = renderScene(scene, SIZE, SIZE);
     ASSERT_TRUE(frame.covered(CENTER, CENTER));
@@ -193,5 +197,5 @@ TEST_F(OverflowingLightGLTest, InfiniteEmissiveStrengthKeepsTheEmitterRed) {
     EXPECT_EQ(measured.z, 0.0f);
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

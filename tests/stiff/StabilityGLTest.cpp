@@ -4,7 +4,6 @@
 // reference exists (the CPU twin of lighting.frag on the G-buffer's inputs, the same scene at the
 // origin, a hand value) the error is held to a stated bound. docs/numerics.md lists the figures.
 #include "StiffFrames.h"
-
 #include "geometry/PrepareForRendering.h"
 #include "gl/GL.h"
 #include "gl/Objects.h"
@@ -14,10 +13,9 @@
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <iostream>
 #include <limits>
 
@@ -28,7 +26,7 @@ constexpr double PI_D = 3.14159265358979323846;
 
 // ---- Scenes built in code ---------------------------------------------------------------------------
 
-scene::Primitive quadXZ(float half) {  // y = 0, facing +Y
+scene::Primitive quadXZ(float half) { // y = 0, facing +Y
     scene::Primitive q;
     q.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
     q.normals.assign(4, glm::vec3(0, 1, 0));
@@ -39,7 +37,7 @@ scene::Primitive quadXZ(float half) {  // y = 0, facing +Y
     return q;
 }
 
-scene::Primitive quadXY(float half, float z) {  // facing +Z
+scene::Primitive quadXY(float half, float z) { // facing +Z
     scene::Primitive q;
     q.positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
     q.normals.assign(4, glm::vec3(0, 0, 1));
@@ -73,13 +71,15 @@ glm::dmat4 lookAtWorld(const glm::vec3& eye, const glm::vec3& target, const glm:
 
 struct Builder {
     scene::Scene scene;
-    int root = -1;  // when set, every node added is its child
+    int root = -1; // when set, every node added is its child
     Builder() { scene.scenes.push_back({"scene", {}}); }
     int node(scene::Node n) {
         scene.nodes.push_back(std::move(n));
         const int index = static_cast<int>(scene.nodes.size() - 1);
-        if (root >= 0) scene.nodes[static_cast<std::size_t>(root)].children.push_back(index);
-        else scene.scenes[0].nodes.push_back(index);
+        if (root >= 0)
+            scene.nodes[static_cast<std::size_t>(root)].children.push_back(index);
+        else
+            scene.scenes[0].nodes.push_back(index);
         return index;
     }
     void setRoot(const glm::dmat4& local) {
@@ -88,7 +88,8 @@ struct Builder {
         n.local = local;
         root = node(n);
     }
-    void mesh(scene::Primitive primitive, const scene::Material& m, const glm::dmat4& world = glm::dmat4(1.0)) {
+    void mesh(scene::Primitive primitive, const scene::Material& m,
+              const glm::dmat4& world = glm::dmat4(1.0)) {
         scene.materials.push_back(m);
         primitive.material = static_cast<int>(scene.materials.size() - 1);
         scene.meshes.push_back({"mesh", {std::move(primitive)}});
@@ -108,7 +109,8 @@ struct Builder {
         scene::Light l;
         l.type = scene::Light::Type::Directional;
         l.intensity = lux;
-        light(l, lookAtWorld(glm::vec3(0), -toSun, std::abs(toSun.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+        light(l, lookAtWorld(glm::vec3(0), -toSun,
+                             std::abs(toSun.y) > 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
     }
     void point(float candela, const glm::vec3& at, std::optional<float> range = {}) {
         scene::Light l;
@@ -141,14 +143,15 @@ void addStage(Builder& b, const scene::Material& ball = material(0.8f, 0.4f, 0.0
 }
 
 Frame render(scene::Scene scene, int width = 200, int height = 150) {
-    geometry::prepareForRendering(scene);  // flat normals, sanitized vectors, tangents: as nacre-shot does
+    geometry::prepareForRendering(scene); // flat normals, sanitized vectors, tangents: as nacre-shot does
     return renderScene(scene, width, height);
 }
 
 // NaN or infinity anywhere: the radiance and every G-buffer AOV (the issue's first assertion).
 int nonFiniteValues(const Frame& f) {
     int bad = 0;
-    for (const auto* image : {&f.radiance, &f.position, &f.normal, &f.albedo, &f.roughness, &f.metallic, &f.depth})
+    for (const auto* image :
+         {&f.radiance, &f.position, &f.normal, &f.albedo, &f.roughness, &f.metallic, &f.depth})
         for (float v : *image) bad += std::isfinite(v) ? 0 : 1;
     return bad;
 }
@@ -163,8 +166,9 @@ int coveredPixels(const Frame& f) {
 // Finite everywhere, and every covered pixel the CPU twin of the lighting loop within 1e-2.
 TwinComparison expectFiniteAndTwin(const Frame& f, const std::string& name, double tolerance = 1e-2) {
     const TwinComparison t = compareWithCpuTwin(f, tolerance);
-    std::cout << name << ": covered " << t.covered << ", lit " << t.lit << ", largest relative difference to the CPU twin "
-              << t.maxRelative << " (" << t.worst << "), brightest " << t.maxMeasured << "\n";
+    std::cout << name << ": covered " << t.covered << ", lit " << t.lit
+              << ", largest relative difference to the CPU twin " << t.maxRelative << " (" << t.worst
+              << "), brightest " << t.maxMeasured << "\n";
     EXPECT_EQ(nonFiniteValues(f), 0) << name;
     EXPECT_EQ(t.nonFinite, 0) << name;
     EXPECT_EQ(t.negative, 0) << name;
@@ -224,8 +228,8 @@ void main() { color = uColor; })";
     glBindFramebuffer(GL_FRAMEBUFFER, fbo.name());
     glViewport(0, 0, W, H);
     const float fovY = static_cast<float>(10.0 * PI_D / 180.0);
-    glm::mat4 projection = math::perspectiveCourse(fovY, 1.0f, DEPTH_NEAR, DEPTH_FAR);  // clip z in [-1, 1]
-    if (zeroToOne) {  // the same mapping into [0, 1] (D3D style): z' = (z + w) / 2
+    glm::mat4 projection = math::perspectiveCourse(fovY, 1.0f, DEPTH_NEAR, DEPTH_FAR); // clip z in [-1, 1]
+    if (zeroToOne) { // the same mapping into [0, 1] (D3D style): z' = (z + w) / 2
         glm::mat4 half(1.0f);
         half[2][2] = 0.5f;
         half[3][2] = 0.5f;
@@ -239,16 +243,19 @@ void main() { color = uColor; })";
     glClearNamedFramebufferfv(fbo.name(), GL_COLOR, 0, clearColor);
     glClearNamedFramebufferfv(fbo.name(), GL_DEPTH, 0, &clearDepth);
     glUseProgram(program);
-    glProgramUniformMatrix4fv(program, glGetUniformLocation(program, "uProjection"), 1, GL_FALSE, &projection[0][0]);
+    glProgramUniformMatrix4fv(program, glGetUniformLocation(program, "uProjection"), 1, GL_FALSE,
+                              &projection[0][0]);
     glProgramUniform1f(program, glGetUniformLocation(program, "uHalf"), 400.0f);
     glBindVertexArray(vao.name());
-    for (const auto& [distance, red] : {std::pair{DEPTH_DISTANCE + DEPTH_GAP, 1.0f}, std::pair{DEPTH_DISTANCE, 0.0f}}) {
+    for (const auto& [distance, red] :
+         {std::pair{DEPTH_DISTANCE + DEPTH_GAP, 1.0f}, std::pair{DEPTH_DISTANCE, 0.0f}}) {
         glProgramUniform1f(program, glGetUniformLocation(program, "uDistance"), distance);
         glProgramUniform4f(program, glGetUniformLocation(program, "uColor"), red, 1.0f - red, 0.0f, 1.0f);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     }
     std::vector<std::uint8_t> pixels(W * H * 4);
-    glGetTextureImage(color.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()), pixels.data());
+    glGetTextureImage(color.name(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(pixels.size()),
+                      pixels.data());
     glDisable(GL_DEPTH_TEST);
     glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -267,12 +274,14 @@ TEST_F(StabilityGLTest, DepthConventionalFightsReversedZSeparates) {
     const double d1 = DEPTH_DISTANCE, d2 = DEPTH_DISTANCE + DEPTH_GAP;
     std::cout << "stored depth, conventional: " << conventional(d1) << " vs " << conventional(d2)
               << "; reversed: " << reversed(d1) << " vs " << reversed(d2) << " ("
-              << (reversed(d1) - reversed(d2)) / (std::nextafter(reversed(d2), 1.0f) - reversed(d2)) << " ulp apart)\n";
+              << (reversed(d1) - reversed(d2)) / (std::nextafter(reversed(d2), 1.0f) - reversed(d2))
+              << " ulp apart)\n";
     EXPECT_EQ(conventional(d1), conventional(d2)) << "conventional float depth cannot tell them apart";
     EXPECT_GT(reversed(d1), reversed(d2)) << "reversed Z must";
 
     // Before: a real render with conventional depth, [-1, 1] (OpenGL) and [0, 1] (D3D) clip ranges.
-    const double beforeGl = conventionalDepthFarFraction(false), beforeD3d = conventionalDepthFarFraction(true);
+    const double beforeGl = conventionalDepthFarFraction(false),
+                 beforeD3d = conventionalDepthFarFraction(true);
     std::cout << "conventional depth: the far surface shows on " << beforeGl * 100 << " % ([-1, 1]) and "
               << beforeD3d * 100 << " % ([0, 1]) of the pixels\n";
     EXPECT_GT(beforeGl, 0.5);
@@ -280,7 +289,7 @@ TEST_F(StabilityGLTest, DepthConventionalFightsReversedZSeparates) {
 
     // After: the engine (reversed Z, DEPTH_COMPONENT32F, GL_GREATER), far plane 1e7.
     Builder b;
-    b.mesh(quadXY(400.0f, -(DEPTH_DISTANCE + DEPTH_GAP)), material(0.5f, 0.9f, 0.0f));  // drawn first
+    b.mesh(quadXY(400.0f, -(DEPTH_DISTANCE + DEPTH_GAP)), material(0.5f, 0.9f, 0.0f)); // drawn first
     b.mesh(quadXY(400.0f, -DEPTH_DISTANCE), material(0.5f, 0.2f, 0.0f));
     b.sun(3.0f, glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f)));
     b.perspective(10.0f, glm::vec3(0), glm::vec3(0, 0, -1), DEPTH_NEAR, DEPTH_FAR);
@@ -291,7 +300,8 @@ TEST_F(StabilityGLTest, DepthConventionalFightsReversedZSeparates) {
             ASSERT_TRUE(frame.covered(x, y));
             farShows += frame.rgb(frame.roughness, x, y).x > 0.5f ? 1 : 0;
         }
-    std::cout << "reversed Z (the engine): the far surface shows on " << farShows << " of " << 64 * 64 << " pixels\n";
+    std::cout << "reversed Z (the engine): the far surface shows on " << farShows << " of " << 64 * 64
+              << " pixels\n";
     RecordProperty("conventional_far_fraction", std::to_string(beforeGl));
     RecordProperty("reversed_far_pixels", std::to_string(farShows));
     EXPECT_EQ(farShows, 0);
@@ -320,9 +330,11 @@ TEST_F(StabilityGLTest, SceneTranslatedBy1e6RendersTheImageAtTheOrigin) {
             coverageDiffers += origin.covered(x, y) != far.covered(x, y) ? 1 : 0;
             const glm::vec3 a = origin.rgb(origin.radiance, x, y), c = far.rgb(far.radiance, x, y);
             const float scale = std::max({a.x, a.y, a.z, 1e-4f});
-            for (int i = 0; i < 3; ++i) worst = std::max(worst, static_cast<double>(std::abs(a[i] - c[i]) / scale));
+            for (int i = 0; i < 3; ++i)
+                worst = std::max(worst, static_cast<double>(std::abs(a[i] - c[i]) / scale));
         }
-    std::cout << "translated by 1e6: " << coverageDiffers << " pixels change coverage, largest relative radiance "
+    std::cout << "translated by 1e6: " << coverageDiffers
+              << " pixels change coverage, largest relative radiance "
               << "difference " << worst << "\n";
     RecordProperty("max_relative_difference", std::to_string(worst));
     // Camera-relative in double: the GPU sees the same float inputs, up to the last bit of the
@@ -335,7 +347,7 @@ TEST_F(StabilityGLTest, SceneTranslatedBy1e6RendersTheImageAtTheOrigin) {
 // ---- Scale --------------------------------------------------------------------------------------------
 // A 1e-4 m object and a 1e5 m terrain, each framed by the camera nacre-shot makes for a scene without
 // one (cameraFramingBounds): covered, finite, the CPU twin, and positions inside the object's bounds.
-scene::Primitive terrain(float size, int cells) {  // a height field facing +Z: z = 0.05 size sin sin
+scene::Primitive terrain(float size, int cells) { // a height field facing +Z: z = 0.05 size sin sin
     scene::Primitive t;
     for (int j = 0; j <= cells; ++j)
         for (int i = 0; i <= cells; ++i) {
@@ -345,12 +357,14 @@ scene::Primitive terrain(float size, int cells) {  // a height field facing +Z: 
         }
     for (int j = 0; j < cells; ++j)
         for (int i = 0; i < cells; ++i) {
-            const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i), w = static_cast<std::uint32_t>(cells + 1);
+            const auto a = static_cast<std::uint32_t>(j * (cells + 1) + i),
+                       w = static_cast<std::uint32_t>(cells + 1);
             t.indices.insert(t.indices.end(), {a, a + 1, a + w + 1, a, a + w + 1, a + w});
         }
     t.boundsMin = t.boundsMax = t.positions[0];
-    for (const auto& p : t.positions) t.boundsMin = glm::min(t.boundsMin, p), t.boundsMax = glm::max(t.boundsMax, p);
-    return t;  // no normals: flat ones are generated
+    for (const auto& p : t.positions)
+        t.boundsMin = glm::min(t.boundsMin, p), t.boundsMax = glm::max(t.boundsMax, p);
+    return t; // no normals: flat ones are generated
 }
 
 TEST_F(StabilityGLTest, TinyObjectAndHugeTerrainEachFramedByItsCamera) {
@@ -367,10 +381,11 @@ TEST_F(StabilityGLTest, TinyObjectAndHugeTerrainEachFramedByItsCamera) {
             for (int x = 0; x < frame.width; ++x) {
                 if (!frame.covered(x, y)) continue;
                 const glm::vec3 p = frame.rgb(frame.position, x, y), slack(1e-3f * size);
-                if (glm::any(glm::lessThan(p, lo - slack)) || glm::any(glm::greaterThan(p, hi + slack))) ++outside;
+                if (glm::any(glm::lessThan(p, lo - slack)) || glm::any(glm::greaterThan(p, hi + slack)))
+                    ++outside;
             }
-        std::cout << name << ": " << covered << " of " << frame.width * frame.height << " pixels covered, " << outside
-                  << " positions outside the bounds\n";
+        std::cout << name << ": " << covered << " of " << frame.width * frame.height << " pixels covered, "
+                  << outside << " positions outside the bounds\n";
         EXPECT_GT(covered, frame.width * frame.height / 5) << name;
         EXPECT_EQ(outside, 0) << name;
         const TwinComparison t = expectFiniteAndTwin(frame, name);
@@ -383,13 +398,15 @@ struct LightCase {
     const char* name;
     void (*add)(Builder&);
 };
-void PrintTo(const LightCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const LightCase& c, std::ostream* out) {
+    *out << c.name;
+}
 class StabilityLightGLTest : public GlTest, public ::testing::WithParamInterface<LightCase> {};
 
 TEST_P(StabilityLightGLTest, FiniteAndTheCpuTwin) {
     Builder b;
     addStage(b);
-    b.sun(0.5f, glm::normalize(glm::vec3(-0.3f, 1.0f, 0.4f)));  // a fill, so that most pixels are lit
+    b.sun(0.5f, glm::normalize(glm::vec3(-0.3f, 1.0f, 0.4f))); // a fill, so that most pixels are lit
     GetParam().add(b);
     b.perspective(45.0f, glm::vec3(0.0f, 1.5f, 2.5f), glm::vec3(0.0f, 0.3f, 0.0f));
     const Frame frame = render(b.scene);
@@ -441,14 +458,16 @@ TEST_F(StabilityGLTest, SunAndCandleInOneFrame) {
     EXPECT_EQ(nonFiniteValues(both), 0);
     expectFiniteAndTwin(both, "sun-and-candle");
     EXPECT_GT(brightest(both).value, 65504.0f) << "the mirror's highlight must exceed fp16 and stay finite";
-    // The floor pixels within 10 cm of the candle's foot: both - sun = candle alone, within 4 ulps of the sum.
+    // The floor pixels within 10 cm of the candle's foot: both - sun = candle alone, within 4 ulps of the
+    // sum.
     int pixels = 0, off = 0;
     double worstUlps = 0.0, smallestShareUlps = INFINITY;
     for (int y = 0; y < both.height; ++y)
         for (int x = 0; x < both.width; ++x) {
             if (!both.covered(x, y)) continue;
             const glm::vec3 p = both.rgb(both.position, x, y);
-            if (std::abs(p.y) > 1e-4f || glm::length(glm::vec2(p.x - candle.x, p.z - candle.z)) > 0.1f) continue;
+            if (std::abs(p.y) > 1e-4f || glm::length(glm::vec2(p.x - candle.x, p.z - candle.z)) > 0.1f)
+                continue;
             ++pixels;
             const float total = both.rgb(both.radiance, x, y).x;
             const float ulp = std::nextafter(total, INFINITY) - total;
@@ -459,8 +478,9 @@ TEST_F(StabilityGLTest, SunAndCandleInOneFrame) {
             smallestShareUlps = std::min(smallestShareUlps, static_cast<double>(expected / ulp));
             if (!(ulps <= 4.0)) ++off;
         }
-    std::cout << "sun-and-candle: " << pixels << " floor pixels near the candle; candle share = candle alone within "
-              << worstUlps << " ulp of the sum; the smallest share is " << smallestShareUlps << " ulp\n";
+    std::cout << "sun-and-candle: " << pixels
+              << " floor pixels near the candle; candle share = candle alone within " << worstUlps
+              << " ulp of the sum; the smallest share is " << smallestShareUlps << " ulp\n";
     RecordProperty("worst_ulps", std::to_string(worstUlps));
     EXPECT_GT(pixels, 20);
     EXPECT_EQ(off, 0);
@@ -483,9 +503,11 @@ int addNormalMap(scene::Scene& scene, std::vector<std::uint8_t> rgba, int width)
 struct MaterialCase {
     const char* name;
     void (*edit)(scene::Scene&, scene::Material&, scene::Primitive&);
-    double coveredFraction;  // of the opaque ball's coverage: 1 drawn, 0 discarded
+    double coveredFraction; // of the opaque ball's coverage: 1 drawn, 0 discarded
 };
-void PrintTo(const MaterialCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const MaterialCase& c, std::ostream* out) {
+    *out << c.name;
+}
 class StabilityMaterialGLTest : public GlTest, public ::testing::WithParamInterface<MaterialCase> {};
 
 Frame ballFrame(const MaterialCase* c) {
@@ -505,13 +527,15 @@ TEST_P(StabilityMaterialGLTest, FiniteAndTheCpuTwin) {
     static const int opaque = coveredPixels(ballFrame(nullptr));
     const Frame frame = ballFrame(&c);
     const int covered = coveredPixels(frame);
-    EXPECT_EQ(covered, static_cast<int>(c.coveredFraction * opaque)) << c.name << " covers " << covered << " of " << opaque;
+    EXPECT_EQ(covered, static_cast<int>(c.coveredFraction * opaque))
+        << c.name << " covers " << covered << " of " << opaque;
     // The normals the G-buffer holds are unit vectors, whatever the map says.
     double worstLength = 0.0;
     for (int y = 0; y < frame.height; ++y)
         for (int x = 0; x < frame.width; ++x)
             if (frame.covered(x, y))
-                worstLength = std::max(worstLength, std::abs(glm::length(frame.rgb(frame.normal, x, y)) - 1.0));
+                worstLength =
+                    std::max(worstLength, std::abs(glm::length(frame.rgb(frame.normal, x, y)) - 1.0));
     EXPECT_LT(worstLength, 1e-3) << c.name;
     expectFiniteAndTwin(frame, c.name);
 }
@@ -528,23 +552,27 @@ INSTANTIATE_TEST_SUITE_P(
         // Tangent-space (0, 0, -1): every mapped normal points into the surface (N.V < 0: MIN_N_DOT_V).
         MaterialCase{"NormalMapBelowTheSurface",
                      [](scene::Scene& s, scene::Material& m, scene::Primitive&) {
-                         m.normalTexture.texture = addNormalMap(s, {128, 128, 0, 255, 128, 128, 0, 255,
-                                                                    128, 128, 0, 255, 128, 128, 0, 255}, 2);
+                         m.normalTexture.texture = addNormalMap(
+                             s, {128, 128, 0, 255, 128, 128, 0, 255, 128, 128, 0, 255, 128, 128, 0, 255}, 2);
                      },
                      1.0},
         // A bumpy map scaled 100x: mapped xy 100x z, the normals lie almost in the tangent plane.
         MaterialCase{"NormalScale100",
                      [](scene::Scene& s, scene::Material& m, scene::Primitive&) {
-                         m.normalTexture.texture = addNormalMap(s, {200, 128, 220, 255, 128, 60, 220, 255,
-                                                                    60, 128, 220, 255, 128, 200, 220, 255}, 2);
+                         m.normalTexture.texture = addNormalMap(
+                             s,
+                             {200, 128, 220, 255, 128, 60, 220, 255, 60, 128, 220, 255, 128, 200, 220, 255},
+                             2);
                          m.normalScale = 100.0f;
                      },
                      1.0},
         // Texture coordinates of zero area: no tangent frame from the UVs, the fallback perpendicular.
         MaterialCase{"ZeroAreaTexCoordsTangentFallback",
                      [](scene::Scene& s, scene::Material& m, scene::Primitive& p) {
-                         m.normalTexture.texture = addNormalMap(s, {200, 128, 220, 255, 128, 60, 220, 255,
-                                                                    60, 128, 220, 255, 128, 200, 220, 255}, 2);
+                         m.normalTexture.texture = addNormalMap(
+                             s,
+                             {200, 128, 220, 255, 128, 60, 220, 255, 60, 128, 220, 255, 128, 200, 220, 255},
+                             2);
                          for (auto& uv : p.texCoords[0]) uv = glm::vec2(0.25f);
                      },
                      1.0},
@@ -578,7 +606,9 @@ struct CameraCase {
     glm::vec3 eye, target, up;
     int width, height;
 };
-void PrintTo(const CameraCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const CameraCase& c, std::ostream* out) {
+    *out << c.name;
+}
 class StabilityCameraGLTest : public GlTest, public ::testing::WithParamInterface<CameraCase> {};
 
 TEST_P(StabilityCameraGLTest, FiniteAndTheCpuTwin) {
@@ -591,14 +621,15 @@ TEST_P(StabilityCameraGLTest, FiniteAndTheCpuTwin) {
     b.mesh(uvSphere(0.3f, 32, 16), shell, translation({2.0, 0.3, 0.0}));
     b.mesh(uvSphere(1.5f, 32, 16), material(0.7f, 0.3f, 0.0f), translation({0.0, 4.0, 2.0}));
     b.sun(2.0f, glm::normalize(glm::vec3(0.3f, 1.0f, 0.4f)));
-    b.sun(1.0f, glm::normalize(glm::vec3(-0.2f, -1.0f, 0.1f)));  // lights the high ball's underside
+    b.sun(1.0f, glm::normalize(glm::vec3(-0.2f, -1.0f, 0.1f))); // lights the high ball's underside
     b.point(3.0f, glm::vec3(0.5f, 1.5f, 1.0f));
     b.perspective(c.yfovDegrees, c.eye, c.target, 0.01f, {}, c.up);
     const Frame frame = render(b.scene, c.width, c.height);
     // The camera frame stays orthonormal (math::lookAt's fallback when up is parallel to the view).
     const glm::dmat3 r = frame.view.worldFromCamera;
-    const double orthonormality = glm::length(glm::dvec3(glm::dot(r[0], r[1]), glm::dot(r[1], r[2]), glm::dot(r[0], r[2]))) +
-                                  std::abs(glm::length(r[0]) - 1.0) + std::abs(glm::length(r[1]) - 1.0);
+    const double orthonormality =
+        glm::length(glm::dvec3(glm::dot(r[0], r[1]), glm::dot(r[1], r[2]), glm::dot(r[0], r[2]))) +
+        std::abs(glm::length(r[0]) - 1.0) + std::abs(glm::length(r[1]) - 1.0);
     EXPECT_LT(orthonormality, 1e-6) << c.name;
     const TwinComparison t = expectFiniteAndTwin(frame, c.name);
     EXPECT_GT(t.covered, c.width * c.height / 10) << c.name;
@@ -606,13 +637,16 @@ TEST_P(StabilityCameraGLTest, FiniteAndTheCpuTwin) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cameras, StabilityCameraGLTest,
-    ::testing::Values(CameraCase{"Fov1Degree", 1.0f, {0.0f, 1.0f, 40.0f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 200, 150},
-                      CameraCase{"Fov170Degrees", 170.0f, {0.0f, 1.0f, 1.5f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 200, 150},
-                      CameraCase{"Aspect10To1", 45.0f, {0.0f, 0.6f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 500, 50},
-                      CameraCase{"InsideAnObject", 60.0f, {2.0f, 0.3f, 0.0f}, {0.0f, 0.3f, 0.0f}, {0, 1, 0}, 200, 150},
-                      CameraCase{"StraightDownUpParallel", 60.0f, {0.3f, 3.0f, 0.2f}, {0.3f, 0.0f, 0.2f}, {0, 1, 0}, 200, 150},
-                      CameraCase{"StraightUpUpParallel", 60.0f, {0.0f, 0.05f, 2.0f}, {0.0f, 4.0f, 2.0f}, {0, 1, 0}, 200, 150}),
+    ::testing::Values(
+        CameraCase{"Fov1Degree", 1.0f, {0.0f, 1.0f, 40.0f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 200, 150},
+        CameraCase{"Fov170Degrees", 170.0f, {0.0f, 1.0f, 1.5f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 200, 150},
+        CameraCase{"Aspect10To1", 45.0f, {0.0f, 0.6f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0, 1, 0}, 500, 50},
+        CameraCase{"InsideAnObject", 60.0f, {2.0f, 0.3f, 0.0f}, {0.0f, 0.3f, 0.0f}, {0, 1, 0}, 200, 150},
+        CameraCase{
+            "StraightDownUpParallel", 60.0f, {0.3f, 3.0f, 0.2f}, {0.3f, 0.0f, 0.2f}, {0, 1, 0}, 200, 150},
+        CameraCase{
+            "StraightUpUpParallel", 60.0f, {0.0f, 0.05f, 2.0f}, {0.0f, 4.0f, 2.0f}, {0, 1, 0}, 200, 150}),
     [](const ::testing::TestParamInfo<CameraCase>& p) { return std::string(p.param.name); });
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

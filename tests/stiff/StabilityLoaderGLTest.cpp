@@ -1,14 +1,12 @@
 // Issue 8, geometry that a file brings: NaN or infinite positions (that primitive dropped with a
 // warning, the rest drawn) and an index value of 2^32 - 1 with fewer vertices (a clear error; nacre-shot
 // exits 2 on it, tests/apps bad_input index-out-of-range). Files written by tests/scene/GltfWriter.
-#include "StiffFrames.h"
-
 #include "../scene/GltfWriter.h"
+#include "StiffFrames.h"
 #include "support/GlContext.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <iostream>
 #include <limits>
 
@@ -31,17 +29,20 @@ std::filesystem::path nonFinitePositionsFile() {
 TEST(StabilityLoaderTest, NonFinitePositionsDropThePrimitiveWithAWarning) {
     const scene::Scene scene = scene::loadGltf(nonFinitePositionsFile());
     ASSERT_EQ(scene.meshes.size(), 1u);
-    ASSERT_EQ(scene.meshes[0].primitives.size(), 1u) << "the NaN and the Inf primitives are dropped, the good one kept";
+    ASSERT_EQ(scene.meshes[0].primitives.size(), 1u)
+        << "the NaN and the Inf primitives are dropped, the good one kept";
     EXPECT_EQ(scene.meshes[0].primitives[0].positions[1], glm::vec3(1, 0, 0));
     int warned = 0;
     for (const auto& w : scene.warnings) {
         std::cout << "warning: " << w << "\n";
-        if (w.find("is not finite") != std::string::npos && w.find("primitive skipped") != std::string::npos) ++warned;
+        if (w.find("is not finite") != std::string::npos && w.find("primitive skipped") != std::string::npos)
+            ++warned;
     }
     EXPECT_EQ(warned, 2);
     bool namesPlaces = false;
     for (const auto& w : scene.warnings)
-        namesPlaces = namesPlaces || w.find("meshes[0].primitives[2].attributes.POSITION") != std::string::npos;
+        namesPlaces =
+            namesPlaces || w.find("meshes[0].primitives[2].attributes.POSITION") != std::string::npos;
     EXPECT_TRUE(namesPlaces);
 }
 
@@ -70,9 +71,11 @@ TEST(StabilityLoaderTest, IndexValue2To32Minus1IsAClearError) {
     std::cout << message << "\n";
     ASSERT_FALSE(message.empty());
     EXPECT_EQ(message.rfind(file.string() + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find("index value 4294967295 at position 2 is >= the vertex count 3"), std::string::npos) << message;
+    EXPECT_NE(message.find("index value 4294967295 at position 2 is >= the vertex count 3"),
+              std::string::npos)
+        << message;
     EXPECT_NE(message.find("meshes[0].primitives[0].indices"), std::string::npos) << message;
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

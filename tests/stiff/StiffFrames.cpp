@@ -95,7 +95,8 @@ glm::vec3 cpuRadiance(const Frame& frame, int x, int y) {
             attenuation = render::usesClassicAttenuation(light)
                               ? classicAttenuation(distance, glm::vec3(light.classic))
                               : inverseSquareAttenuation(distance, light.positionRange.w);
-            if (render::usesClassicAttenuation(light)) attenuation *= rangeWindow(distance, light.positionRange.w);
+            if (render::usesClassicAttenuation(light))
+                attenuation *= rangeWindow(distance, light.positionRange.w);
             if (type == render::LightType::Spot)
                 attenuation *= spotAttenuation(toLight, glm::vec3(light.directionType), light.spotCones.x,
                                                light.spotCones.y);

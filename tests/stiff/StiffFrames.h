@@ -17,9 +17,9 @@ namespace nacre::test {
 
 struct Frame {
     int width = 0, height = 0;
-    std::vector<float> radiance;          // RGBA32F, row 0 at the top (EXR output)
-    std::vector<std::uint8_t> display;    // RGBA8 after exposure 0, PBR Neutral and sRGB (PNG output)
-    std::vector<float> position, normal, albedo, roughness, metallic, depth;  // AOVs, RGBA32F
+    std::vector<float> radiance;       // RGBA32F, row 0 at the top (EXR output)
+    std::vector<std::uint8_t> display; // RGBA8 after exposure 0, PBR Neutral and sRGB (PNG output)
+    std::vector<float> position, normal, albedo, roughness, metallic, depth; // AOVs, RGBA32F
     render::CameraView view;
     render::LightSet lights;
 
@@ -29,7 +29,7 @@ struct Frame {
         const std::size_t i = at(x, y);
         return {image[i], image[i + 1], image[i + 2]};
     }
-    glm::vec3 displayRgb(int x, int y) const {  // in [0, 1]
+    glm::vec3 displayRgb(int x, int y) const { // in [0, 1]
         const std::size_t i = at(x, y);
         return glm::vec3(display[i], display[i + 1], display[i + 2]) / 255.0f;
     }
@@ -53,24 +53,24 @@ glm::vec3 cpuRadiance(const Frame& frame, int x, int y);
 // GPU radiance against cpuRadiance over every covered pixel.
 struct TwinComparison {
     int covered = 0;
-    int lit = 0;                // covered pixels the CPU says receive light (max channel > 0)
-    int nonFinite = 0;          // NaN or infinite radiance anywhere (covered or not)
-    int negative = 0;           // radiance below 0 anywhere
-    int blackHoles = 0;         // lit pixels whose GPU radiance is 0 (or below)
-    float blackHoleMaxExpected = 0.0f;  // the largest CPU radiance among them
-    int outliers = 0;           // lit pixels off by more than `tolerance` (relative)
-    int wild = 0;               // lit pixels off by more than a factor 2 either way
-    double maxRelative = 0.0;   // largest relative difference over the lit pixels
+    int lit = 0;                       // covered pixels the CPU says receive light (max channel > 0)
+    int nonFinite = 0;                 // NaN or infinite radiance anywhere (covered or not)
+    int negative = 0;                  // radiance below 0 anywhere
+    int blackHoles = 0;                // lit pixels whose GPU radiance is 0 (or below)
+    float blackHoleMaxExpected = 0.0f; // the largest CPU radiance among them
+    int outliers = 0;                  // lit pixels off by more than `tolerance` (relative)
+    int wild = 0;                      // lit pixels off by more than a factor 2 either way
+    double maxRelative = 0.0;          // largest relative difference over the lit pixels
     float maxExpected = 0.0f, maxMeasured = 0.0f;
-    std::string worst;          // where maxRelative was found, with both values
+    std::string worst; // where maxRelative was found, with both values
 };
 TwinComparison compareWithCpuTwin(const Frame& frame, double tolerance);
 
 // Every pixel whose radiance is at least `radiance` in every channel must show at least `minimum`
 // (0..1) in every channel of the display image: bright light saturates to white, never wraps to dark.
 struct SaturationCheck {
-    int bright = 0;      // pixels at or above the radiance threshold
-    int dark = 0;        // of those, the ones whose display value is below the minimum
+    int bright = 0; // pixels at or above the radiance threshold
+    int dark = 0;   // of those, the ones whose display value is below the minimum
     float darkest = 1.0f;
     std::string where;
 };
@@ -78,8 +78,8 @@ SaturationCheck checkSaturation(const Frame& frame, float radiance, float minimu
 
 struct Brightest {
     int x = -1, y = -1;
-    float value = 0.0f;  // largest finite color channel of the radiance
+    float value = 0.0f; // largest finite color channel of the radiance
 };
 Brightest brightest(const Frame& frame);
 
-}  // namespace nacre::test
+} // namespace nacre::test

@@ -6,19 +6,17 @@
 //    (Lambert: L = (1 - F) albedo E / pi, with E = lux cos for the sun and I cos / d^2 for a point);
 //  - the tone-mapped display image is white where the radiance is huge (saturates, never wraps).
 #include "StiffFrames.h"
-
 #include "shading/Shading.h"
 #include "support/GlContext.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 namespace nacre::test {
 namespace {
 
-constexpr int WIDTH = 400, HEIGHT = 300;  // nacre-shot's test size (tests/golden)
+constexpr int WIDTH = 400, HEIGHT = 300; // nacre-shot's test size (tests/golden)
 
 std::filesystem::path stiff(const char* name) {
     return std::filesystem::path(NACRE_SOURCE_DIR) / "assets" / "stiff" / name;
@@ -31,7 +29,9 @@ struct SceneCase {
     bool expectEmpty = false;
 };
 
-void PrintTo(const SceneCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const SceneCase& c, std::ostream* out) {
+    *out << c.name;
+}
 
 class StiffSceneGLTest : public GlTest, public ::testing::WithParamInterface<SceneCase> {};
 
@@ -44,8 +44,8 @@ TEST_P(StiffSceneGLTest, RadianceIsTheCpuTwinOfTheGBufferEverywhere) {
     // off by orders of magnitude.
     const TwinComparison t = compareWithCpuTwin(frame, 1e-2);
     std::cout << c.name << ": covered " << t.covered << ", lit " << t.lit << ", largest relative difference "
-              << t.maxRelative << " at " << t.worst << "; brightest expected " << t.maxExpected << ", measured "
-              << t.maxMeasured << "\n";
+              << t.maxRelative << " at " << t.worst << "; brightest expected " << t.maxExpected
+              << ", measured " << t.maxMeasured << "\n";
     RecordProperty("max_relative_difference", std::to_string(t.maxRelative));
     EXPECT_EQ(t.nonFinite, 0);
     EXPECT_EQ(t.negative, 0);
@@ -58,7 +58,8 @@ TEST_P(StiffSceneGLTest, RadianceIsTheCpuTwinOfTheGBufferEverywhere) {
         EXPECT_EQ(brightest(frame).value, 0.0f);
     } else {
         EXPECT_GT(t.covered, 10000);
-        EXPECT_GT(t.lit, t.covered / 2) << "the lights must reach most of the scene, or the test proves little";
+        EXPECT_GT(t.lit, t.covered / 2)
+            << "the lights must reach most of the scene, or the test proves little";
     }
 }
 
@@ -74,8 +75,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SceneCase{"ZeroNormalsTangents", "zero-normals-tangents.gltf", {}}),
     [](const ::testing::TestParamInfo<SceneCase>& p) { return std::string(p.param.name); });
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test
 
 namespace nacre::test {
 namespace {
@@ -99,7 +100,7 @@ float lambertLowerBound(float albedo, float illuminance) {
 struct Region {
     int pixels = 0;
     int belowBound = 0;
-    float brightest = 0.0f, lowestRatio = INFINITY;  // lowest radiance / lower bound
+    float brightest = 0.0f, lowestRatio = INFINITY; // lowest radiance / lower bound
     int x = -1, y = -1;
     std::string worst;
 };
@@ -119,8 +120,8 @@ Region checkRegion(const Frame& frame, float roughness, float metallic, Bound lo
             if (!(value >= bound)) ++r.belowBound;
             if (value / bound < r.lowestRatio) {
                 r.lowestRatio = value / bound;
-                r.worst = "pixel (" + std::to_string(x) + "," + std::to_string(y) + "): " + std::to_string(value) +
-                          " < " + std::to_string(bound);
+                r.worst = "pixel (" + std::to_string(x) + "," + std::to_string(y) +
+                          "): " + std::to_string(value) + " < " + std::to_string(bound);
             }
         }
     return r;
@@ -131,7 +132,7 @@ Region checkRegion(const Frame& frame, float roughness, float metallic, Bound lo
 // or a NaN turned black by the 8-bit conversion would show dark.
 struct Saturation {
     SaturationCheck check;
-    float brightestShown = 0.0f;  // lowest display channel at the brightest radiance pixel
+    float brightestShown = 0.0f; // lowest display channel at the brightest radiance pixel
 };
 Saturation saturation(const Frame& frame) {
     Saturation s;
@@ -172,7 +173,8 @@ void expectDoctoredFramesFail(const Frame& frame, bool aboveHalfFloat, Passes pa
     Frame wrapped = frame;
     for (int i = 0; i < 3; ++i) wrapped.display[wrapped.at(b.x, b.y) + static_cast<std::size_t>(i)] = 12;
     const Saturation w = saturation(wrapped);
-    EXPECT_TRUE(w.check.dark > 0 && w.brightestShown < 1.0f) << "a dark display where the radiance is huge must fail";
+    EXPECT_TRUE(w.check.dark > 0 && w.brightestShown < 1.0f)
+        << "a dark display where the radiance is huge must fail";
 }
 
 bool twinHolds(const Frame& frame) {
@@ -190,7 +192,8 @@ TEST_F(StiffPhysicsGLTest, Sun100000LuxReachesLambertAndSaturates) {
     const Frame frame = renderFile(stiff("sun-100000-lux.gltf"), WIDTH, HEIGHT);
     const float sunLux = 100000.0f;
     const float floorLux = sunLux * 0.8f / std::sqrt(0.98f);
-    const Region floor = checkRegion(frame, 0.8f, 0.0f, [&](glm::vec3) { return lambertLowerBound(0.5f, floorLux); });
+    const Region floor =
+        checkRegion(frame, 0.8f, 0.0f, [&](glm::vec3) { return lambertLowerBound(0.5f, floorLux); });
     std::cout << "floor: " << floor.pixels << " pixels, each >= " << lambertLowerBound(0.5f, floorLux)
               << ", lowest ratio " << floor.lowestRatio << ", brightest " << floor.brightest << "\n";
     EXPECT_GT(floor.pixels, 20000);
@@ -198,7 +201,8 @@ TEST_F(StiffPhysicsGLTest, Sun100000LuxReachesLambertAndSaturates) {
 
     // The spheres' pixels facing the sun within 8 degrees (cos >= 0.99) reach the full Lambert value.
     const float sphereBound = 0.99f * lambertLowerBound(0.9f, sunLux);
-    for (const auto& [name, roughness] : {std::pair{"rough dielectric", 0.5f}, std::pair{"smooth dielectric", 0.0f}}) {
+    for (const auto& [name, roughness] :
+         {std::pair{"rough dielectric", 0.5f}, std::pair{"smooth dielectric", 0.0f}}) {
         const Region sphere = checkRegion(frame, roughness, 0.0f, [](glm::vec3) { return 0.0f; });
         std::cout << name << " sphere: brightest " << sphere.brightest << " >= " << sphereBound << "\n";
         EXPECT_GT(sphere.pixels, 3000) << name;
@@ -214,8 +218,9 @@ TEST_F(StiffPhysicsGLTest, Sun100000LuxReachesLambertAndSaturates) {
     EXPECT_GE(brightest(frame).value, 1e6f);
     expectSaturatedWhereBright(frame, 50000);
     expectDoctoredFramesFail(frame, true, [&](const Frame& f) {
-        return twinHolds(f) && checkRegion(f, 0.8f, 0.0f, [&](glm::vec3) { return lambertLowerBound(0.5f, floorLux); })
-                                       .belowBound == 0 &&
+        return twinHolds(f) &&
+               checkRegion(f, 0.8f, 0.0f, [&](glm::vec3) { return lambertLowerBound(0.5f, floorLux); })
+                       .belowBound == 0 &&
                checkRegion(f, 0.0f, 1.0f, [](glm::vec3) { return 0.0f; }).brightest >= 1e6f;
     });
 }
@@ -234,8 +239,9 @@ TEST_F(StiffPhysicsGLTest, Point1e6CdFollowsTheInverseSquareLawAndSaturates) {
         checkRegion(frame, 0.7f, 0.0f, [&](glm::vec3 p) { return lambertLowerBound(0.5f, illuminance(p)); });
     const glm::vec3 hottest = frame.rgb(frame.position, floor.x, floor.y);
     std::cout << "floor: " << floor.pixels << " pixels, lowest ratio to the bound " << floor.lowestRatio
-              << "; brightest " << floor.brightest << " at (" << floor.x << "," << floor.y << "), world " << hottest.x
-              << " " << hottest.y << " " << hottest.z << ", E there " << illuminance(hottest) << " lux\n";
+              << "; brightest " << floor.brightest << " at (" << floor.x << "," << floor.y << "), world "
+              << hottest.x << " " << hottest.y << " " << hottest.z << ", E there " << illuminance(hottest)
+              << " lux\n";
     EXPECT_GT(floor.pixels, 40000);
     EXPECT_EQ(floor.belowBound, 0) << floor.worst;
     // The brightest floor pixel is the one nearest the light's foot (within 2 cm: a pixel covers about
@@ -245,9 +251,9 @@ TEST_F(StiffPhysicsGLTest, Point1e6CdFollowsTheInverseSquareLawAndSaturates) {
     EXPECT_GE(brightest(frame).value, lambertLowerBound(0.5f, 3.2e8f));
     expectSaturatedWhereBright(frame, 40000);
     expectDoctoredFramesFail(frame, true, [&](const Frame& f) {
-        return twinHolds(f) &&
-               checkRegion(f, 0.7f, 0.0f, [&](glm::vec3 p) { return lambertLowerBound(0.5f, illuminance(p)); })
-                       .belowBound == 0;
+        return twinHolds(f) && checkRegion(f, 0.7f, 0.0f, [&](glm::vec3 p) {
+                                   return lambertLowerBound(0.5f, illuminance(p));
+                               }).belowBound == 0;
     });
 }
 
@@ -286,10 +292,9 @@ TEST_F(StiffPhysicsGLTest, LightOnSurfaceLightsItsNeighbourhoodAndTheFloor) {
     expectSaturatedWhereBright(frame, 10);
     expectDoctoredFramesFail(frame, false, [&](const Frame& f) {
         const Brightest fb = brightest(f);
-        return twinHolds(f) && fb.value <= 5e5f &&
-               glm::length(f.rgb(f.position, fb.x, fb.y) - top) < 0.05f;
+        return twinHolds(f) && fb.value <= 5e5f && glm::length(f.rgb(f.position, fb.x, fb.y) - top) < 0.05f;
     });
 }
 
-}  // namespace
-}  // namespace nacre::test
+} // namespace
+} // namespace nacre::test

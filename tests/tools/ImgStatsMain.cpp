@@ -93,8 +93,9 @@ int run(const Options& options) {
             }
 
     std::printf("%s: %dx%d with %d channels: nan=%zu inf=%zu negative=%zu max=%g color-max=%g at (%d,%d)",
-                options.path.c_str(), image.width, image.height, image.channels, stats.nanCount, stats.infCount,
-                stats.negativeCount, static_cast<double>(stats.maxValue), static_cast<double>(colorMax), maxX, maxY);
+                options.path.c_str(), image.width, image.height, image.channels, stats.nanCount,
+                stats.infCount, stats.negativeCount, static_cast<double>(stats.maxValue),
+                static_cast<double>(colorMax), maxX, maxY);
     bool pass = true;
     if (options.requireFinite) {
         std::printf(" -> %s", stats.allFinite() ? "FINITE" : "NOT FINITE");
@@ -105,7 +106,7 @@ int run(const Options& options) {
         pass = pass && stats.negativeCount == 0;
     }
     if (options.requireMax) {
-        const bool bright = colorMax >= options.minimumMax;  // false when there is no finite value
+        const bool bright = colorMax >= options.minimumMax; // false when there is no finite value
         std::printf(" -> color-max %s %g", bright ? ">=" : "BELOW", static_cast<double>(options.minimumMax));
         pass = pass && bright;
     }

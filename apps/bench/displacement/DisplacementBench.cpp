@@ -15,9 +15,8 @@
 #include "geometry/Displacement.h"
 #include "geometry/Perlin.h"
 
-#include <benchmark/benchmark.h>
-
 #include <atomic>
+#include <benchmark/benchmark.h>
 #include <cstdlib>
 #include <malloc.h>
 #include <new>
@@ -45,18 +44,30 @@ void countedFree(void* pointer) noexcept {
 
 } // namespace
 
-void* operator new(std::size_t size) { return countedAllocate(size); }
-void* operator new[](std::size_t size) { return countedAllocate(size); }
-void operator delete(void* pointer) noexcept { countedFree(pointer); }
-void operator delete[](void* pointer) noexcept { countedFree(pointer); }
-void operator delete(void* pointer, std::size_t) noexcept { countedFree(pointer); }
-void operator delete[](void* pointer, std::size_t) noexcept { countedFree(pointer); }
+void* operator new(std::size_t size) {
+    return countedAllocate(size);
+}
+void* operator new[](std::size_t size) {
+    return countedAllocate(size);
+}
+void operator delete(void* pointer) noexcept {
+    countedFree(pointer);
+}
+void operator delete[](void* pointer) noexcept {
+    countedFree(pointer);
+}
+void operator delete(void* pointer, std::size_t) noexcept {
+    countedFree(pointer);
+}
+void operator delete[](void* pointer, std::size_t) noexcept {
+    countedFree(pointer);
+}
 
 namespace {
 
 using namespace nacre;
 
-constexpr int kQuads = 224;  // 2 * 224^2 = 100 352 triangles
+constexpr int kQuads = 224; // 2 * 224^2 = 100 352 triangles
 constexpr float kFactor = 0.05f;
 const scene::PerlinNoiseParams kNoise{8.0f, 6, 1};
 
@@ -73,13 +84,12 @@ scene::Primitive plane() {
     const auto at = [](int i, int j) { return static_cast<std::uint32_t>(j * (kQuads + 1) + i); };
     for (int j = 0; j < kQuads; ++j)
         for (int i = 0; i < kQuads; ++i)
-            p.indices.insert(p.indices.end(),
-                             {at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)});
+            p.indices.insert(p.indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j), at(i + 1, j),
+                                               at(i, j + 1), at(i + 1, j + 1)});
     return p;
 }
 
-template <typename T>
-std::size_t bytes(const std::vector<T>& v) {
+template <typename T> std::size_t bytes(const std::vector<T>& v) {
     return v.size() * sizeof(T);
 }
 
@@ -93,7 +103,7 @@ void BM_Displace(benchmark::State& state, scene::Displacement::Scheme scheme) {
     displacement.scheme = scheme;
     const scene::Scene scene;
     geometry::DisplacementOptions options;
-    options.maxTriangles = UINT64_MAX;  // the benchmark measures past the default 20 million
+    options.maxTriangles = UINT64_MAX; // the benchmark measures past the default 20 million
 
     scene::Primitive output;
     std::size_t peak = 0;
@@ -125,7 +135,8 @@ void BM_Displace(benchmark::State& state, scene::Displacement::Scheme scheme) {
     };
     for (const glm::vec3& p : output.positions) sample(p);
     for (std::size_t f = 0; f < output.triangleCount(); ++f) {
-        const glm::vec3 a = output.positions[output.indices[3 * f]], b = output.positions[output.indices[3 * f + 1]],
+        const glm::vec3 a = output.positions[output.indices[3 * f]],
+                        b = output.positions[output.indices[3 * f + 1]],
                         c = output.positions[output.indices[3 * f + 2]];
         sample((a + b + c) / 3.0f);
         sample(0.5f * (a + b));
@@ -148,7 +159,8 @@ void levels(benchmark::internal::Benchmark* b) {
     for (int n = 0; n <= 4; ++n) {
         b->Arg(n);
     }
-    b->Iterations(1);  // level 4 takes seconds; the table reports one run each (repeat with --benchmark_repetitions)
+    b->Iterations(
+        1); // level 4 takes seconds; the table reports one run each (repeat with --benchmark_repetitions)
 }
 
 BENCHMARK_CAPTURE(BM_Displace, Loop, scene::Displacement::Scheme::Loop)->Apply(levels);

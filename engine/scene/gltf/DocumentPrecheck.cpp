@@ -12,11 +12,14 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr std::array kSupportedExtensions = {
-    std::string_view("KHR_lights_punctual"),    std::string_view("KHR_materials_emissive_strength"),
-    std::string_view("KHR_texture_transform"),  std::string_view("KHR_materials_ior"),
+    std::string_view("KHR_lights_punctual"),
+    std::string_view("KHR_materials_emissive_strength"),
+    std::string_view("KHR_texture_transform"),
+    std::string_view("KHR_materials_ior"),
     std::string_view("KHR_materials_specular"),
     // Nacre's own (docs/displacement.md): applied at load by nacre_geometry.
-    std::string_view("NACRE_materials_displacement"), std::string_view("NACRE_texture_procedural"),
+    std::string_view("NACRE_materials_displacement"),
+    std::string_view("NACRE_texture_procedural"),
 };
 
 const Json& arrayOrEmpty(const Json& root, const char* key, const LoadContext& context) {

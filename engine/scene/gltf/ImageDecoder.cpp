@@ -21,8 +21,9 @@ std::string formatNameFor(std::span<const std::uint8_t> encoded) {
     // KTX2 (KHR_texture_basisu): Debian 12 ships no KTX2 or Basis Universal library to transcode it.
     static constexpr std::uint8_t kKtx2[] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB};
     if (encoded.size() >= 12 && std::equal(std::begin(kKtx2), std::end(kKtx2), encoded.begin()))
-        throw std::runtime_error("KTX2 data (KHR_texture_basisu), which Nacre cannot decode: Debian 12 has no "
-                                 "KTX2 or Basis Universal library");
+        throw std::runtime_error(
+            "KTX2 data (KHR_texture_basisu), which Nacre cannot decode: Debian 12 has no "
+            "KTX2 or Basis Universal library");
     throw std::runtime_error("neither PNG nor JPEG data (glTF 2.0 allows only these two)");
 }
 

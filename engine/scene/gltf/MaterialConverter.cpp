@@ -129,8 +129,8 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
 
 // ---- NACRE_materials_displacement and NACRE_texture_procedural (docs/displacement.md) ----------
 
-constexpr int kMaxSubdivisions = 12;    // 4^12 = 16.7 million triangles per input triangle
-constexpr int kMaxOctaves = 16;         // beyond, the octaves are finer than a float UV can tell apart
+constexpr int kMaxSubdivisions = 12; // 4^12 = 16.7 million triangles per input triangle
+constexpr int kMaxOctaves = 16;      // beyond, the octaves are finer than a float UV can tell apart
 constexpr int kMaxBakeResolution = 4096;
 
 std::optional<std::string> optionalString(const tinygltf::Value& object, const std::string& key,
@@ -146,7 +146,8 @@ PerlinNoiseParams perlinParams(const tinygltf::Value& object, const LoadContext&
     if (!object.IsObject()) context.fail("procedural is not an object", where);
     const auto type = optionalString(object, "type", context, where);
     if (!type) context.fail("procedural has no 'type'", where);
-    if (*type != "perlin") context.fail("procedural type \"" + *type + "\" is not supported (\"perlin\")", where + ".type");
+    if (*type != "perlin")
+        context.fail("procedural type \"" + *type + "\" is not supported (\"perlin\")", where + ".type");
     PerlinNoiseParams params;
     const double frequency = optionalNumber(object, "frequency", context, where).value_or(params.frequency);
     if (!(frequency > 0.0) || frequency > 1e6)
@@ -174,17 +175,22 @@ Displacement displacementExtension(const tinygltf::Value& extension, const std::
     if (hasTexture) {
         displacement.texture = textureRefFromValue(extension, "texture", textures, context, place);
         if (!displacement.texture.present())
-            context.warn("the height texture has no image Nacre can read: height = offset", place + ".texture");
+            context.warn("the height texture has no image Nacre can read: height = offset",
+                         place + ".texture");
     } else {
         displacement.procedural = perlinParams(extension.Get("procedural"), context, place + ".procedural");
         displacement.texture.texCoord =
-            optionalInteger(extension.Get("procedural"), "texCoord", context, place + ".procedural").value_or(0);
-        if (displacement.texture.texCoord < 0) context.fail("negative texCoord", place + ".procedural.texCoord");
+            optionalInteger(extension.Get("procedural"), "texCoord", context, place + ".procedural")
+                .value_or(0);
+        if (displacement.texture.texCoord < 0)
+            context.fail("negative texCoord", place + ".procedural.texCoord");
     }
     const double factor = optionalNumber(extension, "factor", context, place).value_or(1.0);
     const double offset = optionalNumber(extension, "offset", context, place).value_or(0.0);
-    if (!std::isfinite(static_cast<float>(factor))) context.fail("factor is not a finite float", place + ".factor");
-    if (!std::isfinite(static_cast<float>(offset))) context.fail("offset is not a finite float", place + ".offset");
+    if (!std::isfinite(static_cast<float>(factor)))
+        context.fail("factor is not a finite float", place + ".factor");
+    if (!std::isfinite(static_cast<float>(offset)))
+        context.fail("offset is not a finite float", place + ".offset");
     displacement.factor = static_cast<float>(factor);
     displacement.offset = static_cast<float>(offset);
     displacement.subdivisions = optionalInteger(extension, "subdivisions", context, place).value_or(0);
@@ -233,20 +239,23 @@ ProceduralTexture proceduralTexture(const tinygltf::Value& object, bool color, c
         texture.low = glm::vec4(glm::vec3(low), 1.0f);
         texture.high = glm::vec4(glm::vec3(high), 1.0f);
     } else {
-        texture.low = glm::vec4(unitInterval(optionalNumber(object, "low", context, place).value_or(0.0), context,
-                                             place + ".low"));
-        texture.high = glm::vec4(unitInterval(optionalNumber(object, "high", context, place).value_or(1.0), context,
-                                              place + ".high"));
+        texture.low = glm::vec4(unitInterval(optionalNumber(object, "low", context, place).value_or(0.0),
+                                             context, place + ".low"));
+        texture.high = glm::vec4(unitInterval(optionalNumber(object, "high", context, place).value_or(1.0),
+                                              context, place + ".high"));
     }
     return texture;
 }
 
 void convertNacreExtensions(const tinygltf::Material& source, Material& material,
-                            const std::vector<Texture>& textures, LoadContext& context, const std::string& where) {
-    if (const auto* extension = findExtension(source.extensions, "NACRE_materials_displacement", context, where))
-        material.displacement =
-            displacementExtension(*extension, textures, context, where + ".extensions.NACRE_materials_displacement");
-    if (const auto* extension = findExtension(source.extensions, "NACRE_texture_procedural", context, where)) {
+                            const std::vector<Texture>& textures, LoadContext& context,
+                            const std::string& where) {
+    if (const auto* extension =
+            findExtension(source.extensions, "NACRE_materials_displacement", context, where))
+        material.displacement = displacementExtension(*extension, textures, context,
+                                                      where + ".extensions.NACRE_materials_displacement");
+    if (const auto* extension =
+            findExtension(source.extensions, "NACRE_texture_procedural", context, where)) {
         const std::string place = where + ".extensions.NACRE_texture_procedural";
         if (!extension->Has("baseColor") && !extension->Has("roughness"))
             context.fail("needs 'baseColor' or 'roughness'", place);

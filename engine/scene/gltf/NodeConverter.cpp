@@ -92,7 +92,8 @@ Light convertLight(const tinygltf::Light& source, std::size_t index, const LoadC
     // Beyond the float range the intensity saturates (a double cast to float there is undefined).
     constexpr double FLOAT_MAX = std::numeric_limits<float>::max();
     if (source.intensity > FLOAT_MAX)
-        context.warn("intensity " + std::to_string(source.intensity) + " does not fit a float: clamped", where + ".intensity");
+        context.warn("intensity " + std::to_string(source.intensity) + " does not fit a float: clamped",
+                     where + ".intensity");
     light.intensity = static_cast<float>(std::min(source.intensity, FLOAT_MAX));
     // tinygltf stores an absent range as 0; the extension requires range > 0 when present.
     if (source.range != 0.0) light.range = positive(source.range, context, where + ".range");
