@@ -57,6 +57,13 @@ std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem
     return map;
 }
 
+void warnIfCacheNotWritten(const render::EnvironmentStats& stats, const char* program) {
+    if (stats.cacheNotWritten.empty()) return;
+    std::cerr << program << ": warning: cannot write the environment cache in "
+              << stats.cacheNotWritten.string()
+              << ": every run preprocesses the map again (set XDG_CACHE_HOME to a writable folder)\n";
+}
+
 bool addDefaultLight(render::LightSet& lights, const render::CameraView& view, bool defaultLight,
                      bool hasEnvironment) {
     if (!lights.lights.empty() || !defaultLight || hasEnvironment) return false;

@@ -6,6 +6,7 @@
 #include "environment/EnvironmentMap.h"
 #include "geometry/Displacement.h"
 #include "render/CameraView.h"
+#include "render/GpuEnvironment.h"
 #include "render/LightData.h"
 #include "scene/Scene.h"
 
@@ -37,6 +38,10 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
 // stderr as "PROGRAM: warning: FILE: N texel channel(s) were NaN, infinite or negative (...): replaced".
 std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,
                                                            const char* program);
+
+// The environment's preprocessing cache could not be written (EnvironmentStats::cacheNotWritten): says
+// so once on stderr, "PROGRAM: warning: cannot write the environment cache in FOLDER: ...".
+void warnIfCacheNotWritten(const render::EnvironmentStats& stats, const char* program);
 
 // The default-light policy: an environment lights the scene by itself, so only a frame with neither
 // lights nor an environment gets the default directional light (made from `view`, so that it follows

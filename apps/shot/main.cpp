@@ -127,6 +127,7 @@ int run(const nacre::app::ShotOptions& options) {
         environmentSettings.sceneMinimumRoughness = gpuScene.minimumRoughness();
         gpuEnvironment = std::make_unique<render::GpuEnvironment>(*environmentMap, environmentSettings,
                                                                   gl::defaultShaderRoot());
+        app::warnIfCacheNotWritten(gpuEnvironment->stats(), "nacre-shot");
     }
 
     render::Renderer renderer(gl::defaultShaderRoot());

@@ -222,6 +222,7 @@ void Viewer::rebuildEnvironment() {
     settings.sceneMinimumRoughness = scene_->gpu->minimumRoughness();
     if (environmentShadersEdited_) settings.useCache = false;
     environment_ = std::make_unique<render::GpuEnvironment>(*environmentMap_, settings, shaderRoot_);
+    app::warnIfCacheNotWritten(environment_->stats(), "nacre-view");
     changed();
 }
 

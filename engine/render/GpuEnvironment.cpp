@@ -14,6 +14,11 @@
 
 namespace nacre::render {
 namespace {
+// Stores a preprocessing result; a folder it cannot write is noted for the apps' warning.
+void storeOrNote(EnvironmentStats& stats, const environment::PreprocessCache& cache, const std::string& key,
+                 const std::vector<std::uint8_t>& bytes) {
+    if (!cache.store(key, bytes)) stats.cacheNotWritten = cache.folder();
+}
 
 double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -64,7 +69,7 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
         stats_.shFromCache = true;
     } else {
         shRadiance_ = environment::projectSh(map, order);
-        if (settings.useCache) cache.store(shKey, toBytes(shRadiance_));
+        if (settings.useCache) storeOrNote(stats_, cache, shKey, toBytes(shRadiance_));
     }
     stats_.window = settings.window ? shading::ShWindow{*settings.window}
                                     : environment::defaultShWindow(shRadiance_, order);
@@ -99,7 +104,8 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
         } else {
             threshold = environment::specularShRoughnessThreshold(environment::downsampledForReference(map),
                                                                   shRadiance_, order);
-            if (settings.useCache) cache.store(thresholdKey, toBytes(std::vector<float>{threshold}));
+            if (settings.useCache)
+                storeOrNote(stats_, cache, thresholdKey, toBytes(std::vector<float>{threshold}));
         }
         stats_.specularShThreshold = threshold;
         stats_.specularFromSh = settings.sceneMinimumRoughness >= threshold;
@@ -170,7 +176,7 @@ GpuEnvironment::GpuEnvironment(const environment::EnvironmentMap& map, const Env
                                   bytes.data() + offset);
                 offset += levelBytes;
             }
-            cache.store(cubeKey, bytes);
+            storeOrNote(stats_, cache, cubeKey, bytes);
         }
     }
     glFinish();

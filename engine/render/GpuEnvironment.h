@@ -24,6 +24,8 @@ struct EnvironmentStats {
     bool specularFromSh = false;          // the prefiltered cube was left out
     float specularShThreshold = 2.0f;     // least roughness where SH specular is within the bound (> 1: none)
     double specularShErrorPercent = -1.0; // measured at the scene's minimum roughness (< 0: not measured)
+    // The cache folder a result could not be stored in (not writable): the next run preprocesses again.
+    std::filesystem::path cacheNotWritten;
 };
 
 class GpuEnvironment {

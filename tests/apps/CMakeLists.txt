@@ -51,7 +51,7 @@ nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive aov-light-count exposure tonemap size)
-nacre_add_shot_tests(environment unreadable sanitized cache specular-from-sh left-out)
+nacre_add_shot_tests(environment unreadable sanitized cache cache-not-writable specular-from-sh left-out)
 
 # nacre-bench's quality knobs at 160x90, one frame each (docs/quality-knobs.md): rows for every knob,
 # finite errors, 0 at the reference setting, the SH error falling with the order, one SVG panel per knob.

@@ -4,6 +4,7 @@ second run says the cache served it); a scene without an environment has no envi
 and no environment program variant; SH orders and windows reach the report."""
 
 import json
+import re
 
 from shotlib import EXIT_BAD_INPUT, TestSkipped, check, main
 
@@ -96,6 +97,20 @@ def cache(env):
     check(third["environment"]["cache"]["sh"] is False, f"a changed map must not hit the cache: {third['environment']}")
 
 
+def cache_not_writable(env):
+    # A cache folder that cannot be made (its parent is a file), as on a machine whose HOME is read-only:
+    # the frame still renders, preprocessing the map itself, and stderr says the cache was not written.
+    sky = env.work / "sky.hdr"
+    write_hdr(sky, 64, 32, lambda x, y: (0.2 + x / 64.0, 0.3, 1.0 - y / 32.0))
+    blocker = env.work / "not-a-folder"
+    blocker.write_text("")
+    for run in ("first", "second"):
+        data, result = shot_json(env, "--env", sky, "--env-background", "sharp", cache=blocker / "cache")
+        check(data["environment"]["cache"] == {"sh": False, "prefiltered": False}, f"{run} run: {data['environment']}")
+        check(re.search(r"nacre-shot: warning: cannot write the environment cache in \S*not-a-folder", result.stderr),
+              f"{run} run: no warning about the cache" + result.describe())
+
+
 def specular_from_sh(env):
     # A smooth sky and a rough scene (roughness 0.7): SH carries the specular term and no cube exists;
     # a sharp background brings the cube back.
@@ -126,4 +141,5 @@ def left_out(env):
 
 if __name__ == "__main__":
     raise SystemExit(main({"unreadable": unreadable, "sanitized": sanitized, "cache": cache,
-                             "specular-from-sh": specular_from_sh, "left-out": left_out}))
+                           "cache-not-writable": cache_not_writable,
+                           "specular-from-sh": specular_from_sh, "left-out": left_out}))

@@ -63,7 +63,8 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
-    const std::string source = gl::assembleShader(SHADER_ROOT, std::filesystem::absolute(body), {}).text;
+    const std::string source =
+        nacre::gl::assembleShader(SHADER_ROOT, std::filesystem::absolute(body), {}).text;
 
     const std::filesystem::path shader = outputDir / "all_includes.frag";
     const std::filesystem::path log = outputDir / "all_includes.log";
