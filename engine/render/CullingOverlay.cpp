@@ -88,7 +88,7 @@ CullingOverlayStats CullingOverlay::draw(const GpuScene& scene, const CameraView
     CullingOverlayStats stats;
     const spatial::ObjectBvh& bvh = scene.objectBvh();
 
-    // Visibility exactly as Renderer::cull decides it for this camera.
+    // Visibility exactly as render::visibleDrawables decides it for this camera.
     std::vector<std::uint32_t> indices;
     bvh.cull(math::frustumFromViewProjection(culling.viewProjection()), culling.eye, indices);
     std::vector<bool> visible(scene.drawables().size(), false);

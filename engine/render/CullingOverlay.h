@@ -7,7 +7,8 @@
 // of their boxes can show. The usual way to see them (and the one nacre-view takes) is to freeze the
 // culling camera (FrameSettings::cullingView) and move the observer away: the Renderer then draws
 // only what the frozen frustum keeps, and this overlay shows what it dropped. The visibility is the
-// Renderer's own: the same ObjectBvh::cull call on the same camera-relative planes (Renderer::cull).
+// Renderer's own: the same ObjectBvh::cull call on the same camera-relative planes
+// (render::visibleDrawables).
 //
 // Lines are drawn without a depth test (an X-ray view: boxes behind geometry stay visible), 1 pixel
 // wide (core profile), in display-referred 8-bit colours written as they are, so a test can look

@@ -40,7 +40,7 @@ enum class RenderPath { Deferred, Forward };
 
 // Tiled light culling (light_cull.comp, docs/lights.md). Auto: tiled when the frame has at least
 // AUTO_TILED_CULLING_MIN_LIGHTS point or spot lights (and at most MAX_CULLED_LIGHTS lights).
-// Volumes: stenciled light volumes instead (LightVolumes.cpp), kept for the comparison docs/lights.md
+// Volumes: stenciled light volumes instead (LightVolumesPass.cpp), kept for the comparison docs/lights.md
 // makes: each point or spot light draws its sphere of influence twice (stencil, then lighting with
 // additive blending into the radiance target); never chosen by Auto.
 enum class LightCulling { Auto, Tiled, None, Volumes };
