@@ -14,6 +14,7 @@
 #include "gl/Context.h"
 #include "gl/GpuTimer.h"
 #include "gl/Program.h"
+#include "render/Bindings.h"
 #include "render/Renderer.h"
 #include "shading/Constants.h"
 
@@ -93,9 +94,9 @@ class FloorBench {
         glDisable(GL_DEPTH_TEST);
         glBindFramebuffer(GL_FRAMEBUFFER, read_.name());
         timer_.begin("read");
-        glBindTextureUnit(0, position_.name());
-        glBindTextureUnit(1, surface_.name());
-        glBindTextureUnit(2, albedo_.name());
+        glBindTextureUnit(GBUFFER_DEPTH, position_.name()); // floor_read.frag's gPosition
+        glBindTextureUnit(GBUFFER_SURFACE, surface_.name());
+        glBindTextureUnit(GBUFFER_ALBEDO, albedo_.name());
         glUseProgram(reader_.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         timer_.end();

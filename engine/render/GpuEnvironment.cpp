@@ -5,6 +5,7 @@
 #include "environment/SpecularSh.h"
 #include "gl/Program.h"
 #include "math/SphericalHarmonics.h"
+#include "render/Bindings.h"
 #include "shading/Ibl.h"
 
 #include <algorithm>
@@ -207,8 +208,9 @@ void GpuEnvironment::buildCube(const environment::EnvironmentMap& map,
     const auto toCube = gl::Program::build(shaderRoot, {{GL_COMPUTE_SHADER, "env_to_cube.comp"}}, {});
     toCube.set("uSize", size);
     glUseProgram(toCube.name());
-    glBindTextureUnit(0, equirect.name());
-    glBindImageTexture(0, sourceName, 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindTextureUnit(unit(shading::SOURCE_IMAGE_UNIT), equirect.name());
+    glBindImageTexture(unit(shading::TARGET_IMAGE_UNIT), sourceName, 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
     constexpr int GROUP = 8;
     const auto groups = [](int n) { return static_cast<GLuint>((n + GROUP - 1) / GROUP); };
     glDispatchCompute(groups(size), groups(size), 6);
@@ -220,7 +222,7 @@ void GpuEnvironment::buildCube(const environment::EnvironmentMap& map,
     glCopyImageSubData(sourceName, GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, specular_.name(), GL_TEXTURE_CUBE_MAP, 0,
                        0, 0, 0, size, size, 6);
     glUseProgram(prefilter.name());
-    glBindTextureUnit(0, sourceName);
+    glBindTextureUnit(unit(shading::SOURCE_IMAGE_UNIT), sourceName);
     prefilter.set("uSourceSize", size);
     for (int level = 1; level < stats_.cubeLevels; ++level) {
         const int levelSize = size >> level;
@@ -230,7 +232,8 @@ void GpuEnvironment::buildCube(const environment::EnvironmentMap& map,
         prefilter.set("uSamples", std::min(settings_.prefilterSamples << (level - 1), MAX_PREFILTER_SAMPLES));
         prefilter.set("uSize", levelSize);
         prefilter.set("uRoughness", static_cast<float>(level) / static_cast<float>(stats_.cubeLevels - 1));
-        glBindImageTexture(0, specular_.name(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(unit(shading::TARGET_IMAGE_UNIT), specular_.name(), level, GL_TRUE, 0,
+                           GL_WRITE_ONLY, GL_RGBA16F);
         glDispatchCompute(groups(levelSize), groups(levelSize), 6);
     }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
