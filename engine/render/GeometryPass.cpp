@@ -4,8 +4,6 @@
 #include "render/MaterialBlock.h"
 #include "render/ProgramVariants.h"
 
-#include <algorithm>
-
 namespace nacre::render {
 void GeometryPass::run(const FrameContext& frame) {
     const GLuint framebuffer = frame.gbuffer().geometryPass.name();
@@ -28,16 +26,11 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     state.depthTest = true;
     state.framebufferSrgb = true;
 
-    // Draws sorted by program, then material (stable: the scene's order within one), so that each
-    // program's frame uniforms are set once and each material's block and maps are bound once.
-    std::vector<const Drawable*> order = frame.visible;
+    // The visible drawables come in GpuScene's draw order, by program, then material: each program's
+    // frame values are set, and each material's block and maps bound, once a frame.
     const auto primitiveOf = [&](const Drawable* d) -> const GpuPrimitive& {
         return scene.primitive(d->mesh, d->primitive);
     };
-    std::stable_sort(order.begin(), order.end(), [&](const Drawable* a, const Drawable* b) {
-        const GpuPrimitive &pa = primitiveOf(a), &pb = primitiveOf(b);
-        return pa.variantBits != pb.variantBits ? pa.variantBits < pb.variantBits : pa.material < pb.material;
-    });
 
     const glm::mat4 viewProjection = view.viewProjection();
     const char* kind = forward ? "forward" : "gbuffer";
@@ -46,7 +39,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     const gl::Program* program = nullptr;
     std::uint32_t programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
-    for (const Drawable* drawable : order) {
+    for (const Drawable* drawable : frame.visible) {
         const GpuPrimitive& primitive = primitiveOf(drawable);
         if (!program || primitive.variantBits != programBits) {
             std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", primitive.variantBits);

@@ -173,15 +173,6 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         }
     }
 
-    // The object BVH over the drawables' double world boxes (docs/spatial.md).
-    {
-        std::vector<spatial::BoxD> boxes;
-        boxes.reserve(drawables_.size());
-        for (const Drawable& drawable : drawables_)
-            boxes.push_back({drawable.worldBoundsMin, drawable.worldBoundsMax});
-        objectBvh_.build(boxes);
-    }
-
     // The glTF default material has roughness 1: it never lowers the minimum.
     // Textures are uploaded only for materials some drawable uses, once per (image, color space).
     materialTextures_.resize(scene.materials.size() + 1);
@@ -226,6 +217,22 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         for (GpuPrimitive& primitive : mesh)
             primitive.variantBits = primitiveVariant(primitive, material(primitive.material),
                                                      textures(primitive.material), features_);
+
+    // The draw order, once: by program, then material (the flat scene's order within one), so that a
+    // frame's visible drawables, kept in this order, set each program's frame values and bind each
+    // material once, with no per-frame sort. The object BVH indexes the drawables in this order.
+    std::stable_sort(drawables_.begin(), drawables_.end(), [&](const Drawable& a, const Drawable& b) {
+        const GpuPrimitive &pa = primitive(a.mesh, a.primitive), &pb = primitive(b.mesh, b.primitive);
+        return pa.variantBits != pb.variantBits ? pa.variantBits < pb.variantBits : pa.material < pb.material;
+    });
+    // The object BVH over the drawables' double world boxes (docs/spatial.md).
+    {
+        std::vector<spatial::BoxD> boxes;
+        boxes.reserve(drawables_.size());
+        for (const Drawable& drawable : drawables_)
+            boxes.push_back({drawable.worldBoundsMin, drawable.worldBoundsMax});
+        objectBvh_.build(boxes);
+    }
 }
 
 GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {

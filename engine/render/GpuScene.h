@@ -66,6 +66,8 @@ class GpuScene {
              const TextureSettings& textureSettings = {});
 
     const scene::Scene& scene() const { return *scene_; }
+    // In draw order: by program (GpuPrimitive::variantBits), then material, the flat scene's order within
+    // one.
     const std::vector<Drawable>& drawables() const { return drawables_; }
     // Over the drawables' world boxes (item i = drawables()[i]), built at construction: culling and rays.
     const spatial::ObjectBvh& objectBvh() const { return objectBvh_; }

@@ -10,7 +10,7 @@ std::vector<const Drawable*> visibleDrawables(const GpuScene& scene, const Camer
     const double start = nowMs();
     // Frustum planes in camera-relative space; the object BVH drops subtrees outside a plane, accepts
     // subtrees inside all of them, and tests the objects of the others as brute force would (boxes
-    // shifted by the eye in double first): the same set (docs/spatial.md). Drawn in the scene's order.
+    // shifted by the eye in double first): the same set (docs/spatial.md). Kept in GpuScene's draw order.
     const math::Frustum frustum = math::frustumFromViewProjection(view.viewProjection());
     std::vector<std::uint32_t> indices;
     scene.objectBvh().cull(frustum, view.eye, indices);

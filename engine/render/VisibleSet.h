@@ -1,6 +1,6 @@
 #pragma once
 // CPU frustum culling over the scene's object BVH (docs/spatial.md): the drawables a camera sees, in
-// the scene's order.
+// GpuScene's draw order (by program, then material).
 
 #include "render/CameraView.h"
 #include "render/FrameStats.h"
