@@ -72,6 +72,10 @@ struct FrameContext {
     FrameStats& stats;
 
     GBuffer& gbuffer() const { return *resources.gbuffer; }
+    // The lights in the light texels: all of them, or the full-screen ones with light volumes.
+    const std::vector<GpuLight>& uploadedLights() const {
+        return plan.uploadsFullScreenLightsOnly ? lights.fullScreen : lights.all;
+    }
     FrameTargets& targets() const { return *resources.targets; }
     const gl::Program& program(const std::string& kind, const std::vector<gl::ShaderStage>& stages,
                                const std::vector<gl::ShaderDefine>& defines) const {

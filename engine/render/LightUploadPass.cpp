@@ -9,8 +9,7 @@ namespace nacre::render {
 
 void LightUploadPass::run(const FrameContext& frame) {
     LightTexels& texels = frame.resources.lights;
-    const std::vector<GpuLight>& upload =
-        frame.plan.uploadsFullScreenLightsOnly ? frame.lights.fullScreen : frame.lights.all;
+    const std::vector<GpuLight>& upload = frame.uploadedLights();
     // The shaders index the lights as texels of a buffer texture, which GL bounds (at least 65536 texels:
     // 13107 lights; llvmpipe allows 2^27).
     const GLint maxTexels = frame.resources.maxLightTexels;

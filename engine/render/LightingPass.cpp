@@ -20,8 +20,7 @@ void LightingPass::run(const FrameContext& frame) {
     const gl::Program& lighting = frame.program(
         "lighting", {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
         plan.lightingDefines);
-    const std::size_t lightCountUploaded = volumes ? frame.lights.fullScreen.size() : frame.lights.all.size();
-    lighting.set("uLightCount", static_cast<int>(lightCountUploaded));
+    lighting.set("uLightCount", static_cast<int>(frame.uploadedLights().size()));
     if (tiled) {
         const TileLists& tiles = frame.resources.tiles;
         lighting.set("uTileCountX", tiles.countX);

@@ -14,35 +14,32 @@ void PipelineStateCache::apply(const PipelineState& s) {
     const PipelineState& c = current_;
     const bool all = !known_;
     auto changed = [&](auto PipelineState::*member) { return all || s.*member != c.*member; };
-    if (changed(&PipelineState::depthTest)) ++calls_, enable(GL_DEPTH_TEST, s.depthTest);
-    if (changed(&PipelineState::depthFunc)) ++calls_, glDepthFunc(s.depthFunc);
-    if (changed(&PipelineState::depthWrite)) ++calls_, glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
-    if (changed(&PipelineState::depthClamp)) ++calls_, enable(GL_DEPTH_CLAMP, s.depthClamp);
+    if (changed(&PipelineState::depthTest)) enable(GL_DEPTH_TEST, s.depthTest);
+    if (changed(&PipelineState::depthFunc)) glDepthFunc(s.depthFunc);
+    if (changed(&PipelineState::depthWrite)) glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
+    if (changed(&PipelineState::depthClamp)) enable(GL_DEPTH_CLAMP, s.depthClamp);
     if (changed(&PipelineState::colorWrite)) {
-        ++calls_;
         const GLboolean on = s.colorWrite ? GL_TRUE : GL_FALSE;
         glColorMask(on, on, on, on);
     }
-    if (changed(&PipelineState::blend)) ++calls_, enable(GL_BLEND, s.blend);
+    if (changed(&PipelineState::blend)) enable(GL_BLEND, s.blend);
     if (changed(&PipelineState::blendSource) || changed(&PipelineState::blendDestination))
-        ++calls_, glBlendFunc(s.blendSource, s.blendDestination);
+        glBlendFunc(s.blendSource, s.blendDestination);
     if (changed(&PipelineState::cull)) {
-        ++calls_;
         enable(GL_CULL_FACE, s.cull != CullMode::None);
         if (s.cull != CullMode::None) glCullFace(s.cull == CullMode::Front ? GL_FRONT : GL_BACK);
     }
-    if (changed(&PipelineState::frontFace)) ++calls_, glFrontFace(s.frontFace);
-    if (changed(&PipelineState::stencilTest)) ++calls_, enable(GL_STENCIL_TEST, s.stencilTest);
+    if (changed(&PipelineState::frontFace)) glFrontFace(s.frontFace);
+    if (changed(&PipelineState::stencilTest)) enable(GL_STENCIL_TEST, s.stencilTest);
     if (changed(&PipelineState::stencilFunc) || changed(&PipelineState::stencilReference) ||
         changed(&PipelineState::stencilMask))
-        ++calls_, glStencilFunc(s.stencilFunc, s.stencilReference, s.stencilMask);
+        glStencilFunc(s.stencilFunc, s.stencilReference, s.stencilMask);
     if (changed(&PipelineState::stencilFront))
-        ++calls_, glStencilOpSeparate(GL_FRONT, s.stencilFront.stencilFail, s.stencilFront.depthFail,
-                                      s.stencilFront.pass);
+        glStencilOpSeparate(GL_FRONT, s.stencilFront.stencilFail, s.stencilFront.depthFail,
+                            s.stencilFront.pass);
     if (changed(&PipelineState::stencilBack))
-        ++calls_, glStencilOpSeparate(GL_BACK, s.stencilBack.stencilFail, s.stencilBack.depthFail,
-                                      s.stencilBack.pass);
-    if (changed(&PipelineState::framebufferSrgb)) ++calls_, enable(GL_FRAMEBUFFER_SRGB, s.framebufferSrgb);
+        glStencilOpSeparate(GL_BACK, s.stencilBack.stencilFail, s.stencilBack.depthFail, s.stencilBack.pass);
+    if (changed(&PipelineState::framebufferSrgb)) enable(GL_FRAMEBUFFER_SRGB, s.framebufferSrgb);
     current_ = s;
     known_ = true;
 }

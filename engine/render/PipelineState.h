@@ -42,13 +42,10 @@ class PipelineStateCache {
     void apply(const PipelineState& state);
     // Code outside the cache (an overlay, a GUI, the environment's preprocessing) changed GL state.
     void invalidate() { known_ = false; }
-    // How many GL state calls apply() made (tests hold the diffing to it).
-    int calls() const { return calls_; }
 
   private:
     PipelineState current_;
     bool known_ = false;
-    int calls_ = 0;
 };
 
 } // namespace nacre::render
