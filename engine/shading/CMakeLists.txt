@@ -3,6 +3,7 @@ nacre_add_library(shading
         Brdf.cpp
         BrdfTerms.cpp
         ColorSpace.cpp
+        GBufferPacking.cpp
         Lights.cpp
         NormalEncoding.cpp
         Tonemap.cpp

@@ -10,7 +10,11 @@
 namespace nacre::shading {
 
 using glm::mat3;
+using glm::uint;
+using glm::uvec2;
+using glm::uvec4;
 using glm::vec2;
 using glm::vec3;
+using glm::vec4;
 
 } // namespace nacre::shading

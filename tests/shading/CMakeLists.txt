@@ -6,6 +6,7 @@ nacre_add_gtest(NAME shading_tests
         LightRadiusTest.cpp
         TonemapTest.cpp
         NormalEncodingTest.cpp
+        GBufferPackingTest.cpp
         VectorsTest.cpp
     DEPS nacre::shading)
 

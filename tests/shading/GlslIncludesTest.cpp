@@ -1,4 +1,5 @@
-// The GLSL half of nacre::shading: shaders/include/{brdf,lights,tonemap,normal_encoding}.glsl.
+// The GLSL half of nacre::shading: shaders/include/{brdf,lights,tonemap,normal_encoding,vectors,
+// gbuffer_packing}.glsl.
 //  1. They compile: a fragment shader calling every function is assembled as the engine's loader does
 //     (engine/gl/ShaderSource.cpp: `#version 450 core`, NACRE_CONSTANT defined, `#include "..."` lines
 //     replaced by the file, each file once) and glslangValidator checks it as OpenGL GLSL 4.50.
@@ -31,7 +32,7 @@ std::string readFile(const std::filesystem::path& file) {
     return text.str();
 }
 
-// Calls every function of the five include files.
+// Calls every function of the six include files.
 constexpr const char* TEST_SHADER_BODY = R"(
 layout(location = 0) in vec3 inNormal;
 layout(location = 0) out vec4 outColor;
@@ -46,7 +47,9 @@ void main() {
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
-                    + vec3(octSignNotZero(c.xy), PI) + anyPerpendicular(n), 1.0);
+                    + vec3(octSignNotZero(c.xy), PI) + anyPerpendicular(n)
+                    + unpackNormal(packNormal(n)) + unpackBaseColorOcclusion(packBaseColorOcclusion(c, 0.5)).xyz
+                    + unpackUnorm4x16(packUnorm4x16(vec4(c, 1.0))).xyz + unpackHalf3(packHalf3(c)), 1.0);
 }
 )";
 
@@ -58,8 +61,8 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     const std::filesystem::path body = outputDir / "all_includes_body.frag";
     {
         std::ofstream out(body);
-        for (const char* include :
-             {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl"})
+        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl",
+                                    "vectors.glsl", "gbuffer_packing.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -76,7 +79,8 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
 
 // name -> "signature + body" of every function defined at column 0 ("type name(...) {" ... "}").
 std::map<std::string, std::string> functionDefinitions(const std::filesystem::path& file) {
-    static const std::regex definitionStart(R"(^(?:float|vec2|vec3|vec4|mat3)\s+(\w+)\s*\(.*)");
+    static const std::regex definitionStart(
+        R"(^(?:float|vec2|vec3|vec4|mat3|uint|uvec2|uvec4)\s+(\w+)\s*\(.*)");
     std::map<std::string, std::string> result;
     std::istringstream lines(readFile(file));
     std::string line;
@@ -101,11 +105,9 @@ std::map<std::string, std::string> functionDefinitions(const std::filesystem::pa
 
 TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
     const std::pair<std::vector<const char*>, const char*> twins[] = {
-        {{"BrdfTerms.cpp", "Brdf.cpp"}, "brdf.glsl"},
-        {{"Lights.cpp"}, "lights.glsl"},
-        {{"Tonemap.cpp", "ColorSpace.cpp"}, "tonemap.glsl"},
-        {{"NormalEncoding.cpp"}, "normal_encoding.glsl"},
-        {{"Vectors.cpp"}, "vectors.glsl"},
+        {{"BrdfTerms.cpp", "Brdf.cpp"}, "brdf.glsl"},        {{"Lights.cpp"}, "lights.glsl"},
+        {{"Tonemap.cpp", "ColorSpace.cpp"}, "tonemap.glsl"}, {{"NormalEncoding.cpp"}, "normal_encoding.glsl"},
+        {{"GBufferPacking.cpp"}, "gbuffer_packing.glsl"},    {{"Vectors.cpp"}, "vectors.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;

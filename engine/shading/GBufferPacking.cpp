@@ -1,0 +1,53 @@
+#include "shading/GBufferPacking.h"
+
+#include "shading/ColorSpace.h"
+#include "shading/Constants.h"
+#include "shading/NormalEncoding.h"
+
+#include <glm/packing.hpp>
+
+namespace nacre::shading {
+
+using namespace glm;
+
+// Each body below is, character for character, the one in shaders/include/gbuffer_packing.glsl.
+
+uint packNormal(vec3 n) {
+    return packUnorm2x16(octEncode(n) * 0.5f + 0.5f);
+}
+
+vec3 unpackNormal(uint word) {
+    return octDecode(unpackUnorm2x16(word) * 2.0f - 1.0f);
+}
+
+uint packBaseColorOcclusion(vec3 baseColor, float occlusion) {
+    vec3 encoded = linearToSrgb(baseColor);
+    return packUnorm4x8(vec4(encoded.x, encoded.y, encoded.z, occlusion));
+}
+
+vec4 unpackBaseColorOcclusion(uint word) {
+    vec4 encoded = unpackUnorm4x8(word);
+    return vec4(srgbToLinear(vec3(encoded.x, encoded.y, encoded.z)), encoded.w);
+}
+
+uvec2 packUnorm4x16(vec4 v) {
+    return uvec2(packUnorm2x16(vec2(v.x, v.y)), packUnorm2x16(vec2(v.z, v.w)));
+}
+
+vec4 unpackUnorm4x16(uvec2 words) {
+    vec2 low = unpackUnorm2x16(words.x);
+    vec2 high = unpackUnorm2x16(words.y);
+    return vec4(low.x, low.y, high.x, high.y);
+}
+
+uvec2 packHalf3(vec3 v) {
+    vec3 c = clamp(v, vec3(0.0f), vec3(MAX_EMISSION_GBUFFER));
+    return uvec2(packHalf2x16(vec2(c.x, c.y)), packHalf2x16(vec2(c.z, 0.0f)));
+}
+
+vec3 unpackHalf3(uvec2 words) {
+    vec2 low = unpackHalf2x16(words.x);
+    return vec3(low.x, low.y, unpackHalf2x16(words.y).x);
+}
+
+} // namespace nacre::shading

@@ -1,0 +1,59 @@
+// The G-buffer's words (gbuffer_layout.glsl): what the geometry pass packs into its integer targets and
+// the lighting, AOV and volume passes unpack. Integer targets because llvmpipe fetches them without a
+// format conversion: reading the surface, albedo and emission targets of the float and unorm layout
+// cost 15-17 ms a full 1280x720 frame, one RGBA32UI texel with these unpacks 4.5 ms
+// (docs/performance.md). Each quantity keeps the precision its float or unorm target had:
+//   normal        octahedral (normal_encoding.glsl), two unorm16: packUnorm2x16(e * 0.5 + 0.5)
+//   roughness, metallic   unorm16 each (1/65535 steps)
+//   base color    sRGB-encoded unorm8 (the exact IEC 61966-2-1 curve, tonemap.glsl), as the
+//                 SRGB8_ALPHA8 target stored it; ambient occlusion linear unorm8 beside it
+//   specular      dielectric F0 and specular weight, unorm16 each (the RGBA16 target's steps)
+//   emission      three half floats in two words (the RGBA16F target's), clamped to the half maximum
+// pack*/unpack* round-trip exactly what the targets held; GLSL rounds packUnorm* to the nearest code
+// as a unorm target does. The CPU twin is engine/shading/GBufferPacking.cpp, same text.
+#ifndef NACRE_GBUFFER_PACKING_GLSL
+#define NACRE_GBUFFER_PACKING_GLSL
+
+#include "include/normal_encoding.glsl"
+#include "include/tonemap.glsl"
+
+uint packNormal(vec3 n) {
+    return packUnorm2x16(octEncode(n) * 0.5f + 0.5f);
+}
+
+vec3 unpackNormal(uint word) {
+    return octDecode(unpackUnorm2x16(word) * 2.0f - 1.0f);
+}
+
+uint packBaseColorOcclusion(vec3 baseColor, float occlusion) {
+    vec3 encoded = linearToSrgb(baseColor);
+    return packUnorm4x8(vec4(encoded.x, encoded.y, encoded.z, occlusion));
+}
+
+vec4 unpackBaseColorOcclusion(uint word) {
+    vec4 encoded = unpackUnorm4x8(word);
+    return vec4(srgbToLinear(vec3(encoded.x, encoded.y, encoded.z)), encoded.w);
+}
+
+uvec2 packUnorm4x16(vec4 v) {
+    return uvec2(packUnorm2x16(vec2(v.x, v.y)), packUnorm2x16(vec2(v.z, v.w)));
+}
+
+vec4 unpackUnorm4x16(uvec2 words) {
+    vec2 low = unpackUnorm2x16(words.x);
+    vec2 high = unpackUnorm2x16(words.y);
+    return vec4(low.x, low.y, high.x, high.y);
+}
+
+// v is clamped to [0, MAX_EMISSION_GBUFFER] first: a half float above it would be infinite.
+uvec2 packHalf3(vec3 v) {
+    vec3 c = clamp(v, vec3(0.0f), vec3(MAX_EMISSION_GBUFFER));
+    return uvec2(packHalf2x16(vec2(c.x, c.y)), packHalf2x16(vec2(c.z, 0.0f)));
+}
+
+vec3 unpackHalf3(uvec2 words) {
+    vec2 low = unpackHalf2x16(words.x);
+    return vec3(low.x, low.y, unpackHalf2x16(words.y).x);
+}
+
+#endif  // NACRE_GBUFFER_PACKING_GLSL
