@@ -5,10 +5,12 @@
 set(NACRE_SHADER_PROGRAMS
     "gbuffer|gbuffer.vert gbuffer.frag|HAS_TANGENTS HAS_UV0 HAS_UV1 HAS_UV_TRANSFORM HAS_COLOR0 BASECOLOR_MAP METALROUGH_MAP NORMAL_MAP OCCLUSION_MAP EMISSIVE_MAP ALPHA_MASK DOUBLE_SIDED WRITE_SPECULAR SPECULAR_MAP SPECULAR_COLOR_MAP WRITE_EMISSION"
     "forward|gbuffer.vert gbuffer.frag|FORWARD HAS_TANGENTS HAS_UV0 HAS_UV1 HAS_UV_TRANSFORM HAS_COLOR0 BASECOLOR_MAP METALROUGH_MAP NORMAL_MAP OCCLUSION_MAP EMISSIVE_MAP ALPHA_MASK DOUBLE_SIDED WRITE_SPECULAR SPECULAR_MAP SPECULAR_COLOR_MAP WRITE_EMISSION OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES KEEP_RADIANCE HAS_DIRECTIONAL HAS_POINT HAS_SPOT HAS_CLASSIC FIXED_LIGHT_COUNT HAS_ENVIRONMENT ENV_SPECULAR_SH SH_ORDER"
-    "lighting|screen_pass.vert lighting.frag|HAS_SPECULAR_TARGET HAS_EMISSION_TARGET OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES KEEP_RADIANCE HAS_ENVIRONMENT ENV_BACKGROUND ENV_SPECULAR_SH SH_ORDER SH_FLAT_INPUTS HAS_DIRECTIONAL HAS_POINT HAS_SPOT HAS_CLASSIC TILED_CULLING LIGHT_COUNT FIXED_LIGHT_COUNT"
+    "lighting|screen_pass.vert lighting.frag|HAS_SPECULAR_TARGET HAS_EMISSION_TARGET OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES KEEP_RADIANCE HAS_ENVIRONMENT ENV_SPECULAR_SH SH_ORDER SH_FLAT_INPUTS HAS_DIRECTIONAL HAS_POINT HAS_SPOT HAS_CLASSIC TILED_CULLING LIGHT_COUNT FIXED_LIGHT_COUNT"
     "light_cull|light_cull.comp|"
     "floor_write|fullscreen.vert floor_write.frag|"
     "floor_read|fullscreen.vert floor_read.frag|"
+    "floor_write_nacre|fullscreen.vert floor_write_nacre.frag|"
+    "floor_read_nacre|fullscreen.vert floor_read_nacre.frag|"
     "aov|fullscreen.vert aov.frag|HAS_EMISSION_TARGET"
     "env_to_cube|env_to_cube.comp|"
     "env_prefilter|env_prefilter.comp|"
@@ -17,7 +19,6 @@ set(NACRE_SHADER_PROGRAMS
     "light_volume_stencil|light_volume.vert|"
     "display_resolve|fullscreen.vert display_resolve.frag|OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES"
     "env_background|fullscreen.vert env_background.frag|OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES KEEP_RADIANCE ENV_SPECULAR_SH SH_ORDER"
-    "depth_copy|fullscreen.vert depth_copy.frag|"
     "channel_range|channel_range.comp|"
     "channel_view|fullscreen.vert channel_view.frag|"
 )

@@ -1,8 +1,8 @@
-// nacre-bench's floor: reads the three targets floor_write.frag wrote and writes an 8-bit pixel.
-#include "include/gbuffer_layout.glsl"
-layout(binding = GBUFFER_DEPTH) uniform sampler2D gPosition;
-layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
-layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
+// nacre-bench's conventional floor: reads the three targets floor_write.frag wrote and writes an 8-bit
+// pixel.
+layout(binding = 0) uniform sampler2D gPosition;
+layout(binding = 1) uniform sampler2D gSurface;
+layout(binding = 2) uniform sampler2D gAlbedo;
 layout(location = 0) out vec4 outColor;
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);

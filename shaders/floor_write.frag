@@ -1,4 +1,4 @@
-// nacre-bench's floor (docs/lights.md): writes constants to targets of the G-buffer's formats, the
+// nacre-bench's conventional floor (docs/performance.md): writes constants to a 4-target G-buffer, the
 // least a deferred frame of this size can cost on this machine.
 layout(location = 0) out vec4 outPosition;
 layout(location = 1) out vec4 outSurface;

@@ -4,7 +4,7 @@
 // material values, clamped as the G-buffer stores them but not quantized.
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
-#include "include/normal_encoding.glsl"
+#include "include/gbuffer_packing.glsl"
 #include "include/vectors.glsl"
 
 in vec3 vPosition;
@@ -52,13 +52,13 @@ layout(binding = MATERIAL_SPECULAR_COLOR_UNIT) uniform sampler2D uSpecularColorT
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
 #else
-layout(location = GBUFFER_SURFACE) out vec4 outSurface;
-layout(location = GBUFFER_ALBEDO) out vec4 outAlbedo;
+// The integer words of gbuffer_layout.glsl, packed by gbuffer_packing.glsl.
+layout(location = GBUFFER_SURFACE) out uvec4 outSurface;
 #ifdef WRITE_SPECULAR
-layout(location = GBUFFER_SPECULAR) out vec4 outSpecular;
+layout(location = GBUFFER_SPECULAR) out uvec2 outSpecular;
 #endif
 #ifdef WRITE_EMISSION
-layout(location = GBUFFER_EMISSION) out vec4 outEmission;
+layout(location = GBUFFER_EMISSION) out uvec2 outEmission;
 #endif
 #endif  // FORWARD
 
@@ -132,8 +132,10 @@ void main() {
 #endif
 
 #ifndef FORWARD
-    outSurface = vec4(octEncode(n) * 0.5 + 0.5, clamp(roughness, 0.0, 1.0), clamp(metallic, 0.0, 1.0));
-    outAlbedo = vec4(clamp(baseColor.rgb, 0.0, 1.0), clamp(occlusion, 0.0, 1.0));
+    // w: the depth the depth test stored, bit for bit: the full-screen passes read it here, not from the
+    // depth texture, which they test against (and one fetch less).
+    outSurface = uvec4(packNormal(n), packUnorm2x16(clamp(vec2(roughness, metallic), 0.0, 1.0)),
+                       packBaseColorOcclusion(baseColor.rgb, occlusion), floatBitsToUint(gl_FragCoord.z));
 #endif
 
 #ifdef WRITE_SPECULAR
@@ -148,7 +150,7 @@ void main() {
     weight *= texture(uSpecularTexture, uvFor(5)).a;
 #endif
 #ifndef FORWARD
-    outSpecular = vec4(clamp(f0, 0.0, 1.0), clamp(weight, 0.0, 1.0));
+    outSpecular = packUnorm4x16(vec4(f0, weight));
 #endif
 #endif
 
@@ -158,7 +160,7 @@ void main() {
     emission *= texture(uEmissiveTexture, uvFor(4)).rgb;
 #endif
 #ifndef FORWARD
-    outEmission = vec4(min(emission, vec3(MAX_EMISSION_GBUFFER)), 1.0);
+    outEmission = packHalf3(emission);
 #endif
 #endif
 

@@ -4,7 +4,6 @@
 // code as the tiled lighting pass (brdf.glsl, light_loop.glsl).
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
-#include "include/normal_encoding.glsl"
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
@@ -18,12 +17,12 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = readPosition(pixel);
-    if (position.w == 0.0) discard;  // background: the stencil test cannot mark it, but be sure
-    vec4 surface = texelFetch(gSurface, pixel, 0);
-    MaterialInputs material = readMaterial(pixel, surface, texelFetch(gAlbedo, pixel, 0));
-    vec3 n = octDecode(surface.xy * 2.0 - 1.0);
-    vec3 v = uOrthographic ? -uViewForward : normalize(-position.xyz);
-    vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position.xyz);
+    uvec4 surface = texelFetch(gSurface, pixel, 0);
+    vec3 position = surfacePosition(pixel, surface);  // the stencil marks only covered pixels
+    float occlusion;
+    MaterialInputs material = readMaterial(pixel, surface, occlusion);
+    vec3 n = surfaceNormal(surface);
+    vec3 v = uOrthographic ? -uViewForward : normalize(-position);
+    vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position);
     outColor = vec4(min(radiance, vec3(MAX_RADIANCE)), 0.0);  // alpha keeps the base pass's coverage
 }

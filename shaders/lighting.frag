@@ -9,7 +9,6 @@
 #define SCREEN_PASS_INPUTS
 #include "include/constants.glsl"
 #include "include/gbuffer_layout.glsl"
-#include "include/normal_encoding.glsl"
 #include "include/brdf.glsl"
 #include "include/lights.glsl"
 #include "include/light_loop.glsl"
@@ -17,10 +16,6 @@
 #include "include/gbuffer_read.glsl"
 #ifdef HAS_ENVIRONMENT
 #include "include/environment_light.glsl"
-#endif
-
-#ifdef HAS_EMISSION_TARGET
-layout(binding = GBUFFER_EMISSION) uniform sampler2D gEmission;
 #endif
 
 #ifdef TILED_CULLING
@@ -38,40 +33,21 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec4 position = readPosition(pixel);
-    if (position.w == 0.0) {  // background: nothing was drawn here (written, so no clear is needed)
-#ifdef ENV_BACKGROUND
-        vec3 background = environmentBackground(pixel, vec2(textureSize(gDepth, 0)), vOrthographic != 0, vViewForward);
-        outColor = display(background);
-#ifdef KEEP_RADIANCE
-        outRadiance = linearRadiance(background);
-#endif
-        return;
-#endif
-#ifdef OUTPUT_DISPLAY
-        outColor = vec4(0.0, 0.0, 0.0, 1.0);
-#else
-        outColor = vec4(0.0);
-#endif
-#ifdef KEEP_RADIANCE
-        outRadiance = vec4(0.0);
-#endif
-        return;
-    }
-    vec4 surface = texelFetch(gSurface, pixel, 0);
-    vec4 albedo = texelFetch(gAlbedo, pixel, 0);
-
-    MaterialInputs material = readMaterial(pixel, surface, albedo);
-
-    vec3 n = octDecode(surface.xy * 2.0 - 1.0);
+    // Only covered pixels run this shader: the pass's depth test drops the background (LightingPass.cpp),
+    // which the pass cleared or the background pass draws.
+    uvec4 surface = texelFetch(gSurface, pixel, 0);
+    vec3 position = surfacePosition(pixel, surface);
+    float occlusion;
+    MaterialInputs material = readMaterial(pixel, surface, occlusion);
+    vec3 n = surfaceNormal(surface);
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
-    vec3 v = vOrthographic != 0 ? -vViewForward : normalize(-position.xyz);
+    vec3 v = vOrthographic != 0 ? -vViewForward : normalize(-position);
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
-    radiance += texelFetch(gEmission, pixel, 0).rgb;
+    radiance += readEmission(pixel);
 #endif
 #ifdef TILED_CULLING
     // Only the lights that reach this pixel's tile, in the order of the unculled loop. Every listed
@@ -82,11 +58,11 @@ void main() {
     int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * vTileGrid.x + pixel.x / LIGHT_TILE_SIZE) * vTileGrid.y;
     int tileCount = int(tileLights[tileBase]);
     for (int k = 0; k < tileCount; ++k)
-        radiance += lightContribution(lightAt(int(tileLights[tileBase + 2 + k])), point, position.xyz);
+        radiance += lightContribution(lightAt(int(tileLights[tileBase + 2 + k])), point, position);
     evaluated = tileCount;
 #else
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
-        radiance += lightContribution(lightAt(i), point, position.xyz);
+        radiance += lightContribution(lightAt(i), point, position);
     evaluated = uLightCount;
 #endif
 #ifdef LIGHT_COUNT
@@ -94,7 +70,7 @@ void main() {
     return;
 #endif
 #ifdef HAS_ENVIRONMENT
-    radiance += environmentLight(material, n, v, albedo.a);  // albedo.a: ambient occlusion
+    radiance += environmentLight(material, n, v, occlusion);
 #endif
     outColor = display(radiance);
 #ifdef KEEP_RADIANCE

@@ -171,7 +171,7 @@ void writeCsv(std::ostream& csv, const KnobTable& table) {
         std::ostringstream line;
         line.precision(10);
         line << "knob:" << table.name << "=" << r.value << ",,," << r.frame.median << "," << r.frame.min
-             << "," << r.frame.max << ",,,,,,," << optional(r.lightsPerPixel) << ",,"
+             << "," << r.frame.max << ",,,,,,," << optional(r.lightsPerPixel) << ",,,,"
              << optional(r.preprocessMs) << "," << r.timeMs() << "," << r.maxError << "," << r.meanError
              << "," << r.relativeMeanError << "," << optional(r.bytes) << "," << optional(r.triangles) << ","
              << (r.reference ? 1 : 0) << "\n";

@@ -15,6 +15,7 @@
 #include "gl/GpuTimer.h"
 #include "gl/Program.h"
 #include "render/Bindings.h"
+#include "render/GBuffer.h"
 #include "render/Renderer.h"
 #include "shading/Constants.h"
 
@@ -43,38 +44,56 @@ double nowMs() {
         .count();
 }
 
-// The floor: the conventional 4-target G-buffer (the brief's yardstick): write position (RGBA32F), surface
-// (RGBA16), albedo (SRGB8_ALPHA8) and depth with constants, then read the three back into the display
-// format: full-screen triangles, glFinish'd wall time. Nacre's own G-buffer has no position target (it
-// reconstructs positions from the depth), so it writes less than this floor does (docs/lights.md).
-constexpr GLenum FLOOR_POSITION_FORMAT = GL_RGBA32F;
+// The floors: the least a deferred frame of this size costs on this machine, a G-buffer written and
+// read back with trivial shaders (full-screen triangles, glFinish'd wall time; docs/performance.md).
+//  conventional  the brief's 4-target yardstick: position RGBA32F, surface RGBA16, albedo SRGB8_ALPHA8
+//                and depth, written with constants, the three read into the display format.
+//  nacre         Nacre's own layout (engine/render/GBuffer.h): depth and the RGBA32UI surface target,
+//                both cleared as the geometry pass clears them, the surface written with constants and
+//                the depth's bits, then fetched and unpacked into the display format.
+// A scene's frame over the nacre floor is what its shading costs above the bandwidth of its layout.
+enum class FloorLayout { Conventional, Nacre };
+constexpr GLenum CONVENTIONAL_POSITION_FORMAT = GL_RGBA32F;
+constexpr GLenum CONVENTIONAL_SURFACE_FORMAT = GL_RGBA16;
+constexpr GLenum CONVENTIONAL_ALBEDO_FORMAT = GL_SRGB8_ALPHA8;
 struct FloorFrame {
     double frameMs = 0.0, writeMs = 0.0, readMs = 0.0; // wall time of both; GPU time of each pass
 };
 
 class FloorBench {
   public:
-    FloorBench(int width, int height)
-        : width_(width), height_(height),
-          position_(gl::Texture::create2D(FLOOR_POSITION_FORMAT, width, height)),
-          surface_(gl::Texture::create2D(render::SURFACE_FORMAT, width, height)),
-          albedo_(gl::Texture::create2D(render::ALBEDO_FORMAT, width, height)),
+    FloorBench(int width, int height, FloorLayout layout)
+        : width_(width), height_(height), layout_(layout),
           depth_(gl::Texture::create2D(render::DEPTH_FORMAT, width, height)),
           display_(gl::Texture::create2D(render::DISPLAY_FORMAT, width, height)),
           write_(gl::Framebuffer::create()), read_(gl::Framebuffer::create()),
           empty_(gl::VertexArray::create()) {
-        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT0, position_.name(), 0);
-        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT1, surface_.name(), 0);
-        glNamedFramebufferTexture(write_.name(), GL_COLOR_ATTACHMENT2, albedo_.name(), 0);
+        std::vector<GLenum> formats = {CONVENTIONAL_POSITION_FORMAT, CONVENTIONAL_SURFACE_FORMAT,
+                                       CONVENTIONAL_ALBEDO_FORMAT};
+        if (layout == FloorLayout::Nacre) formats = {render::SURFACE_FORMAT};
+        std::size_t bytes = 0;
+        std::vector<GLenum> buffers;
+        for (GLenum format : formats) {
+            const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(targets_.size());
+            targets_.push_back(render::makeTarget(format, width, height, bytes));
+            glNamedFramebufferTexture(write_.name(), attachment, targets_.back().name(), 0);
+            buffers.push_back(attachment);
+        }
         glNamedFramebufferTexture(write_.name(), GL_DEPTH_ATTACHMENT, depth_.name(), 0);
-        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-        glNamedFramebufferDrawBuffers(write_.name(), 3, buffers);
+        glNamedFramebufferDrawBuffers(write_.name(), static_cast<GLsizei>(buffers.size()), buffers.data());
         glNamedFramebufferTexture(read_.name(), GL_COLOR_ATTACHMENT0, display_.name(), 0);
         const auto root = gl::defaultShaderRoot();
-        writer_ = gl::Program::build(
-            root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_write.frag"}}, {});
-        reader_ = gl::Program::build(
-            root, {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "floor_read.frag"}}, {});
+        const bool nacre = layout == FloorLayout::Nacre;
+        writer_ =
+            gl::Program::build(root,
+                               {{GL_VERTEX_SHADER, "fullscreen.vert"},
+                                {GL_FRAGMENT_SHADER, nacre ? "floor_write_nacre.frag" : "floor_write.frag"}},
+                               {});
+        reader_ =
+            gl::Program::build(root,
+                               {{GL_VERTEX_SHADER, "fullscreen.vert"},
+                                {GL_FRAGMENT_SHADER, nacre ? "floor_read_nacre.frag" : "floor_read.frag"}},
+                               {});
         frame(); // warm-up
     }
 
@@ -85,8 +104,15 @@ class FloorBench {
         glBindFramebuffer(GL_FRAMEBUFFER,
                           write_.name()); // before the query: llvmpipe loses its start otherwise
         timer_.begin("write");
-        const float zero[4] = {0, 0, 0, 0};
-        glClearNamedFramebufferfv(write_.name(), GL_COLOR, 0, zero);
+        if (layout_ == FloorLayout::Nacre) { // as GeometryPass clears
+            const float farDepth = 0.0f;
+            glClearNamedFramebufferfv(write_.name(), GL_DEPTH, 0, &farDepth);
+            const GLuint background[4] = {0, 0, 0, 0};
+            glClearNamedFramebufferuiv(write_.name(), GL_COLOR, 0, background);
+        } else { // as it always has (its figures stay comparable with docs/lights.md's history)
+            const float zero[4] = {0, 0, 0, 0};
+            glClearNamedFramebufferfv(write_.name(), GL_COLOR, 0, zero);
+        }
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_ALWAYS);
         glUseProgram(writer_.name());
@@ -94,9 +120,10 @@ class FloorBench {
         glDisable(GL_DEPTH_TEST);
         glBindFramebuffer(GL_FRAMEBUFFER, read_.name());
         timer_.begin("read");
-        glBindTextureUnit(GBUFFER_DEPTH, position_.name()); // floor_read.frag's gPosition
-        glBindTextureUnit(GBUFFER_SURFACE, surface_.name());
-        glBindTextureUnit(GBUFFER_ALBEDO, albedo_.name());
+        // floor_read.frag reads its position from the depth unit; floor_read_nacre.frag the surface only.
+        for (std::size_t i = 0; i < targets_.size(); ++i)
+            glBindTextureUnit(layout_ == FloorLayout::Nacre ? GBUFFER_SURFACE : static_cast<GLuint>(i),
+                              targets_[i].name());
         glUseProgram(reader_.name());
         glDrawArrays(GL_TRIANGLES, 0, 3);
         timer_.end();
@@ -107,7 +134,9 @@ class FloorBench {
 
   private:
     int width_, height_;
-    gl::Texture position_, surface_, albedo_, depth_, display_;
+    FloorLayout layout_;
+    gl::Texture depth_, display_;
+    std::vector<gl::Texture> targets_;
     gl::Framebuffer write_, read_;
     gl::VertexArray empty_;
     gl::Program writer_, reader_;
@@ -295,6 +324,7 @@ int main(int argc, char** argv) {
             csv << "scene,lights,culling,frame_median,frame_min,frame_max,gbuffer_median,light_cull_median,"
                    "lighting_median,"
                    "floor_median,ratio_to_floor,ratio_to_first,lights_per_pixel_mean,lights_per_pixel_max,"
+                   "nacre_floor_median,ratio_to_nacre_floor,"
                 << bench::KNOB_CSV_COLUMNS << "\n";
         }
         // The knob columns stay empty in the scene rows.
@@ -315,63 +345,80 @@ int main(int argc, char** argv) {
                 names.push_back(std::filesystem::path(file).filename().string());
                 loadedScenes.push_back(std::move(loaded));
             }
-            FloorBench floorBench(width, height);
+            FloorBench floorBench(width, height, FloorLayout::Conventional);
+            FloorBench nacreFloorBench(width, height, FloorLayout::Nacre);
             std::vector<std::unique_ptr<render::GpuScene>> gpuScenes;
             std::vector<std::unique_ptr<SceneBench>> benches;
             for (const app::LoadedScene& loaded : loadedScenes) {
                 gpuScenes.push_back(std::make_unique<render::GpuScene>(loaded.scene, loaded.flat));
                 benches.push_back(std::make_unique<SceneBench>(loaded, *gpuScenes.back(), settings));
             }
-            std::vector<FloorFrame> floorFrames;
+            std::vector<FloorFrame> floorFrames, nacreFloorFrames;
             std::vector<std::vector<render::FrameStats>> runs(benches.size());
             for (int round = 0; round < frames; ++round) {
                 floorFrames.push_back(floorBench.frame());
+                nacreFloorFrames.push_back(nacreFloorBench.frame());
                 for (std::size_t i = 0; i < benches.size(); ++i) runs[i].push_back(benches[i]->frame());
             }
-            std::vector<double> floorTimes, floorWrites, floorReads;
-            for (const FloorFrame& f : floorFrames) {
-                floorTimes.push_back(f.frameMs);
-                floorWrites.push_back(f.writeMs);
-                floorReads.push_back(f.readMs);
-            }
-            const Summary floor = summarize(floorTimes);
-            std::cout << "floor (write + read a G-buffer, trivial shaders): " << cell(floor)
-                      << "; GPU: write " << cell(summarize(floorWrites)) << ", read "
-                      << cell(summarize(floorReads)) << "\n";
-            std::cout << "rounds: " << frames
-                      << ", each the floor then every scene once; /floor and /first: the "
-                         "median over the rounds of the frame's ratio to that round's floor and first scene ("
-                      << names.front() << ")\n\n";
-            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %7s %9s %5s\n", "scene", "lights", "cull",
-                        "frame", "gbuffer", "light_cull", "lighting", "/floor", "/first", "lpp mean", "max");
+            const auto printFloor = [](const char* title, const std::vector<FloorFrame>& floorRun) {
+                std::vector<double> times, writes, reads;
+                for (const FloorFrame& f : floorRun) {
+                    times.push_back(f.frameMs);
+                    writes.push_back(f.writeMs);
+                    reads.push_back(f.readMs);
+                }
+                const Summary summary = summarize(times);
+                std::cout << title << cell(summary) << "; GPU: write " << cell(summarize(writes)) << ", read "
+                          << cell(summarize(reads)) << "\n";
+                return summary;
+            };
+            const Summary floor =
+                printFloor("floor (the conventional 4-target G-buffer written and read, trivial shaders): ",
+                           floorFrames);
+            const Summary nacreFloor =
+                printFloor("nacre floor (Nacre's own layout, depth + RGBA32UI surface, trivial shaders): ",
+                           nacreFloorFrames);
+            std::cout
+                << "rounds: " << frames
+                << ", each the two floors then every scene once; /floor, /nacre and /first: the "
+                   "median over the rounds of the frame's ratio to that round's floors and first scene ("
+                << names.front() << ")\n\n";
+            std::printf("%-22s %6s %-6s %-22s %-20s %-20s %-22s %7s %7s %7s %9s %5s\n", "scene", "lights",
+                        "cull", "frame", "gbuffer", "light_cull", "lighting", "/floor", "/nacre", "/first",
+                        "lpp mean", "max");
             std::vector<ForwardRow> forwardRows;
             for (std::size_t i = 0; i < benches.size(); ++i) {
                 const auto& run = runs[i];
-                std::vector<double> frameTimes, toFloor, toFirst;
+                std::vector<double> frameTimes, toFloor, toNacreFloor, toFirst;
                 for (int round = 0; round < frames; ++round) {
                     const double ms = run[static_cast<std::size_t>(round)].frameMs;
                     frameTimes.push_back(ms);
                     toFloor.push_back(ms / floorFrames[static_cast<std::size_t>(round)].frameMs);
+                    toNacreFloor.push_back(ms / nacreFloorFrames[static_cast<std::size_t>(round)].frameMs);
                     toFirst.push_back(ms / runs[0][static_cast<std::size_t>(round)].frameMs);
                 }
                 const Summary frame = summarize(frameTimes);
                 const double ratioToFloor = summarize(toFloor).median,
+                             ratioToNacreFloor = summarize(toNacreFloor).median,
                              ratioToFirst = summarize(toFirst).median;
                 const auto& last = run.back();
                 const std::string& name = names[i];
-                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %7.2f %9.2f %5zu\n", name.c_str(),
-                            last.lightsTotal, last.lightCulling.c_str(), cell(frame).c_str(),
+                std::printf("%-22s %6zu %-6s %-22s %-20s %-20s %-22s %7.2f %7.2f %7.2f %9.2f %5zu\n",
+                            name.c_str(), last.lightsTotal, last.lightCulling.c_str(), cell(frame).c_str(),
                             cell(passTime(run, "gbuffer")).c_str(), cell(passTime(run, "light_cull")).c_str(),
-                            cell(passTime(run, "lighting")).c_str(), ratioToFloor, ratioToFirst,
-                            last.lightsPerPixelMean, last.lightsPerPixelMax);
+                            cell(passTime(run, "lighting")).c_str(), ratioToFloor, ratioToNacreFloor,
+                            ratioToFirst, last.lightsPerPixelMean, last.lightsPerPixelMax);
                 if (csv)
                     csv << name << "," << last.lightsTotal << "," << last.lightCulling << "," << frame.median
                         << "," << frame.min << "," << frame.max << "," << passTime(run, "gbuffer").median
                         << "," << passTime(run, "light_cull").median << ","
                         << passTime(run, "lighting").median << "," << floor.median << "," << ratioToFloor
                         << "," << ratioToFirst << "," << last.lightsPerPixelMean << ","
-                        << last.lightsPerPixelMax << knobColumns << "\n";
-                if (name.rfind("lights-", 0) == 0 && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
+                        << last.lightsPerPixelMax << "," << nacreFloor.median << "," << ratioToNacreFloor
+                        << knobColumns << "\n";
+                // The light scenes and DamagedHelmet (the brief's "within 1.25x of forward at 3 lights").
+                const bool forwardPeer = name.rfind("lights-", 0) == 0 || name == "DamagedHelmet.glb";
+                if (forwardPeer && last.lightsTotal <= FORWARD_MAX_LIGHTS) {
                     // Forward and deferred alternate, frame by frame, for the same reason as the rounds.
                     render::FrameSettings forward = settings;
                     forward.path = render::RenderPath::Forward;
@@ -393,7 +440,7 @@ int main(int argc, char** argv) {
                             << forwardRows.back().forward.median << "," << forwardRows.back().forward.min
                             << "," << forwardRows.back().forward.max << ",,,," << floor.median << ",,"
                             << forwardRows.back().ratio << "," << last.lightsTotal << "," << last.lightsTotal
-                            << knobColumns << "\n";
+                            << "," << nacreFloor.median << "," << knobColumns << "\n";
                 }
             }
             if (!forwardRows.empty()) {

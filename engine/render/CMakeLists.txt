@@ -20,7 +20,6 @@ nacre_add_library(render
         LightCullPass.cpp
         LightingPass.cpp
         AovPass.cpp
-        DepthCopyPass.cpp
         LightVolumesPass.cpp
         ResolvePass.cpp
         ForwardPass.cpp

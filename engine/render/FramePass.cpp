@@ -69,10 +69,23 @@ void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& en
                                                    : BLURRED_BACKGROUND_ROUGHNESS * environment.maxLevel());
 }
 
-void bindGBufferInputs(const GBuffer& gbuffer, GLuint depth, bool specular, bool emission) {
-    glBindTextureUnit(GBUFFER_DEPTH, depth); // gbuffer_position.glsl reconstructs positions
+PipelineState coveredPixelsOnly() {
+    PipelineState state;
+    state.depthTest = true;
+    state.depthFunc = GL_LESS;
+    state.depthWrite = false;
+    return state;
+}
+
+void clearBackground(GLuint framebuffer, bool toDisplay, bool keepRadiance) {
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const float opaqueBlack[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+    glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, toDisplay ? opaqueBlack : zero);
+    if (keepRadiance) glClearNamedFramebufferfv(framebuffer, GL_COLOR, 1, zero);
+}
+
+void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     glBindTextureUnit(GBUFFER_SURFACE, gbuffer.surface.name());
-    glBindTextureUnit(GBUFFER_ALBEDO, gbuffer.albedo.name());
     if (specular && gbuffer.hasSpecular()) glBindTextureUnit(GBUFFER_SPECULAR, gbuffer.specular.name());
     if (emission && gbuffer.hasEmission()) glBindTextureUnit(GBUFFER_EMISSION, gbuffer.emission.name());
 }

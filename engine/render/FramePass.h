@@ -105,9 +105,20 @@ void setPositionReconstruction(const gl::Program& program, const CameraView& vie
 void bindEnvironmentResources(const GpuEnvironment& environment);
 void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& environment,
                             const CameraView& view);
-// The G-buffer's targets a full-screen pass reads, on their GBUFFER_* units: `depth` (the G-buffer's,
-// or the volumes' copy of it), surface and albedo, and the specular and emission targets where the
-// pass reads them and the G-buffer has them.
-void bindGBufferInputs(const GBuffer& gbuffer, GLuint depth, bool specular, bool emission);
+// The G-buffer's targets a full-screen pass reads, on their GBUFFER_* units: the surface (its word w
+// holds the depth, so no pass samples the depth texture it tests against), and the specular and
+// emission targets where the pass reads them and the G-buffer has them.
+void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission);
+
+// The state of a full-screen pass that shades only where a surface was drawn: its triangle lies at
+// window depth 0 (the reversed-Z clear value), tested LESS against the G-buffer's depth, so llvmpipe's
+// early depth test drops every background block before the shader runs (it would otherwise run the
+// whole shader there, both sides of its background branch: DamagedHelmet's lighting pass cost
+// 34 ms instead of 9, docs/performance.md). The pass clears its target first (clearColor) unless a
+// background pass fills the background after it.
+PipelineState coveredPixelsOnly();
+// What a frame shows where no surface was drawn and no background pass draws: opaque black in the
+// display, zero radiance and coverage in a radiance, AOV or kept radiance target (location 1).
+void clearBackground(GLuint framebuffer, bool toDisplay, bool keepRadiance);
 
 } // namespace nacre::render

@@ -33,7 +33,7 @@ bool choosesTiledCulling(const FrameSettings& settings, const LightSummary& ligh
 
 // The G-buffer's targets for this scene (the optional ones only where a material needs them).
 std::uint32_t gbufferTargets(const SceneFeatures& features) {
-    return TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO | (features.specularTarget ? TARGET_SPECULAR : 0u) |
+    return TARGET_DEPTH | TARGET_SURFACE | (features.specularTarget ? TARGET_SPECULAR : 0u) |
            (features.emission ? TARGET_EMISSION : 0u);
 }
 
@@ -48,7 +48,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
     if (toDisplay) append(defines, displayDefines(in.settings.tonemap));
     addIf(defines, keepRadiance, "KEEP_RADIANCE");
     if (environment) {
-        append(defines, environmentDefines(*in.environment, true));
+        append(defines, environmentDefines(*in.environment, false)); // the Background pass draws it
         // Up to order 2 the nine coefficients come from screen_pass.vert as flat inputs, where they fit.
         addIf(defines, in.shFlatInputs && in.environment->shOrder <= 2, "SH_FLAT_INPUTS");
     }
@@ -62,9 +62,9 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 } // namespace
 
 const char* passKindName(PassKind kind) {
-    static const char* const names[PASS_KIND_COUNT] = {"Geometry", "LightUpload", "LightCull",    "Lighting",
-                                                       "Aov",      "DepthCopy",   "LightVolumes", "Resolve",
-                                                       "Forward",  "Background"};
+    static const char* const names[PASS_KIND_COUNT] = {"Geometry", "LightUpload", "LightCull",
+                                                       "Lighting", "Aov",         "LightVolumes",
+                                                       "Resolve",  "Forward",     "Background"};
     return names[static_cast<int>(kind)];
 }
 
@@ -103,6 +103,18 @@ const char* FramePlan::lightCullingName() const {
     return has(PassKind::LightCull) ? "tiled" : "none";
 }
 
+namespace {
+// The environment's background, where no surface was drawn, after the pass that lit the surfaces (into
+// its framebuffer: the display or radiance, or the volumes' radiance).
+void addBackgroundPass(FramePlan& plan, const FramePlanInputs& in, bool toDisplay) {
+    if (!in.environment || !in.environment->background) return;
+    plan.passes.push_back(PassKind::Background);
+    plan.backgroundDefines = environmentDefines(*in.environment, true);
+    if (toDisplay) append(plan.backgroundDefines, displayDefines(in.settings.tonemap));
+    addIf(plan.backgroundDefines, plan.keepRadiance, "KEEP_RADIANCE");
+}
+} // namespace
+
 FramePlan planFrame(const FramePlanInputs& in) {
     const FrameSettings& settings = in.settings;
     FramePlan plan;
@@ -126,15 +138,9 @@ FramePlan planFrame(const FramePlanInputs& in) {
         addIf(plan.forwardDefines, plan.keepRadiance, "KEEP_RADIANCE");
         append(plan.forwardDefines, lightTypeDefines(in.lights));
         addFixedLightCount(plan.forwardDefines, false, in.lights.count);
-        if (in.environment) {
+        if (in.environment)
             append(plan.forwardDefines, environmentDefines(*in.environment, false)); // Background draws it
-            if (in.environment->background) {
-                plan.passes.push_back(PassKind::Background);
-                plan.backgroundDefines = environmentDefines(*in.environment, true);
-                if (toDisplay) append(plan.backgroundDefines, displayDefines(settings.tonemap));
-                addIf(plan.backgroundDefines, plan.keepRadiance, "KEEP_RADIANCE");
-            }
-        }
+        addBackgroundPass(plan, in, toDisplay);
         return plan;
     }
 
@@ -159,9 +165,10 @@ FramePlan planFrame(const FramePlanInputs& in) {
         // transform of the sum.
         plan.lighting = LightingMode::Volumes;
         plan.uploadsFullScreenLightsOnly = true;
-        plan.targets |= TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY;
-        plan.passes = {PassKind::Geometry, PassKind::LightUpload, PassKind::Lighting, PassKind::DepthCopy,
-                       PassKind::LightVolumes};
+        plan.targets |= TARGET_STENCIL | TARGET_RADIANCE;
+        plan.passes = {PassKind::Geometry, PassKind::LightUpload, PassKind::Lighting};
+        addBackgroundPass(plan, in, false); // into the radiance, which Resolve displays
+        plan.passes.push_back(PassKind::LightVolumes);
         if (toDisplay) plan.passes.push_back(PassKind::Resolve);
         plan.lightingDefines = lightingDefinesFor(in, in.fullScreenLights, false, in.environment.has_value(),
                                                   false, false, false);
@@ -179,12 +186,13 @@ FramePlan planFrame(const FramePlanInputs& in) {
     plan.passes.push_back(PassKind::Lighting);
     plan.lightingDefines = lightingDefinesFor(in, in.lights, toDisplay, in.environment.has_value(), tiled,
                                               false, plan.keepRadiance);
+    addBackgroundPass(plan, in, toDisplay);
     return plan;
 }
 
 PassIo passIo(PassKind kind, const FramePlan& plan) {
     const std::uint32_t gbuffer =
-        plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO | TARGET_SPECULAR | TARGET_EMISSION);
+        plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION);
     const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;
@@ -202,17 +210,15 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
                 plan.lighting == LightingMode::Volumes ? TARGET_RADIANCE : output | kept};
     case PassKind::Aov:
         return {gbuffer, TARGET_AOV};
-    case PassKind::DepthCopy:
-        return {TARGET_DEPTH, TARGET_DEPTH_COPY};
     case PassKind::LightVolumes:
-        return {TARGET_DEPTH_COPY | TARGET_DEPTH | (gbuffer & ~TARGET_EMISSION) | TARGET_RADIANCE,
+        return {TARGET_DEPTH | (gbuffer & ~TARGET_EMISSION) | TARGET_RADIANCE,
                 TARGET_RADIANCE | TARGET_STENCIL};
     case PassKind::Resolve:
         return {TARGET_RADIANCE, TARGET_DISPLAY};
     case PassKind::Forward:
         return {RESOURCE_LIGHTS, TARGET_DEPTH | output | kept};
     case PassKind::Background:
-        return {TARGET_DEPTH, output | kept};
+        return {TARGET_DEPTH, plan.lighting == LightingMode::Volumes ? TARGET_RADIANCE : output | kept};
     }
     return {};
 }

@@ -5,10 +5,12 @@
 // frame-level program variant; the passes then carry it out and re-derive nothing. Plain data and a
 // plain function, so tests/render/FramePlanTest.cpp checks every combination without a GL context.
 //
-//   deferred  Geometry -> LightUpload -> [LightCull] -> Lighting                       (display, radiance)
-//   AOV       Geometry -> Aov                   (light-count: Geometry -> LightUpload -> [LightCull] ->
-//   Lighting) volumes   Geometry -> LightUpload -> Lighting -> DepthCopy -> LightVolumes -> [Resolve] forward
-//   LightUpload -> Forward -> [Background]
+// clang-format off
+//   deferred  Geometry -> LightUpload -> [LightCull] -> Lighting -> [Background]     (display, radiance)
+//   AOV       Geometry -> Aov     (light-count: Geometry -> LightUpload -> [LightCull] -> Lighting)
+//   volumes   Geometry -> LightUpload -> Lighting -> [Background] -> LightVolumes -> [Resolve]
+//   forward   LightUpload -> Forward -> [Background]
+// clang-format on
 //
 // docs/pipeline.md draws the passes with what each reads and writes.
 
@@ -26,18 +28,17 @@ namespace nacre::render {
 
 // Every pass a frame can run, one class each in engine/render/<Name>Pass.cpp (FramePass.h).
 enum class PassKind {
-    Geometry,     // the G-buffer: depth, surface, albedo, [specular], [emission]
+    Geometry,     // the G-buffer: depth, surface, [specular], [emission]
     LightUpload,  // the lights into the light texels (untimed: a buffer update)
     LightCull,    // the tiles' light lists (light_cull.comp)
     Lighting,     // the full-screen lighting pass (lighting.frag)
     Aov,          // one G-buffer channel as floats (aov.frag)
-    DepthCopy,    // an R32F copy of the depth, for the light volumes
     LightVolumes, // a stenciled volume per local light, added to the radiance
     Resolve,      // the display transform of the radiance (display_resolve.frag)
     Forward,      // the forward path: every light at every fragment (gbuffer.frag with FORWARD)
     Background,   // the forward path's environment background (env_background.frag)
 };
-inline constexpr int PASS_KIND_COUNT = 10;
+inline constexpr int PASS_KIND_COUNT = 9;
 const char* passKindName(PassKind kind); // "Geometry", ...
 
 // The frame's targets and shared resources, as bits: what the plan allocates and what a pass
@@ -46,13 +47,11 @@ enum TargetBit : std::uint32_t {
     TARGET_DEPTH = 1u << 0,
     TARGET_STENCIL = 1u << 1, // the depth texture is DEPTH32F_STENCIL8 (light volumes)
     TARGET_SURFACE = 1u << 2,
-    TARGET_ALBEDO = 1u << 3,
     TARGET_SPECULAR = 1u << 4,
     TARGET_EMISSION = 1u << 5,
     TARGET_DISPLAY = 1u << 6,
     TARGET_RADIANCE = 1u << 7,
     TARGET_AOV = 1u << 8,
-    TARGET_DEPTH_COPY = 1u << 9,
     RESOURCE_LIGHTS = 1u << 10,     // the light texels
     RESOURCE_TILE_LISTS = 1u << 11, // the tiles' light lists
 };

@@ -26,47 +26,30 @@ gl::Framebuffer FrameTargets::colorTargets(std::initializer_list<const gl::Textu
 
 void FrameTargets::ensure(const FramePlan& plan) {
     const int w = gbuffer_.width(), h = gbuffer_.height();
+    // Every output framebuffer has the G-buffer's depth: the forward path tests and writes it, the
+    // full-screen passes test it so that llvmpipe shades only covered pixels (LightingPass.cpp), the
+    // light volumes test and stencil it.
+    const gl::Texture* depth = &gbuffer_.depth;
     const GLenum depthAttachment = gbuffer_.hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
-    const bool forward = plan.path == RenderPath::Forward;
     if (plan.hasTarget(TARGET_DISPLAY) && !display) {
         display = makeTarget(DISPLAY_FORMAT, w, h, bytes_);
-        displayPass_ = colorTargets({&display}, nullptr, 0, "display target");
+        displayPass_ = colorTargets({&display}, depth, depthAttachment, "display target");
     }
     if (plan.hasTarget(TARGET_RADIANCE) && !radiance) {
         radiance = makeTarget(RADIANCE_FORMAT, w, h, bytes_);
-        radiancePass_ = colorTargets({&radiance}, nullptr, 0, "radiance target");
+        radiancePass_ = colorTargets({&radiance}, depth, depthAttachment, "radiance target");
     }
     if (plan.hasTarget(TARGET_AOV) && !aov) {
         aov = makeTarget(RADIANCE_FORMAT, w, h, bytes_);
-        aovPass_ = colorTargets({&aov}, nullptr, 0, "AOV target");
+        aovPass_ = colorTargets({&aov}, depth, depthAttachment, "AOV target");
     }
-    if (plan.hasTarget(TARGET_DEPTH_COPY) && !depthCopy) {
-        depthCopy = makeTarget(GL_R32F, w, h, bytes_);
-        depthCopyPass_ = colorTargets({&depthCopy}, nullptr, 0, "depth copy target");
-    }
-    if (plan.keepRadiance && !forward && !displayKeepPass_)
-        displayKeepPass_ = colorTargets({&display, &radiance}, nullptr, 0, "display and radiance target");
-    if (forward && plan.output == Output::Display && !plan.keepRadiance && !forwardDisplayPass_)
-        forwardDisplayPass_ =
-            colorTargets({&display}, &gbuffer_.depth, depthAttachment, "forward display target");
-    if (forward && plan.keepRadiance && !forwardDisplayKeepPass_)
-        forwardDisplayKeepPass_ = colorTargets({&display, &radiance}, &gbuffer_.depth, depthAttachment,
-                                               "forward display and radiance target");
-    if (forward && plan.output == Output::Radiance && !forwardRadiancePass_)
-        forwardRadiancePass_ =
-            colorTargets({&radiance}, &gbuffer_.depth, depthAttachment, "forward radiance target");
-    if (plan.lighting == LightingMode::Volumes && !volumePass_)
-        volumePass_ =
-            colorTargets({&radiance}, &gbuffer_.depth, GL_DEPTH_STENCIL_ATTACHMENT, "light volume target");
+    if (plan.keepRadiance && !displayKeepPass_)
+        displayKeepPass_ =
+            colorTargets({&display, &radiance}, depth, depthAttachment, "display and radiance target");
 }
 
 GLuint FrameTargets::displayFramebuffer(bool keepRadiance) const {
     return keepRadiance ? displayKeepPass_.name() : displayPass_.name();
-}
-
-GLuint FrameTargets::forwardFramebuffer(bool toDisplay, bool keepRadiance) const {
-    if (!toDisplay) return forwardRadiancePass_.name();
-    return keepRadiance ? forwardDisplayKeepPass_.name() : forwardDisplayPass_.name();
 }
 
 } // namespace nacre::render

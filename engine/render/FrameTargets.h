@@ -1,6 +1,6 @@
 #pragma once
 // The frame's output targets, apart from the G-buffer: the 8-bit display image, the linear radiance,
-// the AOV floats and the light volumes' depth copy, each allocated the first time a plan names it
+// the AOV floats, each allocated the first time a plan names it
 // (FramePlan::targets) and kept while the size and the G-buffer stay; and the framebuffers that
 // combine them with the G-buffer's depth. Formats and why: GBuffer.h.
 
@@ -13,7 +13,7 @@ namespace nacre::render {
 
 class FrameTargets {
   public:
-    // Borrows the G-buffer's depth for the framebuffers that test against it.
+    // Borrows the G-buffer's depth, which every framebuffer here has as its depth attachment.
     explicit FrameTargets(const GBuffer& gbuffer) : gbuffer_(gbuffer) {}
 
     // Allocates what `plan` names and this holds not yet.
@@ -21,17 +21,15 @@ class FrameTargets {
 
     std::size_t bytes() const { return bytes_; }
 
-    // The lighting or resolve pass's target: display, with the radiance at location 1 when the plan
-    // keeps it (KEEP_RADIANCE).
+    // The lighting, resolve or forward pass's target: display, with the radiance at location 1 when
+    // the plan keeps it (KEEP_RADIANCE).
     GLuint displayFramebuffer(bool keepRadiance) const;
+    // The radiance alone: a radiance frame's, and the light volumes' (the depth is the G-buffer's
+    // depth-stencil then).
     GLuint radianceFramebuffer() const { return radiancePass_.name(); }
     GLuint aovFramebuffer() const { return aovPass_.name(); }
-    // The forward path's: display or radiance (and the kept radiance) with the depth.
-    GLuint forwardFramebuffer(bool toDisplay, bool keepRadiance) const;
-    GLuint volumeFramebuffer() const { return volumePass_.name(); } // radiance, depth and stencil
-    GLuint depthCopyFramebuffer() const { return depthCopyPass_.name(); }
 
-    gl::Texture display, radiance, aov, depthCopy;
+    gl::Texture display, radiance, aov;
 
   private:
     gl::Framebuffer colorTargets(std::initializer_list<const gl::Texture*> colors, const gl::Texture* depth,
@@ -39,8 +37,6 @@ class FrameTargets {
 
     const GBuffer& gbuffer_;
     gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_;
-    gl::Framebuffer forwardDisplayPass_, forwardDisplayKeepPass_, forwardRadiancePass_;
-    gl::Framebuffer volumePass_, depthCopyPass_;
     std::size_t bytes_ = 0;
 };
 

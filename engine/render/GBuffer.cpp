@@ -1,23 +1,25 @@
 #include "render/GBuffer.h"
 
 #include "gl/GL.h"
+#include "render/Bindings.h"
 
 namespace nacre::render {
 namespace {
 // Attachment points follow gbuffer_layout.glsl's output locations.
 // Location 0 has no target: positions are reconstructed from the depth (gbuffer_position.glsl).
-constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT1;
-constexpr GLenum ATTACH_ALBEDO = GL_COLOR_ATTACHMENT2;
-constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT3;
-constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT4;
+constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT0 + GBUFFER_SURFACE;
+constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT0 + GBUFFER_SPECULAR;
+constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
 constexpr std::uint32_t GBUFFER_BITS =
-    TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_ALBEDO | TARGET_SPECULAR | TARGET_EMISSION;
+    TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
     switch (format) {
     case GL_RGBA32F:
+    case GL_RGBA32UI:
         return 16;
+    case GL_RG32UI:
     case GL_RGBA16:
     case GL_RGBA16F:
     case GL_DEPTH32F_STENCIL8: // 40 bits, stored in 64 by Mesa
@@ -34,7 +36,14 @@ std::size_t bytesPerPixel(GLenum format) {
 
 gl::Texture makeTarget(GLenum format, int width, int height, std::size_t& bytes) {
     bytes += bytesPerPixel(format) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    return gl::Texture::create2D(format, width, height, 1);
+    gl::Texture target = gl::Texture::create2D(format, width, height, 1);
+    if (format == GL_RGBA32UI || format == GL_RG32UI) {
+        // An integer texture is complete only with NEAREST filters (GL 4.5 §8.17); the default LINEAR
+        // magnification filter would make every texelFetch of it return 0.
+        glTextureParameteri(target.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(target.name(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    return target;
 }
 
 std::uint32_t GBuffer::layoutOf(std::uint32_t targets) {
@@ -46,20 +55,18 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     depth = makeTarget(hasStencil() ? DEPTH_STENCIL_FORMAT : DEPTH_FORMAT, width, height, bytes_);
     if (!(layout_ & TARGET_SURFACE)) return; // the forward path: depth only
     surface = makeTarget(SURFACE_FORMAT, width, height, bytes_);
-    albedo = makeTarget(ALBEDO_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_SPECULAR) specular = makeTarget(SPECULAR_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_EMISSION) emission = makeTarget(EMISSION_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
-    glNamedFramebufferTexture(geometryPass.name(), ATTACH_ALBEDO, albedo.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
-    const GLenum drawBuffers[] = {GL_NONE, ATTACH_SURFACE, ATTACH_ALBEDO,
-                                  specular ? ATTACH_SPECULAR : GL_NONE, emission ? ATTACH_EMISSION : GL_NONE};
-    glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
+    const GLenum drawBuffers[] = {GL_NONE, ATTACH_SURFACE, specular ? ATTACH_SPECULAR : GL_NONE,
+                                  emission ? ATTACH_EMISSION : GL_NONE};
+    glNamedFramebufferDrawBuffers(geometryPass.name(), 4, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 }
 

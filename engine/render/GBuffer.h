@@ -14,12 +14,21 @@ namespace nacre::render {
 //  position  none: reconstructed from the depth with the inverse view-projection
 //            (gbuffer_position.glsl). A reversed-Z float depth keeps 2^-24 of the distance at every
 //            distance, as an RGBA32F position target did, for 16 bytes a pixel less to write, clear and read.
-//  surface   RGBA16 (unorm): octahedral normal in 2x16 bits (angular error ~1e-4 rad, uniform over the
-//            sphere), roughness and metallic with 1/65535 steps.
-//  albedo    SRGB8_ALPHA8: base color is an 8-bit sRGB quantity in glTF; storing it sRGB-encoded keeps
-//            its perceptual precision; alpha holds linear ambient occlusion.
-//  specular  RGBA16: dielectric F0 is small (0.04 typical), 8 bits would quantize it by 10 %.
-//  emission  RGBA16F: emitted radiance, clamped to the half-float maximum (MAX_EMISSION_GBUFFER).
+//  The color targets are integer words (shaders/include/gbuffer_packing.glsl packs them): llvmpipe
+//  fetches an integer texel without converting its format, where the unorm, sRGB and half-float
+//  targets they replace cost 5-6 ms each to read at 1280x720 (docs/performance.md). Each quantity
+//  keeps the precision its own target had:
+//  surface   RGBA32UI, one texel a pixel for everything the lighting pass needs: octahedral normal in
+//            2x16 bits (angular error at most 6.4e-5 rad over the sphere); roughness and metallic
+//            unorm16 (1/65535 steps); base color sRGB-encoded in 3x8 bits (glTF's base color is an
+//            8-bit sRGB quantity: its perceptual precision) and linear ambient occlusion in 8; the
+//            depth's float bits (the lighting pass reads them here instead of the depth texture).
+//  specular  RG32UI: dielectric F0 and specular weight, unorm16 (F0 is small, 0.04 typical: 8 bits
+//            would quantize it by 10 %).
+//  emission  RG32UI: emitted radiance as three half floats, clamped to the half-float maximum
+//            (MAX_EMISSION_GBUFFER). A shared-exponent RGB9E5 word would be half the size but loses
+//            a saturated emitter's weaker channels: 2^-10 of the strongest one, 1.6 8-bit steps of a
+//            channel at 1 % of it (docs/performance.md).
 //  radiance  RGBA32F: the lit image for linear output (EXR); a 10^5 lux sun beside a 0.01 cd candle
 //            stays exact, and no fp16 overflow to Inf is possible. Allocated only for EXR output:
 //            PNG output is tone mapped inside the lighting pass, straight into the 8-bit target.
@@ -27,10 +36,9 @@ namespace nacre::render {
 //            (llvmpipe's encoder is within one 8-bit step of the exact IEC 61966-2-1 curve, which
 //            DisplayTransformGLTest holds it to, and 3.5 ms cheaper at 1280x720 than the shader's).
 //  depth     DEPTH_COMPONENT32F with reversed Z (near = 1, far = 0).
-constexpr GLenum SURFACE_FORMAT = GL_RGBA16;
-constexpr GLenum ALBEDO_FORMAT = GL_SRGB8_ALPHA8;
-constexpr GLenum SPECULAR_FORMAT = GL_RGBA16;
-constexpr GLenum EMISSION_FORMAT = GL_RGBA16F;
+constexpr GLenum SURFACE_FORMAT = GL_RGBA32UI;
+constexpr GLenum SPECULAR_FORMAT = GL_RG32UI;
+constexpr GLenum EMISSION_FORMAT = GL_RG32UI;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
@@ -63,8 +71,8 @@ class GBuffer {
     // The bits of a plan's targets that GBuffer holds.
     static std::uint32_t layoutOf(std::uint32_t targets);
 
-    gl::Texture depth, surface, albedo, specular, emission;
-    gl::Framebuffer geometryPass; // surface, albedo, [specular], [emission], depth (not with depth alone)
+    gl::Texture depth, surface, specular, emission;
+    gl::Framebuffer geometryPass; // surface, [specular], [emission], depth (not with depth alone)
 
   private:
     int width_, height_;

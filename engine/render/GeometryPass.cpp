@@ -9,7 +9,8 @@ void GeometryPass::run(const FrameContext& frame) {
     const GLuint framebuffer = frame.gbuffer().geometryPass.name();
     frame.beginPass("gbuffer", framebuffer);
     // Only the depth is cleared: its clear value 0 marks the background, and every later pass reads the
-    // color targets only where a surface was drawn, so clearing them would be bandwidth for nothing.
+    // color targets only where a surface was drawn (coveredPixelsOnly, FramePass.h), so clearing them
+    // would be bandwidth for nothing.
     const float farDepth = 0.0f;
     glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
     drawGeometry(frame, nullptr);
@@ -20,8 +21,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     const GpuScene& scene = frame.scene;
     const CameraView& view = frame.view;
     FrameStats& stats = frame.stats;
-    // Writes to the SRGB8_ALPHA8 targets (albedo; the forward path's display) are sRGB-encoded by the
-    // store; the other targets are not sRGB formats, which GL_FRAMEBUFFER_SRGB leaves alone.
+    // Writes to the forward path's SRGB8_ALPHA8 display are sRGB-encoded by the store; the G-buffer's
+    // integer targets are not sRGB formats, which GL_FRAMEBUFFER_SRGB leaves alone.
     PipelineState state;
     state.depthTest = true;
     state.framebufferSrgb = true;
@@ -36,16 +37,22 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     const char* kind = forward ? "forward" : "gbuffer";
     const std::vector<gl::ShaderStage> stages = {{GL_VERTEX_SHADER, "gbuffer.vert"},
                                                  {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
+    // What this frame leaves out of the programs GpuScene chose at load: ambient occlusion darkens only
+    // the environment's light (glTF 2.0 §3.9.3, "occlusionTexture": indirect lighting), so without an
+    // environment its map is not sampled (one trilinear fetch a fragment: DamagedHelmet's G-buffer pass
+    // 5 ms, docs/performance.md) and the G-buffer's occlusion byte holds 1.
+    const std::uint32_t frameMask = frame.environment ? ~0u : ~variantBit("gbuffer", "OCCLUSION_MAP");
     const gl::Program* program = nullptr;
     std::uint32_t programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
     for (const Drawable* drawable : frame.visible) {
         const GpuPrimitive& primitive = primitiveOf(drawable);
-        if (!program || primitive.variantBits != programBits) {
-            std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", primitive.variantBits);
+        const std::uint32_t variantBits = primitive.variantBits & frameMask;
+        if (!program || variantBits != programBits) {
+            std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", variantBits);
             if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
             program = &frame.program(kind, stages, defines);
-            programBits = primitive.variantBits;
+            programBits = variantBits;
             boundMaterial = -2;
             // The frame's values, once per program.
             program->set("uViewProjection", viewProjection);

@@ -88,7 +88,7 @@ void LightVolumesPass::run(const FrameContext& frame) {
         glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)),
                              local.data());
 
-    const GLuint framebuffer = frame.targets().volumeFramebuffer();
+    const GLuint framebuffer = frame.targets().radianceFramebuffer(); // with the depth-stencil
     frame.beginPass("light_volumes", framebuffer);
     const gl::Program& stencil =
         frame.program("light_volume_stencil", {{GL_VERTEX_SHADER, "light_volume.vert"}}, {});
@@ -101,10 +101,11 @@ void LightVolumesPass::run(const FrameContext& frame) {
     shade.set("uOrthographic", view.orthographic ? 1 : 0);
     shade.set("uViewForward", view.forward());
     glBindTextureUnit(unit(shading::LIGHT_TEXELS_UNIT), lightTexels_.name());
-    // The volumes' framebuffer tests against this depth-stencil texture and writes its stencil: the
-    // shader reads a copy of the depth instead, so that no texture is sampled while it is written.
+    // The volumes' framebuffer tests against the depth-stencil texture and writes its stencil; the
+    // shader reads the depth from the surface target (its word w), so no texture is sampled while
+    // it is written.
     setPositionReconstruction(shade, view, frame.settings.width, frame.settings.height);
-    bindGBufferInputs(frame.gbuffer(), frame.targets().depthCopy.name(), true, false);
+    bindGBufferInputs(frame.gbuffer(), true, false);
     const GLint zero = 0;
     glClearNamedFramebufferiv(framebuffer, GL_STENCIL, 0, &zero);
     glBindVertexArray(vertexArray_.name());

@@ -1,8 +1,8 @@
 #pragma once
 // Stenciled light volumes (LightCulling::Volumes): the alternative to tiled culling that docs/lights.md
-// measures against it. After the lighting pass has put emission, the environment, the background and
-// the full-screen lights (directional lights, radii above MAX_VOLUME_RADIUS) into the radiance target,
-// and DepthCopyPass has copied the depth: per local light, its sphere of influence (a polyhedron that
+// measures against it. After the lighting pass has put emission, the environment and the full-screen
+// lights (directional lights, radii above MAX_VOLUME_RADIUS) into the radiance target, and the
+// background pass the environment's background: per local light, its sphere of influence (a polyhedron that
 // contains it) drawn twice against the G-buffer's depth: a stencil draw (no color; back faces behind
 // the surface +1, front faces behind it -1, so the stencil is non-zero exactly where a surface lies
 // inside the volume, the camera inside the volume included), then a lighting draw of its back faces

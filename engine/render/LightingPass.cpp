@@ -2,6 +2,8 @@
 
 #include "render/Bindings.h"
 
+#include <cstdlib>
+
 namespace nacre::render {
 
 void LightingPass::run(const FrameContext& frame) {
@@ -15,6 +17,11 @@ void LightingPass::run(const FrameContext& frame) {
                                : toDisplay ? frame.targets().displayFramebuffer(plan.keepRadiance)
                                            : frame.targets().radianceFramebuffer();
     frame.beginPass("lighting", framebuffer);
+    static const bool earlyZ = std::getenv("NACRE_EXP_EARLYZ") != nullptr;
+    if (earlyZ) {
+        const float black[4] = {0, 0, 0, 1};
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, black);
+    }
     const bool tiled = plan.has(PassKind::LightCull);
     const GpuEnvironment* environment = lightCount ? nullptr : frame.environment;
     const gl::Program& lighting = frame.program(
@@ -30,16 +37,24 @@ void LightingPass::run(const FrameContext& frame) {
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
     lighting.set("uViewForward", view.forward());
     if (toDisplay) lighting.set("uExposureEv", frame.settings.exposureEv);
-    // Every pixel is written (background included), so the target needs no clear.
+    // Only covered pixels are shaded (coveredPixelsOnly): the background is cleared here, or drawn by
+    // the background pass that follows.
+    if (!plan.has(PassKind::Background))
+        clearBackground(framebuffer, toDisplay, toDisplay && plan.keepRadiance);
     setPositionReconstruction(lighting, view, frame.settings.width, frame.settings.height);
-    bindGBufferInputs(frame.gbuffer(), frame.gbuffer().depth.name(), true, true);
+    bindGBufferInputs(frame.gbuffer(), true, true);
     if (environment) {
         bindEnvironmentResources(*environment);
         setEnvironmentUniforms(lighting, *environment, view);
     }
     glUseProgram(lighting.name());
-    PipelineState state;
+    PipelineState state = coveredPixelsOnly();
     state.framebufferSrgb = true; // the display target's store applies the sRGB curve (GBuffer.h)
+    if (earlyZ) {
+        state.depthTest = true;
+        state.depthFunc = GL_LESS;
+        state.depthWrite = false;
+    }
     frame.resources.state.apply(state);
     frame.drawFullScreen();
     frame.resources.state.apply(PipelineState{});

@@ -2,7 +2,6 @@
 
 #include "render/AovPass.h"
 #include "render/BackgroundPass.h"
-#include "render/DepthCopyPass.h"
 #include "render/ForwardPass.h"
 #include "render/GeometryPass.h"
 #include "render/LightCullPass.h"
@@ -29,8 +28,6 @@ std::unique_ptr<FramePass> makePass(PassKind kind) {
         return std::make_unique<LightingPass>();
     case PassKind::Aov:
         return std::make_unique<AovPass>();
-    case PassKind::DepthCopy:
-        return std::make_unique<DepthCopyPass>();
     case PassKind::LightVolumes:
         return std::make_unique<LightVolumesPass>();
     case PassKind::Resolve:
@@ -66,10 +63,11 @@ void Renderer::ensureTargets(const GpuScene& scene, const FrameSettings& setting
         resources_.gbufferScene = &scene;
     }
     resources_.targets->ensure(plan_);
-    resources_.timer.warmUp(
-        plan_.path == RenderPath::Forward
-            ? resources_.targets->forwardFramebuffer(plan_.output == Output::Display, plan_.keepRadiance)
-            : resources_.gbuffer->geometryPass.name());
+    resources_.timer.warmUp(plan_.path == RenderPath::Forward
+                                ? (plan_.output == Output::Display
+                                       ? resources_.targets->displayFramebuffer(plan_.keepRadiance)
+                                       : resources_.targets->radianceFramebuffer())
+                                : resources_.gbuffer->geometryPass.name());
 }
 
 FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const LightSet& lights,

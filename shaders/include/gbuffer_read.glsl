@@ -1,26 +1,46 @@
 // Reading the G-buffer back at a pixel: its samplers and the material the BRDF needs, shared by the
-// full-screen lighting pass (lighting.frag) and the light volumes (light_volume.frag) so that both
-// decode the same values. The layout is gbuffer_layout.glsl's.
+// full-screen lighting pass (lighting.frag), the light volumes (light_volume.frag) and the AOV pass
+// (aov.frag) so that all decode the same values. The layout is gbuffer_layout.glsl's, the words
+// gbuffer_packing.glsl's. One RGBA32UI fetch gives a pixel's position (from the depth in w), normal
+// and material; the specular and emission targets exist only where the scene needs them.
 #ifndef NACRE_GBUFFER_READ_GLSL
 #define NACRE_GBUFFER_READ_GLSL
 
 #include "include/gbuffer_position.glsl"
+#include "include/gbuffer_packing.glsl"
 
-layout(binding = GBUFFER_SURFACE) uniform sampler2D gSurface;
-layout(binding = GBUFFER_ALBEDO) uniform sampler2D gAlbedo;
+layout(binding = GBUFFER_SURFACE) uniform usampler2D gSurface;
 #ifdef HAS_SPECULAR_TARGET
-layout(binding = GBUFFER_SPECULAR) uniform sampler2D gSpecular;
+layout(binding = GBUFFER_SPECULAR) uniform usampler2D gSpecular;
+#endif
+#ifdef HAS_EMISSION_TARGET
+layout(binding = GBUFFER_EMISSION) uniform usampler2D gEmission;
 #endif
 
-// The material at a covered pixel, from its surface and albedo texels (and the specular target when the
-// scene has one; otherwise glTF's default dielectric F0 and a specular weight of 1).
-MaterialInputs readMaterial(ivec2 pixel, vec4 surface, vec4 albedo) {
+// The camera-relative world position of a covered pixel. The surface target is not cleared: its words
+// mean something only where a surface was drawn, the only pixels the passes that read it shade (their
+// depth test, or the volumes' stencil, drops the others).
+vec3 surfacePosition(ivec2 pixel, uvec4 surface) {
+    return positionAtDepth(pixel, uintBitsToFloat(surface.w));
+}
+
+vec3 surfaceNormal(uvec4 surface) {
+    return unpackNormal(surface.x);
+}
+
+// The material at a covered pixel, from its surface texel (and the specular target when the scene has
+// one; otherwise glTF's default dielectric F0 and a specular weight of 1). occlusion: the ambient
+// occlusion, which only the environment light uses.
+MaterialInputs readMaterial(ivec2 pixel, uvec4 surface, out float occlusion) {
+    vec2 roughnessMetallic = unpackUnorm2x16(surface.y);
+    vec4 baseColorOcclusion = unpackBaseColorOcclusion(surface.z);
+    occlusion = baseColorOcclusion.w;
     MaterialInputs material;
-    material.baseColor = albedo.rgb;
-    material.perceptualRoughness = surface.z;
-    material.metallic = surface.w;
+    material.baseColor = baseColorOcclusion.rgb;
+    material.perceptualRoughness = roughnessMetallic.x;
+    material.metallic = roughnessMetallic.y;
 #ifdef HAS_SPECULAR_TARGET
-    vec4 specular = texelFetch(gSpecular, pixel, 0);
+    vec4 specular = unpackUnorm4x16(texelFetch(gSpecular, pixel, 0).xy);
     material.dielectricF0 = specular.rgb;
     material.specularWeight = specular.a;
 #else
@@ -29,5 +49,11 @@ MaterialInputs readMaterial(ivec2 pixel, vec4 surface, vec4 albedo) {
 #endif
     return material;
 }
+
+#ifdef HAS_EMISSION_TARGET
+vec3 readEmission(ivec2 pixel) {
+    return unpackHalf3(texelFetch(gEmission, pixel, 0).xy);
+}
+#endif
 
 #endif  // NACRE_GBUFFER_READ_GLSL

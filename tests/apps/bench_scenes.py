@@ -34,7 +34,7 @@ def run(args):
           f"rows: {sorted(rows)}")
     check(float(rows["lights-1.gltf"]["ratio_to_first"]) == 1.0, "the first scene's ratio to itself is not 1")
     for name, row in rows.items():
-        for column in ("frame_median", "frame_min", "frame_max", "floor_median", "ratio_to_first"):
+        for column in ("frame_median", "frame_min", "frame_max", "floor_median", "nacre_floor_median", "ratio_to_first"):
             value = float(row[column])
             check(math.isfinite(value) and value > 0.0, f"{name}: {column} = {row[column]}")
         check(float(row["frame_min"]) <= float(row["frame_median"]) <= float(row["frame_max"]),
@@ -43,6 +43,7 @@ def run(args):
     check(tiled["culling"] == "tiled", f"lights-64 culling: {tiled['culling']}")
     check(1.0 <= float(tiled["lights_per_pixel_mean"]) <= 64.0, f"lights-64 lights a pixel: {tiled['lights_per_pixel_mean']}")
     check(float(rows["lights-64.gltf"]["ratio_to_floor"]) > 0.0, "lights-64: no ratio to the floor")
+    check(float(rows["lights-64.gltf"]["ratio_to_nacre_floor"]) > 0.0, "lights-64: no ratio to the nacre floor")
     print(f"PASS: {len(rows)} rows; lights-64 at {float(tiled['ratio_to_first']):.2f}x lights-1")
 
 

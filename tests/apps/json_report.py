@@ -94,7 +94,7 @@ def light_volumes(env):
     check(lights.get("culling") == "volumes", f"lights: {lights}")
     check("per_pixel" in lights and lights["per_pixel"] is None, f"per_pixel: {lights.get('per_pixel')}")
     names = [p.get("name") for p in data.get("passes", [])]
-    check(names == ["gbuffer", "lighting", "depth_copy", "light_volumes", "resolve"], f"pass names: {names}")
+    check(names == ["gbuffer", "lighting", "light_volumes", "resolve"], f"pass names: {names}")
     tiled, _ = report(env, "--light-culling", "tiled")
     check(tiled.get("lights", {}).get("culling") == "tiled", f"lights: {tiled.get('lights')}")
     check("light_cull" in [p.get("name") for p in tiled.get("passes", [])], f"passes: {tiled.get('passes')}")

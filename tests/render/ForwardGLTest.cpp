@@ -255,7 +255,7 @@ TEST_F(ForwardMemoryGLTest, ForwardAllocatesOnlyDepthAndItsOutput) {
     EXPECT_EQ(renderer.gbufferBytes(), pixels * (4 + 4));
     settings.path = render::RenderPath::Deferred;
     renderer.render(gpu, view, lights, settings);
-    EXPECT_EQ(renderer.gbufferBytes(), pixels * (8 + 4 + 4 + 4)); // surface, albedo, depth, display
+    EXPECT_EQ(renderer.gbufferBytes(), pixels * (16 + 4 + 4)); // RGBA32UI surface, depth, display
 }
 
 } // namespace

@@ -15,9 +15,8 @@ namespace {
 
 using Passes = std::vector<PassKind>;
 constexpr PassKind G = PassKind::Geometry, U = PassKind::LightUpload, C = PassKind::LightCull,
-                   L = PassKind::Lighting, A = PassKind::Aov, D = PassKind::DepthCopy,
-                   V = PassKind::LightVolumes, R = PassKind::Resolve, F = PassKind::Forward,
-                   B = PassKind::Background;
+                   L = PassKind::Lighting, A = PassKind::Aov, V = PassKind::LightVolumes,
+                   R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background;
 
 LightSummary pointLights(std::size_t count) {
     LightSummary lights;
@@ -55,21 +54,22 @@ struct PlanCase {
     bool keepRadiance = false;
 };
 
-constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE | TARGET_ALBEDO;
+constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE;
 
 // One row a case, read across (the table is left as written by clang-format).
 // clang-format off
 const PlanCase CASES[] = {
     // name                                      output             path                  culling                 lights             env    passes               targets                                                                      lighting                  culled
     {"display, one light",                       Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L},           GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none"},
+    {"display with a background",                Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  true,  {G, U, L, B},        GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none"},
     {"radiance, one light",                      Output::Radiance,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L},           GB | TARGET_RADIANCE,                                                        LightingMode::Unculled,   "none"},
     {"auto culls from 8 local lights",           Output::Display,   RenderPath::Deferred, LightCulling::Auto,    pointLights(8),    false, {G, U, C, L},        GB | TARGET_DISPLAY,                                                         LightingMode::Tiled,      "tiled"},
     {"auto leaves 7 unculled",                   Output::Display,   RenderPath::Deferred, LightCulling::Auto,    pointLights(7),    false, {G, U, L},           GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none"},
     {"tiled needs a local light",                Output::Display,   RenderPath::Deferred, LightCulling::Tiled,   oneDirectional(),  false, {G, U, L},           GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none"},
     {"tiled asked for",                          Output::Display,   RenderPath::Deferred, LightCulling::Tiled,   pointLights(1),    false, {G, U, C, L},        GB | TARGET_DISPLAY,                                                         LightingMode::Tiled,      "tiled"},
     {"none asked for",                           Output::Display,   RenderPath::Deferred, LightCulling::None,    pointLights(64),   false, {G, U, L},           GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none"},
-    {"volumes, display",                         Output::Display,   RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    true,  {G, U, L, D, V, R},  GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE | TARGET_DEPTH_COPY,   LightingMode::Volumes,    "volumes"},
-    {"volumes, radiance: no resolve",            Output::Radiance,  RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    false, {G, U, L, D, V},     GB | TARGET_STENCIL | TARGET_RADIANCE | TARGET_DEPTH_COPY,                    LightingMode::Volumes,    "volumes"},
+    {"volumes, display",                         Output::Display,   RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    true,  {G, U, L, B, V, R}, GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE,                       LightingMode::Volumes,    "volumes"},
+    {"volumes, radiance: no resolve",            Output::Radiance,  RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    false, {G, U, L, V},        GB | TARGET_STENCIL | TARGET_RADIANCE,                                        LightingMode::Volumes,    "volumes"},
     {"aov: no lighting",                         Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    pointLights(64),   true,  {G, A},              GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Normal},
     {"aov through forward is deferred",          Output::AovImage,  RenderPath::Forward,  LightCulling::Auto,    oneDirectional(),  false, {G, A},              GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Depth},
     {"aov light-count, tiled",                   Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    pointLights(64),   true,  {G, U, C, L},        GB | TARGET_AOV,                                                             LightingMode::LightCount, "tiled", Aov::LightCount},
@@ -145,11 +145,15 @@ TEST(FramePlan, LightingDefinesInTheirOrder) {
     in.environment = EnvironmentSummary{true, true, 2};
     in.shFlatInputs = true;
     const FramePlan plan = planFrame(in);
-    EXPECT_EQ(
-        names(plan.lightingDefines),
-        (std::vector<std::string>{"HAS_EMISSION_TARGET", "OUTPUT_DISPLAY", "DISPLAY_ACES", "HAS_ENVIRONMENT",
-                                  "ENV_BACKGROUND", "ENV_SPECULAR_SH", "SH_ORDER=2", "SH_FLAT_INPUTS",
-                                  "HAS_POINT", "HAS_CLASSIC", "FIXED_LIGHT_COUNT=3"}));
+    EXPECT_EQ(names(plan.lightingDefines),
+              (std::vector<std::string>{"HAS_EMISSION_TARGET", "OUTPUT_DISPLAY", "DISPLAY_ACES",
+                                        "HAS_ENVIRONMENT", "ENV_SPECULAR_SH", "SH_ORDER=2", "SH_FLAT_INPUTS",
+                                        "HAS_POINT", "HAS_CLASSIC", "FIXED_LIGHT_COUNT=3"}));
+    // The lighting pass shades covered pixels only: the background pass after it draws the environment.
+    EXPECT_EQ(plan.passes.back(), PassKind::Background);
+    EXPECT_EQ(names(plan.backgroundDefines),
+              (std::vector<std::string>{"HAS_ENVIRONMENT", "ENV_BACKGROUND", "ENV_SPECULAR_SH", "SH_ORDER=2",
+                                        "OUTPUT_DISPLAY", "DISPLAY_ACES"}));
 }
 
 TEST(FramePlan, ShFlatInputsOnlyUpToOrderTwoAndWhereTheGlHasRoom) {
