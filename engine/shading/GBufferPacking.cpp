@@ -10,6 +10,11 @@ namespace nacre::shading {
 
 using namespace glm;
 
+// The sRGB decode's table, the same literals as gbuffer_packing.glsl's SRGB8_TO_LINEAR.
+constexpr float SRGB8_TO_LINEAR[256] = {
+#include "../../shaders/include/srgb8_to_linear.inc"
+};
+
 // Each body below is, character for character, the one in shaders/include/gbuffer_packing.glsl.
 
 uint packNormal(vec3 n) {
@@ -26,8 +31,8 @@ uint packBaseColorOcclusion(vec3 baseColor, float occlusion) {
 }
 
 vec4 unpackBaseColorOcclusion(uint word) {
-    vec4 encoded = unpackUnorm4x8(word);
-    return vec4(srgbToLinear(vec3(encoded.x, encoded.y, encoded.z)), encoded.w);
+    return vec4(SRGB8_TO_LINEAR[word & 255u], SRGB8_TO_LINEAR[(word >> 8u) & 255u],
+                SRGB8_TO_LINEAR[(word >> 16u) & 255u], float(word >> 24u) / 255.0f);
 }
 
 uvec2 packUnorm4x16(vec4 v) {

@@ -5,8 +5,9 @@
 // (docs/performance.md). Each quantity keeps the precision its float or unorm target had:
 //   normal        octahedral (normal_encoding.glsl), two unorm16: packUnorm2x16(e * 0.5 + 0.5)
 //   roughness, metallic   unorm16 each (1/65535 steps)
-//   base color    sRGB-encoded unorm8 (the exact IEC 61966-2-1 curve, tonemap.glsl), as the
-//                 SRGB8_ALPHA8 target stored it; ambient occlusion linear unorm8 beside it
+//   base color    sRGB-encoded unorm8 (the exact IEC 61966-2-1 curve, tonemap.glsl; decoded by a
+//                 table of the same curve), as the SRGB8_ALPHA8 target stored it; ambient occlusion
+//                 linear unorm8 beside it
 //   specular      dielectric F0 and specular weight, unorm16 each (the RGBA16 target's steps)
 //   emission      three half floats in two words (the RGBA16F target's), clamped to the half maximum
 // pack*/unpack* round-trip exactly what the targets held; GLSL rounds packUnorm* to the nearest code
@@ -16,6 +17,12 @@
 
 #include "include/normal_encoding.glsl"
 #include "include/tonemap.glsl"
+
+// The sRGB decode by table: exact, and 3 ms a 1280x720 frame cheaper on llvmpipe than the curve's
+// three pow (docs/performance.md).
+const float SRGB8_TO_LINEAR[256] = float[](
+#include "include/srgb8_to_linear.inc"
+);
 
 uint packNormal(vec3 n) {
     return packUnorm2x16(octEncode(n) * 0.5f + 0.5f);
@@ -31,8 +38,8 @@ uint packBaseColorOcclusion(vec3 baseColor, float occlusion) {
 }
 
 vec4 unpackBaseColorOcclusion(uint word) {
-    vec4 encoded = unpackUnorm4x8(word);
-    return vec4(srgbToLinear(vec3(encoded.x, encoded.y, encoded.z)), encoded.w);
+    return vec4(SRGB8_TO_LINEAR[word & 255u], SRGB8_TO_LINEAR[(word >> 8u) & 255u],
+                SRGB8_TO_LINEAR[(word >> 16u) & 255u], float(word >> 24u) / 255.0f);
 }
 
 uvec2 packUnorm4x16(vec4 v) {

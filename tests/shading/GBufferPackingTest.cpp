@@ -1,8 +1,9 @@
 // The G-buffer's words (engine/shading/GBufferPacking.h) keep what the float and unorm targets they
 // replaced kept: each test states the target's precision and holds the packing to it.
+#include "shading/GBufferPacking.h"
+
 #include "shading/ColorSpace.h"
 #include "shading/Constants.h"
-#include "shading/GBufferPacking.h"
 
 #include <cmath>
 #include <cstdint>
@@ -49,6 +50,16 @@ TEST(GBufferPackingTest, BaseColorCodesRoundTripExactly) {
         const vec4 decoded = unpackBaseColorOcclusion(word);
         EXPECT_NEAR(decoded.x, linear, 1e-6f * linear); // code * (1 / 255) may round apart from code / 255
         EXPECT_FLOAT_EQ(decoded.w, static_cast<float>(code) / 255.0f);
+    }
+}
+
+// The decode table is the exact curve: each entry within 1e-6 of srgbToLinearChannel, whose float pow
+// is the less exact of the two (a few ulps).
+TEST(GBufferPackingTest, DecodeTableIsTheSrgbCurve) {
+    for (uint code = 0; code < 256; ++code) {
+        const float exact = srgbToLinearChannel(static_cast<float>(code) / 255.0f);
+        const float decoded = unpackBaseColorOcclusion(code).x;
+        EXPECT_NEAR(decoded, exact, 1e-6f * exact) << "code " << code;
     }
 }
 
