@@ -18,7 +18,8 @@
 // 11.7 ms there at 1280 x 720 with 4096 lights (docs/lights.md).
 layout(local_size_x = LIGHT_CULL_TILES_PER_GROUP, local_size_y = 1) in;
 
-// Per tile, uTileStride uints: count, covered pixels, then up to uTileCapacity light indices.
+// Per tile, uTileStride uints: count, covered pixels, 2 unused (TILE_LIST_HEADER_UINTS), then up to
+// uTileCapacity light indices (the stride a multiple of 4: lighting.frag reads uvec4s).
 layout(std430, binding = TILE_LISTS_BINDING) writeonly buffer TileLights {
     uint tileLights[];
 };
@@ -88,7 +89,7 @@ void main() {
             bool reaches = sphere.w < 0.0 || dot(outside, outside) <= sphere.w * sphere.w;
             if (reaches) {
                 ++total;
-                if (count < uTileCapacity) tileLights[base + 2 + count++] = uint(i);
+                if (count < uTileCapacity) tileLights[base + TILE_LIST_HEADER_UINTS + count++] = uint(i);
             }
         }
     }

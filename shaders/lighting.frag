@@ -19,11 +19,11 @@
 #endif
 
 #ifdef TILED_CULLING
-// The tile's light list (light_cull.comp): per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE tile, vTileGrid.y uints: count, covered pixels,
-// then the indices of the lights whose sphere of influence meets the tile's box, in ascending order.
-layout(std430, binding = TILE_LISTS_BINDING) readonly buffer TileLights {
-    uint tileLights[];
-};
+// The tile's light list (light_cull.comp): per LIGHT_TILE_SIZE x LIGHT_TILE_SIZE tile, vTileGrid.y uints:
+// a header (count, covered pixels, 2 unused), then the indices of the lights whose sphere of influence
+// meets the tile's box, in ascending order, read 4 at a time as RGBA32UI texels (constants.glsl's
+// TILE_LIST_HEADER_UINTS says why).
+layout(binding = TILE_LISTS_UNIT) uniform usamplerBuffer uTileLists;
 flat in ivec2 vTileGrid;  // tiles in a row, uints per tile list
 #endif
 flat in int vOrthographic;
@@ -55,10 +55,14 @@ void main() {
     // pass slower on llvmpipe (82 against 72 ms), which evaluates both sides of a branch unless all the
     // lanes of a SIMD block agree; a light whose sphere misses the pixel adds 0 (range window) or less
     // than the cut-off (docs/lights.md).
-    int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * vTileGrid.x + pixel.x / LIGHT_TILE_SIZE) * vTileGrid.y;
-    int tileCount = int(tileLights[tileBase]);
-    for (int k = 0; k < tileCount; ++k)
-        radiance += lightContribution(lightAt(int(tileLights[tileBase + 2 + k])), point, position);
+    // In texels of 4 uints: the header, then the groups of 4 indices.
+    int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * vTileGrid.x + pixel.x / LIGHT_TILE_SIZE) * (vTileGrid.y / 4);
+    int tileCount = int(texelFetch(uTileLists, tileBase).x);
+    for (int k = 0; k < tileCount; k += 4) {
+        uvec4 indices = texelFetch(uTileLists, tileBase + TILE_LIST_HEADER_UINTS / 4 + k / 4);
+        int group = min(4, tileCount - k);
+        for (int j = 0; j < group; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, position);
+    }
     evaluated = tileCount;
 #else
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)

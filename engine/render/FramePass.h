@@ -32,10 +32,11 @@ struct LightTexels {
 };
 
 // The tiles' light lists (light_cull.comp writes them, lighting.frag reads them): per tile `stride`
-// uints (count, covered pixels, then at most `capacity` light indices), and per tile the statistics
-// FrameStats reports.
+// uints (a header of TILE_LIST_HEADER_UINTS: count, covered pixels, 2 unused; then at most `capacity`
+// light indices, padded to a multiple of 4), and per tile the statistics FrameStats reports.
 struct TileLists {
     gl::Buffer lists, statistics;
+    gl::Texture listTexels; // lists as RGBA32UI texels (TILE_LISTS_UNIT): how lighting.frag reads them
     int countX = 0, countY = 0;
     int stride = 2, capacity = 1;
     bool statisticsPending = false;

@@ -27,10 +27,13 @@ void LightCullPass::run(const FrameContext& frame) {
     mostCandidates += bins.global.size();
     tiles.capacity = static_cast<int>(
         std::clamp<std::size_t>(mostCandidates, 1, static_cast<std::size_t>(shading::MAX_LIGHTS_PER_TILE)));
-    tiles.stride = tiles.capacity + 2;
+    // The header, then the indices in whole groups of 4 (lighting.frag reads uvec4s).
+    tiles.stride = shading::TILE_LIST_HEADER_UINTS + (tiles.capacity + 3) / 4 * 4;
     const std::size_t listBytes = tileCount * static_cast<std::size_t>(tiles.stride) * sizeof(std::uint32_t);
-    if (!tiles.lists || tiles.lists.size() < listBytes)
+    if (!tiles.lists || tiles.lists.size() < listBytes) {
         tiles.lists = gl::Buffer::create(listBytes, nullptr, 0);
+        tiles.listTexels = gl::Texture::createBuffer(GL_RGBA32UI, tiles.lists.name());
+    }
     if (!tiles.statistics || tiles.statistics.size() < tileCount * 2 * sizeof(std::uint32_t))
         tiles.statistics = gl::Buffer::create(tileCount * 2 * sizeof(std::uint32_t), nullptr, 0);
     std::vector<std::uint32_t> binData;

@@ -32,7 +32,7 @@ void LightingPass::run(const FrameContext& frame) {
         const TileLists& tiles = frame.resources.tiles;
         lighting.set("uTileCountX", tiles.countX);
         lighting.set("uTileStride", tiles.stride);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::TILE_LISTS_BINDING), tiles.lists.name());
+        glBindTextureUnit(unit(shading::TILE_LISTS_UNIT), tiles.listTexels.name());
     }
     lighting.set("uOrthographic", view.orthographic ? 1 : 0);
     lighting.set("uViewForward", view.forward());

@@ -67,6 +67,12 @@ NACRE_CONSTANT(float, MAX_LIGHT_RADIUS, 1e30)
 NACRE_CONSTANT(int, LIGHT_TILE_SIZE, 8)
 NACRE_CONSTANT(int, LIGHT_CULL_TILES_PER_GROUP, 8)
 NACRE_CONSTANT(int, MAX_LIGHTS_PER_TILE, 1024)
+// A tile's list starts with a header of 4 uints (count, covered pixels, 2 unused) and its indices fill
+// whole groups of 4, so that the lighting pass reads them 4 at a time, as RGBA32UI texels of a buffer
+// texture (TILE_LISTS_UNIT): llvmpipe loads a storage buffer lane by lane and component by component,
+// with a bounds check each, and the one-uint loads cost the 4096-light lighting pass 30 of its 85 ms
+// (docs/performance.md); an integer texel is one unconverted fetch.
+NACRE_CONSTANT(int, TILE_LIST_HEADER_UINTS, 4)
 NACRE_CONSTANT(int, MAX_CULLED_LIGHTS, 8192)
 // A frame shaded without tiled culling and with at most MAX_FIXED_LIGHT_COUNT lights compiles its light
 // count in (FIXED_LIGHT_COUNT = n, one variant per count): the loop unrolls and each light's fields
@@ -86,6 +92,7 @@ NACRE_CONSTANT(int, ENV_SPECULAR_UNIT, 8)
 NACRE_CONSTANT(int, ENV_DFG_UNIT, 9)
 // The cull pass's spheres of influence (light_cull.comp): one RGBA32F texel per light.
 NACRE_CONSTANT(int, LIGHT_SPHERES_UNIT, 10)
+NACRE_CONSTANT(int, TILE_LISTS_UNIT, 11)
 
 // ---- Binding points (every texture unit, image unit and buffer binding, named once) -------------
 // The G-buffer's units (GBUFFER_DEPTH ... GBUFFER_EMISSION, 0-4) are in gbuffer_layout.glsl, where
