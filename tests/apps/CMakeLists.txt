@@ -68,3 +68,10 @@ if(TARGET nacre-bench)
             --work ${NACRE_APPS_TEST_OUTPUT}/bench-scenes)
     set_tests_properties(apps.bench.scenes PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
 endif()
+# The pyrender peer's lit DamagedHelmet (docs/performance.md): nacre-shot reads its camera and lights;
+# without pyrender the script compares nothing and says so.
+add_test(NAME apps.bench.pyrender-peer-scene
+    COMMAND ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/pyrender_peer_scene.py
+        --peer ${PROJECT_SOURCE_DIR}/apps/bench/pyrender_peer.py --shot $<TARGET_FILE:nacre-shot>
+        --shared ${NACRE_SHARED_ASSETS} --work ${NACRE_APPS_TEST_OUTPUT}/pyrender-peer)
+set_tests_properties(apps.bench.pyrender-peer-scene PROPERTIES LABELS gl TIMEOUT 120 SKIP_RETURN_CODE 77)
