@@ -14,6 +14,10 @@ using namespace glm;
 constexpr float SRGB8_TO_LINEAR[256] = {
 #include "../../shaders/include/srgb8_to_linear.inc"
 };
+// The sRGB encode's decision thresholds, gbuffer_packing.glsl's SRGB8_THRESHOLDS.
+constexpr float SRGB8_THRESHOLDS[256] = {
+#include "../../shaders/include/srgb8_thresholds.inc"
+};
 
 // Each body below is, character for character, the one in shaders/include/gbuffer_packing.glsl.
 
@@ -25,9 +29,22 @@ vec3 unpackNormal(uint word) {
     return octDecode(unpackUnorm2x16(word) * 2.0f - 1.0f);
 }
 
+uint srgb8Code(float linear) {
+    float x = clamp(linear, 0.0f, 1.0f);
+    float guess = x <= 0.0031308f ? 12.92f * x
+                                  : 0.585122381f * sqrt(x) + 0.783140355f * sqrt(sqrt(x)) -
+                                        0.368262736f * sqrt(sqrt(sqrt(x)));
+    int code = clamp(int(guess * 255.0f + 0.5f), 0, 255);
+    if (x >= SRGB8_THRESHOLDS[code])
+        code += 1;
+    else if (code > 0 && x < SRGB8_THRESHOLDS[code - 1])
+        code -= 1;
+    return uint(code);
+}
+
 uint packBaseColorOcclusion(vec3 baseColor, float occlusion) {
-    vec3 encoded = linearToSrgb(baseColor);
-    return packUnorm4x8(vec4(encoded.x, encoded.y, encoded.z, occlusion));
+    return srgb8Code(baseColor.x) | (srgb8Code(baseColor.y) << 8u) | (srgb8Code(baseColor.z) << 16u) |
+           (packUnorm4x8(vec4(0.0f, 0.0f, 0.0f, occlusion)) & 0xff000000u);
 }
 
 vec4 unpackBaseColorOcclusion(uint word) {

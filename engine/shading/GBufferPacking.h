@@ -10,8 +10,11 @@ namespace nacre::shading {
 // Octahedral normal (NormalEncoding.h) in two unorm16 codes.
 uint packNormal(vec3 n);
 vec3 unpackNormal(uint word);
-// Base color sRGB-encoded in three unorm8 codes (ColorSpace.h's exact curve), occlusion linear in the
-// fourth; every input clamped to [0, 1].
+// The 8-bit sRGB code of a linear value clamped to [0, 1], rounded to the nearest code of the exact
+// curve (ColorSpace.h's, evaluated in double), without pow.
+uint srgb8Code(float linear);
+// Base color sRGB-encoded in three unorm8 codes (srgb8Code), occlusion linear in the fourth; every input
+// clamped to [0, 1].
 uint packBaseColorOcclusion(vec3 baseColor, float occlusion);
 vec4 unpackBaseColorOcclusion(uint word);
 // Four unorm16 codes in two words (specular F0 and weight).

@@ -5,6 +5,7 @@
 #include "shading/ColorSpace.h"
 #include "shading/Constants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <gtest/gtest.h>
@@ -61,6 +62,35 @@ TEST(GBufferPackingTest, DecodeTableIsTheSrgbCurve) {
         const float decoded = unpackBaseColorOcclusion(code).x;
         EXPECT_NEAR(decoded, exact, 1e-6f * exact) << "code " << code;
     }
+}
+
+// The encode is the exactly rounded curve, round(255 linearToSrgb(x)) in double, over a dense sweep;
+// within one float ulp of a decision threshold (a tie, to float precision) either neighbour is right.
+TEST(GBufferPackingTest, EncodeIsTheExactlyRoundedCurve) {
+    const auto codes = [](double x) { // 255 linearToSrgb(x), in double
+        x = std::clamp(x, 0.0, 1.0);
+        return 255.0 * (x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055);
+    };
+    // The thresholds are floats: a value within 1e-5 codes of a tie may round either way (5 of the
+    // sweep's 2000001 do, the worst 3.5e-6 codes from the tie).
+    constexpr double TIE = 1e-5;
+    int mismatches = 0;
+    for (int i = 0; i <= 2000000; ++i) {
+        const float x = static_cast<float>(i) / 2000000.0f;
+        const double s = codes(x);
+        const bool tie = std::abs(s - std::floor(s) - 0.5) < TIE;
+        if (!tie && srgb8Code(x) != static_cast<uint>(std::floor(s + 0.5))) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0);
+    for (uint code = 0; code < 255; ++code) {
+        const double s = (code + 0.5) / 255.0;
+        const float threshold =
+            static_cast<float>(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
+        EXPECT_EQ(srgb8Code(std::nextafter(std::nextafter(threshold, 0.0f), 0.0f)), code);
+        EXPECT_EQ(srgb8Code(std::nextafter(std::nextafter(threshold, 2.0f), 2.0f)), code + 1);
+    }
+    EXPECT_EQ(srgb8Code(-1.0f), 0u);
+    EXPECT_EQ(srgb8Code(7.0f), 255u);
 }
 
 // A linear base color comes back within half an 8-bit sRGB step of itself, out-of-range inputs clamped.
