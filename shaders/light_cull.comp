@@ -9,6 +9,8 @@
 #include "include/gbuffer_layout.glsl"
 #include "include/gbuffer_position.glsl"
 
+layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;  // the G-buffer's depth texture
+
 // One invocation per tile, LIGHT_CULL_TILES_PER_GROUP tiles of a row per work group: each invocation reduces its
 // tile's positions in registers (its depths read four at a time with textureGather: 16 calls instead of
 // 64 texel fetches, the pass 7.5 -> 4.5 ms with 4096 lights at 1280 x 720), then walks its candidates in ascending order and appends those that

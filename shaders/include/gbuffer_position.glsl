@@ -1,5 +1,6 @@
-// A G-buffer pixel's camera-relative position, reconstructed from the depth buffer (no position
-// target: docs/pipeline.md). Reversed Z with clip depth in [0, 1] (glClipControl GL_ZERO_TO_ONE): the
+// A G-buffer pixel's camera-relative position, reconstructed from its depth (no position target:
+// docs/pipeline.md; the full-screen passes take the depth from the surface word, the tile culling
+// from the depth texture). Reversed Z with clip depth in [0, 1] (glClipControl GL_ZERO_TO_ONE): the
 // window depth is the NDC z, and the cleared value 0 (the far plane, or infinity) marks the background.
 // The float depth keeps a relative precision of 2^-24 of the distance at every distance (infinite far
 // plane), as the RGBA32F position target it replaces did (docs/numerics.md).
@@ -7,8 +8,6 @@
 #define NACRE_GBUFFER_POSITION_GLSL
 
 #include "include/clip_to_world.glsl"
-
-layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;
 
 #ifdef SCREEN_PASS_INPUTS
 // The lighting pass gets the matrix and scale from screen_pass.vert (uniforms cost more there).
@@ -27,13 +26,6 @@ vec3 positionAtDepth(ivec2 pixel, float depth) {
     vec2 ndc = (vec2(pixel) + 0.5) * POSITION_PIXEL_TO_NDC - 1.0;
     vec4 world = POSITION_CLIP_TO_WORLD * vec4(ndc, depth, 1.0);
     return world.xyz / world.w;
-}
-
-// xyz: camera-relative world position; w: 1 where a surface was drawn, 0 on the background.
-vec4 readPosition(ivec2 pixel) {
-    float depth = texelFetch(gDepth, pixel, 0).r;
-    if (depth == 0.0) return vec4(0.0);
-    return vec4(positionAtDepth(pixel, depth), 1.0);
 }
 
 #endif  // NACRE_GBUFFER_POSITION_GLSL
