@@ -45,8 +45,10 @@ uint srgb8Code(float linear) {
                                   : 0.585122381f * sqrt(x) + 0.783140355f * sqrt(sqrt(x)) -
                                         0.368262736f * sqrt(sqrt(sqrt(x)));
     int code = clamp(int(guess * 255.0f + 0.5f), 0, 255);
-    if (x >= SRGB8_THRESHOLDS[code]) code += 1;
-    else if (code > 0 && x < SRGB8_THRESHOLDS[code - 1]) code -= 1;
+    if (x >= SRGB8_THRESHOLDS[code])
+        code += 1;
+    else if (code > 0 && x < SRGB8_THRESHOLDS[code - 1])
+        code -= 1;
     return uint(code);
 }
 
