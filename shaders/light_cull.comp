@@ -37,7 +37,7 @@ layout(std430, binding = LIGHT_BINS_BINDING) readonly buffer LightBinsBuffer {
 };
 // Per light: camera-relative centre and radius of influence (GpuLight.classic.w), radius < 0 for a
 // directional light. One texel per candidate instead of the three of the light's record it needs.
-layout(binding = LIGHT_SPHERES_UNIT) uniform samplerBuffer uLightSpheres;
+layout(binding = LIGHT_SPHERES_UNIT) uniform usamplerBuffer uLightSpheres;  // float bits, as light_loop.glsl
 uniform int uGlobalCount;
 uniform int uOffsetsBase;
 uniform int uIndicesBase;
@@ -86,7 +86,7 @@ void main() {
             int i = min(fromGlobal, fromTile);
             if (fromGlobal < fromTile) ++g;
             else ++t;
-            vec4 sphere = texelFetch(uLightSpheres, i);
+            vec4 sphere = uintBitsToFloat(texelFetch(uLightSpheres, i));
             vec3 outside = sphere.xyz - clamp(sphere.xyz, lo, hi);
             bool reaches = sphere.w < 0.0 || dot(outside, outside) <= sphere.w * sphere.w;
             if (reaches) {

@@ -57,7 +57,7 @@ void LightCullPass::run(const FrameContext& frame) {
     const std::size_t sphereBytes = std::max<std::size_t>(spheres.size(), 1) * sizeof(glm::vec4);
     if (!sphereBuffer_ || sphereBuffer_.size() < sphereBytes) {
         sphereBuffer_ = gl::Buffer::create(sphereBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
-        sphereTexels_ = gl::Texture::createBuffer(GL_RGBA32F, sphereBuffer_.name());
+        sphereTexels_ = gl::Texture::createBuffer(GL_RGBA32UI, sphereBuffer_.name());
     }
     glNamedBufferSubData(sphereBuffer_.name(), 0, static_cast<GLsizeiptr>(spheres.size() * sizeof(glm::vec4)),
                          spheres.data());

@@ -18,7 +18,7 @@ class LightCullPass : public FramePass {
   private:
     gl::Buffer binBuffer_;     // binLightsToTiles's candidates, for light_cull.comp
     gl::Buffer sphereBuffer_;  // per light: centre, radius of influence (< 0: directional)
-    gl::Texture sphereTexels_; // sphereBuffer_ as RGBA32F texels (LIGHT_SPHERES_UNIT)
+    gl::Texture sphereTexels_; // sphereBuffer_ as RGBA32UI texels of float bits (LIGHT_SPHERES_UNIT)
 };
 
 } // namespace nacre::render

@@ -22,7 +22,7 @@ void LightUploadPass::run(const FrameContext& frame) {
         texels.buffer = gl::Buffer::create(std::max<std::size_t>(upload.size(), 1) * sizeof(GpuLight),
                                            nullptr, GL_DYNAMIC_STORAGE_BIT);
         texels.texels =
-            gl::Texture::createBuffer(GL_RGBA32F, texels.buffer.name()); // light_loop.glsl's lightAt
+            gl::Texture::createBuffer(GL_RGBA32UI, texels.buffer.name()); // light_loop.glsl's lightAt
     }
     if (!upload.empty())
         glNamedBufferSubData(texels.buffer.name(), 0,

@@ -82,7 +82,7 @@ void LightVolumesPass::run(const FrameContext& frame) {
     const std::size_t bytes = std::max<std::size_t>(local.size(), 1) * sizeof(GpuLight);
     if (!lightBuffer_ || lightBuffer_.size() < bytes) {
         lightBuffer_ = gl::Buffer::create(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
-        lightTexels_ = gl::Texture::createBuffer(GL_RGBA32F, lightBuffer_.name());
+        lightTexels_ = gl::Texture::createBuffer(GL_RGBA32UI, lightBuffer_.name()); // as LightUploadPass's
     }
     if (!local.empty())
         glNamedBufferSubData(lightBuffer_.name(), 0, static_cast<GLsizeiptr>(local.size() * sizeof(GpuLight)),

@@ -80,17 +80,19 @@ NACRE_CONSTANT(int, MAX_CULLED_LIGHTS, 8192)
 // loop's index is the same in every lane: one light's lighting pass then costs 21.6 ms instead of
 // 17.8 ms at 1280x720 (docs/lights.md). Above 8 lights tiled culling takes over (Renderer.h).
 NACRE_CONSTANT(int, MAX_FIXED_LIGHT_COUNT, 8)
-// The lights are read through a buffer texture (RGBA32F texels over the light buffer, 5 per GpuLight)
-// rather than a storage buffer: llvmpipe loads a storage-buffer element lane by lane, with a bounds
-// check each, where a texel fetch gathers the lanes at once; with 4096 lights the lighting pass took
-// 13 % less time in nacre-bench (docs/lights.md).
+// The lights are read through a buffer texture (texels over the light buffer, 5 per GpuLight) rather
+// than a storage buffer: llvmpipe loads a storage-buffer element lane by lane, with a bounds check
+// each, where a texel fetch gathers the lanes at once; with 4096 lights the lighting pass took 13 %
+// less time in nacre-bench (docs/lights.md). The texels are RGBA32UI, the floats' bits: an integer
+// texel is fetched without a format conversion (docs/performance.md).
 NACRE_CONSTANT(int, LIGHT_TEXELS_PER_LIGHT, 5)
 // Texture units beyond the G-buffer's (0-4) and the materials' (0-6, gbuffer.frag): the light texels, the
 // environment's prefiltered cube and DFG table (the forward path samples them beside the materials').
 NACRE_CONSTANT(int, LIGHT_TEXELS_UNIT, 7)
 NACRE_CONSTANT(int, ENV_SPECULAR_UNIT, 8)
 NACRE_CONSTANT(int, ENV_DFG_UNIT, 9)
-// The cull pass's spheres of influence (light_cull.comp): one RGBA32F texel per light.
+// The cull pass's spheres of influence (light_cull.comp): one RGBA32UI texel of float bits per light.
+// The tiles' light lists, as lighting.frag reads them (TILE_LIST_HEADER_UINTS).
 NACRE_CONSTANT(int, LIGHT_SPHERES_UNIT, 10)
 NACRE_CONSTANT(int, TILE_LISTS_UNIT, 11)
 

@@ -14,17 +14,19 @@ struct GpuLight {
     vec4 spotCones;         // x: cos(outer), y: cos(inner)
     vec4 classic;           // xyz: kc, kl, kq of 1 / (kc + kl d + kq d^2); w: radius of influence
 };
-// The light buffer (std430, 5 vec4 per light) read as RGBA32F texels (constants.glsl says why).
-layout(binding = LIGHT_TEXELS_UNIT) uniform samplerBuffer uLightTexels;
+// The light buffer (std430, 5 vec4 per light) read as texels (constants.glsl says why), RGBA32UI ones
+// whose bits are the floats: llvmpipe fetches an integer texel without a format conversion, which took
+// the 4096-light lighting pass from 79-84 to 72-78 ms (docs/performance.md).
+layout(binding = LIGHT_TEXELS_UNIT) uniform usamplerBuffer uLightTexels;
 
 GpuLight lightAt(int index) {
     int texel = index * LIGHT_TEXELS_PER_LIGHT;
     GpuLight light;
-    light.positionRange = texelFetch(uLightTexels, texel);
-    light.directionType = texelFetch(uLightTexels, texel + 1);
-    light.intensityModel = texelFetch(uLightTexels, texel + 2);
-    light.spotCones = texelFetch(uLightTexels, texel + 3);
-    light.classic = texelFetch(uLightTexels, texel + 4);
+    light.positionRange = uintBitsToFloat(texelFetch(uLightTexels, texel));
+    light.directionType = uintBitsToFloat(texelFetch(uLightTexels, texel + 1));
+    light.intensityModel = uintBitsToFloat(texelFetch(uLightTexels, texel + 2));
+    light.spotCones = uintBitsToFloat(texelFetch(uLightTexels, texel + 3));
+    light.classic = uintBitsToFloat(texelFetch(uLightTexels, texel + 4));
     return light;
 }
 uniform int uLightCount;
