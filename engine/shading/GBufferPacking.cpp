@@ -1,6 +1,5 @@
 #include "shading/GBufferPacking.h"
 
-#include "shading/ColorSpace.h"
 #include "shading/Constants.h"
 #include "shading/NormalEncoding.h"
 

@@ -12,10 +12,8 @@
 #define NACRE_CONSTANTS_GLSL
 #include "include/constants.glsl"
 #endif
-// Outside #ifdef OUTPUT_DISPLAY: the loader pastes each file once, at its first #include, and
-// gbuffer_packing.glsl needs its sRGB curves in every variant.
-#include "include/tonemap.glsl"
 #ifdef OUTPUT_DISPLAY
+#include "include/tonemap.glsl"
 #ifdef SCREEN_PASS_INPUTS
 flat in float vExposureEv;
 #define DISPLAY_EXPOSURE_EV vExposureEv

@@ -5,9 +5,9 @@
 // (docs/performance.md). Each quantity keeps the precision its float or unorm target had:
 //   normal        octahedral (normal_encoding.glsl), two unorm16: packUnorm2x16(e * 0.5 + 0.5)
 //   roughness, metallic   unorm16 each (1/65535 steps)
-//   base color    sRGB-encoded unorm8 (the exact IEC 61966-2-1 curve, tonemap.glsl; decoded by a
-//                 table of the same curve), as the SRGB8_ALPHA8 target stored it; ambient occlusion
-//                 linear unorm8 beside it
+//   base color    sRGB-encoded unorm8 (the exact IEC 61966-2-1 curve: encoded against its decision
+//                 thresholds, decoded by its table, both below), as the SRGB8_ALPHA8 target stored it;
+//                 ambient occlusion linear unorm8 beside it
 //   specular      dielectric F0 and specular weight, unorm16 each (the RGBA16 target's steps)
 //   emission      three half floats in two words (the RGBA16F target's), clamped to the half maximum
 // pack*/unpack* round-trip exactly what the targets held; GLSL rounds packUnorm* to the nearest code
@@ -16,7 +16,6 @@
 #define NACRE_GBUFFER_PACKING_GLSL
 
 #include "include/normal_encoding.glsl"
-#include "include/tonemap.glsl"
 
 // The sRGB decode by table: exact, and 3 ms a 1280x720 frame cheaper on llvmpipe than the curve's
 // three pow (docs/performance.md).
