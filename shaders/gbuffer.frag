@@ -89,10 +89,26 @@ vec3 surfaceNormal() {
     return n;
 }
 
+// GpuScene sets one of METALROUGH_MAP and METALROUGH_IN_ALPHA, never both; glslang's all-features
+// check sets both, and the map itself is then sampled.
+#if defined(METALROUGH_IN_ALPHA) && defined(METALROUGH_MAP)
+#undef METALROUGH_IN_ALPHA
+#endif
+#if defined(METALROUGH_IN_ALPHA) && !(defined(BASECOLOR_MAP) && defined(NORMAL_MAP) && defined(HAS_TANGENTS))
+#error "METALROUGH_IN_ALPHA: the roughness and metallic are carried by the base color and normal maps"
+#endif
+
 void main() {
     vec4 baseColor = uBaseColorFactor;
 #ifdef BASECOLOR_MAP
-    baseColor *= texture(uBaseColorTexture, uvFor(0));
+    vec4 baseColorTexel = texture(uBaseColorTexture, uvFor(0));
+#ifdef METALROUGH_IN_ALPHA
+    // The texel's alpha is the roughness (render/MetallicRoughnessInAlpha.h): only an OPAQUE material
+    // is packed, whose alpha glTF ignores (§3.9.4).
+    baseColor.rgb *= baseColorTexel.rgb;
+#else
+    baseColor *= baseColorTexel;
+#endif
 #endif
 #ifdef HAS_COLOR0
     baseColor *= vColor0;
@@ -108,6 +124,8 @@ void main() {
     vec4 metallicRoughness = texture(uMetallicRoughnessTexture, uvFor(1));
     roughness *= metallicRoughness.g;
     metallic *= metallicRoughness.b;
+#elif defined(METALROUGH_IN_ALPHA)
+    roughness *= baseColorTexel.a;  // the metallic-roughness map's green (and the metallic below)
 #endif
 
     vec3 n = surfaceNormal();
@@ -119,7 +137,11 @@ void main() {
 #ifdef DOUBLE_SIDED
     if (!gl_FrontFacing) b = -b, t = -t;
 #endif
-    vec3 mapped = texture(uNormalTexture, uvFor(2)).xyz * 2.0 - 1.0;
+    vec4 normalTexel = texture(uNormalTexture, uvFor(2));
+#ifdef METALROUGH_IN_ALPHA
+    metallic *= normalTexel.a;  // the metallic-roughness map's blue
+#endif
+    vec3 mapped = normalTexel.xyz * 2.0 - 1.0;
     mapped.xy *= uNormalScale;
     vec3 perturbed = mat3(t, b, n) * mapped;
     n = dot(perturbed, perturbed) > MIN_NORMAL_LENGTH_SQUARED ? normalize(perturbed) : n;

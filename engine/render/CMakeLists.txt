@@ -6,6 +6,7 @@ nacre_add_library(render
         FramePlan.cpp
         LightData.cpp
         MaterialBlock.cpp
+        MetallicRoughnessInAlpha.cpp
         ProgramVariants.cpp
         GpuScene.cpp
         GBuffer.cpp

@@ -1,6 +1,7 @@
 #include "render/GpuScene.h"
 
 #include "render/MaterialBlock.h"
+#include "render/MetallicRoughnessInAlpha.h"
 #include "render/ProgramVariants.h"
 
 #include <algorithm>
@@ -88,13 +89,18 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
     const bool baseColorMap = hasUv && textures.baseColor;
     const bool metalRoughMap = hasUv && textures.metallicRoughness;
+    // The constructor packs a material's maps only where each of its primitives samples both carriers.
+    const bool metalRoughInAlpha = textures.metallicRoughnessInAlpha && baseColorMap && hasUv &&
+                                   textures.normal && (vertex & VERTEX_TANGENTS);
     const bool normalMap = hasUv && textures.normal && (vertex & VERTEX_TANGENTS);
     const bool occlusionMap = hasUv && textures.occlusion;
     const bool emissiveMap = features.emission && hasUv && textures.emissive;
     const bool specularMap = features.specularTarget && hasUv && textures.specular;
     const bool specularColorMap = features.specularTarget && hasUv && textures.specularColor;
-    const bool used[shading::MATERIAL_MAP_COUNT] = {
-        baseColorMap, metalRoughMap, normalMap, occlusionMap, emissiveMap, specularMap, specularColorMap};
+    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,    metalRoughMap || metalRoughInAlpha,
+                                                    normalMap,       occlusionMap,
+                                                    emissiveMap,     specularMap,
+                                                    specularColorMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -111,6 +117,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         {(vertex & VERTEX_COLOR0) != 0, variantBit("gbuffer", "HAS_COLOR0")},
         {baseColorMap, variantBit("gbuffer", "BASECOLOR_MAP")},
         {metalRoughMap, variantBit("gbuffer", "METALROUGH_MAP")},
+        {metalRoughInAlpha, variantBit("gbuffer", "METALROUGH_IN_ALPHA")},
         {normalMap, variantBit("gbuffer", "NORMAL_MAP")},
         {occlusionMap, variantBit("gbuffer", "OCCLUSION_MAP")},
         {emissiveMap, variantBit("gbuffer", "EMISSIVE_MAP")},
@@ -142,6 +149,8 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     samplers_.push_back(makeSampler(scene::Sampler{}, textureSettings.maxAnisotropy));
 
     std::vector<bool> materialUsed(scene.materials.size() + 1, false);
+    // Per material, the vertex features every primitive drawn with it has (AND over them).
+    std::vector<std::uint32_t> materialVertexFeatures(scene.materials.size() + 1, ~0u);
     for (std::size_t i = 0; i < flat.meshes.size(); ++i) {
         const auto& instance = flat.meshes[i];
         const auto& mesh = scene.meshes.at(static_cast<std::size_t>(instance.mesh));
@@ -169,7 +178,11 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             drawable.worldBoundsMax = hi;
             drawables_.push_back(drawable);
             const int material = primitive.material;
-            materialUsed[material < 0 ? scene.materials.size() : static_cast<std::size_t>(material)] = true;
+            const std::size_t slot =
+                material < 0 ? scene.materials.size() : static_cast<std::size_t>(material);
+            materialUsed[slot] = true;
+            materialVertexFeatures[slot] &=
+                primitives_[static_cast<std::size_t>(instance.mesh)][p].vertexFeatures;
         }
     }
 
@@ -180,9 +193,22 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         if (!materialUsed[m]) continue;
         const auto& material = scene.materials[m];
         auto& textures = materialTextures_[m];
-        textures.baseColor = textureFor(material.baseColorTexture, true);
-        textures.metallicRoughness = textureFor(material.metallicRoughnessTexture, false);
-        textures.normal = textureFor(material.normalTexture, false);
+        // Packed only where every primitive drawn with the material samples both carriers: it has their
+        // TEXCOORD set and tangents (primitiveVariant's NORMAL_MAP), so no primitive needs the map itself.
+        const int uvSet = material.baseColorTexture.effectiveTexCoord();
+        const std::uint32_t carriersSampled = VERTEX_TANGENTS | (uvSet == 1 ? VERTEX_UV1 : VERTEX_UV0);
+        if (uvSet <= 1 && canCarryMetallicRoughnessInAlpha(scene, material) &&
+            (materialVertexFeatures[m] & carriersSampled) == carriersSampled) {
+            textures.baseColor = textureFor(material.baseColorTexture, true,
+                                            &material.metallicRoughnessTexture, ROUGHNESS_CHANNEL);
+            textures.normal = textureFor(material.normalTexture, false, &material.metallicRoughnessTexture,
+                                         METALLIC_CHANNEL);
+            textures.metallicRoughnessInAlpha = true;
+        } else {
+            textures.baseColor = textureFor(material.baseColorTexture, true);
+            textures.metallicRoughness = textureFor(material.metallicRoughnessTexture, false);
+            textures.normal = textureFor(material.normalTexture, false);
+        }
         textures.occlusion = textureFor(material.occlusionTexture, false);
         textures.emissive = textureFor(material.emissiveTexture, true);
         if (material.usesSpecularExtension) {
@@ -235,13 +261,23 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     }
 }
 
-GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
+GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb, const scene::TextureRef* alphaFrom,
+                            int alphaChannel) {
     if (!ref.present()) return 0;
     const auto& texture = scene_->textures.at(static_cast<std::size_t>(ref.texture));
     if (texture.image < 0) return 0;
-    const auto key = std::make_pair(texture.image, srgb);
+    TextureKey key{texture.image, srgb};
+    if (alphaFrom) {
+        key.alphaImage = scene_->textures.at(static_cast<std::size_t>(alphaFrom->texture)).image;
+        key.alphaChannel = alphaChannel;
+    }
     if (auto found = textures_.find(key); found != textures_.end()) return found->second.name();
     const auto& image = scene_->images.at(static_cast<std::size_t>(texture.image));
+    std::vector<std::uint8_t> packed;
+    if (alphaFrom)
+        packed =
+            withAlphaFrom(image, scene_->images.at(static_cast<std::size_t>(key.alphaImage)), alphaChannel);
+    const std::uint8_t* pixels = alphaFrom ? packed.data() : image.rgba.data();
     const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
     // Color textures (base color, emissive, specular color) are sRGB-encoded (glTF 2.0 §3.9.2);
     // sampling an SRGB8_ALPHA8 texture decodes before filtering, as the spec expects.
@@ -251,7 +287,7 @@ GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb) {
     // Rows go up in file order: texture coordinate (0,0) is the image's first (top-left) pixel, as
     // glTF's UV convention wants, with no flip.
     glTextureSubImage2D(uploaded.name(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
-                        image.rgba.data());
+                        pixels);
     glGenerateTextureMipmap(uploaded.name());
     textureBytes_ +=
         static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 * 4 / 3;

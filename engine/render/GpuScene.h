@@ -8,6 +8,7 @@
 #include "scene/Scene.h"
 #include "spatial/ObjectBvh.h"
 
+#include <compare>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <map>
@@ -51,6 +52,9 @@ struct Drawable {
 struct MaterialTextures {
     GLuint baseColor = 0, metallicRoughness = 0, normal = 0, occlusion = 0, emissive = 0, specular = 0,
            specularColor = 0;
+    // The roughness in baseColor's alpha and the metallic in normal's, metallicRoughness 0
+    // (MetallicRoughnessInAlpha.h: one texture sample fewer).
+    bool metallicRoughnessInAlpha = false;
 };
 
 struct TextureSettings {
@@ -86,16 +90,26 @@ class GpuScene {
     std::size_t bufferBytes() const { return bufferBytes_; }
 
   private:
-    GLuint textureFor(const scene::TextureRef& ref, bool srgb);
+    // The texture of `ref`'s image in that color space; with `alphaFrom`, its alpha replaced by channel
+    // `alphaChannel` of the image of `alphaFrom` (MetallicRoughnessInAlpha.h). Uploaded once per key.
+    GLuint textureFor(const scene::TextureRef& ref, bool srgb, const scene::TextureRef* alphaFrom = nullptr,
+                      int alphaChannel = 0);
 
     const scene::Scene* scene_;
     std::vector<std::vector<GpuPrimitive>> primitives_; // [mesh][primitive]
     std::vector<Drawable> drawables_;
     spatial::ObjectBvh objectBvh_;
-    std::map<std::pair<int, bool>, gl::Texture> textures_; // (image, sRGB) -> texture
-    std::vector<gl::Sampler> samplers_;                    // per glTF sampler, then the default one
-    std::vector<MaterialTextures> materialTextures_;       // per material, then the default material
-    std::vector<gl::Buffer> materialBlocks_;               // per material, then the default material
+    struct TextureKey {
+        int image = -1;
+        bool srgb = false;
+        int alphaImage = -1; // the image whose channel alphaChannel replaces the alpha; -1: none
+        int alphaChannel = 0;
+        auto operator<=>(const TextureKey&) const = default;
+    };
+    std::map<TextureKey, gl::Texture> textures_;
+    std::vector<gl::Sampler> samplers_;              // per glTF sampler, then the default one
+    std::vector<MaterialTextures> materialTextures_; // per material, then the default material
+    std::vector<gl::Buffer> materialBlocks_;         // per material, then the default material
     scene::Material defaultMaterial_;
     SceneFeatures features_;
     std::size_t textureBytes_ = 0, bufferBytes_ = 0;

@@ -41,6 +41,11 @@ TEST_F(ProgramGLTest, EngineProgramsCompileWithAllFeatures) {
         root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, gbufferAll));
     EXPECT_TRUE(gl::Program::build(
         root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}}, {}));
+    // The metallic-roughness map carried in the base color and normal maps' alpha
+    // (MetallicRoughnessInAlpha.h).
+    EXPECT_TRUE(gl::Program::build(
+        root, {{GL_VERTEX_SHADER, "gbuffer.vert"}, {GL_FRAGMENT_SHADER, "gbuffer.frag"}},
+        {{"HAS_TANGENTS"}, {"HAS_UV0"}, {"BASECOLOR_MAP"}, {"METALROUGH_IN_ALPHA"}, {"NORMAL_MAP"}}));
     EXPECT_TRUE(gl::Program::build(
         root, {{GL_VERTEX_SHADER, "screen_pass.vert"}, {GL_FRAGMENT_SHADER, "lighting.frag"}},
         {{"HAS_SPECULAR_TARGET"}, {"HAS_EMISSION_TARGET"}, {"OUTPUT_DISPLAY"}}));
