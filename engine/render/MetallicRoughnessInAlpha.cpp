@@ -41,13 +41,18 @@ bool canCarryMetallicRoughnessInAlpha(const scene::Scene& scene, const scene::Ma
 
 std::vector<std::uint8_t> withAlphaFrom(const scene::Image& color, const scene::Image& source, int channel) {
     if (color.width != source.width || color.height != source.height)
-        throw std::invalid_argument("withAlphaFrom: " + color.name + " and " + source.name + " differ in size");
-    if (channel < 0 || channel > 3) throw std::invalid_argument("withAlphaFrom: channel " + std::to_string(channel));
-    const std::size_t bytes = static_cast<std::size_t>(color.width) * static_cast<std::size_t>(color.height) * 4;
+        throw std::invalid_argument("withAlphaFrom: " + color.name + " and " + source.name +
+                                    " differ in size");
+    if (channel < 0 || channel > 3)
+        throw std::invalid_argument("withAlphaFrom: channel " + std::to_string(channel));
+    const std::size_t bytes =
+        static_cast<std::size_t>(color.width) * static_cast<std::size_t>(color.height) * 4;
     if (color.rgba.size() != bytes || source.rgba.size() != bytes)
-        throw std::invalid_argument("withAlphaFrom: " + color.name + " or " + source.name + " has no RGBA8 pixels");
+        throw std::invalid_argument("withAlphaFrom: " + color.name + " or " + source.name +
+                                    " has no RGBA8 pixels");
     std::vector<std::uint8_t> packed(color.rgba);
-    for (std::size_t i = 0; i < bytes; i += 4) packed[i + 3] = source.rgba[i + static_cast<std::size_t>(channel)];
+    for (std::size_t i = 0; i < bytes; i += 4)
+        packed[i + 3] = source.rgba[i + static_cast<std::size_t>(channel)];
     return packed;
 }
 

@@ -51,7 +51,8 @@ const Case CASES[] = {
     {"alpha mask", [](Fixture& f) { f.material.alphaMode = scene::AlphaMode::Mask; }, false},
     {"alpha blend", [](Fixture& f) { f.material.alphaMode = scene::AlphaMode::Blend; }, false},
     {"no base color map", [](Fixture& f) { f.material.baseColorTexture.texture = -1; }, false},
-    {"no metallic-roughness map", [](Fixture& f) { f.material.metallicRoughnessTexture.texture = -1; }, false},
+    {"no metallic-roughness map", [](Fixture& f) { f.material.metallicRoughnessTexture.texture = -1; },
+     false},
     {"no normal map", [](Fixture& f) { f.material.normalTexture.texture = -1; }, false},
     {"a texture without an image", [](Fixture& f) { f.scene.textures[1].image = -1; }, false},
     {"normal map of another size", [](Fixture& f) { f.scene.images[2] = image(8, 4, 3); }, false},
@@ -71,7 +72,8 @@ const Case CASES[] = {
      [](Fixture& f) {
          scene::TextureTransform transform;
          transform.texCoord = 1;
-         f.material.baseColorTexture.transform = f.material.metallicRoughnessTexture.transform = scene::TextureTransform{};
+         f.material.baseColorTexture.transform = f.material.metallicRoughnessTexture.transform =
+             scene::TextureTransform{};
          f.material.normalTexture.transform = transform;
      },
      false},
@@ -104,7 +106,8 @@ TEST(WithAlphaFrom, KeepsTheColorAndTakesTheSourceChannel) {
             EXPECT_EQ(packed[i], color.rgba[i]);
             EXPECT_EQ(packed[i + 1], color.rgba[i + 1]);
             EXPECT_EQ(packed[i + 2], color.rgba[i + 2]);
-            EXPECT_EQ(packed[i + 3], source.rgba[i + static_cast<std::size_t>(channel)]) << "channel " << channel;
+            EXPECT_EQ(packed[i + 3], source.rgba[i + static_cast<std::size_t>(channel)])
+                << "channel " << channel;
         }
     }
 }
