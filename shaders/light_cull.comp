@@ -21,7 +21,8 @@ layout(binding = GBUFFER_DEPTH) uniform sampler2D gDepth;  // the G-buffer's dep
 layout(local_size_x = LIGHT_CULL_TILES_PER_GROUP, local_size_y = 1) in;
 
 // Per tile, uTileStride uints: count, covered pixels, 2 unused (TILE_LIST_HEADER_UINTS), then up to
-// uTileCapacity light indices (the stride a multiple of 4: lighting.frag reads uvec4s).
+// uTileCapacity light indices, padded to a whole group of 4 with uPaddingLight (the stride a multiple
+// of 4: lighting.frag reads uvec4s and evaluates all 4).
 layout(std430, binding = TILE_LISTS_BINDING) writeonly buffer TileLights {
     uint tileLights[];
 };
@@ -44,6 +45,7 @@ uniform int uIndicesBase;
 uniform int uTileCountX;
 uniform int uTileStride;
 uniform int uTileCapacity;
+uniform int uPaddingLight;  // the index of render::paddingLight, which contributes exactly 0
 
 const int NO_CANDIDATE = 0x7FFFFFFF;
 
@@ -95,6 +97,10 @@ void main() {
             }
         }
     }
+    // The list's last group of 4 filled with the padding light: lighting.frag evaluates whole groups
+    // (the stride holds them). The count stays the lights that reach the tile.
+    for (int padded = count; (padded & 3) != 0; ++padded)
+        tileLights[base + TILE_LIST_HEADER_UINTS + padded] = uint(uPaddingLight);
     tileLights[base] = uint(count);
     tileLights[base + 1] = covered;
     tileStats[2 * tile] = total;

@@ -58,10 +58,11 @@ void main() {
     // In texels of 4 uints: the header, then the groups of 4 indices.
     int tileBase = ((pixel.y / LIGHT_TILE_SIZE) * vTileGrid.x + pixel.x / LIGHT_TILE_SIZE) * (vTileGrid.y / 4);
     int tileCount = int(texelFetch(uTileLists, tileBase).x);
+    // Whole groups of 4: the last one is padded with a light that adds exactly 0 (render::paddingLight),
+    // which costs less than a remainder test's per-lane loop mask (docs/performance.md).
     for (int k = 0; k < tileCount; k += 4) {
         uvec4 indices = texelFetch(uTileLists, tileBase + TILE_LIST_HEADER_UINTS / 4 + k / 4);
-        int group = min(4, tileCount - k);
-        for (int j = 0; j < group; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, position);
+        for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, position);
     }
     evaluated = tileCount;
 #else

@@ -69,6 +69,7 @@ void LightCullPass::run(const FrameContext& frame) {
     cull.set("uTileCountX", tiles.countX);
     cull.set("uTileStride", tiles.stride);
     cull.set("uTileCapacity", tiles.capacity);
+    cull.set("uPaddingLight", static_cast<int>(lights.size())); // LightUploadPass put it after the lights
     cull.set("uGlobalCount", static_cast<int>(bins.global.size()));
     cull.set("uOffsetsBase", offsetsBase);
     cull.set("uIndicesBase", indicesBase);

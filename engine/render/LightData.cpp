@@ -36,6 +36,14 @@ GpuLight defaultDirectionalLight(const CameraView& view) {
     return light;
 }
 
+GpuLight paddingLight() {
+    GpuLight light{};
+    light.directionType = glm::vec4(0.0f, 0.0f, -1.0f, static_cast<float>(LightType::Point));
+    light.spotCones = glm::vec4(-1.0f, 1.0f, 0.0f, 0.0f);
+    light.classic = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+    return light; // position 0, range 0 (infinite), intensity 0, inverse-square model
+}
+
 LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat, const CameraView& view) {
     LightSet set;
     for (const auto& instance : flat.lights) {

@@ -56,6 +56,14 @@ LightBins binLightsToTiles(const std::vector<GpuLight>& lights, const CameraView
 // above and to the right of the camera.
 GpuLight defaultDirectionalLight(const CameraView& view);
 
+// The light that pads each tile's list to a whole group of 4 (light_cull.comp), so that the tiled
+// loop of lighting.frag evaluates 4 lights a group with no remainder test: on llvmpipe the remainder's
+// per-lane loop mask cost the 4096-light lighting pass more (about 14 %) than the padding's extra
+// evaluations (docs/performance.md). A point light at the eye with no intensity and an infinite range:
+// its attenuation is finite (the distance is clamped, lights.glsl) and its contribution exactly 0, so
+// the sum it is added to keeps its bits. Uploaded after the frame's lights, at index lights.size().
+GpuLight paddingLight();
+
 // color * intensity per channel as GpuLight holds it: saturating at the largest float, and 0 where
 // the color (or the intensity) is 0, so an infinite intensity never makes NaN (docs/numerics.md).
 glm::vec3 radiantIntensity(const glm::vec3& color, float intensity);

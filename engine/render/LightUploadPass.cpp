@@ -9,7 +9,13 @@ namespace nacre::render {
 
 void LightUploadPass::run(const FrameContext& frame) {
     LightTexels& texels = frame.resources.lights;
-    const std::vector<GpuLight>& upload = frame.uploadedLights();
+    // With tiled culling, the padding light after the frame's (paddingLight, LightData.h).
+    std::vector<GpuLight> padded;
+    if (frame.plan.has(PassKind::LightCull)) {
+        padded = frame.uploadedLights();
+        padded.push_back(paddingLight());
+    }
+    const std::vector<GpuLight>& upload = padded.empty() ? frame.uploadedLights() : padded;
     // The shaders index the lights as texels of a buffer texture, which GL bounds (at least 65536 texels:
     // 13107 lights; llvmpipe allows 2^27).
     const GLint maxTexels = frame.resources.maxLightTexels;
@@ -31,8 +37,8 @@ void LightUploadPass::run(const FrameContext& frame) {
     frame.stats.lightsTotal = frame.lights.all.size();
     frame.stats.lightsShaded = frame.lights.all.size();
     // Every light is evaluated at every covered pixel unless the cull pass says otherwise.
-    frame.stats.lightsPerPixelMean = static_cast<double>(upload.size());
-    frame.stats.lightsPerPixelMax = upload.size();
+    frame.stats.lightsPerPixelMean = static_cast<double>(frame.uploadedLights().size());
+    frame.stats.lightsPerPixelMax = frame.uploadedLights().size();
 }
 
 } // namespace nacre::render
