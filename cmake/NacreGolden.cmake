@@ -62,8 +62,11 @@ function(_nacre_golden_test_properties test)
         TIMEOUT 300)
 endfunction()
 
+# GOLDEN_OF <name>: compare with test <name>'s golden instead of one of its own (a compressed twin of a
+# model against the uncompressed model's golden); update-goldens never rewrites it from this test.
 function(nacre_add_golden_test)
-    cmake_parse_arguments(PARSE_ARGV 0 ARG "NEEDS_SHARED" "NAME;SCENE;FAIL;FAIL_FRACTION;HARD_FAIL" "ARGS;CROP")
+    cmake_parse_arguments(PARSE_ARGV 0 ARG "NEEDS_SHARED" "NAME;SCENE;FAIL;FAIL_FRACTION;HARD_FAIL;GOLDEN_OF"
+        "ARGS;CROP")
     if(NOT ARG_NAME OR NOT ARG_SCENE)
         message(FATAL_ERROR "nacre_add_golden_test needs NAME and SCENE")
     endif()
@@ -89,6 +92,12 @@ function(nacre_add_golden_test)
         message(FATAL_ERROR "nacre_add_golden_test(${ARG_NAME}): CROP takes X Y WIDTH HEIGHT")
     endif()
     list(JOIN ARG_CROP "|" crop)
+    set(golden_name ${ARG_NAME})
+    set(golden_shared 0)
+    if(ARG_GOLDEN_OF)
+        set(golden_name ${ARG_GOLDEN_OF})
+        set(golden_shared 1)
+    endif()
 
     _nacre_golden_common_args(common "${ARG_NAME}" "${ARG_SCENE}" "${ARG_NEEDS_SHARED}" "${ARG_ARGS}")
     add_test(NAME golden.${ARG_NAME}
@@ -97,7 +106,7 @@ function(nacre_add_golden_test)
             "-DCROP_TOOL=$<TARGET_FILE:nacre-imgcrop>"
             "-DCROP=${crop}"
             "-DOUTPUT=${NACRE_GOLDEN_OUTPUT_DIR}/${ARG_NAME}.png"
-            "-DGOLDEN=${NACRE_GOLDEN_IMAGES_DIR}/${ARG_NAME}.png"
+            "-DGOLDEN=${NACRE_GOLDEN_IMAGES_DIR}/${golden_name}.png" "-DGOLDEN_OF_ANOTHER=${golden_shared}"
             "-DDIFF=${NACRE_GOLDEN_OUTPUT_DIR}/${ARG_NAME}.diff.png"
             "-DFAIL=${ARG_FAIL}" "-DFAIL_FRACTION=${ARG_FAIL_FRACTION}" "-DHARD_FAIL=${ARG_HARD_FAIL}"
             -P "${NACRE_GOLDEN_SOURCE_DIR}/RunGolden.cmake")

@@ -2,6 +2,7 @@
 
 #include "gltf/AccessorReader.h"
 #include "gltf/DocumentPrecheck.h"
+#include "gltf/DracoDecoder.h"
 #include "gltf/GlbContainer.h"
 #include "gltf/ImageDecoder.h"
 #include "gltf/LoadContext.h"
@@ -13,6 +14,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <tiny_gltf.h>
 
@@ -55,6 +58,8 @@ Scene convertModel(tinygltf::Model& model, LoadContext& context) {
     scene.samplers = gltf::convertSamplers(model, context);
     scene.textures = gltf::convertTextures(model, context);
     scene.materials = gltf::convertMaterials(model, scene.textures, context);
+    // Compressed primitives first: decoded into plain accessors, read below like any other.
+    gltf::decodeDracoPrimitives(model, context);
     const gltf::AccessorReader reader(model, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
         scene.meshes.push_back(gltf::convertMesh(model, m, reader, context));
@@ -91,12 +96,25 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     parser.SetFsCallbacks(fileSystem.callbacks());
     parser.SetImageLoader(&gltf::decodeImageForTinygltf, &imageLog);
 
+    // tinygltf 2.7's one objection to Draco files, answered in a copy of the JSON (DracoDecoder.h).
+    const std::optional<std::string> patchedJson = gltf::dracoIndexViewsForTinygltf(json);
+    std::vector<std::uint8_t> patchedGlb;
+    std::span<const std::uint8_t> glbBytes(bytes);
+    if (patchedJson) {
+        json = *patchedJson;
+        if (isGlb) {
+            patchedGlb = gltf::buildGlb(json, gltf::parseGlbContainer(bytes, context).bin);
+            glbBytes = patchedGlb;
+        }
+    }
+
     tinygltf::Model model;
     std::string error;
     std::string warning;
     const bool parsed =
-        isGlb ? parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
-                                            static_cast<unsigned>(bytes.size()), fileSystem.rootForTinygltf())
+        isGlb ? parser.LoadBinaryFromMemory(&model, &error, &warning, glbBytes.data(),
+                                            static_cast<unsigned>(glbBytes.size()),
+                                            fileSystem.rootForTinygltf())
               : parser.LoadASCIIFromString(&model, &error, &warning, json.data(),
                                            static_cast<unsigned>(json.size()), fileSystem.rootForTinygltf());
     // The specific causes first: they explain tinygltf's generic failure.

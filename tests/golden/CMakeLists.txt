@@ -60,6 +60,16 @@ foreach(model Box BoxTextured Duck DamagedHelmet MetalRoughSpheresNoTextures Nor
     nacre_add_sample_golden(${model})
 endforeach()
 
+# KHR_draco_mesh_compression: the Draco variants against the uncompressed models' goldens. Their
+# positions and texture coordinates are quantized (11 and 10-12 bits over the model's box in the
+# samples), which moves silhouettes and texture seams by a fraction of a pixel: an edge pixel may
+# change from the object to the background (no hard-fail bound), at most 0.5 % of the pixels by more
+# than 0.02. tests/scene/DracoTest.cpp holds the geometry to one quantization step.
+foreach(model Box Duck)
+    nacre_add_sample_golden(${model} NAME ${model}-draco VARIANT glTF-Draco GOLDEN_OF ${model}
+        FAIL_FRACTION 0.005 HARD_FAIL 1.0)
+endforeach()
+
 # Cameras holds a perspective (0) and an orthographic (1) camera; MultipleScenes two scenes.
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)

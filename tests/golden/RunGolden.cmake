@@ -25,7 +25,7 @@ else()
     endif()
 endif()
 
-if("$ENV{NACRE_UPDATE_GOLDENS}" STREQUAL "1")
+if("$ENV{NACRE_UPDATE_GOLDENS}" STREQUAL "1" AND NOT GOLDEN_OF_ANOTHER)
     get_filename_component(folder "${GOLDEN}" DIRECTORY)
     file(MAKE_DIRECTORY "${folder}")
     file(COPY_FILE "${OUTPUT}" "${GOLDEN}")

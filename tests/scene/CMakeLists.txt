@@ -12,4 +12,5 @@ nacre_add_gtest(NAME scene_tests
         UriConfinementTest.cpp
         ValidationTest.cpp
         DisplacementExtensionTest.cpp
-    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json)
+        DracoTest.cpp
+    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco)

@@ -24,7 +24,6 @@ const Refusal REFUSALS[] = {
     {"KHR_materials_pbrSpecularGlossiness",
      "required extension KHR_materials_pbrSpecularGlossiness is not supported"},
     {"KHR_materials_unlit", "required extension KHR_materials_unlit is not supported"},
-    {"KHR_draco_mesh_compression", "required extension KHR_draco_mesh_compression is not supported"},
     {"KHR_texture_basisu", "KTX2 data (KHR_texture_basisu)"},
 };
 

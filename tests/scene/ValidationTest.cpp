@@ -230,10 +230,10 @@ TEST(Validation, NodeWithTwoParents) {
 
 TEST(Validation, RequiredUnsupportedExtensionIsNamed) {
     GltfWriter writer;
-    writer.document["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-    writer.document["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    expectLoadError(writer, "draco.gltf",
-                    {"required extension KHR_draco_mesh_compression", "extensionsRequired[0]"});
+    writer.document["extensionsUsed"] = {"EXT_nacre_unknown"};
+    writer.document["extensionsRequired"] = {"EXT_nacre_unknown"};
+    expectLoadError(writer, "unknown.gltf",
+                    {"required extension EXT_nacre_unknown", "extensionsRequired[0]"});
 }
 
 TEST(Validation, OptionalUnsupportedExtensionIsAWarning) {

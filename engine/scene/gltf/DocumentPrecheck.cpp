@@ -17,6 +17,7 @@ constexpr std::array kSupportedExtensions = {
     std::string_view("KHR_texture_transform"),
     std::string_view("KHR_materials_ior"),
     std::string_view("KHR_materials_specular"),
+    std::string_view("KHR_draco_mesh_compression"), // DracoDecoder.h, with Debian's libdraco
     // Nacre's own (docs/displacement.md): applied at load by nacre_geometry.
     std::string_view("NACRE_materials_displacement"),
     std::string_view("NACRE_texture_procedural"),

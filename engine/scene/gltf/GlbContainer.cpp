@@ -17,7 +17,32 @@ std::uint32_t readU32(std::span<const std::uint8_t> bytes, std::uint64_t offset)
            static_cast<std::uint32_t>(bytes[offset + 3]) << 24;
 }
 
+void appendU32(std::vector<std::uint8_t>& bytes, std::uint64_t value) {
+    for (int shift = 0; shift < 32; shift += 8) bytes.push_back(static_cast<std::uint8_t>(value >> shift));
+}
+
 } // namespace
+
+std::vector<std::uint8_t> buildGlb(std::string_view json, std::span<const std::uint8_t> bin) {
+    const std::uint64_t jsonLength = (json.size() + 3) / 4 * 4;
+    const std::uint64_t total =
+        kHeaderSize + kChunkHeaderSize + jsonLength + (bin.empty() ? 0 : kChunkHeaderSize + bin.size());
+    std::vector<std::uint8_t> bytes;
+    bytes.reserve(total);
+    appendU32(bytes, kGlbMagic);
+    appendU32(bytes, 2);
+    appendU32(bytes, total);
+    appendU32(bytes, jsonLength);
+    appendU32(bytes, kJsonChunk);
+    bytes.insert(bytes.end(), json.begin(), json.end());
+    bytes.resize(bytes.size() + (jsonLength - json.size()), ' ');
+    if (!bin.empty()) {
+        appendU32(bytes, bin.size());
+        appendU32(bytes, kBinChunk);
+        bytes.insert(bytes.end(), bin.begin(), bin.end());
+    }
+    return bytes;
+}
 
 bool startsWithGlbMagic(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= 4 && readU32(bytes, 0) == kGlbMagic;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <vector>
 
 namespace nacre::scene::gltf {
 
@@ -22,5 +23,10 @@ bool startsWithGlbMagic(std::span<const std::uint8_t> bytes);
 
 // Throws LoadError (bad magic, version, length, truncated or misordered chunks).
 GlbChunks parseGlbContainer(std::span<const std::uint8_t> bytes, const LoadContext& context);
+
+// A GLB of `json` (padded with spaces to 4 bytes, §4.4.3.1) and `bin` (a whole number of 4-byte words,
+// as parseGlbContainer requires; none when empty): the container the loader hands tinygltf when it
+// changed a GLB's JSON (dracoIndexViewsForTinygltf).
+std::vector<std::uint8_t> buildGlb(std::string_view json, std::span<const std::uint8_t> bin);
 
 } // namespace nacre::scene::gltf
