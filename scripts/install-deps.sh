@@ -12,6 +12,7 @@ packages=(
     libglfw3-dev libimgui-dev                # windowed viewer (nacre-view)
     libtinygltf-dev nlohmann-json3-dev libstb-dev   # glTF
     libdraco-dev                             # KHR_draco_mesh_compression
+    libmeshoptimizer-dev                     # EXT_meshopt_compression
     libopenimageio-dev openimageio-tools     # images (PNG, JPEG, EXR, HDR); idiff for inspection
     glslang-tools                            # shader validation at build time
     libgtest-dev libgmock-dev                # unit tests

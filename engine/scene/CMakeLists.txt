@@ -7,6 +7,8 @@ find_package(nlohmann_json REQUIRED)
 # exports the tinygltf and stb_image copies Draco's tools bundle, which would interpose on Debian's
 # libtinygltf in any program linking both (gltf/DracoMesh.h says what that broke).
 find_package(draco REQUIRED CONFIG)
+# EXT_meshopt_compression: Debian's libmeshoptimizer-dev (its exports are meshopt_* only).
+find_package(meshoptimizer REQUIRED CONFIG)
 add_library(nacre_draco SHARED gltf/DracoMesh.cpp)
 set_target_properties(nacre_draco PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(nacre_draco PRIVATE nacre_warnings draco::draco_static)
@@ -25,7 +27,8 @@ nacre_add_library(scene
         gltf/ImageDecoder.cpp
         gltf/MaterialConverter.cpp
         gltf/MeshConverter.cpp
+        gltf/MeshoptDecoder.cpp
         gltf/NodeConverter.cpp
         gltf/UriConfinement.cpp
     DEPS glm::glm
-    PRIVATE_DEPS nacre_tinygltf nacre_draco OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+    PRIVATE_DEPS nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include "gltf/LoadContext.h"
 #include "gltf/MaterialConverter.h"
 #include "gltf/MeshConverter.h"
+#include "gltf/MeshoptDecoder.h"
 #include "gltf/NodeConverter.h"
 #include "gltf/UriConfinement.h"
 
@@ -58,7 +59,9 @@ Scene convertModel(tinygltf::Model& model, LoadContext& context) {
     scene.samplers = gltf::convertSamplers(model, context);
     scene.textures = gltf::convertTextures(model, context);
     scene.materials = gltf::convertMaterials(model, scene.textures, context);
-    // Compressed primitives first: decoded into plain accessors, read below like any other.
+    // Compressed data first: views decoded in place, primitives into plain accessors, read below like
+    // any other.
+    gltf::decodeMeshoptViews(model, context);
     gltf::decodeDracoPrimitives(model, context);
     const gltf::AccessorReader reader(model, context);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
@@ -96,8 +99,11 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     parser.SetFsCallbacks(fileSystem.callbacks());
     parser.SetImageLoader(&gltf::decodeImageForTinygltf, &imageLog);
 
-    // tinygltf 2.7's one objection to Draco files, answered in a copy of the JSON (DracoDecoder.h).
-    const std::optional<std::string> patchedJson = gltf::dracoIndexViewsForTinygltf(json);
+    // tinygltf 2.7's objections to Draco and meshopt files, answered in a copy of the JSON
+    // (DracoDecoder.h, MeshoptDecoder.h).
+    std::optional<std::string> patchedJson = gltf::dracoIndexViewsForTinygltf(json);
+    if (auto meshopt = gltf::meshoptFallbacksForTinygltf(patchedJson ? std::string_view(*patchedJson) : json))
+        patchedJson = std::move(meshopt);
     std::vector<std::uint8_t> patchedGlb;
     std::span<const std::uint8_t> glbBytes(bytes);
     if (patchedJson) {

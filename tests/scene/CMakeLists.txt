@@ -1,5 +1,6 @@
 # The glTF loader's tests write the small glTF files they need themselves (tests/scene/GltfWriter.h).
 find_package(nlohmann_json REQUIRED)
+find_package(meshoptimizer REQUIRED CONFIG) # MeshoptTest compresses its meshes with the encoder
 
 nacre_add_gtest(NAME scene_tests
     SOURCES
@@ -13,4 +14,5 @@ nacre_add_gtest(NAME scene_tests
         ValidationTest.cpp
         DisplacementExtensionTest.cpp
         DracoTest.cpp
-    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco)
+        MeshoptTest.cpp
+    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

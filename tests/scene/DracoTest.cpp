@@ -2,16 +2,16 @@
 // variants load as their uncompressed twins, within the quantization of the Draco stream, and broken
 // compressed data is a LoadError that names the primitive, never a crash.
 #include "GltfWriter.h"
-#include "scene/gltf/DracoMesh.h"
 #include "scene/Gltf.h"
+#include "scene/gltf/DracoMesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <cctype>
-#include <cstdio>
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 #include <string>
@@ -134,7 +134,9 @@ TEST_P(DracoTwinTest, DecodesToTheUncompressedTwinWithinItsQuantization) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleModels, DracoTwinTest, testing::ValuesIn(TWINS),
-                         [](const testing::TestParamInfo<Twin>& param) { return std::string(param.param.model); });
+                         [](const testing::TestParamInfo<Twin>& param) {
+                             return std::string(param.param.model);
+                         });
 
 // The Draco Box with its compressed bytes changed: each case must be a LoadError naming the
 // extension's primitive (or the data), and never crash.
@@ -150,7 +152,8 @@ const Corruption CORRUPTIONS[] = {
          gltf["bufferViews"][0]["byteLength"] = gltf["bufferViews"][0]["byteLength"].get<int>() / 3;
      },
      "cannot decode the Draco data"},
-    {"zeroed data", [](Json&, std::vector<std::uint8_t>& bin) { std::fill(bin.begin(), bin.begin() + 40, 0); },
+    {"zeroed data",
+     [](Json&, std::vector<std::uint8_t>& bin) { std::fill(bin.begin(), bin.begin() + 40, 0); },
      "cannot decode the Draco data"},
     {"bad bufferView index",
      [](Json& gltf, std::vector<std::uint8_t>&) {
@@ -159,13 +162,14 @@ const Corruption CORRUPTIONS[] = {
      "bufferView 99 out of range"},
     {"unknown attribute id",
      [](Json& gltf, std::vector<std::uint8_t>&) {
-         gltf["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["NORMAL"] = 7;
+         gltf["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]
+             ["NORMAL"] = 7;
      },
      "no attribute with id 7"},
     {"attribute without an accessor",
      [](Json& gltf, std::vector<std::uint8_t>&) {
-         gltf["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]["COLOR_0"] =
-             0;
+         gltf["meshes"][0]["primitives"][0]["extensions"]["KHR_draco_mesh_compression"]["attributes"]
+             ["COLOR_0"] = 0;
      },
      "no COLOR_0 accessor"},
     {"vertex count other than the accessor's",
@@ -227,7 +231,8 @@ TEST(Draco, GlbLoadsAsTheGltf) {
     gltf["buffers"][0]["byteLength"] = bin.size();
     const auto out = testFolder();
     writeFile(out / "Box.glb", makeGlb(gltf.dump(), bin));
-    const scene::Scene fromGlb = scene::loadGltf(out / "Box.glb"), fromGltf = scene::loadGltf(folder / "Box.gltf");
+    const scene::Scene fromGlb = scene::loadGltf(out / "Box.glb"),
+                       fromGltf = scene::loadGltf(folder / "Box.gltf");
     ASSERT_EQ(fromGlb.meshes.size(), 1u);
     ASSERT_EQ(fromGlb.meshes[0].primitives.size(), 1u);
     EXPECT_EQ(fromGlb.meshes[0].primitives[0].indices, fromGltf.meshes[0].primitives[0].indices);

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,8 +115,9 @@ void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& primitive, con
             context.fail("indices accessor " + std::to_string(primitive.indices) + " out of range", where);
         const std::size_t declared = model.accessors[static_cast<std::size_t>(primitive.indices)].count;
         if (declared != faces * 3)
-            context.fail("Draco decoded " + std::to_string(faces) + " triangles (" + std::to_string(faces * 3) +
-                             " indices) but the indices accessor declares " + std::to_string(declared),
+            context.fail("Draco decoded " + std::to_string(faces) + " triangles (" +
+                             std::to_string(faces * 3) + " indices) but the indices accessor declares " +
+                             std::to_string(declared),
                          where);
     }
     std::vector<unsigned char> indexBytes(faces * 3 * sizeof(std::uint32_t));
@@ -133,7 +134,8 @@ void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& primitive, con
     for (const std::string& name : attributes.Keys()) {
         const std::string place = where + ".attributes." + name;
         const tinygltf::Value& id = attributes.Get(name);
-        if (!id.IsInt() || id.GetNumberAsInt() < 0) context.fail("the Draco attribute id is not an integer", place);
+        if (!id.IsInt() || id.GetNumberAsInt() < 0)
+            context.fail("the Draco attribute id is not an integer", place);
         const auto named = primitive.attributes.find(name);
         if (named == primitive.attributes.end())
             context.fail("the primitive has no " + name + " accessor for the Draco attribute", place);
@@ -155,8 +157,8 @@ void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& primitive, con
                          place);
         const auto type = dracoComponent(declared.componentType);
         if (!type)
-            context.fail("attribute " + name + " has component type " + std::to_string(declared.componentType) +
-                             ", which no Draco attribute decodes to",
+            context.fail("attribute " + name + " has component type " +
+                             std::to_string(declared.componentType) + ", which no Draco attribute decodes to",
                          place);
         std::vector<unsigned char> bytes;
         if (!mesh.values(uniqueId, *type, components, bytes))
@@ -183,7 +185,8 @@ std::optional<std::string> dracoIndexViewsForTinygltf(std::string_view json) {
     for (auto& mesh : root["meshes"]) {
         if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
         for (auto& primitive : mesh["primitives"]) {
-            if (!primitive.is_object() || !primitive.contains("indices") || !primitive["indices"].is_number_unsigned())
+            if (!primitive.is_object() || !primitive.contains("indices") ||
+                !primitive["indices"].is_number_unsigned())
                 continue;
             const auto extensions = primitive.find("extensions");
             if (extensions == primitive.end() || !extensions->is_object()) continue;
@@ -197,8 +200,10 @@ std::optional<std::string> dracoIndexViewsForTinygltf(std::string_view json) {
             // decodeDracoPrimitives to name.
             const nlohmann::json& view = (*draco)["bufferView"];
             const bool valid = view.is_number_unsigned() && root.contains("bufferViews") &&
-                               root["bufferViews"].is_array() && view.get<std::uint64_t>() < root["bufferViews"].size();
-            if (!valid && (!root.contains("bufferViews") || !root["bufferViews"].is_array() || root["bufferViews"].empty()))
+                               root["bufferViews"].is_array() &&
+                               view.get<std::uint64_t>() < root["bufferViews"].size();
+            if (!valid && (!root.contains("bufferViews") || !root["bufferViews"].is_array() ||
+                           root["bufferViews"].empty()))
                 continue;
             accessors[index]["bufferView"] = valid ? view : nlohmann::json(0);
             changed = true;

@@ -12,7 +12,8 @@ struct DracoMesh::Impl {
 
 namespace {
 
-std::unique_ptr<draco::Mesh> decode(const std::uint8_t* data, std::size_t size, bool skipPositionDequantization) {
+std::unique_ptr<draco::Mesh> decode(const std::uint8_t* data, std::size_t size,
+                                    bool skipPositionDequantization) {
     draco::DecoderBuffer input;
     input.Init(reinterpret_cast<const char*>(data), size);
     const auto type = draco::Decoder::GetEncodedGeometryType(&input);
@@ -55,8 +56,12 @@ DracoMesh::~DracoMesh() = default;
 DracoMesh::DracoMesh(DracoMesh&&) noexcept = default;
 DracoMesh& DracoMesh::operator=(DracoMesh&&) noexcept = default;
 
-std::size_t DracoMesh::points() const { return impl_->mesh->num_points(); }
-std::size_t DracoMesh::triangles() const { return impl_->mesh->num_faces(); }
+std::size_t DracoMesh::points() const {
+    return impl_->mesh->num_points();
+}
+std::size_t DracoMesh::triangles() const {
+    return impl_->mesh->num_faces();
+}
 
 bool DracoMesh::triangle(std::size_t t, std::uint32_t corners[3]) const {
     const draco::Mesh::Face& face = impl_->mesh->face(draco::FaceIndex(static_cast<std::uint32_t>(t)));
@@ -72,7 +77,8 @@ int DracoMesh::components(std::uint32_t uniqueId) const {
     return attribute ? attribute->num_components() : 0;
 }
 
-bool DracoMesh::values(std::uint32_t uniqueId, Component type, int components, std::vector<std::uint8_t>& out) const {
+bool DracoMesh::values(std::uint32_t uniqueId, Component type, int components,
+                       std::vector<std::uint8_t>& out) const {
     const draco::PointAttribute* attribute = impl_->mesh->GetAttributeByUniqueId(uniqueId);
     if (!attribute || components < 1 || components > 4) return false;
     const draco::Mesh& mesh = *impl_->mesh;
