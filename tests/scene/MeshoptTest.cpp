@@ -33,8 +33,9 @@ Grid grid() {
         for (int x = 0; x < nx; ++x) {
             const float h = 0.1f * std::sin(float(x)) * std::cos(float(y));
             g.positions.insert(g.positions.end(), {float(x), float(y), h});
-            const glm::vec3 n = glm::normalize(glm::vec3(-0.1f * std::cos(float(x)) * std::cos(float(y)),
-                                                         0.1f * std::sin(float(x)) * std::sin(float(y)), 1.0f));
+            const glm::vec3 n =
+                glm::normalize(glm::vec3(-0.1f * std::cos(float(x)) * std::cos(float(y)),
+                                         0.1f * std::sin(float(x)) * std::sin(float(y)), 1.0f));
             g.normals.insert(g.normals.end(), {n.x, n.y, n.z});
             g.uvs.insert(g.uvs.end(), {float(x) / (nx - 1), float(y) / (ny - 1)});
         }
@@ -74,8 +75,8 @@ std::filesystem::path writeGrid(const std::string& name, const Layout& layout) {
     Json views = Json::array();
     std::size_t fallbackOffset = 0;
     // One view: raw bytes, their stride and count, the meshopt mode and filter.
-    auto view = [&](const void* raw, std::size_t stride, std::size_t count, const char* mode, const char* filter,
-                    bool vertexStride) {
+    auto view = [&](const void* raw, std::size_t stride, std::size_t count, const char* mode,
+                    const char* filter, bool vertexStride) {
         const std::size_t bytes = stride * count;
         if (!layout.compressed) return writer.addView(raw, bytes, vertexStride ? int(stride) : 0);
         const std::vector<std::uint8_t> encoded = std::string(mode) == "ATTRIBUTES"
@@ -83,10 +84,12 @@ std::filesystem::path writeGrid(const std::string& name, const Layout& layout) {
                                                       : encodeTriangles(g.indices, std::size_t(g.vertices));
         const int source = writer.addView(encoded); // the compressed bytes, in buffer 0
         const std::size_t at = writer.document["bufferViews"][source]["byteOffset"];
-        Json extension = {{"buffer", 0}, {"byteOffset", at}, {"byteLength", encoded.size()},
-                          {"byteStride", stride}, {"count", count}, {"mode", mode}};
+        Json extension = {{"buffer", 0},          {"byteOffset", at}, {"byteLength", encoded.size()},
+                          {"byteStride", stride}, {"count", count},   {"mode", mode}};
         if (std::string(filter) != "NONE") extension["filter"] = filter;
-        Json compressed = {{"buffer", 1}, {"byteOffset", fallbackOffset}, {"byteLength", bytes},
+        Json compressed = {{"buffer", 1},
+                           {"byteOffset", fallbackOffset},
+                           {"byteLength", bytes},
                            {"extensions", {{"EXT_meshopt_compression", extension}}}};
         if (vertexStride) compressed["byteStride"] = stride;
         fallbackOffset += (bytes + 3) / 4 * 4;
@@ -100,7 +103,8 @@ std::filesystem::path writeGrid(const std::string& name, const Layout& layout) {
         // The encoder reads 4 floats a vector (the fourth is kept as is in the fourth byte).
         std::vector<float> normals4;
         for (int i = 0; i < g.vertices; ++i)
-            normals4.insert(normals4.end(), {g.normals[3 * i], g.normals[3 * i + 1], g.normals[3 * i + 2], 1.0f});
+            normals4.insert(normals4.end(),
+                            {g.normals[3 * i], g.normals[3 * i + 1], g.normals[3 * i + 2], 1.0f});
         std::vector<std::int8_t> octahedral(std::size_t(g.vertices) * 4);
         meshopt_encodeFilterOct(octahedral.data(), std::size_t(g.vertices), 4, 8, normals4.data());
         const int normals = view(octahedral.data(), 4, std::size_t(g.vertices), "ATTRIBUTES",
@@ -119,12 +123,12 @@ std::filesystem::path writeGrid(const std::string& name, const Layout& layout) {
     Json document = writer.document;
     std::vector<std::uint8_t> bin = writer.bin;
     while (bin.size() % 4) bin.push_back(0);
-    document["buffers"] = Json::array({{{"byteLength", bin.size()},
-                                        {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
+    document["buffers"] = Json::array(
+        {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
     document["extensionsUsed"] = Json::array();
     if (layout.compressed) {
-        document["buffers"].push_back(
-            {{"byteLength", fallbackOffset}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+        document["buffers"].push_back({{"byteLength", fallbackOffset},
+                                       {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
         document["extensionsUsed"].push_back("EXT_meshopt_compression");
         document["extensionsRequired"] = {"EXT_meshopt_compression"};
     }
@@ -152,7 +156,8 @@ TEST(Meshopt, DecodesExactlyToTheUncompressedTwin) {
     auto canonical = [](std::vector<std::uint32_t> indices) {
         for (std::size_t t = 0; t + 2 < indices.size(); t += 3)
             while (indices[t] > indices[t + 1] || indices[t] > indices[t + 2])
-                std::rotate(indices.begin() + long(t), indices.begin() + long(t) + 1, indices.begin() + long(t) + 3);
+                std::rotate(indices.begin() + long(t), indices.begin() + long(t) + 1,
+                            indices.begin() + long(t) + 3);
         return indices;
     };
     EXPECT_EQ(canonical(a.indices), canonical(b.indices));
@@ -191,8 +196,10 @@ const Corruption CORRUPTIONS[] = {
      "buffer 7 out of range"},
     {"bytes past the buffer", [](Json& d) { extensionOf(d, POSITION_VIEW)["byteOffset"] = 1 << 20; },
      "the compressed bytes end at byte"},
-    {"unknown mode", [](Json& d) { extensionOf(d, POSITION_VIEW)["mode"] = "POINTS"; }, "unknown mode \"POINTS\""},
-    {"unknown filter", [](Json& d) { extensionOf(d, POSITION_VIEW)["filter"] = "LOG"; }, "unknown filter \"LOG\""},
+    {"unknown mode", [](Json& d) { extensionOf(d, POSITION_VIEW)["mode"] = "POINTS"; },
+     "unknown mode \"POINTS\""},
+    {"unknown filter", [](Json& d) { extensionOf(d, POSITION_VIEW)["filter"] = "LOG"; },
+     "unknown filter \"LOG\""},
     {"stride not a multiple of 4", [](Json& d) { extensionOf(d, POSITION_VIEW)["byteStride"] = 6; },
      "multiple of 4"},
     {"count larger than the view", [](Json& d) { extensionOf(d, POSITION_VIEW)["count"] = 1000; },

@@ -14,7 +14,8 @@ std::optional<std::string> meshoptFallbacksForTinygltf(std::string_view json) {
     for (auto& buffer : root["buffers"]) {
         if (!buffer.is_object() || buffer.contains("uri")) continue;
         const auto extensions = buffer.find("extensions");
-        if (extensions == buffer.end() || !extensions->is_object() || !extensions->contains(MESHOPT_EXTENSION))
+        if (extensions == buffer.end() || !extensions->is_object() ||
+            !extensions->contains(MESHOPT_EXTENSION))
             continue;
         // tinygltf cannot decode an empty data uri: four zero bytes stand in for the buffer.
         buffer["uri"] = "data:application/octet-stream;base64,AAAAAA==";
@@ -47,8 +48,8 @@ void decodeView(tinygltf::Model& model, std::size_t viewIndex, const tinygltf::V
     const std::string mode = stringOr(extension, "mode", "");
     const std::string filter = stringOr(extension, "filter", "NONE");
     if (source < 0 || static_cast<std::size_t>(source) >= model.buffers.size())
-        context.fail("buffer " + std::to_string(source) + " out of range (" + std::to_string(model.buffers.size()) +
-                         " buffers)",
+        context.fail("buffer " + std::to_string(source) + " out of range (" +
+                         std::to_string(model.buffers.size()) + " buffers)",
                      where + ".buffer");
     if (byteOffset < 0 || byteLength < 0 || byteStride <= 0 || count < 0)
         context.fail("byteOffset, byteLength, byteStride and count must be given and not negative", where);
@@ -58,15 +59,16 @@ void decodeView(tinygltf::Model& model, std::size_t viewIndex, const tinygltf::V
         context.fail("the compressed bytes end at byte " + std::to_string(end) + " of a " +
                          std::to_string(data.size()) + "-byte buffer",
                      where);
-    const std::uint64_t decodedBytes = static_cast<std::uint64_t>(count) * static_cast<std::uint64_t>(byteStride);
+    const std::uint64_t decodedBytes =
+        static_cast<std::uint64_t>(count) * static_cast<std::uint64_t>(byteStride);
     if (decodedBytes > MAX_MESHOPT_VIEW_BYTES)
-        context.fail("the view would decode to " + std::to_string(decodedBytes) + " bytes, over the limit of " +
-                         std::to_string(MAX_MESHOPT_VIEW_BYTES),
+        context.fail("the view would decode to " + std::to_string(decodedBytes) +
+                         " bytes, over the limit of " + std::to_string(MAX_MESHOPT_VIEW_BYTES),
                      where);
     tinygltf::BufferView& view = model.bufferViews[viewIndex];
     if (decodedBytes > view.byteLength)
-        context.fail("count * byteStride (" + std::to_string(decodedBytes) + ") exceeds the view's byteLength " +
-                         std::to_string(view.byteLength),
+        context.fail("count * byteStride (" + std::to_string(decodedBytes) +
+                         ") exceeds the view's byteLength " + std::to_string(view.byteLength),
                      where);
 
     std::vector<unsigned char> decoded(static_cast<std::size_t>(decodedBytes));
@@ -84,7 +86,8 @@ void decodeView(tinygltf::Model& model, std::size_t viewIndex, const tinygltf::V
         if (byteStride != 2 && byteStride != 4)
             context.fail(mode + " needs a byteStride of 2 or 4, not " + std::to_string(byteStride), where);
         if (mode == "TRIANGLES" && count % 3 != 0)
-            context.fail("TRIANGLES needs a count that is a multiple of 3, not " + std::to_string(count), where);
+            context.fail("TRIANGLES needs a count that is a multiple of 3, not " + std::to_string(count),
+                         where);
         status = mode == "TRIANGLES"
                      ? meshopt_decodeIndexBuffer(decoded.data(), static_cast<std::size_t>(count),
                                                  static_cast<std::size_t>(byteStride), compressed,
@@ -96,21 +99,24 @@ void decodeView(tinygltf::Model& model, std::size_t viewIndex, const tinygltf::V
         context.fail("unknown mode \"" + mode + "\" (ATTRIBUTES, TRIANGLES or INDICES)", where + ".mode");
     }
     if (status != 0)
-        context.fail("cannot decode the compressed " + mode + " (meshoptimizer error " + std::to_string(status) + ")",
+        context.fail("cannot decode the compressed " + mode + " (meshoptimizer error " +
+                         std::to_string(status) + ")",
                      where);
 
     if (filter == "OCTAHEDRAL") {
         if (mode != "ATTRIBUTES" || (byteStride != 4 && byteStride != 8))
             context.fail("OCTAHEDRAL needs ATTRIBUTES with a byteStride of 4 or 8", where + ".filter");
-        meshopt_decodeFilterOct(decoded.data(), static_cast<std::size_t>(count), static_cast<std::size_t>(byteStride));
+        meshopt_decodeFilterOct(decoded.data(), static_cast<std::size_t>(count),
+                                static_cast<std::size_t>(byteStride));
     } else if (filter == "QUATERNION") {
         if (mode != "ATTRIBUTES" || byteStride != 8)
             context.fail("QUATERNION needs ATTRIBUTES with a byteStride of 8", where + ".filter");
-        meshopt_decodeFilterQuat(decoded.data(), static_cast<std::size_t>(count), static_cast<std::size_t>(byteStride));
+        meshopt_decodeFilterQuat(decoded.data(), static_cast<std::size_t>(count),
+                                 static_cast<std::size_t>(byteStride));
     } else if (filter == "EXPONENTIAL") {
-        if (mode != "ATTRIBUTES")
-            context.fail("EXPONENTIAL needs ATTRIBUTES", where + ".filter");
-        meshopt_decodeFilterExp(decoded.data(), static_cast<std::size_t>(count), static_cast<std::size_t>(byteStride));
+        if (mode != "ATTRIBUTES") context.fail("EXPONENTIAL needs ATTRIBUTES", where + ".filter");
+        meshopt_decodeFilterExp(decoded.data(), static_cast<std::size_t>(count),
+                                static_cast<std::size_t>(byteStride));
     } else if (filter != "NONE") {
         context.fail("unknown filter \"" + filter + "\" (NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL)",
                      where + ".filter");
