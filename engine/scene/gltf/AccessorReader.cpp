@@ -27,27 +27,6 @@ std::uint64_t componentSize(int componentType) {
     }
 }
 
-int componentCount(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-        return 4;
-    case TINYGLTF_TYPE_MAT2:
-        return 4;
-    case TINYGLTF_TYPE_MAT3:
-        return 9;
-    case TINYGLTF_TYPE_MAT4:
-        return 16;
-    default:
-        return 0;
-    }
-}
-
 template <typename T> T load(const std::uint8_t* bytes) {
     T value;
     std::memcpy(&value, bytes, sizeof(T)); // accessors need not be aligned for us; memcpy is exact
@@ -102,6 +81,27 @@ void checkRange(std::uint64_t offset, std::uint64_t count, std::uint64_t stride,
 }
 
 } // namespace
+
+int componentCount(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+        return 4;
+    case TINYGLTF_TYPE_MAT2:
+        return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
+    default:
+        return 0;
+    }
+}
 
 float componentToFloat(const std::uint8_t* bytes, int componentType, bool normalized) {
     // §3.11 (Animations, "implementations MUST use following equations"): signed max(c / 2^(b-1)-1, -1),

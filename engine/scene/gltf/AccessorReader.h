@@ -38,6 +38,9 @@ class AccessorReader {
     const LoadContext& context_;
 };
 
+// Components of an accessor type (TINYGLTF_TYPE_SCALAR 1 ... MAT4 16; 0 for anything else).
+int componentCount(int type);
+
 // Exposed for tests: one component at `bytes` converted to float.
 float componentToFloat(const std::uint8_t* bytes, int componentType, bool normalized);
 

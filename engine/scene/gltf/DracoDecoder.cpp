@@ -1,5 +1,6 @@
 #include "DracoDecoder.h"
 
+#include "AccessorReader.h"
 #include "DracoMesh.h"
 
 #include <cstdint>
@@ -12,21 +13,6 @@
 
 namespace nacre::scene::gltf {
 namespace {
-
-int componentCount(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-        return 4;
-    default:
-        return 0;
-    }
-}
 
 // Appends `bytes` as a new buffer, a buffer view over all of it and an accessor over that view;
 // returns the accessor's index.
@@ -147,7 +133,7 @@ void decodePrimitive(tinygltf::Model& model, tinygltf::Primitive& primitive, con
         if (dracoComponents == 0)
             context.fail("the Draco data has no attribute with id " + std::to_string(uniqueId), place);
         const int components = componentCount(declared.type);
-        if (components == 0 || components != dracoComponents)
+        if (components == 0 || components > 4 || components != dracoComponents)
             context.fail("the Draco attribute has " + std::to_string(dracoComponents) +
                              " components, the accessor's type " + std::to_string(components),
                          place);
