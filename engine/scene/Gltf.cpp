@@ -53,9 +53,9 @@ std::string firstLines(const std::string& text) {
 
 // Everything tinygltf parsed, converted to the scene model. Conversion order follows the references:
 // images <- textures <- materials <- meshes <- nodes <- scenes.
-Scene convertModel(tinygltf::Model& model, LoadContext& context) {
+Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedImages, LoadContext& context) {
     Scene scene;
-    scene.images = gltf::convertImages(model, context);
+    scene.images = gltf::convertImages(model, undecodedImages, context);
     scene.samplers = gltf::convertSamplers(model, context);
     scene.textures = gltf::convertTextures(model, context);
     scene.materials = gltf::convertMaterials(model, scene.textures, context);
@@ -95,6 +95,7 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     gltf::ConfinedFileSystem fileSystem(file.parent_path().empty() ? std::filesystem::path(".")
                                                                    : file.parent_path());
     gltf::ImageDecodeLog imageLog;
+    imageLog.leaveUndecoded = summary.basisuOnlyImages;
     tinygltf::TinyGLTF parser;
     parser.SetFsCallbacks(fileSystem.callbacks());
     parser.SetImageLoader(&gltf::decodeImageForTinygltf, &imageLog);
@@ -136,7 +137,7 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     }
     if (!parsed) context.fail("invalid glTF: " + firstLines(error), "tinygltf");
 
-    Scene scene = convertModel(model, context);
+    Scene scene = convertModel(model, summary.basisuOnlyImages, context);
     scene.sourcePath = file.string();
     scene.warnings = context.takeWarnings();
     return scene;

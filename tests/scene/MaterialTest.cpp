@@ -218,3 +218,61 @@ TEST(Image, TruncatedPngIsAnErrorNotACrash) {
 
 } // namespace
 } // namespace nacre::test
+
+namespace nacre::test {
+namespace {
+
+// KHR_texture_basisu (docs/scene.md): Debian 12 has no KTX2 library, so a KTX2 image is only
+// acceptable where the texture also names a PNG or JPEG source to fall back to.
+std::vector<std::uint8_t> ktx2Bytes() {
+    std::vector<std::uint8_t> bytes = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB, '\r', '\n', 0x1A, '\n'};
+    bytes.resize(64, 0);
+    return bytes;
+}
+
+// One material whose base color texture has a PNG source (image 0) unless `withFallback` is false,
+// and a KHR_texture_basisu source (image 1, KTX2 bytes in a buffer view).
+GltfWriter basisuScene(bool withFallback, bool required) {
+    GltfWriter writer;
+    writer.addMeshNode({{"attributes",
+                         {{"POSITION", writer.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3")},
+                          {"TEXCOORD_0", writer.addFloats({0, 0, 1, 0, 0, 1}, "VEC2")}}},
+                        {"material", 0}});
+    writer.push("images", {{"uri", "data:image/png;base64," + base64(tinyPng())}});
+    writer.push("images", {{"bufferView", writer.addView(ktx2Bytes())}, {"mimeType", "image/ktx2"}});
+    Json texture = {{"extensions", {{"KHR_texture_basisu", {{"source", 1}}}}}};
+    if (withFallback) texture["source"] = 0;
+    writer.push("textures", texture);
+    writer.push("materials", {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}});
+    writer.document["extensionsUsed"] = {"KHR_texture_basisu"};
+    if (required) writer.document["extensionsRequired"] = {"KHR_texture_basisu"};
+    return writer;
+}
+
+TEST(TextureBasisu, OptionalFallsBackToThePngSource) {
+    GltfWriter writer = basisuScene(true, false);
+    const auto scene = writer.load(testFolder() / "fallback.gltf");
+    ASSERT_EQ(scene.textures.size(), 1u);
+    EXPECT_EQ(scene.textures[0].image, 0);
+    ASSERT_EQ(scene.images.size(), 2u);
+    EXPECT_EQ(scene.images[0].width, 2);
+    EXPECT_EQ(scene.images[1].width, 0) << "the KTX2 image is left undecoded";
+    EXPECT_TRUE(scene.images[1].rgba.empty());
+}
+
+TEST(TextureBasisu, RequiredIsRefusedNamingTheExtension) {
+    GltfWriter writer = basisuScene(true, true);
+    const std::string message = loadErrorOf(writer.write(testFolder() / "required.gltf"));
+    EXPECT_NE(message.find("required extension KHR_texture_basisu is not supported"), std::string::npos)
+        << message;
+}
+
+TEST(TextureBasisu, AKtx2SourceWithoutFallbackIsRefused) {
+    GltfWriter writer = basisuScene(true, false);
+    writer.document["textures"][0]["source"] = 1; // the texture's own source is the KTX2 image
+    const std::string message = loadErrorOf(writer.write(testFolder() / "ktx2-source.gltf"));
+    EXPECT_NE(message.find("KTX2 data (KHR_texture_basisu)"), std::string::npos) << message;
+}
+
+} // namespace
+} // namespace nacre::test

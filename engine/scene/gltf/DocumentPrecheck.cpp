@@ -158,6 +158,30 @@ void checkPrimitiveIndices(const Json& root, const LoadContext& context) {
     }
 }
 
+// DocumentSummary::basisuOnlyImages.
+std::vector<bool> basisuOnlyImages(const Json& root, std::size_t imageCount) {
+    std::vector<bool> direct(imageCount, false), basisu(imageCount, false);
+    const auto textures = root.find("textures");
+    if (textures == root.end() || !textures->is_array()) return std::vector<bool>(imageCount, false);
+    auto mark = [&](const Json& object, std::vector<bool>& marks) {
+        const auto source = object.find("source");
+        if (source != object.end() && source->is_number_unsigned() &&
+            source->get<std::uint64_t>() < imageCount)
+            marks[source->get<std::size_t>()] = true;
+    };
+    for (const Json& texture : *textures) {
+        if (!texture.is_object()) continue;
+        mark(texture, direct);
+        const auto extensions = texture.find("extensions");
+        if (extensions == texture.end() || !extensions->is_object()) continue;
+        const auto extension = extensions->find("KHR_texture_basisu");
+        if (extension != extensions->end() && extension->is_object()) mark(*extension, basisu);
+    }
+    std::vector<bool> only(imageCount, false);
+    for (std::size_t i = 0; i < imageCount; ++i) only[i] = basisu[i] && !direct[i];
+    return only;
+}
+
 } // namespace
 
 bool isSupportedExtension(std::string_view name) {
@@ -189,6 +213,7 @@ DocumentSummary precheckDocument(std::string_view jsonText, LoadContext& context
         const auto bufferViewCount = checkBufferViews(root, bufferLengths, context);
         DocumentSummary summary;
         summary.imageLabels = checkImages(root, bufferViewCount, context);
+        summary.basisuOnlyImages = basisuOnlyImages(root, summary.imageLabels.size());
         checkPrimitiveIndices(root, context);
         return summary;
     } catch (const Json::exception& error) {

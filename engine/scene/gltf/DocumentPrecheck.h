@@ -19,6 +19,10 @@ bool isSupportedExtension(std::string_view name);
 
 struct DocumentSummary {
     std::vector<std::string> imageLabels; // name, else external uri, else "": for messages
+    // Per image: referenced only as a texture's KHR_texture_basisu source, never as a texture's own
+    // source. Nacre cannot decode KTX2 (Debian 12 has no library for it), and needs not: such a texture
+    // falls back to its PNG or JPEG source, so the image is left undecoded.
+    std::vector<bool> basisuOnlyImages;
 };
 
 DocumentSummary precheckDocument(std::string_view jsonText, LoadContext& context);

@@ -91,6 +91,9 @@ bool decodeImageForTinygltf(tinygltf::Image* image, int imageIndex, std::string*
                             int /*requestedWidth*/, int /*requestedHeight*/, const unsigned char* bytes,
                             int size, void* userData) {
     auto* log = static_cast<ImageDecodeLog*>(userData);
+    if (log && imageIndex >= 0 && static_cast<std::size_t>(imageIndex) < log->leaveUndecoded.size() &&
+        log->leaveUndecoded[static_cast<std::size_t>(imageIndex)])
+        return true; // left empty: only a KHR_texture_basisu source, which no texture samples
     try {
         if (bytes == nullptr || size <= 0) throw std::runtime_error("no image data");
         DecodedImage decoded = decodeImage({bytes, static_cast<std::size_t>(size)});

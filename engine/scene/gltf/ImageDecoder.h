@@ -24,6 +24,7 @@ DecodedImage decodeImage(std::span<const std::uint8_t> encoded);
 struct ImageDecodeLog {
     std::optional<int> failedIndex;
     std::string failure;
+    std::vector<bool> leaveUndecoded; // per image index (DocumentSummary::basisuOnlyImages)
 };
 
 // The tinygltf::LoadImageDataFunction; userData is an ImageDecodeLog.

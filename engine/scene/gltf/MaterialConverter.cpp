@@ -329,11 +329,16 @@ Material convertMaterial(const tinygltf::Material& source, std::size_t index,
 
 } // namespace
 
-std::vector<Image> convertImages(tinygltf::Model& model, const LoadContext& context) {
+std::vector<Image> convertImages(tinygltf::Model& model, const std::vector<bool>& undecoded,
+                                 const LoadContext& context) {
     std::vector<Image> images;
     images.reserve(model.images.size());
     for (std::size_t i = 0; i < model.images.size(); ++i) {
         tinygltf::Image& source = model.images[i];
+        if (i < undecoded.size() && undecoded[i]) {
+            images.push_back(Image{imageLabel(source, i), 0, 0, {}});
+            continue;
+        }
         // tinygltf only warns when an external image cannot be read; for Nacre it is an error.
         if (source.image.empty() || source.width <= 0 || source.height <= 0)
             context.fail("image file not found or unreadable: \"" + imageLabel(source, i) + "\"",

@@ -11,7 +11,10 @@
 namespace nacre::scene::gltf {
 
 // Moves the decoded pixels out of `model`; an image tinygltf could not read is a LoadError.
-std::vector<Image> convertImages(tinygltf::Model& model, const LoadContext& context);
+// `undecoded`: per image, left empty on purpose (DocumentSummary::basisuOnlyImages); such an image
+// becomes an Image of size 0, which no texture references.
+std::vector<Image> convertImages(tinygltf::Model& model, const std::vector<bool>& undecoded,
+                                 const LoadContext& context);
 std::vector<Sampler> convertSamplers(const tinygltf::Model& model, const LoadContext& context);
 std::vector<Texture> convertTextures(const tinygltf::Model& model, LoadContext& context);
 std::vector<Material> convertMaterials(const tinygltf::Model& model, const std::vector<Texture>& textures,
