@@ -50,7 +50,7 @@ nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-wo
 nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
-    aov-depth aov-emissive aov-light-count exposure tonemap size)
+    aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)
 nacre_add_shot_tests(environment unreadable sanitized cache cache-not-writable specular-from-sh left-out)
 
 # nacre-bench's quality knobs at 160x90, one frame each (docs/quality-knobs.md): rows for every knob,

@@ -147,6 +147,29 @@ def aov_emissive(env):
         check(close(p[:3], emission, 1e-3), f"emissive ({x},{y}) = {p[:3]}, expected {emission}")
 
 
+def emissive_strength(env):
+    """KHR_materials_emissive_strength (issue 20 asks that its support be checked complete): a black,
+    unlit quad emitting emissiveFactor x emissiveStrength is exactly that radiance in the EXR, through
+    the deferred and the forward path, and in the emissive AOV (half floats: 2^-11 relative)."""
+    factor, strength = (0.1, 0.5, 0.9), 16.0
+    expected = tuple(c * strength for c in factor)
+    document, _ = quad_gltf(material={
+        "pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0, "roughnessFactor": 1},
+        "emissiveFactor": list(factor),
+        "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": strength}}})
+    document["nodes"][0]["translation"] = list(QUAD_OFFSET)
+    document["extensionsUsed"] = ["KHR_materials_emissive_strength"]
+    scene = write_json(env.work / "emissive-strength.gltf", document)
+    for path in ([], ["--forward"]):
+        _, _, _, rows = env.pixels(render(env, "emissive-strength.exr", "--no-default-light", *path, scene=scene))
+        for x, y, p in quad_covered(rows):
+            check(all(abs(a - b) <= 2 ** -11 * b for a, b in zip(p[:3], expected)),
+                  f"{' '.join(path) or 'deferred'}: radiance ({x},{y}) = {p[:3]}, expected {expected}")
+    for x, y, p in quad_covered(aov(env, "emissive", scene=scene)):
+        check(all(abs(a - b) <= 2 ** -11 * b for a, b in zip(p[:3], expected)),
+              f"emissive AOV ({x},{y}) = {p[:3]}, expected {expected}")
+
+
 def exr_radiance(env):
     exr = render(env, "radiance.exr")
     channels = exr_channels(exr)
@@ -206,6 +229,7 @@ CASES = {
     "aov-metallic": aov_constant("metallic", (SPHERE_METALLIC,) * 3, 1e-3),
     "aov-depth": aov_depth,
     "aov-emissive": aov_emissive,
+    "emissive-strength": emissive_strength,
     # The sphere has no light: the default directional one, evaluated at every covered pixel.
     "aov-light-count": aov_constant("light-count", (1.0, 1.0, 1.0), 0.0),
     "exposure": exposure,
