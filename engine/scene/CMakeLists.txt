@@ -19,6 +19,7 @@ nacre_add_library(scene
         Flatten.cpp
         TextureTransform.cpp
         Gltf.cpp
+        SpecularGlossiness.cpp
         gltf/AccessorReader.cpp
         gltf/DocumentPrecheck.cpp
         gltf/DracoDecoder.cpp
@@ -31,4 +32,4 @@ nacre_add_library(scene
         gltf/NodeConverter.cpp
         gltf/UriConfinement.cpp
     DEPS glm::glm
-    PRIVATE_DEPS nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+    PRIVATE_DEPS nacre::shading nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

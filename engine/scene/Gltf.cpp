@@ -11,6 +11,7 @@
 #include "gltf/MeshoptDecoder.h"
 #include "gltf/NodeConverter.h"
 #include "gltf/UriConfinement.h"
+#include "scene/SpecularGlossiness.h"
 
 #include <cstring>
 #include <fstream>
@@ -59,6 +60,10 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
     scene.samplers = gltf::convertSamplers(model, context);
     scene.textures = gltf::convertTextures(model, context);
     scene.materials = gltf::convertMaterials(model, scene.textures, context);
+    // KHR_materials_pbrSpecularGlossiness: converted to metallic-roughness here (SpecularGlossiness.h).
+    std::vector<std::string> conversionWarnings;
+    convertSpecularGlossiness(scene, conversionWarnings);
+    for (const std::string& warning : conversionWarnings) context.warn(warning, "materials");
     // Compressed data first: views decoded in place, primitives into plain accessors, read below like
     // any other.
     gltf::decodeMeshoptViews(model, context);

@@ -94,6 +94,17 @@ struct ProceduralTexture {
     glm::vec4 high{1.0f}; // the value at t = 1
 };
 
+// KHR_materials_pbrSpecularGlossiness (archived by Khronos), as the file gives it. Nacre converts it
+// to the metallic-roughness model at load (scene/SpecularGlossiness.h); the record stays for messages
+// and tests.
+struct SpecularGlossiness {
+    glm::vec4 diffuseFactor{1.0f};
+    TextureRef diffuseTexture; // sRGB RGB, linear alpha
+    glm::vec3 specularFactor{1.0f};
+    float glossinessFactor = 1.0f;
+    TextureRef specularGlossinessTexture; // sRGB RGB specular, linear A glossiness
+};
+
 struct Material {
     std::string name;
 
@@ -124,6 +135,10 @@ struct Material {
     glm::vec3 specularColorFactor{1.0f};
     TextureRef specularColorTexture;    // sRGB, RGB
     bool usesSpecularExtension = false; // KHR_materials_specular or KHR_materials_ior present
+
+    // KHR_materials_pbrSpecularGlossiness as the file gave it; already converted into the fields above
+    // when the loader returns (SpecularGlossiness.h).
+    std::optional<SpecularGlossiness> specularGlossiness;
 
     // emissiveFactor * emissiveStrength, per channel, saturating at the largest float and 0 where the
     // factor is 0 (an infinite strength must not make 0 * Inf = NaN).

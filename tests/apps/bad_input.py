@@ -78,9 +78,9 @@ def texture_out_of_range(env):
 
 def required_extension(env):
     document = base()
-    document["extensionsUsed"] = document["extensionsRequired"] = ["KHR_materials_pbrSpecularGlossiness"]
+    document["extensionsUsed"] = document["extensionsRequired"] = ["EXT_nacre_unknown"]
     expect_bad_input(env, write_json(env.work / "required.gltf", document),
-                     r"required extension KHR_materials_pbrSpecularGlossiness is not supported")
+                     r"required extension EXT_nacre_unknown is not supported")
 
 
 def image_decode(env):

@@ -15,4 +15,5 @@ nacre_add_gtest(NAME scene_tests
         DisplacementExtensionTest.cpp
         DracoTest.cpp
         MeshoptTest.cpp
-    DEPS nacre::scene nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)
+        SpecularGlossinessTest.cpp
+    DEPS nacre::scene nacre::shading nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

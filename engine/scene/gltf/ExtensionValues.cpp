@@ -60,6 +60,8 @@ template std::optional<glm::dvec2> optionalVector<2>(const tinygltf::Value&, con
                                                      const LoadContext&, const std::string&);
 template std::optional<glm::dvec3> optionalVector<3>(const tinygltf::Value&, const std::string&,
                                                      const LoadContext&, const std::string&);
+template std::optional<glm::dvec4> optionalVector<4>(const tinygltf::Value&, const std::string&,
+                                                     const LoadContext&, const std::string&);
 template glm::dvec3 vectorOr<3>(const std::vector<double>&, glm::dvec3, const LoadContext&,
                                 const std::string&);
 template glm::dvec4 vectorOr<4>(const std::vector<double>&, glm::dvec4, const LoadContext&,

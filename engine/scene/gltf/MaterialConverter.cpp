@@ -125,6 +125,29 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
             textureRefFromValue(*specular, "specularColorTexture", textures, context, place);
         material.usesSpecularExtension = true;
     }
+    if (const auto* sg =
+            findExtension(source.extensions, "KHR_materials_pbrSpecularGlossiness", context, where)) {
+        const std::string place = where + ".extensions.KHR_materials_pbrSpecularGlossiness";
+        SpecularGlossiness record;
+        record.diffuseFactor =
+            glm::vec4(optionalVector<4>(*sg, "diffuseFactor", context, place).value_or(glm::dvec4(1.0)));
+        record.specularFactor =
+            glm::vec3(optionalVector<3>(*sg, "specularFactor", context, place).value_or(glm::dvec3(1.0)));
+        record.glossinessFactor =
+            static_cast<float>(optionalNumber(*sg, "glossinessFactor", context, place).value_or(1.0));
+        for (int c = 0; c < 4; ++c)
+            if (!(record.diffuseFactor[c] >= 0.0f && record.diffuseFactor[c] <= 1.0f))
+                context.fail("diffuseFactor components must be in [0, 1]", place + ".diffuseFactor");
+        for (int c = 0; c < 3; ++c)
+            if (!(record.specularFactor[c] >= 0.0f && record.specularFactor[c] <= 1.0f))
+                context.fail("specularFactor components must be in [0, 1]", place + ".specularFactor");
+        if (!(record.glossinessFactor >= 0.0f && record.glossinessFactor <= 1.0f))
+            context.fail("glossinessFactor must be in [0, 1]", place + ".glossinessFactor");
+        record.diffuseTexture = textureRefFromValue(*sg, "diffuseTexture", textures, context, place);
+        record.specularGlossinessTexture =
+            textureRefFromValue(*sg, "specularGlossinessTexture", textures, context, place);
+        material.specularGlossiness = record;
+    }
 }
 
 // ---- NACRE_materials_displacement and NACRE_texture_procedural (docs/displacement.md) ----------
