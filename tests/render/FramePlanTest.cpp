@@ -4,6 +4,8 @@
 // pass of the same plan wrote.
 #include "render/FramePlan.h"
 
+#include "support/TestNames.h"
+
 #include <algorithm>
 #include <cctype>
 #include <gtest/gtest.h>
@@ -130,10 +132,7 @@ TEST_P(FramePlanTable, EveryPassReadsWhatAnEarlierPassWrote) {
 
 INSTANTIATE_TEST_SUITE_P(Combinations, FramePlanTable, testing::ValuesIn(CASES),
                          [](const testing::TestParamInfo<PlanCase>& row) {
-                             std::string name = row.param.name;
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name;
+                             return nacre::test::testNameOf(row.param.name);
                          });
 
 TEST(FramePlan, LightingDefinesInTheirOrder) {

@@ -3,6 +3,8 @@
 // packed frame renders the same image is checked by the sample-model comparisons (SampleModelsGLTest).
 #include "render/MetallicRoughnessInAlpha.h"
 
+#include "support/TestNames.h"
+
 #include <cctype>
 #include <functional>
 #include <gtest/gtest.h>
@@ -91,10 +93,7 @@ TEST_P(MetallicRoughnessInAlphaTest, Qualifies) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, MetallicRoughnessInAlphaTest, testing::ValuesIn(CASES),
                          [](const testing::TestParamInfo<Case>& param) {
-                             std::string name = param.param.name;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
+                             return nacre::test::testNameOf(param.param.name);
                          });
 
 TEST(WithAlphaFrom, KeepsTheColorAndTakesTheSourceChannel) {

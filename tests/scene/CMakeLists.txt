@@ -16,4 +16,4 @@ nacre_add_gtest(NAME scene_tests
         DracoTest.cpp
         MeshoptTest.cpp
         SpecularGlossinessTest.cpp
-    DEPS nacre::scene nacre::shading nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)
+    DEPS nacre::scene nacre::shading nacre_test_names nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

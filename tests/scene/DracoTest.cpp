@@ -4,6 +4,7 @@
 #include "GltfWriter.h"
 #include "scene/Gltf.h"
 #include "scene/gltf/DracoMesh.h"
+#include "support/TestNames.h"
 
 #include <algorithm>
 #include <cctype>
@@ -213,10 +214,7 @@ TEST_P(DracoCorruptionTest, IsALoadErrorThatSaysWhat) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, DracoCorruptionTest, testing::ValuesIn(CORRUPTIONS),
                          [](const testing::TestParamInfo<Corruption>& param) {
-                             std::string name = param.param.name;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
+                             return nacre::test::testNameOf(param.param.name);
                          });
 
 // A GLB (the loader rebuilds its container for tinygltf, DracoDecoder.h) decodes like the .gltf.

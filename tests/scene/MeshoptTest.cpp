@@ -4,6 +4,7 @@
 // broken compressed views are LoadErrors naming the view.
 #include "GltfWriter.h"
 #include "scene/Gltf.h"
+#include "support/TestNames.h"
 
 #include <algorithm>
 #include <cctype>
@@ -225,10 +226,7 @@ TEST_P(MeshoptCorruptionTest, IsALoadErrorNamingTheView) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, MeshoptCorruptionTest, testing::ValuesIn(CORRUPTIONS),
                          [](const testing::TestParamInfo<Corruption>& param) {
-                             std::string name = param.param.name;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
+                             return nacre::test::testNameOf(param.param.name);
                          });
 
 } // namespace
