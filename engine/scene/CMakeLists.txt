@@ -30,6 +30,7 @@ nacre_add_library(scene
         gltf/MeshConverter.cpp
         gltf/MeshoptDecoder.cpp
         gltf/NodeConverter.cpp
+        gltf/PrintableMessage.cpp
         gltf/UriConfinement.cpp
     DEPS glm::glm
     PRIVATE_DEPS nacre::shading nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

@@ -16,4 +16,5 @@ nacre_add_gtest(NAME scene_tests
         DracoTest.cpp
         MeshoptTest.cpp
         SpecularGlossinessTest.cpp
+        PrintableMessageTest.cpp
     DEPS nacre::scene nacre::shading nacre_test_names nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

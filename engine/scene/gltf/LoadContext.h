@@ -1,6 +1,7 @@
 #pragma once
 // What every conversion step of the glTF loader shares: the file name for messages, and the warnings.
 
+#include "PrintableMessage.h"
 #include "scene/Gltf.h"
 
 #include <cstddef>
@@ -16,15 +17,18 @@ class LoadContext {
 
     const std::string& file() const { return file_; }
 
-    // Every error reads "<file>: <what> (<where>)" so that a user can find the culprit in the JSON.
+    // Every error reads "<file>: <what> (<where>)" so that a user can find the culprit in the JSON; it
+    // may quote the file, so it is made printable (PrintableMessage.h).
     [[noreturn]] void fail(const std::string& what, const std::string& where) const {
-        throw LoadError(file_ + ": " + what + " (" + where + ")");
+        throw LoadError(printableMessage(file_ + ": " + what + " (" + where + ")"));
     }
-    [[noreturn]] void fail(const std::string& what) const { throw LoadError(file_ + ": " + what); }
+    [[noreturn]] void fail(const std::string& what) const {
+        throw LoadError(printableMessage(file_ + ": " + what));
+    }
 
     // Warnings are collected even by conversions that otherwise only read the context.
     void warn(const std::string& what, const std::string& where) const {
-        warnings_.push_back(what + " (" + where + ")");
+        warnings_.push_back(printableMessage(what + " (" + where + ")"));
     }
     std::vector<std::string> takeWarnings() { return std::move(warnings_); }
 
