@@ -13,11 +13,6 @@ const scene::Texture* textureOf(const scene::Scene& scene, const scene::TextureR
     return &texture;
 }
 
-bool sameTransform(const scene::TextureRef& a, const scene::TextureRef& b) {
-    if (a.transform.has_value() != b.transform.has_value()) return false;
-    return !a.transform || a.transform->matrix() == b.transform->matrix();
-}
-
 } // namespace
 
 bool canCarryMetallicRoughnessInAlpha(const scene::Scene& scene, const scene::Material& material) {
@@ -33,8 +28,7 @@ bool canCarryMetallicRoughnessInAlpha(const scene::Scene& scene, const scene::Ma
         const scene::Image& image = scene.images[static_cast<std::size_t>(texture->image)];
         if (image.width != firstImage.width || image.height != firstImage.height) return false;
         if (texture->sampler != first->sampler) return false;
-        if (ref->effectiveTexCoord() != refs[0]->effectiveTexCoord()) return false;
-        if (!sameTransform(*ref, *refs[0])) return false;
+        if (!ref->mapsLike(*refs[0])) return false;
     }
     return true;
 }

@@ -91,10 +91,13 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     // The magic decides, the extension only insists: a ".glb" that is not GLB is an error.
     const bool isGlb = gltf::startsWithGlbMagic(bytes) || file.extension() == ".glb";
     std::string_view json;
-    if (isGlb)
-        json = gltf::parseGlbContainer(bytes, context).json;
-    else
+    gltf::GlbChunks glbChunks;
+    if (isGlb) {
+        glbChunks = gltf::parseGlbContainer(bytes, context);
+        json = glbChunks.json;
+    } else {
         json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    }
     const gltf::DocumentSummary summary = gltf::precheckDocument(json, context);
 
     gltf::ConfinedFileSystem fileSystem(file.parent_path().empty() ? std::filesystem::path(".")
@@ -115,7 +118,7 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     if (patchedJson) {
         json = *patchedJson;
         if (isGlb) {
-            patchedGlb = gltf::buildGlb(json, gltf::parseGlbContainer(bytes, context).bin);
+            patchedGlb = gltf::buildGlb(json, glbChunks.bin);
             glbBytes = patchedGlb;
         }
     }

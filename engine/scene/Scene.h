@@ -54,6 +54,9 @@ struct TextureRef {
     int effectiveTexCoord() const {
         return transform && transform->texCoord ? *transform->texCoord : texCoord;
     }
+    // Whether both references read their texture at the same coordinates: the same TEXCOORD set and
+    // the same KHR_texture_transform matrix (or none).
+    bool mapsLike(const TextureRef& other) const;
 };
 
 // ---- Materials (glTF 2.0 §3.9 and the KHR extensions Nacre supports) -----------------------------

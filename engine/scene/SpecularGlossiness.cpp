@@ -42,12 +42,6 @@ const Image* imageOf(const Scene& scene, const TextureRef& ref) {
     return result.width > 0 && result.height > 0 ? &result : nullptr;
 }
 
-bool sameMapping(const TextureRef& a, const TextureRef& b) {
-    if (a.effectiveTexCoord() != b.effectiveTexCoord()) return false;
-    if (a.transform.has_value() != b.transform.has_value()) return false;
-    return !a.transform || a.transform->matrix() == b.transform->matrix();
-}
-
 // The texel of `image` nearest to the centre of output texel (x, y) of a width x height grid.
 const std::uint8_t* nearest(const Image& image, int x, int y, int width, int height) {
     const int sx = std::min(image.width - 1, (2 * x + 1) * image.width / (2 * width));
@@ -88,7 +82,7 @@ std::size_t convertSpecularGlossiness(Scene& scene, std::vector<std::string>& wa
         const SpecularGlossiness sg = *material.specularGlossiness;
         const Image* diffuseImage = imageOf(scene, sg.diffuseTexture);
         const Image* sgImage = imageOf(scene, sg.specularGlossinessTexture);
-        if (diffuseImage && sgImage && !sameMapping(sg.diffuseTexture, sg.specularGlossinessTexture)) {
+        if (diffuseImage && sgImage && !sg.diffuseTexture.mapsLike(sg.specularGlossinessTexture)) {
             warnings.push_back("KHR_materials_pbrSpecularGlossiness: the diffuse and specular-glossiness "
                                "textures use different TEXCOORD sets or transforms: the specular-glossiness "
                                "texture is ignored, its factors used (materials[" +

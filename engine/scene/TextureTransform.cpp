@@ -15,4 +15,10 @@ glm::mat3 TextureTransform::matrix() const {
     return translation * rotationMatrix * scaleMatrix;
 }
 
+bool TextureRef::mapsLike(const TextureRef& other) const {
+    if (effectiveTexCoord() != other.effectiveTexCoord()) return false;
+    if (transform.has_value() != other.transform.has_value()) return false;
+    return !transform || transform->matrix() == other.transform->matrix();
+}
+
 } // namespace nacre::scene
