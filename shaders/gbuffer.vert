@@ -1,7 +1,11 @@
 // G-buffer pass, vertex stage: object space -> camera-relative world space -> clip space.
 // Positions are camera-relative (the eye at the origin): the CPU composes model and view
 // translation in double, so objects far from the world origin keep their precision.
+// Motion (docs/motion.md): morph targets first, then the skin (glTF 2.0 §3.7.2.2, §3.7.3).
 #include "include/gbuffer_layout.glsl"
+#if defined(HAS_SKIN) || defined(HAS_MORPH)
+#include "include/constants.glsl"
+#endif
 
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -17,8 +21,37 @@ layout(location = 4) in vec2 aTexCoord1;
 #ifdef HAS_COLOR0
 layout(location = 5) in vec4 aColor0;
 #endif
+#ifdef HAS_SKIN
+layout(location = 6) in uvec4 aJoints0;
+layout(location = 7) in vec4 aWeights0;
+#ifdef HAS_SKIN_8
+layout(location = 8) in uvec4 aJoints1;
+layout(location = 9) in vec4 aWeights1;
+#endif
+// Per joint, world(joint) * inverseBind with the eye's translation taken out, composed in double on
+// the CPU; this draw's joints start at uSkinBase.
+layout(std430, binding = SKIN_MATRICES_BINDING) readonly buffer SkinMatrices {
+    mat4 skinMatrices[];
+};
+uniform int uSkinBase;
+#endif
+#ifdef HAS_MORPH
+// Displacements, uMorphTexels texels per (target, vertex): position, then normal and tangent where
+// the primitive's targets move them (uMorphNormalTexel, uMorphTangentTexel: their texel, -1: none).
+layout(binding = MORPH_DELTAS_UNIT) uniform samplerBuffer uMorphDeltas;
+// The draw's targets with a non-zero weight, (target index, weight), uMorphCount of them from uMorphBase.
+layout(std430, binding = MORPH_WEIGHTS_BINDING) readonly buffer MorphWeights {
+    vec2 morphWeights[];
+};
+uniform int uMorphBase;
+uniform int uMorphCount;
+uniform int uMorphVertexCount;
+uniform int uMorphTexels;
+uniform int uMorphNormalTexel;
+uniform int uMorphTangentTexel;
+#endif
 
-uniform mat4 uModelRelative;   // object -> camera-relative world
+uniform mat4 uModelRelative;   // object -> camera-relative world (unused when skinned)
 uniform mat3 uNormalMatrix;    // inverse transpose of uModelRelative's 3x3
 uniform mat4 uViewProjection;  // camera-relative world -> clip (rotation and projection only)
 
@@ -38,13 +71,56 @@ out vec4 vColor0;
 #endif
 
 void main() {
-    vec4 position = uModelRelative * vec4(aPosition, 1.0);
-    vPosition = position.xyz;
-    vNormal = uNormalMatrix * aNormal;
+    vec3 objectPosition = aPosition;
+    vec3 objectNormal = aNormal;
+#ifdef HAS_TANGENTS
+    vec3 objectTangent = aTangent.xyz;
+#endif
+#ifdef HAS_MORPH
+    // Only the targets with a non-zero weight are in the list: a mesh of many targets of which a few
+    // move costs only those few.
+    for (int i = 0; i < uMorphCount; ++i) {
+        vec2 entry = morphWeights[uMorphBase + i];
+        int first = (int(entry.x) * uMorphVertexCount + gl_VertexID) * uMorphTexels;
+        objectPosition += entry.y * texelFetch(uMorphDeltas, first).xyz;
+        if (uMorphNormalTexel >= 0) objectNormal += entry.y * texelFetch(uMorphDeltas, first + uMorphNormalTexel).xyz;
+#ifdef HAS_TANGENTS
+        if (uMorphTangentTexel >= 0)
+            objectTangent += entry.y * texelFetch(uMorphDeltas, first + uMorphTangentTexel).xyz;
+#endif
+    }
+#endif
+#ifdef HAS_SKIN
+    // The weighted sum of the joints' matrices (linear blend skinning, glTF 2.0 §3.7.3.3); the weights
+    // sum to 1 (normalized at load).
+    mat4 skin = aWeights0.x * skinMatrices[uSkinBase + int(aJoints0.x)] +
+                aWeights0.y * skinMatrices[uSkinBase + int(aJoints0.y)] +
+                aWeights0.z * skinMatrices[uSkinBase + int(aJoints0.z)] +
+                aWeights0.w * skinMatrices[uSkinBase + int(aJoints0.w)];
+#ifdef HAS_SKIN_8
+    skin += aWeights1.x * skinMatrices[uSkinBase + int(aJoints1.x)] +
+            aWeights1.y * skinMatrices[uSkinBase + int(aJoints1.y)] +
+            aWeights1.z * skinMatrices[uSkinBase + int(aJoints1.z)] +
+            aWeights1.w * skinMatrices[uSkinBase + int(aJoints1.w)];
+#endif
+    vec4 position = skin * vec4(objectPosition, 1.0);
+    // Normals by the cofactor matrix (det(M) times M's inverse transpose: no inverse per vertex), its
+    // sign restored so that a mirroring blend keeps the normal outward; the fragment stage normalizes.
+    mat3 linear = mat3(skin);
+    mat3 cofactor = mat3(cross(linear[1], linear[2]), cross(linear[2], linear[0]), cross(linear[0], linear[1]));
+    vNormal = (dot(linear[0], cofactor[0]) < 0.0 ? -1.0 : 1.0) * (cofactor * objectNormal);
+#ifdef HAS_TANGENTS
+    vTangent = vec4(linear * objectTangent, aTangent.w);
+#endif
+#else
+    vec4 position = uModelRelative * vec4(objectPosition, 1.0);
+    vNormal = uNormalMatrix * objectNormal;
 #ifdef HAS_TANGENTS
     // Tangents transform with the model matrix (they lie in the surface); w keeps the handedness.
-    vTangent = vec4(mat3(uModelRelative) * aTangent.xyz, aTangent.w);
+    vTangent = vec4(mat3(uModelRelative) * objectTangent, aTangent.w);
 #endif
+#endif
+    vPosition = position.xyz;
 #ifdef HAS_UV0
     vTexCoord0 = aTexCoord0;
 #endif

@@ -87,6 +87,31 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     } else {
         report["environment"] = nullptr;
     }
+    if (context.motion) {
+        const MotionReport& m = *context.motion;
+        nlohmann::ordered_json animations = nlohmann::ordered_json::array();
+        for (const auto& a : m.animations)
+            animations.push_back({{"name", a.name}, {"start", a.start}, {"end", a.end}});
+        const auto orNull = [&](double value) {
+            return m.measured ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+        };
+        report["motion"] = {{"animations", animations},
+                            {"animation", m.selection},
+                            {"times", m.times.size() <= 1
+                                          ? nlohmann::ordered_json(m.times)
+                                          : nlohmann::ordered_json({{"first", m.times.front()},
+                                                                    {"last", m.times.back()},
+                                                                    {"count", m.times.size()}})},
+                            {"skins", m.skins},
+                            {"skinned_drawables", m.skinnedDrawables},
+                            {"morphed_drawables", m.morphedDrawables},
+                            {"bounds_ms", orNull(m.boundsMs)},
+                            {"refit_ms", orNull(m.refitMs)},
+                            {"bvh_rebuilt", m.measured ? nlohmann::ordered_json(m.rebuilt)
+                                                       : nlohmann::ordered_json(nullptr)}};
+    } else {
+        report["motion"] = nullptr;
+    }
     report["load_ms"] = timings.loadMs;
     report["prepare_ms"] = timings.prepareMs;
     report["context_ms"] = timings.contextMs;

@@ -31,6 +31,22 @@ struct EnvironmentReport {
     float sceneMinimumRoughness = 0.0f;
 };
 
+// The scene's motion and what posing it cost (docs/motion.md).
+struct MotionReport {
+    struct AnimationInfo {
+        std::string name;
+        double start = 0.0, end = 0.0; // seconds
+    };
+    std::vector<AnimationInfo> animations;
+    std::string selection = "all";
+    std::vector<double> times; // the posed times: none (rest pose), one (--time) or a sequence's
+    std::size_t skins = 0, skinnedDrawables = 0, morphedDrawables = 0;
+    // The last pose's update of the drawables' boxes and the object BVH (GpuScene::setPose).
+    double boundsMs = 0.0, refitMs = 0.0;
+    bool rebuilt = false;
+    bool measured = false; // false: no pose was set after the upload (the rest pose)
+};
+
 struct ReportContext {
     std::string scene;
     std::string backend;  // "EGL surfaceless (Mesa)", ...
@@ -38,6 +54,7 @@ struct ReportContext {
     int width = 0, height = 0;
     std::size_t gbufferBytes = 0, textureBytes = 0, bufferBytes = 0;
     std::optional<EnvironmentReport> environment; // absent: "environment": null
+    std::optional<MotionReport> motion; // absent: "motion": null (nothing animated, skinned or morphed)
 };
 
 // With one frame, timings are plain numbers; with several (--repeat), each timing is

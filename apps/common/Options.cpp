@@ -28,7 +28,42 @@ float parseFloat(const std::string& option, const std::string& text) {
     return value;
 }
 
+double parseDouble(const std::string& option, const std::string& text) {
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value))
+        throw UsageError(option + ": expected a finite number, got '" + text + "'");
+    return value;
+}
+
+// The largest sequence nacre-shot writes (a typo such as --fps 30000 should not fill the disk).
+constexpr std::size_t MAX_SEQUENCE_FRAMES = 1000000;
+
 } // namespace
+
+std::vector<double> sequenceTimes(double start, double end, double fps) {
+    std::vector<double> times;
+    const double frames = (end - start) * fps;
+    const auto last = static_cast<std::size_t>(std::floor(frames + 1e-6));
+    for (std::size_t i = 0; i <= last; ++i) times.push_back(start + static_cast<double>(i) / fps);
+    return times;
+}
+
+std::filesystem::path sequenceFrameName(const std::filesystem::path& pattern, std::size_t number) {
+    const std::string name = pattern.filename().string();
+    const auto first = name.find('#');
+    if (first == std::string::npos) return pattern;
+    const auto end = name.find_first_not_of('#', first);
+    const std::size_t width = (end == std::string::npos ? name.size() : end) - first;
+    std::string digits = std::to_string(number);
+    if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+    return pattern.parent_path() / (name.substr(0, first) + digits + name.substr(first + width));
+}
 
 std::string shotUsage() {
     return "usage: nacre-shot SCENE -o OUT.png|OUT.exr [options]\n"
@@ -61,6 +96,13 @@ std::string shotUsage() {
            "  --sh-order L            SH order of the diffuse environment light, 0 to 8 (default 2)\n"
            "  --sh-window none|hann|lanczos      SH window (default: one only where it removes negative "
            "irradiance)\n"
+           "  --time T                the animations' pose at T seconds (default: the rest pose)\n"
+           "  --animation N|NAME|all  which animation plays (default all)\n"
+           "  --time-range START:END  a sequence: one image per frame from START to END seconds, both\n"
+           "                          included; -o names the frames with a run of # (frame_####.png)\n"
+           "  --fps F                 the sequence's frames per second (default 30)\n"
+           "  --orbit DEGREES         turn the default camera about the scene's up axis (+Y) by DEGREES;\n"
+           "                          in a sequence, frame i of N by DEGREES * i / N (a turntable)\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
 }
 
@@ -173,6 +215,24 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             if (comma == std::string::npos) throw UsageError("--pick: expected X,Y, got '" + pixel + "'");
             options.pick = std::make_pair(parseInt("--pick", pixel.substr(0, comma), 0),
                                           parseInt("--pick", pixel.substr(comma + 1), 0));
+        } else if (argument == "--time") {
+            options.time = parseDouble(argument, value());
+        } else if (argument == "--time-range") {
+            const std::string& range = value();
+            const auto colon = range.find(':');
+            if (colon == std::string::npos)
+                throw UsageError("--time-range: expected START:END, got '" + range + "'");
+            options.timeRange = std::make_pair(parseDouble(argument, range.substr(0, colon)),
+                                               parseDouble(argument, range.substr(colon + 1)));
+            if (options.timeRange->second < options.timeRange->first)
+                throw UsageError("--time-range: END must not be before START");
+        } else if (argument == "--fps") {
+            options.fps = parseDouble(argument, value());
+            if (!(options.fps > 0.0)) throw UsageError("--fps: must be > 0");
+        } else if (argument == "--animation") {
+            options.animation = value();
+        } else if (argument == "--orbit") {
+            options.orbitDegrees = parseDouble(argument, value());
         } else if (argument == "--no-default-light") {
             options.defaultLight = false;
         } else if (!argument.empty() && argument[0] == '-') {
@@ -199,6 +259,23 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         throw UsageError("-o: the output must end in .png or .exr, got '" + options.output.string() + "'");
     if (options.aov && extension != ".exr")
         throw UsageError("--aov writes linear floats: the output must be .exr");
+    if (options.time && options.timeRange)
+        throw UsageError("--time renders one pose, --time-range a sequence: leave out one of them");
+    if (options.animation != "all" && !options.time && !options.timeRange)
+        throw UsageError("--animation chooses what plays at --time or over --time-range: give one of them");
+    if (options.orbitDegrees && options.cameraIndex)
+        throw UsageError("--orbit turns the default camera: leave out --camera");
+    if (options.timeRange) {
+        if (options.output.filename().string().find('#') == std::string::npos)
+            throw UsageError("--time-range writes one image per frame: -o must name them with a run of # "
+                             "(frame_####.png)");
+        const double frames = (options.timeRange->second - options.timeRange->first) * options.fps;
+        if (frames + 1.0 > static_cast<double>(MAX_SEQUENCE_FRAMES))
+            throw UsageError("--time-range at --fps makes more than " + std::to_string(MAX_SEQUENCE_FRAMES) +
+                             " frames");
+        if (options.pick) throw UsageError("--pick looks at one frame: leave out --time-range");
+        if (options.repeat > 0) throw UsageError("--repeat times one frame: leave out --time-range");
+    }
     if (options.path == render::RenderPath::Forward && options.aov)
         throw UsageError("--aov reads the G-buffer, which --forward does not write: leave out one of them");
     return options;

@@ -43,8 +43,23 @@ struct ShotOptions {
     render::EnvironmentSettings environmentSettings;
     render::RenderPath path = render::RenderPath::Deferred;         // --forward: the forward path
     render::LightCulling lightCulling = render::LightCulling::Auto; // --light-culling
+    // Motion (docs/motion.md): the pose at --time T seconds, or a sequence of frames over --time-range at
+    // --fps; without either, the scene's rest pose. --animation: "all" (default), an index or a name.
+    std::optional<double> time;
+    std::optional<std::pair<double, double>> timeRange;
+    double fps = 30.0;
+    std::string animation = "all";
+    std::optional<double> orbitDegrees; // --orbit: the default camera turned about the scene's up axis
     bool help = false;
 };
+
+// The times of a --time-range sequence: START, START + 1/fps, ... up to END (within a millionth of a
+// frame, so that 0:1 at 24 fps gives 25 frames, both ends included).
+std::vector<double> sequenceTimes(double start, double end, double fps);
+
+// The output file of frame `number`: the first run of '#' in the name replaced by the number, zero
+// padded to the run's length ("frame_####.png", 7 -> "frame_0007.png").
+std::filesystem::path sequenceFrameName(const std::filesystem::path& pattern, std::size_t number);
 
 // Throws UsageError.
 ShotOptions parseShotOptions(const std::vector<std::string>& arguments);

@@ -51,7 +51,7 @@ class GpuTimer {
         material.metallicFactor = 0.0f;
         material.roughnessFactor = 0.5f;
         scene_.materials.push_back(material);
-        scene_.meshes.push_back({"sphere", {sphere}});
+        scene_.meshes.push_back({"sphere", {sphere}, {}});
         scene::Camera camera;
         camera.type = scene::Camera::Type::Orthographic;
         camera.xmag = camera.ymag = 1.0f;

@@ -10,6 +10,7 @@
 #include "gl/DebugOutput.h"
 #include "image/Image.h"
 #include "render/Renderer.h"
+#include "scene/Animation.h"
 #include "scene/Gltf.h"
 
 #include <chrono>
@@ -26,17 +27,54 @@ double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Throws std::out_of_range naming the file when it lacks the camera --camera asks for.
+// Throws std::out_of_range naming the file when it lacks the camera --camera asks for. A glTF camera
+// is seen as posed (it may be animated); the framing camera frames the rest pose, so that a sequence
+// keeps one framing and a --time shot frames like the sequence's frame of that time.
 nacre::render::CameraView chooseCamera(const nacre::app::ShotOptions& options,
-                                       const nacre::app::LoadedScene& loaded, float aspect) {
+                                       const nacre::app::LoadedScene& loaded,
+                                       const nacre::scene::FlatScene& rest, float aspect,
+                                       double orbitDegrees) {
     using namespace nacre;
-    if (!options.cameraIndex) return render::defaultCamera(loaded.scene, loaded.flat, aspect);
+    if (!options.cameraIndex) {
+        const render::CameraView view =
+            loaded.flat.cameras.empty() ? render::cameraFramingBounds(rest.boundsMin, rest.boundsMax, aspect)
+                                        : render::defaultCamera(loaded.scene, loaded.flat, aspect);
+        if (orbitDegrees == 0.0) return view;
+        const bool hasBounds = rest.boundsMin.x <= rest.boundsMax.x;
+        return render::orbitCamera(
+            view, hasBounds ? (rest.boundsMin + rest.boundsMax) * 0.5 : glm::dvec3(0.0), orbitDegrees);
+    }
     try {
         return render::cameraFromScene(loaded.scene, loaded.flat, *options.cameraIndex, aspect);
     } catch (const std::out_of_range& error) {
         throw std::out_of_range(options.scene.string() + ": " + error.what());
     }
 }
+
+// The animations nacre-shot plays, and the pose they give the scene at a time.
+class Poser {
+  public:
+    Poser(const nacre::app::ShotOptions& options, nacre::app::LoadedScene& loaded) : loaded_(loaded) {
+        if (!options.time && !options.timeRange) return;
+        try {
+            selection_ = nacre::scene::parseAnimationSelection(loaded.scene, options.animation);
+        } catch (const std::invalid_argument& error) {
+            throw std::out_of_range(std::string("--animation: ") + error.what()); // bad input: exit 2
+        }
+        if (loaded.scene.animations.empty())
+            std::cerr << "nacre-shot: warning: " << options.scene.string()
+                      << " has no animation: every time shows the rest pose\n";
+    }
+    // The scene's nodes, and the flat scene, at `time`.
+    void poseAt(double time) {
+        nacre::scene::applyAnimations(loaded_.scene, selection_, time);
+        loaded_.flat = nacre::scene::flatten(loaded_.scene, loaded_.flat.sceneIndex);
+    }
+
+  private:
+    nacre::app::LoadedScene& loaded_;
+    nacre::scene::AnimationSelection selection_;
+};
 
 // --pick X,Y: the nearest surface under the pixel's center, along the ray of the frame's camera
 // (app::ScenePicker, shared with nacre-view), as one JSON object.
@@ -85,10 +123,26 @@ int run(const nacre::app::ShotOptions& options) {
     app::LoadedScene loaded = app::loadScene(options.scene, options.sceneIndex, options.maxTriangles);
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-shot: warning: " << warning << "\n";
 
+    // The rest pose frames the default camera; --time poses the scene before anything else looks at it.
+    const scene::FlatScene rest = loaded.flat;
+    Poser poser(options, loaded);
+    const std::vector<double> times =
+        options.timeRange
+            ? app::sequenceTimes(options.timeRange->first, options.timeRange->second, options.fps)
+        : options.time ? std::vector<double>{*options.time}
+                       : std::vector<double>{};
+    if (!times.empty()) poser.poseAt(times.front());
+    const auto orbitAt = [&](std::size_t frame) {
+        if (!options.orbitDegrees) return 0.0;
+        return options.timeRange
+                   ? *options.orbitDegrees * static_cast<double>(frame) / static_cast<double>(times.size())
+                   : *options.orbitDegrees;
+    };
+
     // The camera is chosen before the GL context is made: a --camera the file lacks is bad input
     // (exit 2) whether or not a context could be made.
     const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-    const render::CameraView view = chooseCamera(options, loaded, aspect);
+    render::CameraView view = chooseCamera(options, loaded, rest, aspect, orbitAt(0));
 
     // The environment map is read before the context too: an unreadable map is bad input.
     const std::optional<environment::EnvironmentMap> environmentMap =
@@ -113,6 +167,9 @@ int run(const nacre::app::ShotOptions& options) {
     if (app::addDefaultLight(lights, view, options.defaultLight, environmentMap.has_value()))
         std::cerr << "nacre-shot: the scene has no lights: added one directional light (--no-default-light: "
                      "none)\n";
+    std::optional<render::PoseUpdate> lastPose;
+    // A posed single frame measures what posing costs: its boxes set again and the BVH refitted.
+    if (options.time && gpuScene.features().motion) lastPose = gpuScene.setPose(loaded.flat);
 
     render::FrameSettings settings = app::frameSettingsFrom(options);
     const bool exr = options.output.extension() == ".exr";
@@ -132,23 +189,49 @@ int run(const nacre::app::ShotOptions& options) {
 
     render::Renderer renderer(gl::defaultShaderRoot());
     std::vector<render::FrameStats> frames;
-    if (options.repeat > 0)
-        renderer.render(gpuScene, view, lights, settings,
-                        gpuEnvironment.get()); // warm-up: compiles, first-use costs
-    const int count = options.repeat > 0 ? options.repeat : 1;
-    for (int i = 0; i < count; ++i)
-        frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+    const auto writeOutput = [&](const std::filesystem::path& file) {
+        if (settings.output == render::Output::Display) {
+            const auto pixels = renderer.readDisplay();
+            image::writePng8(file, options.width, options.height, 4, pixels.data());
+        } else {
+            image::ImageF linear{options.width, options.height, 4, renderer.readLinear()};
+            image::writeExrFloat(file, linear);
+        }
+    };
+    if (options.timeRange) {
+        // One context, one upload: each frame poses the scene, refits the BVH and renders.
+        const auto sequenceStart = std::chrono::steady_clock::now();
+        double lastProgress = 0.0;
+        for (std::size_t frame = 0; frame < times.size(); ++frame) {
+            if (frame > 0) {
+                poser.poseAt(times[frame]);
+                lastPose = gpuScene.setPose(loaded.flat);
+                view = chooseCamera(options, loaded, rest, aspect, orbitAt(frame));
+                lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
+                app::addDefaultLight(lights, view, options.defaultLight, environmentMap.has_value());
+            }
+            frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+            writeOutput(app::sequenceFrameName(options.output, frame));
+            const double elapsed = msSince(sequenceStart);
+            if (elapsed > 1000.0 && elapsed - lastProgress > 1000.0) {
+                lastProgress = elapsed;
+                std::cerr << "nacre-shot: frame " << frame + 1 << " of " << times.size()
+                          << " (t = " << times[frame] << " s), " << static_cast<int>(elapsed / 1000.0)
+                          << " s\n";
+            }
+        }
+    } else {
+        if (options.repeat > 0)
+            renderer.render(gpuScene, view, lights, settings,
+                            gpuEnvironment.get()); // warm-up: compiles, first-use costs
+        const int count = options.repeat > 0 ? options.repeat : 1;
+        for (int i = 0; i < count; ++i)
+            frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+    }
 
     const auto errors = debug.takeErrors();
     for (const auto& error : errors) std::cerr << "nacre-shot: " << error << "\n";
-
-    if (settings.output == render::Output::Display) {
-        const auto pixels = renderer.readDisplay();
-        image::writePng8(options.output, options.width, options.height, 4, pixels.data());
-    } else {
-        image::ImageF linear{options.width, options.height, 4, renderer.readLinear()};
-        image::writeExrFloat(options.output, linear);
-    }
+    if (!options.timeRange) writeOutput(options.output);
 
     if (options.json) {
         app::ReportContext report;
@@ -183,9 +266,32 @@ int run(const nacre::app::ShotOptions& options) {
             environment.sceneMinimumRoughness = gpuScene.minimumRoughness();
             report.environment = environment;
         }
+        if (!loaded.scene.animations.empty() || gpuScene.features().motion) {
+            app::MotionReport motion;
+            for (const auto& animation : loaded.scene.animations)
+                motion.animations.push_back({animation.name, animation.start(), animation.end()});
+            motion.selection = options.animation;
+            motion.times = times;
+            motion.skins = loaded.scene.skins.size();
+            for (const auto& drawable : gpuScene.drawables()) {
+                motion.skinnedDrawables += drawable.skinMatrices.empty() ? 0 : 1;
+                motion.morphedDrawables += drawable.morphWeights.empty() ? 0 : 1;
+            }
+            if (lastPose) {
+                motion.measured = true;
+                motion.boundsMs = lastPose->boundsMs;
+                motion.refitMs = lastPose->refitMs;
+                motion.rebuilt = lastPose->rebuilt;
+            }
+            report.motion = motion;
+        }
         std::cout << app::frameReportJson(report, {loaded.loadMs, loaded.prepareMs, contextMs, uploadMs},
                                           frames)
                   << "\n";
+    } else if (options.timeRange) {
+        std::cerr << "nacre-shot: wrote " << times.size() << " frames, "
+                  << app::sequenceFrameName(options.output, 0).string() << " to "
+                  << app::sequenceFrameName(options.output, times.size() - 1).string() << "\n";
     } else {
         std::cerr << "nacre-shot: wrote " << options.output.string() << "\n";
     }

@@ -46,6 +46,19 @@ void generateFlatNormals(scene::Primitive& primitive) {
     if (!primitive.colors.empty()) flat.colors = gatherCorners(primitive.colors, primitive, triangles);
     for (const auto& set : primitive.texCoords)
         flat.texCoords.push_back(gatherCorners(set, primitive, triangles));
+    for (const auto& set : primitive.influences)
+        flat.influences.push_back({gatherCorners(set.joints, primitive, triangles),
+                                   gatherCorners(set.weights, primitive, triangles)});
+    // A target's NORMAL displacements would move normals the file did not give: only its positions and
+    // tangents follow the corners (the flat normals stay those of the base shape).
+    for (const auto& target : primitive.targets) {
+        scene::MorphTarget& copy = flat.targets.emplace_back(target);
+        copy.positions = target.positions.empty() ? target.positions
+                                                  : gatherCorners(target.positions, primitive, triangles);
+        copy.normals.clear();
+        copy.tangents =
+            target.tangents.empty() ? target.tangents : gatherCorners(target.tangents, primitive, triangles);
+    }
     flat.normals.reserve(triangles * 3);
     for (std::size_t t = 0; t < triangles; ++t) {
         const glm::vec3 n(faceNormal(glm::dvec3(flat.positions[3 * t]), glm::dvec3(flat.positions[3 * t + 1]),

@@ -26,6 +26,13 @@ void applyDisplacement(scene::Scene& scene, const PreparationOptions& options, P
                 continue;
             const scene::Material& material = scene.materials[static_cast<std::size_t>(primitive.material)];
             if (!material.displacement) continue;
+            if (!primitive.influences.empty() || !primitive.targets.empty()) {
+                // Subdivision makes new vertices that would need joints, weights and displacements
+                // interpolated too; Nacre does not do that yet.
+                report.warnings.push_back("displacement is not applied to a skinned or morphed primitive (" +
+                                          place(m, p) + ")");
+                continue;
+            }
             DisplacementOptions displacementOptions;
             displacementOptions.maxTriangles = options.maxTriangles;
             displacementOptions.progress = options.progress;

@@ -146,6 +146,15 @@ void generateTangents(scene::Primitive& primitive, int texCoordSet) {
                 appendCopy(primitive.normals, vertex);
                 appendCopy(primitive.colors, vertex);
                 for (auto& set : primitive.texCoords) appendCopy(set, vertex);
+                for (auto& set : primitive.influences) {
+                    appendCopy(set.joints, vertex);
+                    appendCopy(set.weights, vertex);
+                }
+                for (auto& target : primitive.targets) {
+                    appendCopy(target.positions, vertex);
+                    appendCopy(target.normals, vertex);
+                    appendCopy(target.tangents, vertex);
+                }
             }
             primitive.indices[c] = it->second;
         }

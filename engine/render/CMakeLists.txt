@@ -7,6 +7,7 @@ nacre_add_library(render
         LightData.cpp
         MaterialBlock.cpp
         MetallicRoughnessInAlpha.cpp
+        MotionUploadPass.cpp
         ProgramVariants.cpp
         GpuScene.cpp
         GBuffer.cpp

@@ -78,6 +78,17 @@ CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& bo
     return view;
 }
 
+CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double degrees) {
+    const double angle = glm::radians(degrees);
+    const double c = std::cos(angle), s = std::sin(angle);
+    // Rotation about +Y, right-handed: x' = c x + s z, z' = -s x + c z.
+    const glm::dmat3 turn(glm::dvec3(c, 0.0, -s), glm::dvec3(0.0, 1.0, 0.0), glm::dvec3(s, 0.0, c));
+    CameraView turned = view;
+    turned.eye = center + turn * (view.eye - center);
+    turned.worldFromCamera = turn * view.worldFromCamera;
+    return turned;
+}
+
 CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect) {
     if (!flat.cameras.empty()) return cameraFromScene(scene, flat, 0, aspect);
     return cameraFramingBounds(flat.boundsMin, flat.boundsMax, aspect);

@@ -31,6 +31,10 @@ CameraView cameraFromScene(const scene::Scene& scene, const scene::FlatScene& fl
 // fits both the vertical and horizontal field of view.
 CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax, float aspect);
 
+// The view turned by `degrees` about the vertical (+Y) axis through `center`: eye and orientation
+// alike (a turntable; counter-clockwise seen from above).
+CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double degrees);
+
 // The default when the scene has a camera: its first; otherwise the framing camera.
 CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect);
 

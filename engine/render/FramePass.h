@@ -42,6 +42,21 @@ struct TileLists {
     bool statisticsPending = false;
 };
 
+// Where one visible drawable's motion sits in FrameMotion's buffers (MotionUploadPass).
+struct DrawMotion {
+    int skinBase = 0;  // its first skin matrix
+    int morphBase = 0; // its first (target, weight) pair
+    int morphCount = 0;
+};
+
+// The frame's motion (MotionUploadPass writes it, gbuffer.vert reads it): camera-relative skin matrices
+// (SKIN_MATRICES_BINDING) and active morph targets (MORPH_WEIGHTS_BINDING), and per entry of the frame's
+// visible list where its own are.
+struct FrameMotion {
+    gl::Buffer skinMatrices, morphWeights;
+    std::vector<DrawMotion> draws;
+};
+
 // What outlives a frame and the passes share.
 struct FrameResources {
     explicit FrameResources(std::filesystem::path shaderRoot);
@@ -55,6 +70,7 @@ struct FrameResources {
     gl::VertexArray emptyVertexArray; // full-screen passes draw a triangle from gl_VertexID
     LightTexels lights;
     TileLists tiles;
+    FrameMotion motion;
     // The GL's limits, queried once.
     GLint maxLightTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
     bool shFlatInputs = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)

@@ -62,9 +62,9 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 } // namespace
 
 const char* passKindName(PassKind kind) {
-    static const char* const names[PASS_KIND_COUNT] = {"Geometry", "LightUpload", "LightCull",
-                                                       "Lighting", "Aov",         "LightVolumes",
-                                                       "Resolve",  "Forward",     "Background"};
+    static const char* const names[PASS_KIND_COUNT] = {"Geometry",   "LightUpload",  "LightCull", "Lighting",
+                                                       "Aov",        "LightVolumes", "Resolve",   "Forward",
+                                                       "Background", "MotionUpload"};
     return names[static_cast<int>(kind)];
 }
 
@@ -113,9 +113,9 @@ void addBackgroundPass(FramePlan& plan, const FramePlanInputs& in, bool toDispla
     if (toDisplay) append(plan.backgroundDefines, displayDefines(in.settings.tonemap));
     addIf(plan.backgroundDefines, plan.keepRadiance, "KEEP_RADIANCE");
 }
-} // namespace
 
-FramePlan planFrame(const FramePlanInputs& in) {
+// The plan's passes and variants, MotionUpload aside (planFrame adds it).
+FramePlan planWithoutMotion(const FramePlanInputs& in) {
     const FrameSettings& settings = in.settings;
     FramePlan plan;
     plan.output = settings.output;
@@ -190,6 +190,19 @@ FramePlan planFrame(const FramePlanInputs& in) {
     return plan;
 }
 
+} // namespace
+
+FramePlan planFrame(const FramePlanInputs& in) {
+    FramePlan plan = planWithoutMotion(in);
+    // Skin matrices and morph weights before the first pass that draws the scene's geometry.
+    if (in.features.motion) {
+        std::vector<PassKind> passes = {PassKind::MotionUpload};
+        passes.insert(passes.end(), plan.passes.begin(), plan.passes.end());
+        plan.passes = std::move(passes);
+    }
+    return plan;
+}
+
 PassIo passIo(PassKind kind, const FramePlan& plan) {
     const std::uint32_t gbuffer =
         plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION);
@@ -198,9 +211,12 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
                                                                    : TARGET_RADIANCE;
     const std::uint32_t kept = plan.keepRadiance ? TARGET_RADIANCE : 0u;
     const bool tiled = plan.has(PassKind::LightCull);
+    const std::uint32_t motion = plan.has(PassKind::MotionUpload) ? RESOURCE_MOTION : 0u;
     switch (kind) {
+    case PassKind::MotionUpload:
+        return {0u, RESOURCE_MOTION};
     case PassKind::Geometry:
-        return {0u, gbuffer};
+        return {motion, gbuffer};
     case PassKind::LightUpload:
         return {0u, RESOURCE_LIGHTS};
     case PassKind::LightCull:
@@ -216,7 +232,7 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
     case PassKind::Resolve:
         return {TARGET_RADIANCE, TARGET_DISPLAY};
     case PassKind::Forward:
-        return {RESOURCE_LIGHTS, TARGET_DEPTH | output | kept};
+        return {RESOURCE_LIGHTS | motion, TARGET_DEPTH | output | kept};
     case PassKind::Background:
         return {TARGET_DEPTH, plan.lighting == LightingMode::Volumes ? TARGET_RADIANCE : output | kept};
     }

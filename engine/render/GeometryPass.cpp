@@ -5,6 +5,25 @@
 #include "render/ProgramVariants.h"
 
 namespace nacre::render {
+namespace {
+
+// Where gbuffer.vert finds this draw's skin matrices and morph targets (MotionUploadPass put them).
+void setMotion(const gl::Program& program, const Drawable& drawable, const GpuPrimitive& primitive,
+               const DrawMotion& motion) {
+    if (!drawable.skinMatrices.empty()) program.set("uSkinBase", motion.skinBase);
+    if (drawable.morphWeights.empty()) return;
+    const GpuMorphTargets& morph = primitive.morph;
+    program.set("uMorphBase", motion.morphBase);
+    program.set("uMorphCount", motion.morphCount);
+    program.set("uMorphVertexCount", morph.vertexCount);
+    program.set("uMorphTexels", morph.texels);
+    program.set("uMorphNormalTexel", morph.normalTexel);
+    program.set("uMorphTangentTexel", morph.tangentTexel);
+    glBindTextureUnit(unit(shading::MORPH_DELTAS_UNIT), morph.deltas.name());
+}
+
+} // namespace
+
 void GeometryPass::run(const FrameContext& frame) {
     const GLuint framebuffer = frame.gbuffer().geometryPass.name();
     frame.beginPass("gbuffer", framebuffer);
@@ -45,9 +64,10 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     const gl::Program* program = nullptr;
     std::uint32_t programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
-    for (const Drawable* drawable : frame.visible) {
+    for (std::size_t v = 0; v < frame.visible.size(); ++v) {
+        const Drawable* drawable = frame.visible[v];
         const GpuPrimitive& primitive = primitiveOf(drawable);
-        const std::uint32_t variantBits = primitive.variantBits & frameMask;
+        const std::uint32_t variantBits = drawable->variantBits & frameMask;
         if (!program || variantBits != programBits) {
             std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", variantBits);
             if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
@@ -88,6 +108,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         relative[3] = glm::dvec4(glm::dvec3(drawable->world[3]) - view.eye, 1.0);
         program->set("uModelRelative", glm::mat4(relative));
         program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));
+        if (drawable->moves()) setMotion(*program, *drawable, primitive, frame.resources.motion.draws.at(v));
 
         // glTF 2.0 §3.9.6: single-sided materials cull back faces; a mirroring transform flips the
         // winding of front faces (§3.7.4).

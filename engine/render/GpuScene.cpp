@@ -5,6 +5,7 @@
 #include "render/ProgramVariants.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,7 +18,16 @@ template <typename T> gl::Buffer uploadArray(const std::vector<T>& values, std::
 }
 
 // Attribute locations of gbuffer.vert.
-enum AttributeLocation : GLuint { POSITION = 0, NORMAL = 1, TANGENT = 2, UV0 = 3, UV1 = 4, COLOR0 = 5 };
+enum AttributeLocation : GLuint {
+    POSITION = 0,
+    NORMAL = 1,
+    TANGENT = 2,
+    UV0 = 3,
+    UV1 = 4,
+    COLOR0 = 5,
+    JOINTS0 = 6,
+    WEIGHTS0 = 7, // JOINTS_1 and WEIGHTS_1 follow at 8 and 9
+};
 
 void attach(GpuPrimitive& gpu, AttributeLocation location, gl::Buffer buffer, GLint components,
             GLsizei stride) {
@@ -27,6 +37,55 @@ void attach(GpuPrimitive& gpu, AttributeLocation location, gl::Buffer buffer, GL
     glVertexArrayAttribBinding(gpu.vertexArray.name(), location, binding);
     glEnableVertexArrayAttrib(gpu.vertexArray.name(), location);
     gpu.buffers.push_back(std::move(buffer));
+}
+
+// JOINTS_n as four unsigned shorts, read by the shader as integers (uvec4).
+void attachJoints(GpuPrimitive& gpu, GLuint location, gl::Buffer buffer) {
+    glVertexArrayVertexBuffer(gpu.vertexArray.name(), location, buffer.name(), 0, sizeof(glm::u16vec4));
+    glVertexArrayAttribIFormat(gpu.vertexArray.name(), location, 4, GL_UNSIGNED_SHORT, 0);
+    glVertexArrayAttribBinding(gpu.vertexArray.name(), location, location);
+    glEnableVertexArrayAttrib(gpu.vertexArray.name(), location);
+    gpu.buffers.push_back(std::move(buffer));
+}
+
+// The morph displacements as GpuMorphTargets lays them out; a target that does not move an attribute
+// some other target moves contributes zeros there.
+GpuMorphTargets uploadMorphTargets(const scene::Primitive& primitive, std::size_t& bytes) {
+    GpuMorphTargets morph;
+    if (primitive.targets.empty()) return morph;
+    bool normals = false, tangents = false;
+    for (const auto& target : primitive.targets) {
+        normals = normals || !target.normals.empty();
+        tangents = tangents || (!target.tangents.empty() && !primitive.tangents.empty());
+    }
+    morph.targets = static_cast<int>(primitive.targets.size());
+    morph.vertexCount = static_cast<int>(primitive.positions.size());
+    morph.normalTexel = normals ? morph.texels++ : -1;
+    morph.tangentTexel = tangents ? morph.texels++ : -1;
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    const std::size_t texelCount =
+        primitive.targets.size() * primitive.positions.size() * static_cast<std::size_t>(morph.texels);
+    if (texelCount > static_cast<std::size_t>(maxTexels))
+        throw std::runtime_error("a primitive's morph targets need " + std::to_string(texelCount) +
+                                 " texels, more than this GL's buffer textures hold (" +
+                                 std::to_string(maxTexels) + ")");
+    std::vector<glm::vec3> texels(texelCount, glm::vec3(0.0f));
+    const auto vertices = primitive.positions.size();
+    const auto stride = static_cast<std::size_t>(morph.texels);
+    for (std::size_t t = 0; t < primitive.targets.size(); ++t) {
+        const scene::MorphTarget& target = primitive.targets[t];
+        for (std::size_t v = 0; v < vertices; ++v) {
+            glm::vec3* out = &texels[(t * vertices + v) * stride];
+            if (!target.positions.empty()) out[0] = target.positions[v];
+            if (morph.normalTexel >= 0 && !target.normals.empty()) out[morph.normalTexel] = target.normals[v];
+            if (morph.tangentTexel >= 0 && !target.tangents.empty())
+                out[morph.tangentTexel] = target.tangents[v];
+        }
+    }
+    morph.buffer = uploadArray(texels, bytes);
+    morph.deltas = gl::Texture::createBuffer(GL_RGB32F, morph.buffer.name());
+    return morph;
 }
 
 GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& bytes) {
@@ -51,6 +110,14 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
         attach(gpu, COLOR0, uploadArray(primitive.colors, bytes), 4, sizeof(glm::vec4));
         gpu.vertexFeatures |= VERTEX_COLOR0;
     }
+    for (std::size_t set = 0; set < primitive.influences.size() && set < scene::MAX_INFLUENCE_SETS; ++set) {
+        const auto location = static_cast<GLuint>(JOINTS0 + 2 * set);
+        attachJoints(gpu, location, uploadArray(primitive.influences[set].joints, bytes));
+        attach(gpu, static_cast<AttributeLocation>(location + 1),
+               uploadArray(primitive.influences[set].weights, bytes), 4, sizeof(glm::vec4));
+        gpu.influenceSets = static_cast<int>(set + 1);
+    }
+    gpu.morph = uploadMorphTargets(primitive, bytes);
     if (!primitive.indices.empty()) {
         gpu.indexBuffer = uploadArray(primitive.indices, bytes);
         glVertexArrayElementBuffer(gpu.vertexArray.name(), gpu.indexBuffer.name());
@@ -134,7 +201,55 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     return variant;
 }
 
+// The drawable as `instance` poses it: its transform, skin matrices and morph weights, whether it
+// mirrors, and its box (scene::posedBounds).
+void pose(Drawable& drawable, const scene::MeshInstance& instance, const scene::Primitive& primitive) {
+    drawable.world = instance.world;
+    const bool skinned =
+        instance.skin >= 0 && !primitive.influences.empty() && !instance.skinMatrices.empty();
+    if (skinned)
+        drawable.skinMatrices = instance.skinMatrices;
+    else
+        drawable.skinMatrices.clear();
+    if (!primitive.targets.empty())
+        drawable.morphWeights = instance.morphWeights;
+    else
+        drawable.morphWeights.clear();
+    // A skinned vertex ignores the node's transform (glTF 2.0 §3.7.3); its winding follows the joints,
+    // judged by the first joint's matrix (a skin whose joints mirror differently has no one answer).
+    const glm::dmat4& basis = skinned ? drawable.skinMatrices.front() : instance.world;
+    drawable.mirrored = glm::determinant(glm::dmat3(basis)) < 0.0;
+    scene::MeshInstance posed;
+    posed.world = instance.world;
+    posed.skin = skinned ? instance.skin : -1;
+    posed.skinMatrices = drawable.skinMatrices;
+    posed.morphWeights = drawable.morphWeights;
+    scene::posedBounds(primitive, posed, drawable.jointBoxes, drawable.worldBoundsMin,
+                       drawable.worldBoundsMax);
+}
+
 } // namespace
+
+PoseUpdate GpuScene::setPose(const scene::FlatScene& flat) {
+    using Clock = std::chrono::steady_clock;
+    PoseUpdate update;
+    const auto start = Clock::now();
+    for (std::size_t d = 0; d < drawables_.size(); ++d) {
+        Drawable& drawable = drawables_[d];
+        const scene::MeshInstance& instance = flat.meshes.at(static_cast<std::size_t>(drawable.meshInstance));
+        if (!drawable.moves() && instance.world == drawable.world) continue; // a still object keeps its box
+        const scene::Primitive& primitive = scene_->meshes.at(static_cast<std::size_t>(drawable.mesh))
+                                                .primitives.at(static_cast<std::size_t>(drawable.primitive));
+        pose(drawable, instance, primitive);
+        objectBvh_.setBox(static_cast<std::uint32_t>(d), {drawable.worldBoundsMin, drawable.worldBoundsMax});
+        ++update.moved;
+    }
+    const auto posed = Clock::now();
+    if (update.moved > 0) update.rebuilt = objectBvh_.refitOrRebuild();
+    update.boundsMs = std::chrono::duration<double, std::milli>(posed - start).count();
+    update.refitMs = std::chrono::duration<double, std::milli>(Clock::now() - posed).count();
+    return update;
+}
 
 GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
                    const TextureSettings& textureSettings)
@@ -154,7 +269,6 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     for (std::size_t i = 0; i < flat.meshes.size(); ++i) {
         const auto& instance = flat.meshes[i];
         const auto& mesh = scene.meshes.at(static_cast<std::size_t>(instance.mesh));
-        const bool mirrored = glm::determinant(glm::dmat3(instance.world)) < 0.0;
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const auto& primitive = mesh.primitives[p];
             if (primitive.positions.empty()) continue;
@@ -162,21 +276,11 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             drawable.meshInstance = static_cast<int>(i);
             drawable.mesh = instance.mesh;
             drawable.primitive = static_cast<int>(p);
-            drawable.world = instance.world;
-            drawable.mirrored = mirrored;
-            // World bounds in double: the eight corners of the object box, transformed.
-            glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-            for (int corner = 0; corner < 8; ++corner) {
-                const glm::dvec3 c((corner & 1) ? primitive.boundsMax.x : primitive.boundsMin.x,
-                                   (corner & 2) ? primitive.boundsMax.y : primitive.boundsMin.y,
-                                   (corner & 4) ? primitive.boundsMax.z : primitive.boundsMin.z);
-                const glm::dvec3 w = glm::dvec3(instance.world * glm::dvec4(c, 1.0));
-                lo = glm::min(lo, w);
-                hi = glm::max(hi, w);
-            }
-            drawable.worldBoundsMin = lo;
-            drawable.worldBoundsMax = hi;
-            drawables_.push_back(drawable);
+            if (instance.skin >= 0 && !primitive.influences.empty())
+                drawable.jointBoxes =
+                    scene::jointBindBoxes(primitive, scene.skins.at(static_cast<std::size_t>(instance.skin)));
+            pose(drawable, instance, primitive);
+            drawables_.push_back(std::move(drawable));
             const int material = primitive.material;
             const std::size_t slot =
                 material < 0 ? scene.materials.size() : static_cast<std::size_t>(material);
@@ -243,13 +347,23 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         for (GpuPrimitive& primitive : mesh)
             primitive.variantBits = primitiveVariant(primitive, material(primitive.material),
                                                      textures(primitive.material), features_);
+    for (Drawable& drawable : drawables_) {
+        const GpuPrimitive& gpu = primitive(drawable.mesh, drawable.primitive);
+        drawable.variantBits = gpu.variantBits;
+        if (!drawable.skinMatrices.empty()) {
+            drawable.variantBits |= variantBit("gbuffer", "HAS_SKIN");
+            if (gpu.influenceSets > 1) drawable.variantBits |= variantBit("gbuffer", "HAS_SKIN_8");
+        }
+        if (!drawable.morphWeights.empty()) drawable.variantBits |= variantBit("gbuffer", "HAS_MORPH");
+        features_.motion = features_.motion || drawable.moves();
+    }
 
     // The draw order, once: by program, then material (the flat scene's order within one), so that a
     // frame's visible drawables, kept in this order, set each program's frame values and bind each
     // material once, with no per-frame sort. The object BVH indexes the drawables in this order.
     std::stable_sort(drawables_.begin(), drawables_.end(), [&](const Drawable& a, const Drawable& b) {
         const GpuPrimitive &pa = primitive(a.mesh, a.primitive), &pb = primitive(b.mesh, b.primitive);
-        return pa.variantBits != pb.variantBits ? pa.variantBits < pb.variantBits : pa.material < pb.material;
+        return a.variantBits != b.variantBits ? a.variantBits < b.variantBits : pa.material < pb.material;
     });
     // The object BVH over the drawables' double world boxes (docs/spatial.md).
     {

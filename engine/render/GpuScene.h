@@ -26,6 +26,19 @@ enum VertexFeature : std::uint32_t {
     VERTEX_COLOR0 = 1u << 3,
 };
 
+// A primitive's morph targets on the GPU (gbuffer.vert's HAS_MORPH): per (target, vertex) `texels`
+// RGB32F displacements in a buffer texture: position, then normal and tangent where some target moves
+// them (their texel, -1 where none does).
+struct GpuMorphTargets {
+    gl::Buffer buffer;
+    gl::Texture deltas;
+    int targets = 0;
+    int vertexCount = 0;
+    int texels = 1;
+    int normalTexel = -1;
+    int tangentTexel = -1;
+};
+
 struct GpuPrimitive {
     gl::VertexArray vertexArray;
     std::vector<gl::Buffer> buffers;
@@ -34,6 +47,8 @@ struct GpuPrimitive {
     bool indexed = false;
     std::uint32_t vertexFeatures = 0;
     int material = -1;
+    int influenceSets = 0; // JOINTS_n / WEIGHTS_n sets uploaded (0: cannot be skinned)
+    GpuMorphTargets morph; // targets 0: none
     // The G-buffer program's features this primitive draws with (variantBit("gbuffer", ...)): its vertex
     // attributes, the maps its material samples, its alpha and face modes, the scene's optional targets.
     // Baked at load: a draw only looks its program up.
@@ -45,8 +60,26 @@ struct Drawable {
     int mesh = -1;
     int primitive = -1;
     glm::dmat4 world{1.0};
-    glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0}; // the object box's corners, transformed in double
+    glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0}; // the posed box (scene::posedBounds), in double
     bool mirrored = false; // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
+    // Its G-buffer program's features: the primitive's, and HAS_SKIN (HAS_SKIN_8) and HAS_MORPH where
+    // this instance is skinned or morphed.
+    std::uint32_t variantBits = 0;
+    // Motion, as the last pose set it (MotionUploadPass makes it camera-relative each frame): per joint
+    // world(joint) * inverseBind (empty: not skinned), and the morph weights (empty: no targets).
+    std::vector<glm::dmat4> skinMatrices;
+    std::vector<double> morphWeights;
+    std::vector<scene::JointBox> jointBoxes; // the skinned primitive's per-joint boxes, for its bounds
+    bool moves() const { return !skinMatrices.empty() || !morphWeights.empty(); }
+};
+
+// What GpuScene::setPose did: the drawables' new boxes into the object BVH, refitted (or rebuilt when
+// refitting had degraded it past ObjectBvh::REBUILD_COST_RATIO).
+struct PoseUpdate {
+    double boundsMs = 0.0; // the posed boxes of the moving drawables
+    double refitMs = 0.0;  // the BVH's refit (and rebuild)
+    bool rebuilt = false;
+    std::size_t moved = 0; // drawables whose box was recomputed
 };
 
 struct MaterialTextures {
@@ -82,6 +115,10 @@ class GpuScene {
     // The material's std140 block (MaterialBlock.h), uploaded once; -1: the glTF default material.
     GLuint materialBlock(int material) const;
     const SceneFeatures& features() const { return features_; }
+    // A new pose of the same flat scene (the same instances: scene::applyAnimations changes only
+    // transforms and weights): every drawable's transform, skin matrices, morph weights and box, and the
+    // object BVH refitted.
+    PoseUpdate setPose(const scene::FlatScene& flat);
     std::size_t textureBytes() const { return textureBytes_; }
     // The least perceptual roughness a drawn material can reach: roughnessFactor times the least green
     // value of its metallic-roughness texture (1 without one). Decides whether SH can carry the

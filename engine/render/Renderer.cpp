@@ -8,6 +8,7 @@
 #include "render/LightUploadPass.h"
 #include "render/LightVolumesPass.h"
 #include "render/LightingPass.h"
+#include "render/MotionUploadPass.h"
 #include "render/ReadBack.h"
 #include "render/ResolvePass.h"
 #include "render/VisibleSet.h"
@@ -36,6 +37,8 @@ std::unique_ptr<FramePass> makePass(PassKind kind) {
         return std::make_unique<ForwardPass>();
     case PassKind::Background:
         return std::make_unique<BackgroundPass>();
+    case PassKind::MotionUpload:
+        return std::make_unique<MotionUploadPass>();
     }
     return nullptr;
 }

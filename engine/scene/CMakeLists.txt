@@ -16,11 +16,15 @@ target_link_options(nacre_draco PRIVATE "LINKER:--exclude-libs,ALL")
 
 nacre_add_library(scene
     SOURCES
+        Animation.cpp
         Flatten.cpp
+        Node.cpp
+        PosedBounds.cpp
         TextureTransform.cpp
         Gltf.cpp
         SpecularGlossiness.cpp
         gltf/AccessorReader.cpp
+        gltf/AnimationConverter.cpp
         gltf/DocumentPrecheck.cpp
         gltf/DracoDecoder.cpp
         gltf/ExtensionValues.cpp
@@ -31,6 +35,7 @@ nacre_add_library(scene
         gltf/MeshoptDecoder.cpp
         gltf/NodeConverter.cpp
         gltf/PrintableMessage.cpp
+        gltf/SkinConverter.cpp
         gltf/UriConfinement.cpp
     DEPS glm::glm
-    PRIVATE_DEPS nacre::shading nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+    PRIVATE_DEPS nacre::math nacre::shading nacre_tinygltf nacre_draco meshoptimizer::meshoptimizer OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

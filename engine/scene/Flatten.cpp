@@ -7,16 +7,45 @@
 namespace nacre::scene {
 namespace {
 
-// Conservative world bounds of an object-space box: the 8 transformed corners.
-void growBounds(FlatScene& flat, const glm::dmat4& world, const Primitive& primitive) {
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 local((corner & 1) ? primitive.boundsMax.x : primitive.boundsMin.x,
-                               (corner & 2) ? primitive.boundsMax.y : primitive.boundsMin.y,
-                               (corner & 4) ? primitive.boundsMax.z : primitive.boundsMin.z);
-        const glm::dvec3 p = glm::dvec3(world * glm::dvec4(local, 1.0));
-        flat.boundsMin = glm::min(flat.boundsMin, p);
-        flat.boundsMax = glm::max(flat.boundsMax, p);
+// Conservative world bounds of the primitive as the instance poses it (Scene.h: posedBounds).
+void growBounds(FlatScene& flat, const MeshInstance& instance, const Primitive& primitive,
+                const Scene& scene) {
+    std::vector<JointBox> jointBoxes;
+    if (instance.skin >= 0 && !primitive.influences.empty())
+        jointBoxes = jointBindBoxes(primitive, scene.skins[static_cast<std::size_t>(instance.skin)]);
+    glm::dvec3 lo, hi;
+    posedBounds(primitive, instance, jointBoxes, lo, hi);
+    flat.boundsMin = glm::min(flat.boundsMin, lo);
+    flat.boundsMax = glm::max(flat.boundsMax, hi);
+}
+
+// Every node's world transform, over the whole forest (a skin's joints need not be under the scene's
+// roots the traversal visits).
+std::vector<glm::dmat4> allNodeWorlds(const Scene& scene) {
+    std::vector<glm::dmat4> world(scene.nodes.size(), glm::dmat4(1.0));
+    std::vector<int> parent(scene.nodes.size(), -1);
+    for (std::size_t n = 0; n < scene.nodes.size(); ++n)
+        for (const int child : scene.nodes[n].children)
+            if (child >= 0 && static_cast<std::size_t>(child) < scene.nodes.size())
+                parent[static_cast<std::size_t>(child)] = static_cast<int>(n);
+    std::vector<char> done(scene.nodes.size(), 0);
+    std::vector<int> chain;
+    for (std::size_t start = 0; start < scene.nodes.size(); ++start) {
+        chain.clear();
+        for (int n = static_cast<int>(start); n >= 0 && !done[static_cast<std::size_t>(n)];
+             n = parent[static_cast<std::size_t>(n)]) {
+            chain.push_back(n);
+            if (chain.size() > scene.nodes.size())
+                throw std::invalid_argument("flatten: node cycle through node " + std::to_string(start));
+        }
+        for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+            const auto n = static_cast<std::size_t>(*it);
+            const int p = parent[n];
+            world[n] = (p >= 0 ? world[static_cast<std::size_t>(p)] : glm::dmat4(1.0)) * scene.nodes[n].local;
+            done[n] = 1;
+        }
     }
+    return world;
 }
 
 class Flattener {
@@ -38,9 +67,27 @@ class Flattener {
             if (static_cast<std::size_t>(node.mesh) >= scene_.meshes.size())
                 throw std::out_of_range("flatten: node " + std::to_string(nodeIndex) + " has mesh index " +
                                         std::to_string(node.mesh) + " out of range");
-            flat_.meshes.push_back({nodeIndex, node.mesh, world});
-            for (const Primitive& primitive : scene_.meshes[static_cast<std::size_t>(node.mesh)].primitives)
-                if (!primitive.positions.empty()) growBounds(flat_, world, primitive);
+            MeshInstance instance;
+            instance.node = nodeIndex;
+            instance.mesh = node.mesh;
+            instance.world = world;
+            const Mesh& mesh = scene_.meshes[static_cast<std::size_t>(node.mesh)];
+            instance.morphWeights = node.weights.empty() ? mesh.weights : node.weights;
+            if (node.skin >= 0) {
+                if (static_cast<std::size_t>(node.skin) >= scene_.skins.size())
+                    throw std::out_of_range("flatten: node " + std::to_string(nodeIndex) +
+                                            " has skin index " + std::to_string(node.skin) + " out of range");
+                instance.skin = node.skin;
+                const Skin& skin = scene_.skins[static_cast<std::size_t>(node.skin)];
+                const std::vector<glm::dmat4>& worlds = nodeWorlds();
+                instance.skinMatrices.reserve(skin.joints.size());
+                for (std::size_t j = 0; j < skin.joints.size(); ++j)
+                    instance.skinMatrices.push_back(worlds.at(static_cast<std::size_t>(skin.joints[j])) *
+                                                    skin.inverseBindMatrices.at(j));
+            }
+            for (const Primitive& primitive : mesh.primitives)
+                if (!primitive.positions.empty()) growBounds(flat_, instance, primitive, scene_);
+            flat_.meshes.push_back(std::move(instance));
         }
         if (node.camera >= 0) flat_.cameras.push_back({nodeIndex, node.camera, world});
         if (node.light >= 0) flat_.lights.push_back({nodeIndex, node.light, world});
@@ -50,9 +97,15 @@ class Flattener {
     }
 
   private:
+    const std::vector<glm::dmat4>& nodeWorlds() {
+        if (nodeWorlds_.empty()) nodeWorlds_ = allNodeWorlds(scene_);
+        return nodeWorlds_;
+    }
+
     const Scene& scene_;
     FlatScene& flat_;
     std::vector<bool> onPath_;
+    std::vector<glm::dmat4> nodeWorlds_; // filled on the first skin
 };
 
 } // namespace

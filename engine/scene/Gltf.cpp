@@ -1,6 +1,7 @@
 #include "scene/Gltf.h"
 
 #include "gltf/AccessorReader.h"
+#include "gltf/AnimationConverter.h"
 #include "gltf/DocumentPrecheck.h"
 #include "gltf/DracoDecoder.h"
 #include "gltf/GlbContainer.h"
@@ -10,6 +11,7 @@
 #include "gltf/MeshConverter.h"
 #include "gltf/MeshoptDecoder.h"
 #include "gltf/NodeConverter.h"
+#include "gltf/SkinConverter.h"
 #include "gltf/UriConfinement.h"
 #include "scene/SpecularGlossiness.h"
 
@@ -75,10 +77,9 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
     scene.lights = gltf::convertLights(model, context);
     scene.nodes = gltf::convertNodes(model, context);
     gltf::convertScenes(model, scene, context);
-    if (!model.animations.empty())
-        context.warn("animations are not supported: ignored (" + std::to_string(model.animations.size()) +
-                         ")",
-                     "animations");
+    scene.skins = gltf::convertSkins(model, reader, context);
+    gltf::checkSkinnedMeshes(scene, context);
+    scene.animations = gltf::convertAnimations(model, scene, reader, context);
     return scene;
 }
 

@@ -2,11 +2,15 @@
 // The scene model: what a glTF file describes, in plain CPU data, validated and independent of GL.
 // Everything the renderer reads about a scene is here; the loader (Gltf.h) fills it.
 
+#include "scene/Animation.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -163,6 +167,27 @@ struct Material {
 
 // ---- Geometry -------------------------------------------------------------------------------------
 
+// One set of skin influences, JOINTS_n and WEIGHTS_n (glTF 2.0 §3.7.3.3): four joints (indices into
+// the node's Skin::joints) and their weights per vertex. A primitive has at most two sets (8 influences).
+struct SkinInfluences {
+    std::vector<glm::u16vec4> joints;
+    std::vector<glm::vec4> weights; // each vertex's weights over every set sum to 1 (normalized at load)
+};
+inline constexpr std::size_t MAX_INFLUENCE_SETS = 2;
+
+// One morph target (glTF 2.0 §3.7.2.2): displacements added to the base attributes, times the
+// target's weight. An attribute the target does not move is empty.
+struct MorphTarget {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> tangents; // xyz only: the handedness does not morph
+    glm::vec3 positionMin{0.0f};     // per-axis least and greatest position displacement (bounds)
+    glm::vec3 positionMax{0.0f};
+    float maxDisplacement = 0.0f; // the longest position displacement
+    // Fills positionMin, positionMax and maxDisplacement from positions.
+    void measure();
+};
+
 // One glTF mesh primitive, de-indexed from accessors into plain arrays (sparse accessors applied,
 // normalized integers converted to float). Only triangle lists reach the renderer: strips and fans
 // are converted at load; points and lines are skipped with a warning.
@@ -174,6 +199,8 @@ struct Primitive {
     std::vector<glm::vec4> colors;                 // COLOR_0 as RGBA (RGB sources get A = 1); empty if absent
     std::vector<std::uint32_t> indices;            // triangle list; empty: non-indexed (every 3 vertices)
     int material = -1;                             // -1: the glTF default material
+    std::vector<SkinInfluences> influences;        // JOINTS_n / WEIGHTS_n sets; empty: not skinned
+    std::vector<MorphTarget> targets;              // morph targets; empty: none
 
     glm::vec3 boundsMin{0.0f}; // object-space bounds of positions (from the data, not the accessor)
     glm::vec3 boundsMax{0.0f};
@@ -185,6 +212,7 @@ struct Primitive {
 struct Mesh {
     std::string name;
     std::vector<Primitive> primitives;
+    std::vector<double> weights; // default morph weights, one per target (zeros when the file has none)
 };
 
 // ---- Cameras and lights ---------------------------------------------------------------------------
@@ -223,10 +251,30 @@ struct Light {
 struct Node {
     std::string name;
     glm::dmat4 local{1.0}; // TRS or matrix, composed in double (far from the origin stays exact)
+    // The TRS properties local was composed from (glTF 2.0 §3.5.2), which animations replace;
+    // hasMatrix: the file gave a matrix instead (animations may not target such a node, §3.11).
+    glm::dvec3 translation{0.0};
+    glm::dquat rotation{1.0, 0.0, 0.0, 0.0};
+    glm::dvec3 scale{1.0};
+    bool hasMatrix = false;
     std::vector<int> children;
     int mesh = -1;
     int camera = -1;
     int light = -1;
+    int skin = -1;
+    std::vector<double> weights; // morph weights overriding the mesh's; empty: the mesh's own
+    // local from translation, rotation and scale again (after an animation changed them).
+    void composeLocal();
+};
+
+// glTF 2.0 §3.7.3: the joints of a skin and their inverse bind matrices (identity when the file has
+// none). A vertex's position is sum_i w_i * world(joint_i) * inverseBind_i * p: the skinned node's own
+// transform does not apply.
+struct Skin {
+    std::string name;
+    std::vector<int> joints; // node indices
+    std::vector<glm::dmat4> inverseBindMatrices;
+    int skeleton = -1; // the common root, informative only
 };
 
 struct SceneRoots {
@@ -240,6 +288,10 @@ struct MeshInstance {
     int node = -1;
     int mesh = -1;
     glm::dmat4 world{1.0};
+    int skin = -1; // the node's skin; then world is unused for the vertices and skinMatrices apply
+    // Per joint of the skin: world(joint) * inverseBind, in double (empty without a skin).
+    std::vector<glm::dmat4> skinMatrices;
+    std::vector<double> morphWeights; // the node's weights, or the mesh's; empty without targets
 };
 struct CameraInstance {
     int node = -1;
@@ -265,6 +317,8 @@ struct Scene {
     std::vector<Node> nodes;
     std::vector<SceneRoots> scenes;
     int defaultScene = 0;
+    std::vector<Skin> skins;
+    std::vector<Animation> animations;
 
     std::vector<std::string> warnings; // optional extensions ignored, BLEND drawn opaque, ...
 };
@@ -280,5 +334,20 @@ struct FlatScene {
     glm::dvec3 boundsMax{0.0};
 };
 FlatScene flatten(const Scene& scene, int sceneIndex);
+
+// World bounds of one primitive of an instance as posed: the object box moved by the morph weights'
+// displacement bounds, then through the instance's transform, or, when skinned, the union of each
+// joint's box (`jointBoxes`, from jointBindBoxes) through that joint's skin matrix. Contains every
+// vertex of the pose: a skinned vertex is a convex combination of the points its joints put it at.
+struct JointBox {
+    glm::dvec3 min{std::numeric_limits<double>::max()}, max{-std::numeric_limits<double>::max()};
+    glm::dmat4 bindToMesh{1.0}; // inverse(inverseBind): skin matrix * this = the joint's world transform
+};
+void posedBounds(const Primitive& primitive, const MeshInstance& instance,
+                 std::span<const JointBox> jointBoxes, glm::dvec3& boundsMin, glm::dvec3& boundsMax);
+// Per joint of `skin`, the box of the primitive's base vertices it influences (weight > 0), in the
+// joint's bind space (inverseBind * p). Morph displacements are added at pose time: each joint's world
+// box widens by |M|_F * sum_k |w_k| * maxDisplacement_k (M its skin matrix), which bounds M * delta.
+std::vector<JointBox> jointBindBoxes(const Primitive& primitive, const Skin& skin);
 
 } // namespace nacre::scene

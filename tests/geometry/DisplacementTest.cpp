@@ -266,7 +266,7 @@ TEST(Displacement, OverTheTriangleLimitIsRefusedBeforeAllocating) {
     scene.materials.push_back(material);
     scene::Primitive displaced = splitCube();
     displaced.material = 0;
-    scene.meshes.push_back({"m", {displaced, gridPlane(10)}}); // + 200 plain triangles
+    scene.meshes.push_back({"m", {displaced, gridPlane(10)}, {}}); // + 200 plain triangles
     EXPECT_EQ(geometry::triangleCountAfterDisplacement(scene), 12'288u + 200u);
     EXPECT_NO_THROW(geometry::checkTriangleBudget(scene, 12'488));
     try {
@@ -302,7 +302,7 @@ TEST(Displacement, AMaterialWithoutTheExtensionCostsNothing) {
     scene.materials.push_back(scene::Material{});
     scene::Primitive cube = splitCube();
     cube.material = 0;
-    scene.meshes.push_back({"m", {cube}});
+    scene.meshes.push_back({"m", {cube}, {}});
     const auto report = geometry::prepareForRendering(scene);
     EXPECT_EQ(report.displacedPrimitives, 0u);
     EXPECT_EQ(report.bakedTextures, 0u);
@@ -321,7 +321,7 @@ TEST(Displacement, PrepareForRenderingDisplacesOnceAndRegeneratesTangents) {
     scene.materials.push_back(material);
     scene::Primitive cube = splitCube();
     cube.material = 0;
-    scene.meshes.push_back({"m", {cube, splitCube()}}); // the second has the default material
+    scene.meshes.push_back({"m", {cube, splitCube()}, {}}); // the second has the default material
     const auto report = geometry::prepareForRendering(scene);
     EXPECT_EQ(report.displacedPrimitives, 1u);
     const scene::Primitive& displaced = scene.meshes[0].primitives[0];

@@ -16,7 +16,7 @@ scene::Scene normalMappedScene(int normalTexCoord) {
     scene::Primitive quad = uprightQuad();
     quad.normals.clear();
     quad.material = 0;
-    scene.meshes.push_back({"quad", {quad}});
+    scene.meshes.push_back({"quad", {quad}, {}});
     scene::Primitive plain = uprightQuad(); // default material: no tangents needed
     scene.meshes[0].primitives.push_back(plain);
     return scene;
@@ -55,7 +55,7 @@ TEST(PrepareForRendering, RepairsAreCountedAndWarned) {
     scene::Scene scene;
     scene::Primitive quad = uprightQuad();
     quad.normals[1] = glm::vec3(0.0f);
-    scene.meshes.push_back({"q", {quad}});
+    scene.meshes.push_back({"q", {quad}, {}});
     const auto report = geometry::prepareForRendering(scene);
     EXPECT_EQ(report.vectorsRepaired, 1u);
     ASSERT_EQ(report.warnings.size(), 1u);

@@ -17,4 +17,6 @@ nacre_add_gtest(NAME scene_tests
         MeshoptTest.cpp
         SpecularGlossinessTest.cpp
         PrintableMessageTest.cpp
+        AnimationTest.cpp
+        SkinTest.cpp
     DEPS nacre::scene nacre::shading nacre_test_names nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

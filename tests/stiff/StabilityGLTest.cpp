@@ -92,7 +92,7 @@ struct Builder {
               const glm::dmat4& world = glm::dmat4(1.0)) {
         scene.materials.push_back(m);
         primitive.material = static_cast<int>(scene.materials.size() - 1);
-        scene.meshes.push_back({"mesh", {std::move(primitive)}});
+        scene.meshes.push_back({"mesh", {std::move(primitive)}, {}});
         scene::Node n;
         n.mesh = static_cast<int>(scene.meshes.size() - 1);
         n.local = world;

@@ -42,7 +42,7 @@ scene::Scene singleObjectScene(scene::Primitive primitive, const scene::Material
     scene::Scene scene;
     primitive.material = 0;
     scene.materials.push_back(material);
-    scene.meshes.push_back({"object", {std::move(primitive)}});
+    scene.meshes.push_back({"object", {std::move(primitive)}, {}});
     scene::Camera camera;
     camera.type = scene::Camera::Type::Orthographic;
     camera.xmag = camera.ymag = ymag;

@@ -240,6 +240,15 @@ std::vector<float> AccessorReader::readFloats(int accessorIndex,
     return read<float>(accessorIndex, usedBy, componentToFloat);
 }
 
+std::vector<float> AccessorReader::readMatrices4(int accessorIndex, const std::string& usedBy) const {
+    const tinygltf::Accessor& acc = accessor(accessorIndex, usedBy);
+    const std::string where =
+        at("accessors", static_cast<std::size_t>(accessorIndex)) + ", used by " + usedBy;
+    if (acc.type != TINYGLTF_TYPE_MAT4 || acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        context_.fail("accessor must be MAT4 of FLOAT", where);
+    return read<float>(accessorIndex, usedBy, componentToFloat);
+}
+
 std::vector<std::uint32_t> AccessorReader::readIndices(int accessorIndex, const std::string& usedBy) const {
     const tinygltf::Accessor& acc = accessor(accessorIndex, usedBy);
     const std::string where =

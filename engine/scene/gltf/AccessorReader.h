@@ -23,6 +23,9 @@ class AccessorReader {
     std::vector<float> readFloats(int accessorIndex, std::initializer_list<int> allowedComponentCounts,
                                   const std::string& usedBy, int* componentCountOut = nullptr) const;
 
+    // A MAT4 accessor of FLOAT (inverse bind matrices, §3.7.3.1): count * 16 values, column-major.
+    std::vector<float> readMatrices4(int accessorIndex, const std::string& usedBy) const;
+
     // An index accessor: SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (§3.7.2.1).
     std::vector<std::uint32_t> readIndices(int accessorIndex, const std::string& usedBy) const;
 

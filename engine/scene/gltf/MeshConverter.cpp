@@ -48,6 +48,106 @@ int texCoordSet(const std::string& name) {
     return set;
 }
 
+// JOINTS_n / WEIGHTS_n for n = 0, 1 (glTF 2.0 §3.7.3.3), each vertex's weights normalized to sum 1
+// over both sets. Sets beyond the second are left out with a warning (Nacre skins with 8 influences).
+template <typename ReadAttribute>
+void readSkinInfluences(const tinygltf::Primitive& source, const std::string& where,
+                        ReadAttribute& readAttribute, Primitive& primitive, const LoadContext& context) {
+    const std::size_t vertexCount = primitive.positions.size();
+    for (std::size_t set = 0;; ++set) {
+        const std::string joints = "JOINTS_" + std::to_string(set),
+                          weights = "WEIGHTS_" + std::to_string(set);
+        const bool hasJoints = source.attributes.count(joints) > 0,
+                   hasWeights = source.attributes.count(weights) > 0;
+        if (!hasJoints && !hasWeights) break;
+        if (hasJoints != hasWeights)
+            context.fail(joints + " and " + weights + " come together (§3.7.3.3)", where + ".attributes");
+        if (set >= MAX_INFLUENCE_SETS) {
+            context.warn(joints + " and later sets are left out: Nacre skins with up to " +
+                             std::to_string(4 * MAX_INFLUENCE_SETS) + " influences a vertex",
+                         where + ".attributes");
+            break;
+        }
+        int components = 0;
+        const auto jointValues = readAttribute(joints, {4}, &components);
+        const auto weightValues = readAttribute(weights, {4}, &components);
+        SkinInfluences influences;
+        influences.joints.resize(vertexCount);
+        influences.weights = toVectors<glm::vec4>(weightValues, 4);
+        for (std::size_t v = 0; v < vertexCount; ++v)
+            for (int i = 0; i < 4; ++i) {
+                const float j = jointValues[v * 4 + static_cast<std::size_t>(i)];
+                const float w = influences.weights[v][i];
+                if (!(j >= 0.0f && j <= 65535.0f) || j != std::floor(j))
+                    context.fail(joints + " value at vertex " + std::to_string(v) + " is not a joint index",
+                                 where + ".attributes." + joints);
+                if (!(w >= 0.0f) || !std::isfinite(w))
+                    context.fail(weights + " value at vertex " + std::to_string(v) +
+                                     " is negative or not finite",
+                                 where + ".attributes." + weights);
+                influences.joints[v][i] = static_cast<std::uint16_t>(j);
+            }
+        primitive.influences.push_back(std::move(influences));
+    }
+    if (primitive.influences.empty()) return;
+    // §3.7.3.3: the weights MUST sum to 1. Exporters quantize them (to 8 or 16 bits), so every vertex is
+    // normalized; a sum off by more than 8-bit quantization can explain, or a vertex with no weight at
+    // all (given to its first joint), is reported once.
+    constexpr double WEIGHT_SUM_TOLERANCE = 2.0 / 255.0; // four 8-bit weights, each off by half a step
+    std::size_t offSum = 0, weightless = 0;
+    for (std::size_t v = 0; v < vertexCount; ++v) {
+        double sum = 0.0;
+        for (const auto& set : primitive.influences)
+            for (int i = 0; i < 4; ++i) sum += set.weights[v][i];
+        if (sum <= 0.0) {
+            primitive.influences[0].weights[v] = glm::vec4(1.0f, 0.0f, 0.0f, 0.0f);
+            ++weightless;
+            continue;
+        }
+        if (std::abs(sum - 1.0) > WEIGHT_SUM_TOLERANCE) ++offSum;
+        for (auto& set : primitive.influences) set.weights[v] = glm::vec4(glm::dvec4(set.weights[v]) / sum);
+    }
+    if (offSum > 0)
+        context.warn("the skin weights of " + std::to_string(offSum) + " of " + std::to_string(vertexCount) +
+                         " vertices do not sum to 1: normalized",
+                     where + ".attributes.WEIGHTS_0");
+    if (weightless > 0)
+        context.warn(std::to_string(weightless) + " vertices have no skin weight: bound to their first joint",
+                     where + ".attributes.WEIGHTS_0");
+}
+
+// Morph targets (§3.7.2.2): POSITION, NORMAL and TANGENT displacements. Other target attributes
+// (TEXCOORD_n, COLOR_n) are left out with a warning; a non-finite displacement is an error.
+void readMorphTargets(const tinygltf::Primitive& source, const std::string& where,
+                      const AccessorReader& reader, std::size_t vertexCount, Primitive& primitive,
+                      const LoadContext& context) {
+    for (std::size_t t = 0; t < source.targets.size(); ++t) {
+        MorphTarget target;
+        for (const auto& [name, accessor] : source.targets[t]) {
+            const std::string place = where + "." + at("targets", t) + "." + name;
+            std::vector<glm::vec3>* out = name == "POSITION"  ? &target.positions
+                                          : name == "NORMAL"  ? &target.normals
+                                          : name == "TANGENT" ? &target.tangents
+                                                              : nullptr;
+            if (!out) {
+                context.warn("morph target attribute " + name + " is not supported: left out", place);
+                continue;
+            }
+            const auto values = reader.readFloats(accessor, {3}, place);
+            if (values.size() != vertexCount * 3)
+                context.fail(name + " has " + std::to_string(values.size() / 3) +
+                                 " elements but POSITION has " + std::to_string(vertexCount),
+                             place);
+            for (std::size_t i = 0; i < values.size(); ++i)
+                if (!std::isfinite(values[i]))
+                    context.fail("displacement " + std::to_string(i / 3) + " is not finite", place);
+            *out = toVectors<glm::vec3>(values, 3);
+        }
+        target.measure();
+        primitive.targets.push_back(std::move(target));
+    }
+}
+
 std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& source,
                                           const std::string& where, const AccessorReader& reader,
                                           LoadContext& context) {
@@ -115,6 +215,9 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
         primitive.texCoords[static_cast<std::size_t>(set)] =
             toVectors<glm::vec2>(readAttribute(name, {2}, &components), 2);
     }
+
+    readSkinInfluences(source, where, readAttribute, primitive, context);
+    readMorphTargets(source, where, reader, vertexCount, primitive, context);
 
     std::vector<std::uint32_t> indices;
     if (source.indices >= 0) {
@@ -194,7 +297,6 @@ Mesh convertMesh(const tinygltf::Model& model, std::size_t meshIndex, const Acce
     const tinygltf::Mesh& source = model.meshes[meshIndex];
     Mesh mesh;
     mesh.name = source.name;
-    bool warnedMorphTargets = false;
     for (std::size_t p = 0; p < source.primitives.size(); ++p) {
         const tinygltf::Primitive& primitive = source.primitives[p];
         const std::string where = at("meshes", meshIndex) + "." + at("primitives", p);
@@ -205,13 +307,25 @@ Mesh convertMesh(const tinygltf::Model& model, std::size_t meshIndex, const Acce
         }
         if (mode > TINYGLTF_MODE_TRIANGLE_FAN || mode < -1)
             context.fail("unknown primitive mode " + std::to_string(mode), where + ".mode");
-        if (!primitive.targets.empty() && !warnedMorphTargets) {
-            context.warn("morph targets are not supported: the base shape is drawn", at("meshes", meshIndex));
-            warnedMorphTargets = true;
-        }
+        // §3.7.2.2: every primitive of a mesh has the same number of targets.
+        if (p > 0 && primitive.targets.size() != source.primitives[0].targets.size())
+            context.fail("primitive has " + std::to_string(primitive.targets.size()) +
+                             " morph targets, primitive 0 " +
+                             std::to_string(source.primitives[0].targets.size()),
+                         where + ".targets");
         if (auto converted = convertPrimitive(model, primitive, where, reader, context))
             mesh.primitives.push_back(std::move(*converted));
     }
+    const std::size_t targets = source.primitives.empty() ? 0 : source.primitives[0].targets.size();
+    if (!source.weights.empty() && source.weights.size() != targets)
+        context.fail("mesh has " + std::to_string(source.weights.size()) + " weights for " +
+                         std::to_string(targets) + " morph targets",
+                     at("meshes", meshIndex) + ".weights");
+    for (std::size_t w = 0; w < source.weights.size(); ++w)
+        if (!std::isfinite(source.weights[w]))
+            context.fail("morph weight is not finite", at("meshes", meshIndex) + "." + at("weights", w));
+    mesh.weights = source.weights;
+    mesh.weights.resize(targets, 0.0); // §3.7.2.2: absent weights are 0
     return mesh;
 }
 

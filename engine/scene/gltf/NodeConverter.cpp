@@ -101,31 +101,31 @@ Light convertLight(const tinygltf::Light& source, std::size_t index, const LoadC
     return light;
 }
 
-glm::dmat4 localMatrix(const tinygltf::Node& node, const LoadContext& context, const std::string& where) {
+// The node's TRS (kept for animations) or matrix, and its local matrix composed in double.
+void setLocalTransform(Node& out, const tinygltf::Node& node, const LoadContext& context,
+                       const std::string& where) {
     if (!node.matrix.empty()) {
         if (node.matrix.size() != 16) context.fail("matrix must have 16 numbers", where + ".matrix");
         if (!node.translation.empty() || !node.rotation.empty() || !node.scale.empty())
             context.fail("a node has either matrix or TRS, not both (§3.5.2)", where);
-        glm::dmat4 matrix(1.0);
         for (int column = 0; column < 4; ++column) // glTF matrices are column-major, as glm's
             for (int row = 0; row < 4; ++row)
-                matrix[column][row] = node.matrix[static_cast<std::size_t>(column * 4 + row)];
-        return matrix;
+                out.local[column][row] = node.matrix[static_cast<std::size_t>(column * 4 + row)];
+        out.hasMatrix = true;
+        return;
     }
-    const glm::dvec3 translation =
-        vectorOr<3>(node.translation, glm::dvec3(0.0), context, where + ".translation");
-    const glm::dvec3 scale = vectorOr<3>(node.scale, glm::dvec3(1.0), context, where + ".scale");
-    glm::dquat rotation(1.0, 0.0, 0.0, 0.0);
+    out.translation = vectorOr<3>(node.translation, glm::dvec3(0.0), context, where + ".translation");
+    out.scale = vectorOr<3>(node.scale, glm::dvec3(1.0), context, where + ".scale");
     if (!node.rotation.empty()) {
         if (node.rotation.size() != 4) context.fail("rotation must have 4 numbers", where + ".rotation");
         // glTF stores (x, y, z, w); glm's constructor takes w first.
-        rotation = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+        const glm::dquat rotation(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
         const double length = glm::length(rotation);
         if (!(length > 1e-12) || !std::isfinite(length))
             context.fail("rotation is not a unit quaternion", where + ".rotation");
-        rotation /= length; // exporters round; a slightly long quaternion would also scale
+        out.rotation = rotation / length; // exporters round; a slightly long quaternion would also scale
     }
-    return composeTrs(translation, rotation, scale);
+    out.composeLocal();
 }
 
 void checkIndex(int index, std::size_t count, const char* what, const LoadContext& context,
@@ -161,15 +161,6 @@ void checkForest(const std::vector<Node>& nodes, const LoadContext& context) {
 
 } // namespace
 
-glm::dmat4 composeTrs(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale) {
-    glm::dmat4 matrix = glm::mat4_cast(rotation);
-    matrix[0] *= scale.x;
-    matrix[1] *= scale.y;
-    matrix[2] *= scale.z;
-    matrix[3] = glm::dvec4(translation, 1.0);
-    return matrix;
-}
-
 std::vector<Camera> convertCameras(const tinygltf::Model& model, const LoadContext& context) {
     std::vector<Camera> cameras;
     for (std::size_t i = 0; i < model.cameras.size(); ++i)
@@ -186,13 +177,12 @@ std::vector<Light> convertLights(const tinygltf::Model& model, const LoadContext
 
 std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& context) {
     std::vector<Node> nodes;
-    bool warnedSkins = false;
     for (std::size_t i = 0; i < model.nodes.size(); ++i) {
         const tinygltf::Node& source = model.nodes[i];
         const std::string where = at("nodes", i);
         Node node;
         node.name = source.name;
-        node.local = localMatrix(source, context, where);
+        setLocalTransform(node, source, context, where);
         for (std::size_t c = 0; c < source.children.size(); ++c) {
             const int child = source.children[c];
             if (child < 0 || static_cast<std::size_t>(child) >= model.nodes.size())
@@ -213,11 +203,14 @@ std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& contex
             checkIndex(*index, model.lights.size(), "light", context, place);
             node.light = *index;
         }
-        if (source.skin >= 0 && !warnedSkins) {
-            context.warn("skins are not supported: skinned meshes are drawn in their bind pose",
-                         where + ".skin");
-            warnedSkins = true;
-        }
+        checkIndex(source.skin, model.skins.size(), "skin", context, where + ".skin");
+        if (source.skin >= 0 && source.mesh < 0)
+            context.warn("a skin on a node without a mesh does nothing", where + ".skin");
+        node.skin = source.mesh >= 0 ? source.skin : -1;
+        for (std::size_t w = 0; w < source.weights.size(); ++w)
+            if (!std::isfinite(source.weights[w]))
+                context.fail("morph weight is not finite", where + "." + at("weights", w));
+        node.weights = source.weights;
         nodes.push_back(std::move(node));
     }
     checkForest(nodes, context);

@@ -18,7 +18,4 @@ std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& contex
 // Scenes and the default scene (the file's `scene`, or 0).
 void convertScenes(const tinygltf::Model& model, Scene& scene, LoadContext& context);
 
-// Local matrix from glTF TRS (T * R * S, §3.5.2), composed in double.
-glm::dmat4 composeTrs(const glm::dvec3& translation, const glm::dquat& rotation, const glm::dvec3& scale);
-
 } // namespace nacre::scene::gltf
