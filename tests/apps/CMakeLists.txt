@@ -51,6 +51,10 @@ nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)
+# Motion (docs/motion.md): analytic skin and morph through the position AOV, far from the origin,
+# sequences, --json, refused command lines.
+nacre_add_shot_tests(motion skin-bend skin-eight-influences morph-lift far-from-origin sequence json
+    unknown-animation animation-without-time sequence-without-frame-number time-and-range)
 nacre_add_shot_tests(environment unreadable sanitized cache cache-not-writable specular-from-sh left-out)
 
 # nacre-bench's quality knobs at 160x90, one frame each (docs/quality-knobs.md): rows for every knob,

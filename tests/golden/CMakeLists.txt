@@ -76,6 +76,20 @@ nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene1 ARGS --scene 1)
 
+# Motion (docs/motion.md): skins, morph targets and animations at a time, framed from the rest pose.
+# Checked by eye against the models' screenshots (Sample Viewer renders) when made; --orbit turns the
+# framing camera to the side the screenshot shows.
+nacre_add_sample_golden(CesiumMan NAME CesiumMan-t1 ARGS --time 1)
+nacre_add_sample_golden(Fox NAME Fox-t0.5 ARGS --time 0.5 --orbit 90)
+nacre_add_sample_golden(RiggedFigure NAME RiggedFigure-t0.5 ARGS --time 0.5)
+nacre_add_sample_golden(RiggedSimple NAME RiggedSimple-t0.5 ARGS --time 0.5)
+nacre_add_sample_golden(SimpleSkin NAME SimpleSkin-t0.5 ARGS --time 0.5)
+nacre_add_sample_golden(RecursiveSkeletons NAME RecursiveSkeletons-t0.5 ARGS --time 0.5)
+nacre_add_sample_golden(AnimatedMorphCube NAME AnimatedMorphCube-t1 ARGS --time 1 --orbit 35)
+nacre_add_sample_golden(MorphPrimitivesTest)
+nacre_add_sample_golden(BoxAnimated NAME BoxAnimated-t1 ARGS --time 1)
+nacre_add_sample_golden(InterpolationTest NAME InterpolationTest-t1.5 ARGS --time 1.5)
+
 # AlphaBlendModeTest has no camera; its five boxes stand in a row (x = -3 OPAQUE, -1.5 BLEND, 0 MASK
 # cutoff 0.25, 1.5 MASK default 0.5, 3 MASK cutoff 0.75) in front of a bed. Only the three MASK boxes
 # (with the green arrows beside them and their labels) are compared: rendered at 800x600 (the later
