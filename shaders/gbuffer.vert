@@ -3,7 +3,7 @@
 // translation in double, so objects far from the world origin keep their precision.
 // Motion (docs/motion.md): morph targets first, then the skin (glTF 2.0 §3.7.2.2, §3.7.3).
 #include "include/gbuffer_layout.glsl"
-#if defined(HAS_SKIN) || defined(HAS_MORPH)
+#if defined(HAS_SKIN) || defined(HAS_MORPH) || defined(HAS_INSTANCES)
 #include "include/constants.glsl"
 #endif
 
@@ -51,7 +51,16 @@ uniform int uMorphNormalTexel;
 uniform int uMorphTangentTexel;
 #endif
 
-uniform mat4 uModelRelative;   // object -> camera-relative world (unused when skinned)
+#ifdef HAS_INSTANCES
+// EXT_mesh_gpu_instancing: per instance, node world * instance matrix with the eye's translation taken
+// out (composed in double on the CPU); this draw's instances start at uInstanceBase.
+layout(std430, binding = INSTANCE_MATRICES_BINDING) readonly buffer InstanceMatrices {
+    mat4 instanceMatrices[];
+};
+uniform int uInstanceBase;
+#endif
+
+uniform mat4 uModelRelative;   // object -> camera-relative world (unused when skinned or instanced)
 uniform mat3 uNormalMatrix;    // inverse transpose of uModelRelative's 3x3
 uniform mat4 uViewProjection;  // camera-relative world -> clip (rotation and projection only)
 
@@ -90,6 +99,7 @@ void main() {
 #endif
     }
 #endif
+#if defined(HAS_SKIN) || defined(HAS_INSTANCES)
 #ifdef HAS_SKIN
     // The weighted sum of the joints' matrices (linear blend skinning, glTF 2.0 §3.7.3.3); the weights
     // sum to 1 (normalized at load).
@@ -102,6 +112,9 @@ void main() {
             aWeights1.y * skinMatrices[uSkinBase + int(aJoints1.y)] +
             aWeights1.z * skinMatrices[uSkinBase + int(aJoints1.z)] +
             aWeights1.w * skinMatrices[uSkinBase + int(aJoints1.w)];
+#endif
+#else
+    mat4 skin = instanceMatrices[uInstanceBase + gl_InstanceID];
 #endif
     vec4 position = skin * vec4(objectPosition, 1.0);
     // Normals by the cofactor matrix (det(M) times M's inverse transpose: no inverse per vertex), its

@@ -169,7 +169,7 @@ int run(const nacre::app::ShotOptions& options) {
                      "none)\n";
     std::optional<render::PoseUpdate> lastPose;
     // A posed single frame measures what posing costs: its boxes set again and the BVH refitted.
-    if (options.time && gpuScene.features().motion) lastPose = gpuScene.setPose(loaded.flat);
+    if (options.time && gpuScene.features().drawData) lastPose = gpuScene.setPose(loaded.flat);
 
     render::FrameSettings settings = app::frameSettingsFrom(options);
     const bool exr = options.output.extension() == ".exr";
@@ -266,7 +266,7 @@ int run(const nacre::app::ShotOptions& options) {
             environment.sceneMinimumRoughness = gpuScene.minimumRoughness();
             report.environment = environment;
         }
-        if (!loaded.scene.animations.empty() || gpuScene.features().motion) {
+        if (!loaded.scene.animations.empty() || gpuScene.features().drawData) {
             app::MotionReport motion;
             for (const auto& animation : loaded.scene.animations)
                 motion.animations.push_back({animation.name, animation.start(), animation.end()});

@@ -7,7 +7,7 @@ nacre_add_library(render
         LightData.cpp
         MaterialBlock.cpp
         MetallicRoughnessInAlpha.cpp
-        MotionUploadPass.cpp
+        DrawUploadPass.cpp
         ProgramVariants.cpp
         GpuScene.cpp
         GBuffer.cpp

@@ -42,19 +42,25 @@ struct TileLists {
     bool statisticsPending = false;
 };
 
-// Where one visible drawable's motion sits in FrameMotion's buffers (MotionUploadPass).
-struct DrawMotion {
+// Where one visible drawable's per-draw data sits in FrameDrawData's buffers (DrawUploadPass).
+struct DrawSlot {
     int skinBase = 0;  // its first skin matrix
     int morphBase = 0; // its first (target, weight) pair
     int morphCount = 0;
+    // EXT_mesh_gpu_instancing: the first of a run of visible instances of one node's primitive draws
+    // them all (instanceCount of them, matrices from instanceBase); the others of the run are skipped
+    // (instanceCount 0).
+    int instanceBase = 0;
+    int instanceCount = 1;
 };
 
-// The frame's motion (MotionUploadPass writes it, gbuffer.vert reads it): camera-relative skin matrices
-// (SKIN_MATRICES_BINDING) and active morph targets (MORPH_WEIGHTS_BINDING), and per entry of the frame's
-// visible list where its own are.
-struct FrameMotion {
-    gl::Buffer skinMatrices, morphWeights;
-    std::vector<DrawMotion> draws;
+// The frame's per-draw data (DrawUploadPass writes it, gbuffer.vert reads it): camera-relative skin
+// matrices (SKIN_MATRICES_BINDING), active morph targets (MORPH_WEIGHTS_BINDING) and camera-relative
+// instance matrices (INSTANCE_MATRICES_BINDING), and per entry of the frame's visible list where its own
+// are.
+struct FrameDrawData {
+    gl::Buffer skinMatrices, morphWeights, instanceMatrices;
+    std::vector<DrawSlot> draws;
 };
 
 // What outlives a frame and the passes share.
@@ -70,7 +76,7 @@ struct FrameResources {
     gl::VertexArray emptyVertexArray; // full-screen passes draw a triangle from gl_VertexID
     LightTexels lights;
     TileLists tiles;
-    FrameMotion motion;
+    FrameDrawData drawData;
     // The GL's limits, queried once.
     GLint maxLightTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
     bool shFlatInputs = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)

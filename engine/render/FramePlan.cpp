@@ -64,7 +64,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 const char* passKindName(PassKind kind) {
     static const char* const names[PASS_KIND_COUNT] = {"Geometry",   "LightUpload",  "LightCull", "Lighting",
                                                        "Aov",        "LightVolumes", "Resolve",   "Forward",
-                                                       "Background", "MotionUpload"};
+                                                       "Background", "DrawUpload"};
     return names[static_cast<int>(kind)];
 }
 
@@ -195,8 +195,8 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
 FramePlan planFrame(const FramePlanInputs& in) {
     FramePlan plan = planWithoutMotion(in);
     // Skin matrices and morph weights before the first pass that draws the scene's geometry.
-    if (in.features.motion) {
-        std::vector<PassKind> passes = {PassKind::MotionUpload};
+    if (in.features.drawData) {
+        std::vector<PassKind> passes = {PassKind::DrawUpload};
         passes.insert(passes.end(), plan.passes.begin(), plan.passes.end());
         plan.passes = std::move(passes);
     }
@@ -211,10 +211,10 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
                                                                    : TARGET_RADIANCE;
     const std::uint32_t kept = plan.keepRadiance ? TARGET_RADIANCE : 0u;
     const bool tiled = plan.has(PassKind::LightCull);
-    const std::uint32_t motion = plan.has(PassKind::MotionUpload) ? RESOURCE_MOTION : 0u;
+    const std::uint32_t motion = plan.has(PassKind::DrawUpload) ? RESOURCE_DRAW_DATA : 0u;
     switch (kind) {
-    case PassKind::MotionUpload:
-        return {0u, RESOURCE_MOTION};
+    case PassKind::DrawUpload:
+        return {0u, RESOURCE_DRAW_DATA};
     case PassKind::Geometry:
         return {motion, gbuffer};
     case PassKind::LightUpload:

@@ -11,7 +11,7 @@
 //   volumes   Geometry -> LightUpload -> Lighting -> [Background] -> LightVolumes -> [Resolve]
 //   forward   LightUpload -> Forward -> [Background]
 // clang-format on
-// A scene with skinned or morphed drawables (SceneFeatures::motion) runs MotionUpload first.
+// A scene with skinned, morphed or instanced drawables (SceneFeatures::drawData) runs DrawUpload first.
 //
 // docs/pipeline.md draws the passes with what each reads and writes.
 
@@ -38,7 +38,7 @@ enum class PassKind {
     Resolve,      // the display transform of the radiance (display_resolve.frag)
     Forward,      // the forward path: every light at every fragment (gbuffer.frag with FORWARD)
     Background,   // the forward path's environment background (env_background.frag)
-    MotionUpload, // the visible drawables' skin matrices and morph weights (untimed: a buffer update)
+    DrawUpload,   // the visible drawables' skin matrices and morph weights (untimed: a buffer update)
 };
 inline constexpr int PASS_KIND_COUNT = 10;
 const char* passKindName(PassKind kind); // "Geometry", ...
@@ -56,7 +56,7 @@ enum TargetBit : std::uint32_t {
     TARGET_AOV = 1u << 8,
     RESOURCE_LIGHTS = 1u << 10,     // the light texels
     RESOURCE_TILE_LISTS = 1u << 11, // the tiles' light lists
-    RESOURCE_MOTION = 1u << 12,     // the frame's skin matrices and morph weights
+    RESOURCE_DRAW_DATA = 1u << 12,  // the frame's skin matrices and morph weights
 };
 
 struct PassIo {

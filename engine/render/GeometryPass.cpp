@@ -7,9 +7,9 @@
 namespace nacre::render {
 namespace {
 
-// Where gbuffer.vert finds this draw's skin matrices and morph targets (MotionUploadPass put them).
+// Where gbuffer.vert finds this draw's skin matrices and morph targets (DrawUploadPass put them).
 void setMotion(const gl::Program& program, const Drawable& drawable, const GpuPrimitive& primitive,
-               const DrawMotion& motion) {
+               const DrawSlot& motion) {
     if (!drawable.skinMatrices.empty()) program.set("uSkinBase", motion.skinBase);
     if (drawable.morphWeights.empty()) return;
     const GpuMorphTargets& morph = primitive.morph;
@@ -108,7 +108,11 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         relative[3] = glm::dvec4(glm::dvec3(drawable->world[3]) - view.eye, 1.0);
         program->set("uModelRelative", glm::mat4(relative));
         program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));
-        if (drawable->moves()) setMotion(*program, *drawable, primitive, frame.resources.motion.draws.at(v));
+        const DrawSlot* slot = drawable->needsDrawData() ? &frame.resources.drawData.draws.at(v) : nullptr;
+        if (slot && slot->instanceCount == 0) continue; // an instance its run's first draws
+        if (drawable->moves()) setMotion(*program, *drawable, primitive, *slot);
+        const GLsizei instances = slot ? slot->instanceCount : 1;
+        if (drawable->instanceGroup >= 0) program->set("uInstanceBase", slot->instanceBase);
 
         // glTF 2.0 §3.9.6: single-sided materials cull back faces; a mirroring transform flips the
         // winding of front faces (§3.7.4).
@@ -118,11 +122,13 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
 
         glBindVertexArray(primitive.vertexArray.name());
         if (primitive.indexed)
-            glDrawElements(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr);
+            glDrawElementsInstanced(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr,
+                                    instances);
         else
-            glDrawArrays(GL_TRIANGLES, 0, primitive.elementCount);
+            glDrawArraysInstanced(GL_TRIANGLES, 0, primitive.elementCount, instances);
         ++stats.drawCalls;
-        stats.triangles += static_cast<std::size_t>(primitive.elementCount) / 3;
+        stats.triangles +=
+            static_cast<std::size_t>(primitive.elementCount) / 3 * static_cast<std::size_t>(instances);
     }
     frame.resources.state.apply(PipelineState{});
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot)

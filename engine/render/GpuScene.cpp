@@ -276,6 +276,7 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             drawable.meshInstance = static_cast<int>(i);
             drawable.mesh = instance.mesh;
             drawable.primitive = static_cast<int>(p);
+            if (instance.instance >= 0) drawable.instanceGroup = instance.node;
             if (instance.skin >= 0 && !primitive.influences.empty())
                 drawable.jointBoxes =
                     scene::jointBindBoxes(primitive, scene.skins.at(static_cast<std::size_t>(instance.skin)));
@@ -355,7 +356,8 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             if (gpu.influenceSets > 1) drawable.variantBits |= variantBit("gbuffer", "HAS_SKIN_8");
         }
         if (!drawable.morphWeights.empty()) drawable.variantBits |= variantBit("gbuffer", "HAS_MORPH");
-        features_.motion = features_.motion || drawable.moves();
+        if (drawable.instanceGroup >= 0) drawable.variantBits |= variantBit("gbuffer", "HAS_INSTANCES");
+        features_.drawData = features_.drawData || drawable.needsDrawData();
     }
 
     // The draw order, once: by program, then material (the flat scene's order within one), so that a
@@ -363,7 +365,10 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     // material once, with no per-frame sort. The object BVH indexes the drawables in this order.
     std::stable_sort(drawables_.begin(), drawables_.end(), [&](const Drawable& a, const Drawable& b) {
         const GpuPrimitive &pa = primitive(a.mesh, a.primitive), &pb = primitive(b.mesh, b.primitive);
-        return a.variantBits != b.variantBits ? a.variantBits < b.variantBits : pa.material < pb.material;
+        if (a.variantBits != b.variantBits) return a.variantBits < b.variantBits;
+        if (pa.material != pb.material) return pa.material < pb.material;
+        if (a.instanceGroup != b.instanceGroup) return a.instanceGroup < b.instanceGroup;
+        return a.instanceGroup >= 0 && (a.mesh != b.mesh ? a.mesh < b.mesh : a.primitive < b.primitive);
     });
     // The object BVH over the drawables' double world boxes (docs/spatial.md).
     {

@@ -62,15 +62,19 @@ struct Drawable {
     glm::dmat4 world{1.0};
     glm::dvec3 worldBoundsMin{0.0}, worldBoundsMax{0.0}; // the posed box (scene::posedBounds), in double
     bool mirrored = false; // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
-    // Its G-buffer program's features: the primitive's, and HAS_SKIN (HAS_SKIN_8) and HAS_MORPH where
-    // this instance is skinned or morphed.
+    // Its G-buffer program's features: the primitive's, and HAS_SKIN (HAS_SKIN_8), HAS_MORPH and
+    // HAS_INSTANCES where this instance is skinned, morphed or one of EXT_mesh_gpu_instancing's.
     std::uint32_t variantBits = 0;
-    // Motion, as the last pose set it (MotionUploadPass makes it camera-relative each frame): per joint
+    // Motion, as the last pose set it (DrawUploadPass makes it camera-relative each frame): per joint
     // world(joint) * inverseBind (empty: not skinned), and the morph weights (empty: no targets).
     std::vector<glm::dmat4> skinMatrices;
     std::vector<double> morphWeights;
     std::vector<scene::JointBox> jointBoxes; // the skinned primitive's per-joint boxes, for its bounds
+    // EXT_mesh_gpu_instancing: the node whose instance this is (-1: not instanced). Visible instances of
+    // one node's primitive, adjacent in the draw order, draw as one instanced draw (DrawUploadPass).
+    int instanceGroup = -1;
     bool moves() const { return !skinMatrices.empty() || !morphWeights.empty(); }
+    bool needsDrawData() const { return moves() || instanceGroup >= 0; }
 };
 
 // What GpuScene::setPose did: the drawables' new boxes into the object BVH, refitted (or rebuilt when
@@ -103,8 +107,8 @@ class GpuScene {
              const TextureSettings& textureSettings = {});
 
     const scene::Scene& scene() const { return *scene_; }
-    // In draw order: by program (GpuPrimitive::variantBits), then material, the flat scene's order within
-    // one.
+    // In draw order: by program (Drawable::variantBits), then material, then instance group and
+    // primitive (a node's instances adjacent), the flat scene's order within one.
     const std::vector<Drawable>& drawables() const { return drawables_; }
     // Over the drawables' world boxes (item i = drawables()[i]), built at construction: culling and rays.
     const spatial::ObjectBvh& objectBvh() const { return objectBvh_; }

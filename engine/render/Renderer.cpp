@@ -2,13 +2,13 @@
 
 #include "render/AovPass.h"
 #include "render/BackgroundPass.h"
+#include "render/DrawUploadPass.h"
 #include "render/ForwardPass.h"
 #include "render/GeometryPass.h"
 #include "render/LightCullPass.h"
 #include "render/LightUploadPass.h"
 #include "render/LightVolumesPass.h"
 #include "render/LightingPass.h"
-#include "render/MotionUploadPass.h"
 #include "render/ReadBack.h"
 #include "render/ResolvePass.h"
 #include "render/VisibleSet.h"
@@ -37,8 +37,8 @@ std::unique_ptr<FramePass> makePass(PassKind kind) {
         return std::make_unique<ForwardPass>();
     case PassKind::Background:
         return std::make_unique<BackgroundPass>();
-    case PassKind::MotionUpload:
-        return std::make_unique<MotionUploadPass>();
+    case PassKind::DrawUpload:
+        return std::make_unique<DrawUploadPass>();
     }
     return nullptr;
 }

@@ -7,7 +7,7 @@ namespace nacre::render {
 struct SceneFeatures {
     bool specularTarget = false; // any material with KHR_materials_ior/specular away from defaults
     bool emission = false;       // any material that emits
-    bool motion = false;         // any drawable skinned or morphed: the frame uploads its motion first
+    bool drawData = false;       // any drawable skinned, morphed or instanced: DrawUpload runs first
 };
 
 } // namespace nacre::render

@@ -30,6 +30,7 @@ nacre_add_library(scene
         gltf/ExtensionValues.cpp
         gltf/GlbContainer.cpp
         gltf/ImageDecoder.cpp
+        gltf/InstancingConverter.cpp
         gltf/MaterialConverter.cpp
         gltf/MeshConverter.cpp
         gltf/MeshoptDecoder.cpp

@@ -85,9 +85,21 @@ class Flattener {
                     instance.skinMatrices.push_back(worlds.at(static_cast<std::size_t>(skin.joints[j])) *
                                                     skin.inverseBindMatrices.at(j));
             }
-            for (const Primitive& primitive : mesh.primitives)
-                if (!primitive.positions.empty()) growBounds(flat_, instance, primitive, scene_);
-            flat_.meshes.push_back(std::move(instance));
+            if (node.instances.empty() || instance.skin >= 0) {
+                for (const Primitive& primitive : mesh.primitives)
+                    if (!primitive.positions.empty()) growBounds(flat_, instance, primitive, scene_);
+                flat_.meshes.push_back(std::move(instance));
+            } else {
+                // EXT_mesh_gpu_instancing: one instance each, world = the node's world * its matrix.
+                for (std::size_t i = 0; i < node.instances.size(); ++i) {
+                    MeshInstance copy = instance;
+                    copy.world = world * node.instances[i];
+                    copy.instance = static_cast<int>(i);
+                    for (const Primitive& primitive : mesh.primitives)
+                        if (!primitive.positions.empty()) growBounds(flat_, copy, primitive, scene_);
+                    flat_.meshes.push_back(std::move(copy));
+                }
+            }
         }
         if (node.camera >= 0) flat_.cameras.push_back({nodeIndex, node.camera, world});
         if (node.light >= 0) flat_.lights.push_back({nodeIndex, node.light, world});

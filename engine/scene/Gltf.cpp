@@ -6,6 +6,7 @@
 #include "gltf/DracoDecoder.h"
 #include "gltf/GlbContainer.h"
 #include "gltf/ImageDecoder.h"
+#include "gltf/InstancingConverter.h"
 #include "gltf/LoadContext.h"
 #include "gltf/MaterialConverter.h"
 #include "gltf/MeshConverter.h"
@@ -77,6 +78,7 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
     scene.lights = gltf::convertLights(model, context);
     scene.nodes = gltf::convertNodes(model, context);
     gltf::convertScenes(model, scene, context);
+    gltf::convertInstancing(model, scene.nodes, reader, context);
     scene.skins = gltf::convertSkins(model, reader, context);
     gltf::checkSkinnedMeshes(scene, context);
     scene.animations = gltf::convertAnimations(model, scene, reader, context);

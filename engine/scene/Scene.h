@@ -263,6 +263,9 @@ struct Node {
     int light = -1;
     int skin = -1;
     std::vector<double> weights; // morph weights overriding the mesh's; empty: the mesh's own
+    // EXT_mesh_gpu_instancing: the mesh drawn once per matrix (each its instance's TRS, applied after
+    // the node's own transform: world = node world * instance); empty: drawn once.
+    std::vector<glm::dmat4> instances;
     // local from translation, rotation and scale again (after an animation changed them).
     void composeLocal();
 };
@@ -292,6 +295,9 @@ struct MeshInstance {
     // Per joint of the skin: world(joint) * inverseBind, in double (empty without a skin).
     std::vector<glm::dmat4> skinMatrices;
     std::vector<double> morphWeights; // the node's weights, or the mesh's; empty without targets
+    // EXT_mesh_gpu_instancing: the node's instance this is (world includes its matrix); -1: not instanced.
+    // Instances of one node come one after the other and draw as one instanced draw per primitive.
+    int instance = -1;
 };
 struct CameraInstance {
     int node = -1;

@@ -120,11 +120,13 @@ NACRE_CONSTANT(int, TILE_STATS_BINDING, 2)
 NACRE_CONSTANT(int, LIGHT_BINS_BINDING, 3)
 // The viewer's channel range (channel_range.comp writes it, channel_view.frag reads it).
 NACRE_CONSTANT(int, CHANNEL_RANGE_BINDING, 4)
-// Motion (gbuffer.vert, render::MotionUpload): the frame's camera-relative skin matrices, and its
+// Motion (gbuffer.vert, render::DrawUploadPass): the frame's camera-relative skin matrices, and its
 // active morph targets as (target, weight) pairs; the morph displacements' buffer texture.
 NACRE_CONSTANT(int, SKIN_MATRICES_BINDING, 5)
 NACRE_CONSTANT(int, MORPH_WEIGHTS_BINDING, 6)
 NACRE_CONSTANT(int, MORPH_DELTAS_UNIT, 12)
+// EXT_mesh_gpu_instancing (gbuffer.vert's HAS_INSTANCES): the instances' camera-relative model matrices.
+NACRE_CONSTANT(int, INSTANCE_MATRICES_BINDING, 7)
 // Uniform blocks: the environment's SH irradiance and SH radiance (sh.glsl).
 NACRE_CONSTANT(int, ENV_SH_BLOCK, 1)
 NACRE_CONSTANT(int, ENV_SH_RADIANCE_BLOCK, 2)

@@ -53,7 +53,7 @@ nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov
     aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)
 # Motion (docs/motion.md): analytic skin and morph through the position AOV, far from the origin,
 # sequences, --json, refused command lines.
-nacre_add_shot_tests(motion skin-bend skin-eight-influences morph-lift far-from-origin sequence json
+nacre_add_shot_tests(motion skin-bend skin-eight-influences morph-lift far-from-origin sequence json instancing
     unknown-animation animation-without-time sequence-without-frame-number time-and-range)
 nacre_add_shot_tests(environment unreadable sanitized cache cache-not-writable specular-from-sh left-out)
 

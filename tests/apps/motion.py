@@ -150,6 +150,56 @@ def morphed_quad():
     return buffer.document(document)
 
 
+def instanced_quads(offsets):
+    """EXT_mesh_gpu_instancing: one unit quad (x, y in [-0.5, 0.5]) drawn at each of `offsets` (x), the
+    second instance mirrored (scale -1 on x: its own draw, one winding a draw), seen by the
+    orthographic camera at x = 0."""
+    buffer = Buffer()
+    positions = [(-0.5, -0.5, 0.0), (0.5, -0.5, 0.0), (0.5, 0.5, 0.0), (-0.5, 0.5, 0.0)]
+    attributes = {"POSITION": buffer.floats(positions, "VEC3"),
+                  "NORMAL": buffer.floats([(0.0, 0.0, 1.0)] * 4, "VEC3")}
+    index_accessor = buffer.add([0, 1, 2, 0, 2, 3], "H", 5123, 6, "SCALAR")
+    translations = buffer.floats([(x, 0.0, 0.0) for x in offsets], "VEC3")
+    scales = buffer.floats([(-1.0 if i == 1 else 1.0, 1.0, 1.0) for i in range(len(offsets))], "VEC3")
+    document = {
+        "asset": {"version": "2.0"},
+        "extensionsUsed": ["EXT_mesh_gpu_instancing"],
+        "extensionsRequired": ["EXT_mesh_gpu_instancing"],
+        "scene": 0,
+        "scenes": [{"nodes": [0, 1]}],
+        "nodes": [{"mesh": 0, "extensions": {"EXT_mesh_gpu_instancing": {
+                      "attributes": {"TRANSLATION": translations, "SCALE": scales}}}},
+                  {"camera": 0, "translation": [0.0, 0.0, 5.0]}],
+        "meshes": [{"primitives": [{"attributes": attributes, "indices": index_accessor,
+                                    "material": 0}]}],
+        "materials": [{"pbrMetallicRoughness": {"metallicFactor": 0}, "doubleSided": True}],
+        "cameras": [{"type": "orthographic", "orthographic": {"xmag": 1.0, "ymag": 1.0, "znear": 0.1, "zfar": 20}}],
+    }
+    return buffer.document(document)
+
+
+def instancing(env):
+    """Each instance is culled as an object, the visible ones of a node drawn together: of instances at
+    x = -10, 0 (mirrored), 0.75, 10 and 20, the camera (x in [-1, 1]) sees the two near the middle, drawn
+    in two draws (the mirrored one apart) of one quad each; the image shows both."""
+    scene = write_json(env.work / "instances.gltf", instanced_quads([-10.0, 0.0, 0.75, 10.0, 20.0]))
+    result = env.shot_ok(scene, "-o", env.work / "out.exr", "--size", f"{SIZE}x{SIZE}", "--json")
+    report = json.loads(result.stdout)
+    check(report["triangles"] == 4, f"{report['triangles']} triangles drawn, expected 4 (2 visible instances)")
+    # draw_calls counts the lighting pass's full-screen triangle too.
+    check(report["draw_calls"] == 2 + 1, f"{report['draw_calls']} draw calls, expected 2 and the lighting pass's")
+    pixels = covered(env, env.work / "out.exr")
+    # Both quads: x in [-0.5, 1.25], cut at the image's right edge x = 1, and the middle half of its height.
+    check(abs(len(pixels) / (SIZE * SIZE) - 1.5 / 2.0 * 0.5) < 0.02, f"{len(pixels)} pixels covered")
+    # Without the mirrored one they are one run: one instanced draw of 3 quads when the camera is wide.
+    wide = instanced_quads([0.0, 40.0, 0.75, 1.5])
+    wide["cameras"][0]["orthographic"]["xmag"] = 4.0
+    scene = write_json(env.work / "wide.gltf", wide)
+    report = json.loads(env.shot_ok(scene, "-o", env.work / "wide.png", "--size", f"{SIZE}x{SIZE}", "--json").stdout)
+    check(report["triangles"] == 6 and report["draw_calls"] == 1 + 1,
+          f"{report['triangles']} triangles in {report['draw_calls']} draws, expected 6 in 1")
+
+
 def covered(env, image):
     _, _, _, rows = env.pixels(image)
     return [(x, y, p) for y, row in enumerate(rows) for x, p in enumerate(row) if p[3] == 1.0]
@@ -267,6 +317,7 @@ CASES = {
     "far-from-origin": far_from_origin,
     "sequence": sequence,
     "json": json_report,
+    "instancing": instancing,
     "unknown-animation": lambda env: refused(env, r'no animation "walk" in .*strip\.gltf: it has 0 "bend"',
                                              "--animation", "walk", "--time", "1"),
     "animation-without-time": lambda env: refused(env, r"--animation chooses what plays at --time", "--animation", "0"),

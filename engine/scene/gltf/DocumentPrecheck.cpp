@@ -21,6 +21,7 @@ constexpr std::array kSupportedExtensions = {
     std::string_view("EXT_meshopt_compression"),    // MeshoptDecoder.h, with Debian's libmeshoptimizer
     std::string_view("KHR_mesh_quantization"),      // integer attributes: AccessorReader converts them
     std::string_view("KHR_materials_pbrSpecularGlossiness"), // converted at load (SpecularGlossiness.h)
+    std::string_view("EXT_mesh_gpu_instancing"), // one instanced draw (gltf/InstancingConverter.h)
     // Nacre's own (docs/displacement.md): applied at load by nacre_geometry.
     std::string_view("NACRE_materials_displacement"),
     std::string_view("NACRE_texture_procedural"),
