@@ -203,6 +203,10 @@ void main() {
 #ifdef WRITE_EMISSION
     emitted = min(emission, vec3(MAX_EMISSION_GBUFFER));
 #endif
+#ifdef UNLIT
+    shadeUnlit(baseColor.rgb);
+#else
     shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0));
+#endif
 #endif
 }

@@ -20,7 +20,11 @@ ScenePicker::ScenePicker(const LoadedScene& loaded, const render::GpuScene& gpuS
                         .emplace(std::make_pair(drawable.mesh, drawable.primitive),
                                  static_cast<std::uint32_t>(shapes_.size()))
                         .first;
-            shapes_.emplace_back(primitive.positions, primitive.indices);
+            // Rays hit triangles only: points and lines get an empty tree.
+            if (primitive.topology == scene::Topology::Triangles)
+                shapes_.emplace_back(primitive.positions, primitive.indices);
+            else
+                shapes_.emplace_back(std::span<const glm::vec3>(), std::span<const std::uint32_t>());
         }
         const bool doubleSided = gpuScene.material(primitive.material).doubleSided;
         instances_.push_back({drawable.world, found->second,

@@ -25,7 +25,7 @@ void applyDisplacement(scene::Scene& scene, const PreparationOptions& options, P
                 static_cast<std::size_t>(primitive.material) >= scene.materials.size())
                 continue;
             const scene::Material& material = scene.materials[static_cast<std::size_t>(primitive.material)];
-            if (!material.displacement) continue;
+            if (!material.displacement || primitive.topology != scene::Topology::Triangles) continue;
             if (!primitive.influences.empty() || !primitive.targets.empty()) {
                 // Subdivision makes new vertices that would need joints, weights and displacements
                 // interpolated too; Nacre does not do that yet.
@@ -57,6 +57,13 @@ PreparationReport prepareForRendering(scene::Scene& scene, const PreparationOpti
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         for (std::size_t p = 0; p < scene.meshes[m].primitives.size(); ++p) {
             scene::Primitive& primitive = scene.meshes[m].primitives[p];
+            if (primitive.topology != scene::Topology::Triangles) {
+                // Points and lines have no faces: no flat normals (without NORMAL they draw unlit), no
+                // tangents; their given vectors are still repaired.
+                const SanitizeCounts fixed = sanitizeVertexData(primitive);
+                report.vectorsRepaired += fixed.total();
+                continue;
+            }
             if (primitive.normals.empty()) {
                 generateFlatNormals(primitive);
                 ++report.flatNormalPrimitives;

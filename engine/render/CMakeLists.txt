@@ -8,6 +8,7 @@ nacre_add_library(render
         MaterialBlock.cpp
         MetallicRoughnessInAlpha.cpp
         DrawUploadPass.cpp
+        UnlitPass.cpp
         ProgramVariants.cpp
         GpuScene.cpp
         GBuffer.cpp

@@ -64,7 +64,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 const char* passKindName(PassKind kind) {
     static const char* const names[PASS_KIND_COUNT] = {"Geometry",   "LightUpload",  "LightCull", "Lighting",
                                                        "Aov",        "LightVolumes", "Resolve",   "Forward",
-                                                       "Background", "DrawUpload"};
+                                                       "Background", "DrawUpload",   "Unlit"};
     return names[static_cast<int>(kind)];
 }
 
@@ -194,6 +194,18 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
 
 FramePlan planFrame(const FramePlanInputs& in) {
     FramePlan plan = planWithoutMotion(in);
+    // Unlit lines and points over the lit frame: last, but before the display transform of a radiance
+    // that light volumes summed (Resolve), so that they are tone mapped like the rest.
+    if (in.features.unlitPrimitives && plan.output != Output::AovImage) {
+        const bool resolves = plan.has(PassKind::Resolve);
+        plan.unlitToDisplay = plan.output == Output::Display && !resolves;
+        plan.unlitDefines = {{"FORWARD"}, {"UNLIT"}};
+        if (plan.unlitToDisplay) append(plan.unlitDefines, displayDefines(in.settings.tonemap));
+        addIf(plan.unlitDefines, plan.unlitToDisplay && plan.keepRadiance, "KEEP_RADIANCE");
+        const auto at = resolves ? std::find(plan.passes.begin(), plan.passes.end(), PassKind::Resolve)
+                                 : plan.passes.end();
+        plan.passes.insert(at, PassKind::Unlit);
+    }
     // Skin matrices and morph weights before the first pass that draws the scene's geometry.
     if (in.features.drawData) {
         std::vector<PassKind> passes = {PassKind::DrawUpload};
@@ -215,6 +227,10 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
     switch (kind) {
     case PassKind::DrawUpload:
         return {0u, RESOURCE_DRAW_DATA};
+    case PassKind::Unlit: {
+        const std::uint32_t into = plan.unlitToDisplay ? TARGET_DISPLAY | kept : TARGET_RADIANCE;
+        return {TARGET_DEPTH | motion | into, into};
+    }
     case PassKind::Geometry:
         return {motion, gbuffer};
     case PassKind::LightUpload:

@@ -11,7 +11,9 @@
 //   volumes   Geometry -> LightUpload -> Lighting -> [Background] -> LightVolumes -> [Resolve]
 //   forward   LightUpload -> Forward -> [Background]
 // clang-format on
-// A scene with skinned, morphed or instanced drawables (SceneFeatures::drawData) runs DrawUpload first.
+// A scene with skinned, morphed or instanced drawables (SceneFeatures::drawData) runs DrawUpload first;
+// one with unlit lines or points (SceneFeatures::unlitPrimitives) runs Unlit last before Resolve
+// (display and radiance frames: AOVs read the G-buffer, where unlit primitives are not).
 //
 // docs/pipeline.md draws the passes with what each reads and writes.
 
@@ -38,9 +40,10 @@ enum class PassKind {
     Resolve,      // the display transform of the radiance (display_resolve.frag)
     Forward,      // the forward path: every light at every fragment (gbuffer.frag with FORWARD)
     Background,   // the forward path's environment background (env_background.frag)
-    DrawUpload,   // the visible drawables' skin matrices and morph weights (untimed: a buffer update)
+    DrawUpload,   // the visible drawables' skin, morph and instance data (untimed: a buffer update)
+    Unlit,        // lines and points without normals, unlit, over the lit frame (gbuffer.frag, UNLIT)
 };
-inline constexpr int PASS_KIND_COUNT = 10;
+inline constexpr int PASS_KIND_COUNT = 11;
 const char* passKindName(PassKind kind); // "Geometry", ...
 
 // The frame's targets and shared resources, as bits: what the plan allocates and what a pass
@@ -99,7 +102,8 @@ struct FramePlan {
     bool uploadsFullScreenLightsOnly = false;
     // Frame-level variant defines, per program (a draw's own material bits are baked at load).
     std::vector<gl::ShaderDefine> lightingDefines, forwardDefines, backgroundDefines, resolveDefines,
-        aovDefines, volumeDefines;
+        aovDefines, volumeDefines, unlitDefines;
+    bool unlitToDisplay = false; // Unlit draws into the display (else into the radiance)
 
     bool has(PassKind kind) const;
     bool hasTarget(TargetBit target) const { return (targets & target) != 0; }

@@ -53,7 +53,10 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     };
 
     const glm::mat4 viewProjection = view.viewProjection();
-    const char* kind = forward ? "forward" : "gbuffer";
+    const char* kind = forward ? (forward->unlit ? "unlit" : "forward") : "gbuffer";
+    // Unlit lines and points lie over the lit frame: tested against its depth, never hiding what is
+    // drawn after them at the same depth.
+    state.depthWrite = !(forward && forward->unlit);
     const std::vector<gl::ShaderStage> stages = {{GL_VERTEX_SHADER, "gbuffer.vert"},
                                                  {GL_FRAGMENT_SHADER, "gbuffer.frag"}};
     // What this frame leaves out of the programs GpuScene chose at load: ambient occlusion darkens only
@@ -67,6 +70,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     for (std::size_t v = 0; v < frame.visible.size(); ++v) {
         const Drawable* drawable = frame.visible[v];
         const GpuPrimitive& primitive = primitiveOf(drawable);
+        if (primitive.unlit != (forward && forward->unlit)) continue; // the other pass's
         const std::uint32_t variantBits = drawable->variantBits & frameMask;
         if (!program || variantBits != programBits) {
             std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", variantBits);
@@ -122,13 +126,14 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
 
         glBindVertexArray(primitive.vertexArray.name());
         if (primitive.indexed)
-            glDrawElementsInstanced(GL_TRIANGLES, primitive.elementCount, GL_UNSIGNED_INT, nullptr,
+            glDrawElementsInstanced(primitive.drawMode, primitive.elementCount, GL_UNSIGNED_INT, nullptr,
                                     instances);
         else
-            glDrawArraysInstanced(GL_TRIANGLES, 0, primitive.elementCount, instances);
+            glDrawArraysInstanced(primitive.drawMode, 0, primitive.elementCount, instances);
         ++stats.drawCalls;
-        stats.triangles +=
-            static_cast<std::size_t>(primitive.elementCount) / 3 * static_cast<std::size_t>(instances);
+        if (primitive.drawMode == GL_TRIANGLES)
+            stats.triangles +=
+                static_cast<std::size_t>(primitive.elementCount) / 3 * static_cast<std::size_t>(instances);
     }
     frame.resources.state.apply(PipelineState{});
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot)

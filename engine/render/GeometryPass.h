@@ -9,11 +9,13 @@ namespace nacre::render {
 
 // The forward path's part of the draw loop; null: the G-buffer pass.
 struct ForwardDraw {
-    const std::vector<gl::ShaderDefine>& defines; // FramePlan::forwardDefines
+    const std::vector<gl::ShaderDefine>& defines; // FramePlan::forwardDefines (unlitDefines)
     bool toDisplay = true;
+    bool unlit = false; // UnlitPass: only the unlit lines and points, depth-tested without depth writes
 };
 
-// The visible primitives, depth-tested (reversed Z) into the bound framebuffer.
+// The visible primitives, depth-tested (reversed Z) into the bound framebuffer: the unlit ones (lines
+// and points without normals) when forward->unlit, all the others otherwise.
 void drawGeometry(const FrameContext& frame, const ForwardDraw* forward);
 
 class GeometryPass : public FramePass {

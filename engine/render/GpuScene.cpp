@@ -93,7 +93,13 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
     gpu.vertexArray = gl::VertexArray::create();
     gpu.material = primitive.material;
     attach(gpu, POSITION, uploadArray(primitive.positions, bytes), 3, sizeof(glm::vec3));
-    attach(gpu, NORMAL, uploadArray(primitive.normals, bytes), 3, sizeof(glm::vec3));
+    // Lines and points may have no normals (then unlit): the attribute stays disabled.
+    if (!primitive.normals.empty())
+        attach(gpu, NORMAL, uploadArray(primitive.normals, bytes), 3, sizeof(glm::vec3));
+    gpu.drawMode = primitive.topology == scene::Topology::Lines    ? GL_LINES
+                   : primitive.topology == scene::Topology::Points ? GL_POINTS
+                                                                   : GL_TRIANGLES;
+    gpu.unlit = primitive.unlit();
     if (!primitive.tangents.empty()) {
         attach(gpu, TANGENT, uploadArray(primitive.tangents, bytes), 4, sizeof(glm::vec4));
         gpu.vertexFeatures |= VERTEX_TANGENTS;
@@ -124,7 +130,9 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
         gpu.indexed = true;
         gpu.elementCount = static_cast<GLsizei>(primitive.indices.size());
     } else {
-        gpu.elementCount = static_cast<GLsizei>(primitive.positions.size() - primitive.positions.size() % 3);
+        const std::size_t perElement = gpu.drawMode == GL_TRIANGLES ? 3 : gpu.drawMode == GL_LINES ? 2 : 1;
+        gpu.elementCount =
+            static_cast<GLsizei>(primitive.positions.size() - primitive.positions.size() % perElement);
     }
     return gpu;
 }
@@ -358,6 +366,7 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         if (!drawable.morphWeights.empty()) drawable.variantBits |= variantBit("gbuffer", "HAS_MORPH");
         if (drawable.instanceGroup >= 0) drawable.variantBits |= variantBit("gbuffer", "HAS_INSTANCES");
         features_.drawData = features_.drawData || drawable.needsDrawData();
+        features_.unlitPrimitives = features_.unlitPrimitives || gpu.unlit;
     }
 
     // The draw order, once: by program, then material (the flat scene's order within one), so that a

@@ -47,8 +47,10 @@ struct GpuPrimitive {
     bool indexed = false;
     std::uint32_t vertexFeatures = 0;
     int material = -1;
-    int influenceSets = 0; // JOINTS_n / WEIGHTS_n sets uploaded (0: cannot be skinned)
-    GpuMorphTargets morph; // targets 0: none
+    int influenceSets = 0;          // JOINTS_n / WEIGHTS_n sets uploaded (0: cannot be skinned)
+    GLenum drawMode = GL_TRIANGLES; // GL_LINES, GL_POINTS for glTF's lines and points (as lists)
+    bool unlit = false;             // lines or points without normals: UnlitPass draws them, unlit
+    GpuMorphTargets morph;          // targets 0: none
     // The G-buffer program's features this primitive draws with (variantBit("gbuffer", ...)): its vertex
     // attributes, the maps its material samples, its alpha and face modes, the scene's optional targets.
     // Baked at load: a draw only looks its program up.

@@ -11,6 +11,7 @@
 #include "render/LightingPass.h"
 #include "render/ReadBack.h"
 #include "render/ResolvePass.h"
+#include "render/UnlitPass.h"
 #include "render/VisibleSet.h"
 
 namespace nacre::render {
@@ -39,6 +40,8 @@ std::unique_ptr<FramePass> makePass(PassKind kind) {
         return std::make_unique<BackgroundPass>();
     case PassKind::DrawUpload:
         return std::make_unique<DrawUploadPass>();
+    case PassKind::Unlit:
+        return std::make_unique<UnlitPass>();
     }
     return nullptr;
 }

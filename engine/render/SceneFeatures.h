@@ -5,9 +5,10 @@
 namespace nacre::render {
 
 struct SceneFeatures {
-    bool specularTarget = false; // any material with KHR_materials_ior/specular away from defaults
-    bool emission = false;       // any material that emits
-    bool drawData = false;       // any drawable skinned, morphed or instanced: DrawUpload runs first
+    bool specularTarget = false;  // any material with KHR_materials_ior/specular away from defaults
+    bool emission = false;        // any material that emits
+    bool drawData = false;        // any drawable skinned, morphed or instanced: DrawUpload runs first
+    bool unlitPrimitives = false; // lines or points without normals: the Unlit pass draws them
 };
 
 } // namespace nacre::render

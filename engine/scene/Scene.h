@@ -188,9 +188,12 @@ struct MorphTarget {
     void measure();
 };
 
+// What a primitive's indices draw (glTF 2.0 §3.7.2.1 modes, as lists): triangle strips and fans are
+// converted to triangle lists at load, line loops and strips to line lists.
+enum class Topology { Triangles, Lines, Points };
+
 // One glTF mesh primitive, de-indexed from accessors into plain arrays (sparse accessors applied,
-// normalized integers converted to float). Only triangle lists reach the renderer: strips and fans
-// are converted at load; points and lines are skipped with a warning.
+// normalized integers converted to float). Triangles, lines and points reach the renderer as lists.
 struct Primitive {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;                // empty when the file has none (geometry/ fills them)
@@ -201,12 +204,18 @@ struct Primitive {
     int material = -1;                             // -1: the glTF default material
     std::vector<SkinInfluences> influences;        // JOINTS_n / WEIGHTS_n sets; empty: not skinned
     std::vector<MorphTarget> targets;              // morph targets; empty: none
+    Topology topology = Topology::Triangles;       // lines and points: never given generated normals
 
     glm::vec3 boundsMin{0.0f}; // object-space bounds of positions (from the data, not the accessor)
     glm::vec3 boundsMax{0.0f};
 
     std::size_t vertexCount() const { return positions.size(); }
-    std::size_t triangleCount() const { return (indices.empty() ? positions.size() : indices.size()) / 3; }
+    std::size_t triangleCount() const {
+        return topology == Topology::Triangles ? (indices.empty() ? positions.size() : indices.size()) / 3
+                                               : 0;
+    }
+    // Lines and points without NORMAL are drawn unlit (their color as it is), as glTF suggests.
+    bool unlit() const { return topology != Topology::Triangles && normals.empty(); }
 };
 
 struct Mesh {

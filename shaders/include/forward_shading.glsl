@@ -36,4 +36,12 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
 #endif
 }
 
+// Lines and points without normals (UNLIT, render/UnlitPass.h): their color is the radiance.
+void shadeUnlit(vec3 color) {
+    outColor = display(color);
+#ifdef KEEP_RADIANCE
+    outRadiance = linearRadiance(color);
+#endif
+}
+
 #endif  // NACRE_FORWARD_SHADING_GLSL

@@ -91,6 +91,8 @@ nacre_add_sample_golden(BoxAnimated NAME BoxAnimated-t1 ARGS --time 1)
 nacre_add_sample_golden(InterpolationTest NAME InterpolationTest-t1.5 ARGS --time 1.5)
 # EXT_mesh_gpu_instancing: 125 cubes of one mesh, instanced draws.
 nacre_add_sample_golden(SimpleInstancing)
+# POINTS, LINES, LINE_LOOP, LINE_STRIP (unlit: no normals) and the three triangle modes.
+nacre_add_sample_golden(MeshPrimitiveModes)
 
 # AlphaBlendModeTest has no camera; its five boxes stand in a row (x = -3 OPAQUE, -1.5 BLEND, 0 MASK
 # cutoff 0.25, 1.5 MASK default 0.5, 3 MASK cutoff 0.75) in front of a bed. Only the three MASK boxes

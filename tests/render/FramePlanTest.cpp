@@ -18,7 +18,19 @@ namespace {
 using Passes = std::vector<PassKind>;
 constexpr PassKind G = PassKind::Geometry, U = PassKind::LightUpload, C = PassKind::LightCull,
                    L = PassKind::Lighting, A = PassKind::Aov, V = PassKind::LightVolumes,
-                   R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background;
+                   R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background,
+                   D = PassKind::DrawUpload, N = PassKind::Unlit;
+
+SceneFeatures withDrawData() {
+    SceneFeatures features;
+    features.drawData = true; // skinned, morphed or instanced drawables
+    return features;
+}
+SceneFeatures withUnlitLines() {
+    SceneFeatures features;
+    features.unlitPrimitives = true;
+    return features;
+}
 
 LightSummary pointLights(std::size_t count) {
     LightSummary lights;
@@ -54,6 +66,7 @@ struct PlanCase {
     const char* culledName;
     Aov aov = Aov::Position;
     bool keepRadiance = false;
+    SceneFeatures features = {};
 };
 
 constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE;
@@ -81,6 +94,14 @@ const PlanCase CASES[] = {
     {"display keeping radiance",                 Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L},           GB | TARGET_DISPLAY | TARGET_RADIANCE,                                       LightingMode::Unculled,   "none", Aov::Position, true},
     {"forward display keeping radiance",         Output::Display,   RenderPath::Forward,  LightCulling::Auto,    oneDirectional(),  true,  {U, F, B},           TARGET_DEPTH | TARGET_DISPLAY | TARGET_RADIANCE,                             LightingMode::Unculled,   "none", Aov::Position, true},
     {"radiance ignores keepRadiance",            Output::Radiance,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L},           GB | TARGET_RADIANCE,                                                        LightingMode::Unculled,   "none", Aov::Position, true},
+    {"skinned: draw data first",                 Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {D, G, U, L},        GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none", Aov::Position, false, withDrawData()},
+    {"skinned, forward",                         Output::Display,   RenderPath::Forward,  LightCulling::Auto,    oneDirectional(),  false, {D, U, F},           TARGET_DEPTH | TARGET_DISPLAY,                                               LightingMode::Unculled,   "none", Aov::Position, false, withDrawData()},
+    {"skinned aov",                              Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {D, G, A},           GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Position, false, withDrawData()},
+    {"unlit lines last",                         Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  true,  {G, U, L, B, N},     GB | TARGET_DISPLAY,                                                         LightingMode::Unculled,   "none", Aov::Position, false, withUnlitLines()},
+    {"unlit lines keeping radiance",             Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L, N},        GB | TARGET_DISPLAY | TARGET_RADIANCE,                                       LightingMode::Unculled,   "none", Aov::Position, true, withUnlitLines()},
+    {"unlit lines before the resolve",           Output::Display,   RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    false, {G, U, L, V, N, R},  GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE,                       LightingMode::Volumes,    "volumes", Aov::Position, false, withUnlitLines()},
+    {"unlit lines, forward radiance",            Output::Radiance,  RenderPath::Forward,  LightCulling::Auto,    oneDirectional(),  false, {U, F, N},           TARGET_DEPTH | TARGET_RADIANCE,                                              LightingMode::Unculled,   "none", Aov::Position, false, withUnlitLines()},
+    {"aov leaves unlit lines out",               Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, A},              GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Normal, false, withUnlitLines()},
 };
 // clang-format on
 
@@ -94,6 +115,7 @@ FramePlanInputs inputsOf(const PlanCase& c) {
     in.lights = c.lights;
     in.fullScreenLights = LightSummary{};
     in.volumeLights = c.lights;
+    in.features = c.features;
     if (c.environment) in.environment = EnvironmentSummary{true, false, 2};
     return in;
 }
@@ -116,7 +138,8 @@ TEST_P(FramePlanTable, EveryPassReadsWhatAnEarlierPassWrote) {
     for (const PassKind kind : plan.passes) {
         const PassIo io = passIo(kind, plan);
         EXPECT_EQ(io.reads & ~written, 0u) << passKindName(kind) << " reads what no earlier pass wrote";
-        EXPECT_EQ(io.writes & ~plan.targets & ~(RESOURCE_LIGHTS | RESOURCE_TILE_LISTS), 0u)
+        EXPECT_EQ(io.writes & ~plan.targets & ~(RESOURCE_LIGHTS | RESOURCE_TILE_LISTS | RESOURCE_DRAW_DATA),
+                  0u)
             << passKindName(kind) << " writes a target the plan does not allocate";
         written |= io.writes;
     }

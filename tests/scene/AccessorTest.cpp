@@ -168,19 +168,33 @@ TEST(Accessor, TriangleFanBecomesAList) {
     EXPECT_EQ(loaded.indices, (std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0}));
 }
 
-TEST(Accessor, PointsAndLinesAreSkippedWithAWarning) {
+// glTF 2.0 §3.7.2.1: points and lines are drawn as lists; LINE_STRIP joins each vertex to the next,
+// LINE_LOOP also the last to the first. No normals are made for them (they draw unlit without NORMAL).
+TEST(Accessor, PointsAndLinesLoadAsLists) {
     GltfWriter writer;
-    Json points = trianglePrimitive(writer);
-    points["mode"] = 0;
-    Json lines = trianglePrimitive(writer);
-    lines["mode"] = 1;
-    writer.push("meshes", {{"primitives", Json::array({points, lines, trianglePrimitive(writer)})}});
-    const auto scene = writer.load(testFolder() / "points.gltf");
-    EXPECT_EQ(scene.meshes[0].primitives.size(), 1u);
-    ASSERT_EQ(scene.warnings.size(), 2u);
-    EXPECT_NE(scene.warnings[0].find("POINTS"), std::string::npos);
-    EXPECT_NE(scene.warnings[0].find("meshes[0].primitives[0]"), std::string::npos);
-    EXPECT_NE(scene.warnings[1].find("LINES"), std::string::npos);
+    std::vector<Json> primitives;
+    for (const int mode : {0, 1, 2, 3}) {
+        Json primitive = trianglePrimitive(writer);
+        primitive["mode"] = mode;
+        primitives.push_back(primitive);
+    }
+    writer.push("meshes", {{"primitives", primitives}});
+    const auto scene = writer.load(testFolder() / "modes.gltf");
+    const auto& loaded = scene.meshes[0].primitives;
+    ASSERT_EQ(loaded.size(), 4u);
+    EXPECT_EQ(loaded[0].topology, scene::Topology::Points);
+    EXPECT_TRUE(loaded[0].indices.empty()); // non-indexed: every vertex a point
+    EXPECT_EQ(loaded[1].topology, scene::Topology::Lines);
+    EXPECT_TRUE(loaded[1].indices.empty()); // 3 vertices: one line, the last vertex dropped (warned)
+    EXPECT_EQ(loaded[2].indices, (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 0}));
+    EXPECT_EQ(loaded[3].indices, (std::vector<std::uint32_t>{0, 1, 1, 2}));
+    for (const auto& primitive : loaded) {
+        EXPECT_EQ(primitive.triangleCount(), 0u);
+        EXPECT_TRUE(primitive.unlit());
+    }
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("line list of 3 vertices is not a multiple of 2"), std::string::npos)
+        << scene.warnings[0];
 }
 
 TEST(Accessor, VertexColorsAsFloatVec3AndNormalizedIntegers) {

@@ -11,21 +11,6 @@ bool isDegenerate(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     return a == b || b == c || a == c;
 }
 
-const char* modeName(int mode) {
-    switch (mode) {
-    case TINYGLTF_MODE_POINTS:
-        return "POINTS";
-    case TINYGLTF_MODE_LINE:
-        return "LINES";
-    case TINYGLTF_MODE_LINE_LOOP:
-        return "LINE_LOOP";
-    case TINYGLTF_MODE_LINE_STRIP:
-        return "LINE_STRIP";
-    default:
-        return "?";
-    }
-}
-
 template <typename Vec> std::vector<Vec> toVectors(const std::vector<float>& values, int components) {
     const auto count = values.size() / static_cast<std::size_t>(components);
     std::vector<Vec> vectors(count, Vec(0.0f));
@@ -230,7 +215,26 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
     }
 
     const int mode = source.mode < 0 ? TINYGLTF_MODE_TRIANGLES : source.mode;
-    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+    if (mode == TINYGLTF_MODE_POINTS) {
+        primitive.topology = Topology::Points;
+    } else if (mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
+               mode == TINYGLTF_MODE_LINE_STRIP) {
+        primitive.topology = Topology::Lines;
+        if (mode != TINYGLTF_MODE_LINE) {
+            if (indices.empty()) {
+                indices.resize(vertexCount);
+                std::iota(indices.begin(), indices.end(), 0u);
+            }
+            indices = lineStripToList(indices, mode == TINYGLTF_MODE_LINE_LOOP);
+        } else {
+            const std::size_t corners = indices.empty() ? vertexCount : indices.size();
+            if (corners % 2 != 0)
+                context.warn("line list of " + std::to_string(corners) +
+                                 " vertices is not a multiple of 2: the last vertex is dropped",
+                             where);
+            indices.resize(indices.size() - indices.size() % 2);
+        }
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
         if (indices.empty()) {
             indices.resize(vertexCount);
             std::iota(indices.begin(), indices.end(), 0u);
@@ -246,10 +250,16 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
         indices.resize(indices.size() - indices.size() % 3);
     }
 
-    // An empty index list means "non-indexed" in Scene.h, so a primitive left without triangles must go.
-    const bool usesIndexList = source.indices >= 0 || mode != TINYGLTF_MODE_TRIANGLES;
-    if ((usesIndexList && indices.empty()) || (!usesIndexList && vertexCount < 3)) {
-        context.warn("primitive has no complete triangle: skipped", where);
+    // An empty index list means "non-indexed" in Scene.h, so a primitive left without elements must go.
+    const bool usesIndexList =
+        source.indices >= 0 ||
+        (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_POINTS && mode != TINYGLTF_MODE_LINE);
+    const std::size_t leastVertices = mode == TINYGLTF_MODE_POINTS ? 1 : mode == TINYGLTF_MODE_LINE ? 2 : 3;
+    if ((usesIndexList && indices.empty()) || (!usesIndexList && vertexCount < leastVertices)) {
+        context.warn(mode == TINYGLTF_MODE_POINTS            ? "primitive has no point: skipped"
+                     : primitive.topology == Topology::Lines ? "primitive has no complete line: skipped"
+                                                             : "primitive has no complete triangle: skipped",
+                     where);
         return std::nullopt;
     }
     primitive.indices = std::move(indices);
@@ -281,6 +291,14 @@ std::vector<std::uint32_t> triangleStripToList(const std::vector<std::uint32_t>&
     return list;
 }
 
+std::vector<std::uint32_t> lineStripToList(const std::vector<std::uint32_t>& strip, bool loop) {
+    std::vector<std::uint32_t> list;
+    // §3.7.2.1: line i joins vertices i and i + 1; a loop also joins the last to the first.
+    for (std::size_t i = 0; i + 1 < strip.size(); ++i) list.insert(list.end(), {strip[i], strip[i + 1]});
+    if (loop && strip.size() > 2) list.insert(list.end(), {strip.back(), strip.front()});
+    return list;
+}
+
 std::vector<std::uint32_t> triangleFanToList(const std::vector<std::uint32_t>& fan) {
     std::vector<std::uint32_t> list;
     for (std::size_t i = 0; i + 2 < fan.size(); ++i) {
@@ -301,10 +319,6 @@ Mesh convertMesh(const tinygltf::Model& model, std::size_t meshIndex, const Acce
         const tinygltf::Primitive& primitive = source.primitives[p];
         const std::string where = at("meshes", meshIndex) + "." + at("primitives", p);
         const int mode = primitive.mode;
-        if (mode >= TINYGLTF_MODE_POINTS && mode <= TINYGLTF_MODE_LINE_STRIP) {
-            context.warn(std::string("mode ") + modeName(mode) + " is not drawn: primitive skipped", where);
-            continue;
-        }
         if (mode > TINYGLTF_MODE_TRIANGLE_FAN || mode < -1)
             context.fail("unknown primitive mode " + std::to_string(mode), where + ".mode");
         // §3.7.2.2: every primitive of a mesh has the same number of targets.

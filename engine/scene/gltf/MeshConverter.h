@@ -1,6 +1,7 @@
 #pragma once
 // glTF meshes (§3.7.2 "Meshes") to scene::Mesh: attributes read through AccessorReader, indices
-// validated against the vertex count, strips and fans turned into triangle lists.
+// validated against the vertex count, strips and fans turned into triangle lists, line loops and strips
+// into line lists.
 
 #include "AccessorReader.h"
 #include "LoadContext.h"
@@ -17,5 +18,7 @@ Mesh convertMesh(const tinygltf::Model& model, std::size_t meshIndex, const Acce
 // joints) are dropped. Exposed for tests.
 std::vector<std::uint32_t> triangleStripToList(const std::vector<std::uint32_t>& strip);
 std::vector<std::uint32_t> triangleFanToList(const std::vector<std::uint32_t>& fan);
+// LINE_STRIP (and LINE_LOOP with `loop`: the last vertex joined to the first) to a line list.
+std::vector<std::uint32_t> lineStripToList(const std::vector<std::uint32_t>& strip, bool loop);
 
 } // namespace nacre::scene::gltf
