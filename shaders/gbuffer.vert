@@ -28,12 +28,11 @@ layout(location = 7) in vec4 aWeights0;
 layout(location = 8) in uvec4 aJoints1;
 layout(location = 9) in vec4 aWeights1;
 #endif
-// Per joint, world(joint) * inverseBind with the eye's translation taken out, composed in double on
-// the CPU; this draw's joints start at uSkinBase.
-layout(std430, binding = SKIN_MATRICES_BINDING) readonly buffer SkinMatrices {
-    mat4 skinMatrices[];
+// Per joint of this draw's skin, world(joint) * inverseBind with the eye's translation taken out,
+// composed in double on the CPU (the block is bound at the draw's range).
+layout(std140, binding = SKIN_MATRICES_BLOCK) uniform SkinMatrices {
+    mat4 skinMatrices[MAX_SKIN_JOINTS];
 };
-uniform int uSkinBase;
 #endif
 #ifdef HAS_MORPH
 // Displacements, uMorphTexels texels per (target, vertex): position, then normal and tangent where
@@ -103,15 +102,12 @@ void main() {
 #ifdef HAS_SKIN
     // The weighted sum of the joints' matrices (linear blend skinning, glTF 2.0 §3.7.3.3); the weights
     // sum to 1 (normalized at load).
-    mat4 skin = aWeights0.x * skinMatrices[uSkinBase + int(aJoints0.x)] +
-                aWeights0.y * skinMatrices[uSkinBase + int(aJoints0.y)] +
-                aWeights0.z * skinMatrices[uSkinBase + int(aJoints0.z)] +
-                aWeights0.w * skinMatrices[uSkinBase + int(aJoints0.w)];
+    // The weights are sorted, greatest first, at load (scene/SkinInfluences): the loop stops at the first
+    // zero, so that a vertex pays only for the joints that move it.
+    mat4 skin = aWeights0.x * skinMatrices[aJoints0.x];
+    for (int i = 1; i < 4 && aWeights0[i] > 0.0; ++i) skin += aWeights0[i] * skinMatrices[aJoints0[i]];
 #ifdef HAS_SKIN_8
-    skin += aWeights1.x * skinMatrices[uSkinBase + int(aJoints1.x)] +
-            aWeights1.y * skinMatrices[uSkinBase + int(aJoints1.y)] +
-            aWeights1.z * skinMatrices[uSkinBase + int(aJoints1.z)] +
-            aWeights1.w * skinMatrices[uSkinBase + int(aJoints1.w)];
+    for (int i = 0; i < 4 && aWeights1[i] > 0.0; ++i) skin += aWeights1[i] * skinMatrices[aJoints1[i]];
 #endif
 #else
     mat4 skin = instanceMatrices[uInstanceBase + gl_InstanceID];

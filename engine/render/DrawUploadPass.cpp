@@ -19,8 +19,12 @@ template <typename T> void upload(gl::Buffer& buffer, const std::vector<T>& valu
 
 } // namespace
 
-void appendMotion(const Drawable& drawable, const glm::dvec3& eye, std::vector<glm::mat4>& matrices,
-                  std::vector<glm::vec2>& morph, DrawSlot& placed) {
+void appendMotion(const Drawable& drawable, const glm::dvec3& eye, int uniformAlignment,
+                  std::vector<glm::mat4>& matrices, std::vector<glm::vec2>& morph, DrawSlot& placed) {
+    // Each draw binds its own range of the block: it starts at the GL's uniform buffer offset alignment.
+    if (!drawable.skinMatrices.empty())
+        while ((matrices.size() * sizeof(glm::mat4)) % static_cast<std::size_t>(uniformAlignment) != 0)
+            matrices.emplace_back(1.0f);
     placed.skinBase = static_cast<int>(matrices.size());
     for (const glm::dmat4& skin : drawable.skinMatrices) {
         glm::dmat4 relative = skin;
@@ -62,7 +66,9 @@ void DrawUploadPass::run(const FrameContext& frame) {
     std::vector<glm::vec2> morph;
     for (std::size_t i = 0; i < frame.visible.size();) {
         const Drawable& drawable = *frame.visible[i];
-        if (drawable.moves()) appendMotion(drawable, frame.view.eye, skinMatrices, morph, data.draws[i]);
+        if (drawable.moves())
+            appendMotion(drawable, frame.view.eye, frame.resources.uniformOffsetAlignment, skinMatrices,
+                         morph, data.draws[i]);
         i = drawable.instanceGroup >= 0
                 ? appendInstanceRun(frame.visible, i, frame.view.eye, instanceMatrices, data.draws)
                 : i + 1;
@@ -70,8 +76,6 @@ void DrawUploadPass::run(const FrameContext& frame) {
     upload(data.skinMatrices, skinMatrices);
     upload(data.morphWeights, morph);
     upload(data.instanceMatrices, instanceMatrices);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::SKIN_MATRICES_BINDING),
-                     data.skinMatrices.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::MORPH_WEIGHTS_BINDING),
                      data.morphWeights.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::INSTANCE_MATRICES_BINDING),

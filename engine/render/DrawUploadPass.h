@@ -17,8 +17,10 @@ class DrawUploadPass : public FramePass {
 
 // The camera-relative skin matrices and the active morph list of one drawable, appended to `matrices`
 // and `morph`; exposed for tests.
-void appendMotion(const Drawable& drawable, const glm::dvec3& eye, std::vector<glm::mat4>& matrices,
-                  std::vector<glm::vec2>& morph, DrawSlot& placed);
+// Each drawable's skin matrices start at a multiple of `uniformAlignment` bytes (the draw binds its own
+// range of the block).
+void appendMotion(const Drawable& drawable, const glm::dvec3& eye, int uniformAlignment,
+                  std::vector<glm::mat4>& matrices, std::vector<glm::vec2>& morph, DrawSlot& placed);
 
 // The run of visible instances from `first` that one instanced draw covers (the same node, primitive
 // and winding): their camera-relative matrices appended, slots[first] given the run, the others

@@ -13,6 +13,7 @@ constexpr GLint SCREEN_PASS_COMPONENTS_WITH_SH = 68;
 FrameResources::FrameResources(std::filesystem::path shaderRoot)
     : programs(std::move(shaderRoot)), emptyVertexArray(gl::VertexArray::create()) {
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxLightTexels);
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &uniformOffsetAlignment);
     GLint vertexOutputs = 0, fragmentInputs = 0;
     glGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &vertexOutputs);
     glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &fragmentInputs);

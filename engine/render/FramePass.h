@@ -55,9 +55,9 @@ struct DrawSlot {
 };
 
 // The frame's per-draw data (DrawUploadPass writes it, gbuffer.vert reads it): camera-relative skin
-// matrices (SKIN_MATRICES_BINDING), active morph targets (MORPH_WEIGHTS_BINDING) and camera-relative
-// instance matrices (INSTANCE_MATRICES_BINDING), and per entry of the frame's visible list where its own
-// are.
+// matrices (SKIN_MATRICES_BLOCK, a uniform block), active morph targets (MORPH_WEIGHTS_BINDING) and
+// camera-relative instance matrices (INSTANCE_MATRICES_BINDING), and per entry of the frame's visible list
+// where its own are.
 struct FrameDrawData {
     gl::Buffer skinMatrices, morphWeights, instanceMatrices;
     std::vector<DrawSlot> draws;
@@ -78,8 +78,9 @@ struct FrameResources {
     TileLists tiles;
     FrameDrawData drawData;
     // The GL's limits, queried once.
-    GLint maxLightTexels = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE
-    bool shFlatInputs = false; // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)
+    GLint maxLightTexels = 0;           // GL_MAX_TEXTURE_BUFFER_SIZE
+    GLint uniformOffsetAlignment = 256; // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT: each skin's block range
+    bool shFlatInputs = false;          // screen_pass.vert can hand the SH coefficients over (SH_FLAT_INPUTS)
 };
 
 // One frame's inputs, its plan and what it accumulates.

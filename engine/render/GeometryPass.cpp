@@ -9,8 +9,11 @@ namespace {
 
 // Where gbuffer.vert finds this draw's skin matrices and morph targets (DrawUploadPass put them).
 void setMotion(const gl::Program& program, const Drawable& drawable, const GpuPrimitive& primitive,
-               const DrawSlot& motion) {
-    if (!drawable.skinMatrices.empty()) program.set("uSkinBase", motion.skinBase);
+               const DrawSlot& motion, GLuint skinMatrices) {
+    if (!drawable.skinMatrices.empty())
+        glBindBufferRange(GL_UNIFORM_BUFFER, unit(shading::SKIN_MATRICES_BLOCK), skinMatrices,
+                          static_cast<GLintptr>(motion.skinBase) * static_cast<GLintptr>(sizeof(glm::mat4)),
+                          static_cast<GLsizeiptr>(drawable.skinMatrices.size() * sizeof(glm::mat4)));
     if (drawable.morphWeights.empty()) return;
     const GpuMorphTargets& morph = primitive.morph;
     program.set("uMorphBase", motion.morphBase);
@@ -114,7 +117,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));
         const DrawSlot* slot = drawable->needsDrawData() ? &frame.resources.drawData.draws.at(v) : nullptr;
         if (slot && slot->instanceCount == 0) continue; // an instance its run's first draws
-        if (drawable->moves()) setMotion(*program, *drawable, primitive, *slot);
+        if (drawable->moves())
+            setMotion(*program, *drawable, primitive, *slot, frame.resources.drawData.skinMatrices.name());
         const GLsizei instances = slot ? slot->instanceCount : 1;
         if (drawable->instanceGroup >= 0) program->set("uInstanceBase", slot->instanceBase);
 

@@ -5,6 +5,7 @@
 #include "render/ProgramVariants.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -46,6 +47,49 @@ void attachJoints(GpuPrimitive& gpu, GLuint location, gl::Buffer buffer) {
     glVertexArrayAttribBinding(gpu.vertexArray.name(), location, location);
     glEnableVertexArrayAttrib(gpu.vertexArray.name(), location);
     gpu.buffers.push_back(std::move(buffer));
+}
+
+// The influences as gbuffer.vert reads them: per vertex, the same joint's weights merged, zero weights
+// dropped, the rest sorted greatest first over both sets (the shader stops at the first zero weight,
+// so a vertex pays one matrix fetch per joint that moves it). The second set is uploaded only where
+// some vertex has more than four joints.
+std::vector<scene::SkinInfluences> canonicalInfluences(const std::vector<scene::SkinInfluences>& sets) {
+    if (sets.empty()) return {};
+    const std::size_t vertices = sets[0].joints.size();
+    std::vector<scene::SkinInfluences> out(scene::MAX_INFLUENCE_SETS);
+    for (auto& set : out) {
+        set.joints.assign(vertices, glm::u16vec4(0));
+        set.weights.assign(vertices, glm::vec4(0.0f));
+    }
+    bool secondSetUsed = false;
+    for (std::size_t v = 0; v < vertices; ++v) {
+        std::array<std::pair<float, std::uint16_t>, 4 * scene::MAX_INFLUENCE_SETS> pairs{};
+        std::size_t count = 0;
+        for (const auto& set : sets)
+            for (int i = 0; i < 4; ++i) {
+                const float w = set.weights[v][i];
+                if (w <= 0.0f) continue;
+                const std::uint16_t joint = set.joints[v][i];
+                const auto used = pairs.begin() + static_cast<std::ptrdiff_t>(count);
+                const auto same =
+                    std::find_if(pairs.begin(), used, [&](const auto& p) { return p.second == joint; });
+                if (same != used)
+                    same->first += w;
+                else
+                    pairs[count++] = {w, joint};
+            }
+        // Insertion sort, greatest weight first: at most 8 entries.
+        for (std::size_t k = 1; k < count; ++k)
+            for (std::size_t m = k; m > 0 && pairs[m - 1].first < pairs[m].first; --m)
+                std::swap(pairs[m - 1], pairs[m]);
+        for (std::size_t k = 0; k < count; ++k) {
+            out[k / 4].joints[v][static_cast<int>(k % 4)] = pairs[k].second;
+            out[k / 4].weights[v][static_cast<int>(k % 4)] = pairs[k].first;
+        }
+        secondSetUsed = secondSetUsed || count > 4;
+    }
+    if (!secondSetUsed) out.resize(1);
+    return out;
 }
 
 // The morph displacements as GpuMorphTargets lays them out; a target that does not move an attribute
@@ -116,11 +160,12 @@ GpuPrimitive uploadPrimitive(const scene::Primitive& primitive, std::size_t& byt
         attach(gpu, COLOR0, uploadArray(primitive.colors, bytes), 4, sizeof(glm::vec4));
         gpu.vertexFeatures |= VERTEX_COLOR0;
     }
-    for (std::size_t set = 0; set < primitive.influences.size() && set < scene::MAX_INFLUENCE_SETS; ++set) {
+    const std::vector<scene::SkinInfluences> influences = canonicalInfluences(primitive.influences);
+    for (std::size_t set = 0; set < influences.size(); ++set) {
         const auto location = static_cast<GLuint>(JOINTS0 + 2 * set);
-        attachJoints(gpu, location, uploadArray(primitive.influences[set].joints, bytes));
-        attach(gpu, static_cast<AttributeLocation>(location + 1),
-               uploadArray(primitive.influences[set].weights, bytes), 4, sizeof(glm::vec4));
+        attachJoints(gpu, location, uploadArray(influences[set].joints, bytes));
+        attach(gpu, static_cast<AttributeLocation>(location + 1), uploadArray(influences[set].weights, bytes),
+               4, sizeof(glm::vec4));
         gpu.influenceSets = static_cast<int>(set + 1);
     }
     gpu.morph = uploadMorphTargets(primitive, bytes);
@@ -359,6 +404,13 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     for (Drawable& drawable : drawables_) {
         const GpuPrimitive& gpu = primitive(drawable.mesh, drawable.primitive);
         drawable.variantBits = gpu.variantBits;
+        if (drawable.skinMatrices.size() > static_cast<std::size_t>(shading::MAX_SKIN_JOINTS))
+            throw std::out_of_range(
+                scene.sourcePath + ": a skin of " + std::to_string(drawable.skinMatrices.size()) +
+                " joints (nodes[" +
+                std::to_string(flat.meshes[static_cast<std::size_t>(drawable.meshInstance)].node) +
+                "]): Nacre skins with at most " + std::to_string(shading::MAX_SKIN_JOINTS) +
+                " joints a mesh");
         if (!drawable.skinMatrices.empty()) {
             drawable.variantBits |= variantBit("gbuffer", "HAS_SKIN");
             if (gpu.influenceSets > 1) drawable.variantBits |= variantBit("gbuffer", "HAS_SKIN_8");

@@ -120,9 +120,12 @@ NACRE_CONSTANT(int, TILE_STATS_BINDING, 2)
 NACRE_CONSTANT(int, LIGHT_BINS_BINDING, 3)
 // The viewer's channel range (channel_range.comp writes it, channel_view.frag reads it).
 NACRE_CONSTANT(int, CHANNEL_RANGE_BINDING, 4)
-// Motion (gbuffer.vert, render::DrawUploadPass): the frame's camera-relative skin matrices, and its
-// active morph targets as (target, weight) pairs; the morph displacements' buffer texture.
-NACRE_CONSTANT(int, SKIN_MATRICES_BINDING, 5)
+// Motion (gbuffer.vert, render::DrawUploadPass): the draw's camera-relative skin matrices (a uniform
+// block: llvmpipe reads a uniform array indexed per vertex twice as fast as a storage buffer, measured
+// in docs/motion.md), at most MAX_SKIN_JOINTS (16 KiB, the least GL 4.5 guarantees a block); the
+// frame's active morph targets as (target, weight) pairs; the morph displacements' buffer texture.
+NACRE_CONSTANT(int, SKIN_MATRICES_BLOCK, 5)
+NACRE_CONSTANT(int, MAX_SKIN_JOINTS, 256)
 NACRE_CONSTANT(int, MORPH_WEIGHTS_BINDING, 6)
 NACRE_CONSTANT(int, MORPH_DELTAS_UNIT, 12)
 // EXT_mesh_gpu_instancing (gbuffer.vert's HAS_INSTANCES): the instances' camera-relative model matrices.
