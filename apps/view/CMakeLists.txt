@@ -15,7 +15,8 @@ add_library(nacre_window STATIC ${PROJECT_SOURCE_DIR}/engine/gl/Window.cpp)
 target_link_libraries(nacre_window PUBLIC nacre::gl PRIVATE PkgConfig::GLFW3 nacre_warnings)
 
 add_executable(nacre-view main.cpp Viewer.cpp Input.cpp Panel.cpp ScriptPlayer.cpp Script.cpp ShaderWatcher.cpp
-    LightEdits.cpp Presenter.cpp ChannelViewPass.cpp ChannelView.cpp ViewOptions.cpp OrbitCamera.cpp)
+    LightEdits.cpp Presenter.cpp ChannelViewPass.cpp ChannelView.cpp ViewOptions.cpp OrbitCamera.cpp
+    AnimationPlayer.cpp)
 target_include_directories(nacre-view PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # imgui's headers are a system's: its warnings are not ours.
 pkg_get_variable(IMGUI_INCLUDEDIR imgui includedir)

@@ -4,21 +4,31 @@
 #include <cmath>
 
 namespace nacre::view {
+namespace {
+// As lightsFromScene computes them, so that unedited values give its LightSet bit for bit.
+void placeAtNode(LightEdit& edit, const scene::LightInstance& instance) {
+    edit.position = glm::dvec3(instance.world[3]);
+    const glm::dvec3 back = glm::dvec3(instance.world[2]);
+    edit.direction = glm::length(back) > 0.0 ? -glm::normalize(back) : glm::dvec3(0.0, 0.0, -1.0);
+}
+} // namespace
 
 std::vector<LightEdit> lightEditsOf(const app::LoadedScene& loaded) {
     std::vector<LightEdit> edits;
     for (const auto& instance : loaded.flat.lights) {
         const scene::Light& light = loaded.scene.lights.at(static_cast<std::size_t>(instance.light));
         LightEdit edit{light.name, light.type, light.color, light.intensity, light.range.value_or(0.0f)};
-        // As lightsFromScene computes them, so that unedited values give its LightSet bit for bit.
-        edit.position = glm::dvec3(instance.world[3]);
-        const glm::dvec3 back = glm::dvec3(instance.world[2]);
-        if (glm::length(back) > 0.0) edit.direction = -glm::normalize(back);
+        placeAtNode(edit, instance);
         edit.innerCone = light.innerConeAngle;
         edit.outerCone = light.outerConeAngle;
         edits.push_back(edit);
     }
     return edits;
+}
+
+void followPose(std::vector<LightEdit>& edits, const scene::FlatScene& flat) {
+    for (std::size_t i = 0; i < edits.size() && i < flat.lights.size(); ++i)
+        if (!edits[i].placed) placeAtNode(edits[i], flat.lights[i]);
 }
 
 void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits,
@@ -61,12 +71,14 @@ void editLight(std::vector<LightEdit>* edits, const ScriptEvent& event) {
     else if (what == "color" && count == 5)
         light.color = glm::vec3(static_cast<float>(event.number(2)), static_cast<float>(event.number(3)),
                                 static_cast<float>(event.number(4)));
-    else if (what == "position" && count == 5)
+    else if (what == "position" && count == 5) {
         light.position = glm::dvec3(event.number(2), event.number(3), event.number(4));
-    else if (what == "direction" && count == 5) {
+        light.placed = true;
+    } else if (what == "direction" && count == 5) {
         const glm::dvec3 direction(event.number(2), event.number(3), event.number(4));
         if (glm::length(direction) == 0.0) throw ScriptError(where + "a direction of length 0");
         light.direction = glm::normalize(direction);
+        light.placed = true;
     } else if (what == "cone" && count == 4) {
         light.innerCone = static_cast<float>(glm::radians(event.number(2)));
         light.outerCone = static_cast<float>(glm::radians(event.number(3)));

@@ -2,7 +2,8 @@
 // The scene's lights as the viewer edits them (the panel's light list, a script's `light` events):
 // one LightEdit per light instance, in FlatScene::lights order, which is the LightSet's order.
 // Unedited, the edits give the LightSet nacre-shot makes, bit for bit; applied, they replace each
-// light's intensity, range, position, direction and cones in the frame's LightSet.
+// light's intensity, range, position, direction and cones in the frame's LightSet. A light whose
+// position or direction was not edited follows its node as the animation poses it (followPose).
 
 #include "common/SceneLoading.h"
 #include "render/CameraView.h"
@@ -26,10 +27,16 @@ struct LightEdit {
     glm::dvec3 position{0.0};
     glm::dvec3 direction{0.0, 0.0, -1.0};
     float innerCone = 0.0f, outerCone = 0.0f;
+    // The position or the direction was edited: the light stays there, whatever its node's pose.
+    bool placed = false;
 };
 
 // The loaded scene's lights, unedited.
 std::vector<LightEdit> lightEditsOf(const app::LoadedScene& loaded);
+
+// The lights not `placed` take their position and direction from the posed flat scene (the same
+// instances, in the same order, as the edits were made from), as lightsFromScene would.
+void followPose(std::vector<LightEdit>& edits, const scene::FlatScene& flat);
 
 // Writes the edits over `set` (lightsFromScene's, seen from `view`), light by light.
 void applyLightEdits(render::LightSet& set, const std::vector<LightEdit>& edits,

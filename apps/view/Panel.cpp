@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <set>
+#include <string>
 
 namespace nacre::view {
 namespace {
@@ -85,6 +88,8 @@ void Panel::draw() {
     } else {
         ImGui::TextUnformatted("no environment (--env FILE)");
     }
+    drawAnimation();
+    drawMorphWeights();
     drawPick();
     drawLights();
     drawCulling();
@@ -134,6 +139,89 @@ void Panel::drawLegend() {
     }
 }
 
+void Panel::drawAnimation() {
+    AnimationPlayer* animation = viewer_.animation();
+    if (!animation || !animation->hasAnimations() ||
+        !ImGui::CollapsingHeader("animation", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    drawAnimationList(*animation);
+    if (ImGui::Button(animation->playing() ? "pause" : "play")) {
+        if (animation->playing())
+            animation->pause();
+        else
+            animation->play();
+        viewer_.touched();
+    }
+    ImGui::SameLine();
+    ImGui::Text("%.3f s%s", animation->time(), animation->posed() ? "" : " (rest pose)");
+    // Scrubbing pauses: the slider's time is the time shown, not one the clock moves on from.
+    const auto [start, end] = animation->span();
+    double time = std::clamp(animation->time(), start, end);
+    if (ImGui::SliderScalar("time", ImGuiDataType_Double, &time, &start, &end, "%.3f s")) {
+        animation->setTime(time);
+        viewer_.touched();
+    }
+    constexpr double SLOWEST = 0.1, FASTEST = 4.0;
+    double speed = animation->speed();
+    if (ImGui::SliderScalar("speed", ImGuiDataType_Double, &speed, &SLOWEST, &FASTEST, "%.2fx",
+                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp))
+        animation->setSpeed(speed);
+}
+
+void Panel::drawAnimationList(AnimationPlayer& animation) {
+    const auto& animations = viewer_.scene()->loaded.scene.animations;
+    const auto label = [&](int index) {
+        if (index < 0) return std::string("all");
+        const std::string& name = animations[static_cast<std::size_t>(index)].name;
+        return std::to_string(index) + " " + (name.empty() ? "(unnamed)" : name);
+    };
+    const scene::AnimationSelection selected = animation.selection();
+    if (!ImGui::BeginCombo("animation", label(selected.all ? -1 : selected.index).c_str())) return;
+    for (int index = -1; index < static_cast<int>(animations.size()); ++index) {
+        const bool current = index < 0 ? selected.all : !selected.all && selected.index == index;
+        if (ImGui::Selectable(label(index).c_str(), current) && !current) {
+            animation.select(index < 0 ? scene::AnimationSelection{}
+                                       : scene::AnimationSelection{false, index});
+            viewer_.touched();
+        }
+    }
+    ImGui::EndCombo();
+}
+
+// An edited weight holds until the selected animation writes that node's weights again (at once while
+// playing, when its channels animate them; AnimationPlayer::setWeights).
+void Panel::drawMorphWeights() {
+    SceneState* scene = viewer_.scene();
+    if (!scene) return;
+    const auto& meshes = scene->loaded.flat.meshes;
+    const bool any = std::any_of(meshes.begin(), meshes.end(),
+                                 [](const auto& instance) { return !instance.morphWeights.empty(); });
+    if (!any || !ImGui::CollapsingHeader("morph weights")) return;
+    const app::PickResult* pick = viewer_.picked();
+    const int underCursor = pick && *pick ? pick->node : -1;
+    std::set<int> shown; // an instanced node's instances share its weights
+    for (const auto& instance : meshes) {
+        if (instance.morphWeights.empty() || !shown.insert(instance.node).second) continue;
+        const std::string& name = scene->loaded.scene.nodes.at(static_cast<std::size_t>(instance.node)).name;
+        ImGui::PushID(instance.node);
+        ImGui::Text("node %d %s%s", instance.node, name.empty() ? "(unnamed)" : name.c_str(),
+                    instance.node == underCursor ? "  (under the cursor)" : "");
+        std::vector<double> weights = instance.morphWeights;
+        bool edited = false;
+        constexpr double LEAST = 0.0, MOST = 1.0; // ctrl+click types a weight outside 0..1
+        for (std::size_t k = 0; k < weights.size(); ++k) {
+            char label[32];
+            std::snprintf(label, sizeof label, "target %zu", k);
+            edited |= ImGui::SliderScalar(label, ImGuiDataType_Double, &weights[k], &LEAST, &MOST, "%.3f");
+        }
+        if (edited) {
+            scene->animation.setWeights(instance.node, std::move(weights));
+            viewer_.touched();
+        }
+        ImGui::PopID();
+    }
+}
+
 void Panel::drawPick() {
     if (!ImGui::CollapsingHeader("under the cursor", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const app::PickResult* pick = viewer_.picked();
@@ -161,9 +249,9 @@ void Panel::drawLights() {
                                    0.0f, 1e9f);
         if (light.type != scene::Light::Type::Directional) {
             edited |= ImGui::DragFloat("range (0: infinite)", &light.range, 0.05f, 0.0f, 1e9f);
-            edited |=
-                ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position.x, 3,
-                                   static_cast<float>(input_.flyStep() * 0.5), nullptr, nullptr, "%.3f");
+            if (ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position.x, 3,
+                                   static_cast<float>(input_.flyStep() * 0.5), nullptr, nullptr, "%.3f"))
+                edited = light.placed = true; // it no longer follows its node's pose
         }
         if (light.type != scene::Light::Type::Point) {
             glm::dvec3 direction = light.direction;
@@ -171,7 +259,7 @@ void Panel::drawLights() {
                                    nullptr, "%.3f") &&
                 glm::length(direction) > 0.0) {
                 light.direction = glm::normalize(direction);
-                edited = true;
+                edited = light.placed = true;
             }
         }
         if (light.type == scene::Light::Type::Spot) {

@@ -14,6 +14,11 @@
 //   fly F R U        fly mode's move: F forward, R right, U up, in world units
 //   drop FILE...     files dropped on the window (what GLFW's drop callback queues): each replaces the
 //                    scene, or leaves it, with the error shown, when it fails to load
+//   animation N|NAME|all  which animation plays (the panel's list); poses at the current time
+//   time T           the animations' pose at T seconds (not wrapped: past the end, the last key's), paused
+//   play, pause      play from the current time, or stop; a scripted frame plays 1/60 s times the speed
+//   speed S          the playback speed, S > 0 (1: real time)
+//   weight NODE K W  morph weight K of node NODE set to W, until the animation writes that node's weights
 //   frame            draw one frame now
 //   wait-shaders S   draw a frame, then wait up to S seconds for a file of the shader folder to change
 //                    and reload the shaders (the tests' hook into the change poll)
@@ -37,8 +42,9 @@ class ScriptError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Throws ScriptError naming the file and line for an unreadable file, an unknown verb or a wrong
-// argument count.
+// Throws ScriptError naming the file and line for an unreadable file, an unknown verb, a wrong
+// argument count, or an argument that must be a number and is not (or a speed that is not > 0): found
+// before the window opens.
 std::vector<ScriptEvent> readScript(const std::filesystem::path& file);
 
 } // namespace nacre::view

@@ -4,6 +4,7 @@
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -37,6 +38,11 @@ void ScriptPlayer::play(const ScriptEvent& event) {
         SceneState* scene = viewer_.scene();
         editLight(scene ? &scene->lights : nullptr, event);
         viewer_.changed();
+    } else if (event.verb == "animation" || event.verb == "time" || event.verb == "play" ||
+               event.verb == "pause" || event.verb == "speed") {
+        playAnimationEvent(event);
+    } else if (event.verb == "weight") {
+        viewer_.setMorphWeight(event);
     } else if (event.verb == "bvh-depth") {
         state.overlaySettings.maxDepth = static_cast<int>(event.number(0));
         viewer_.changed();
@@ -60,6 +66,33 @@ void ScriptPlayer::play(const ScriptEvent& event) {
         }
         viewer_.changed();
     }
+}
+
+// The panel's Animation controls. A scene without animations takes them and shows its rest pose
+// (as nacre-shot --time does for such a scene); `animation` names one the scene must have.
+void ScriptPlayer::playAnimationEvent(const ScriptEvent& event) {
+    AnimationPlayer* animation = viewer_.animation();
+    if (!animation)
+        throw ScriptError("line " + std::to_string(event.line) + ": " + event.verb + ": no scene");
+    if (event.verb == "animation") {
+        std::string name = event.arguments[0]; // a name may hold spaces: the words joined again
+        for (std::size_t i = 1; i < event.arguments.size(); ++i) name += " " + event.arguments[i];
+        try {
+            animation->select(scene::parseAnimationSelection(viewer_.scene()->loaded.scene, name));
+        } catch (const std::invalid_argument& error) {
+            throw ScriptError("line " + std::to_string(event.line) + ": animation: " + error.what());
+        }
+    } else if (event.verb == "time") {
+        animation->setTime(event.number(0));
+    } else if (event.verb == "play") {
+        animation->play();
+    } else if (event.verb == "pause") {
+        animation->pause();
+    } else {
+        animation->setSpeed(event.number(0));
+    }
+    viewer_.applyPose(); // what follows (a camera, a pick) sees the new pose
+    viewer_.changed();
 }
 
 void ScriptPlayer::waitForShaders(double seconds) {

@@ -1,7 +1,8 @@
 #pragma once
 // Plays a --script's events (parsed by Script.h) on the viewer, through the handlers the mouse and
-// the keyboard use (Input.h), the light edits (LightEdits.h) and the shader watcher
-// (ShaderWatcher.h): a scripted run does what the same input in the window would.
+// the keyboard use (Input.h), the light edits (LightEdits.h), the animation player
+// (AnimationPlayer.h) and the shader watcher (ShaderWatcher.h): a scripted run does what the same
+// input in the window would.
 
 #include "view/Input.h"
 #include "view/Script.h"
@@ -22,6 +23,8 @@ class ScriptPlayer {
     // wait-shaders S: draws a frame, then waits up to S seconds for a shader file to change and
     // reloads the shaders.
     void waitForShaders(double seconds);
+    // animation, time, play, pause, speed: the scene's AnimationPlayer.
+    void playAnimationEvent(const ScriptEvent& event);
 
     Viewer& viewer_;
     Input& input_;

@@ -12,7 +12,11 @@ std::string viewUsage() {
            "  --tonemap neutral|aces|none, --aov NAME (first view), --no-default-light, --anisotropy N,\n"
            "  --max-triangles N, --env FILE, --env-intensity X, --env-rotation DEG, --env-background B,\n"
            "  --sh-order L, --sh-window W (see nacre-shot --help); not -o, --json, --repeat, --pick, "
-           "--backend\n"
+           "--backend,\n"
+           "  --time-range, --fps, --orbit\n"
+           "  --time T                start paused at the pose at T seconds (as nacre-shot --time)\n"
+           "  --animation N|NAME|all  which animation plays (default all); without --time it plays from its\n"
+           "                          start in the window, and scripted mode starts at the rest pose\n"
            "  --frames N              scripted mode: render N frames, save --screenshot, exit\n"
            "  --screenshot FILE.png   with --frames: the window's last frame as PNG (FILE.exr beside it: "
            "radiance)\n"
@@ -36,6 +40,7 @@ std::string viewUsage() {
 ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
     ViewOptions options;
     std::vector<std::string> shotArguments;
+    std::string animation = "all";
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         auto value = [&]() -> const std::string& {
@@ -73,8 +78,12 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
             if (end != text.c_str() + text.size() || !(seconds > 0.0) || !std::isfinite(seconds))
                 throw app::UsageError("--quit-after: expected a number of seconds > 0, got '" + text + "'");
             options.quitAfter = seconds;
+        } else if (argument == "--animation") {
+            // Taken here: nacre-shot's parser wants --time with it, the viewer plays it without.
+            animation = value();
         } else if (argument == "-o" || argument == "--output" || argument == "--json" ||
-                   argument == "--repeat" || argument == "--pick" || argument == "--backend") {
+                   argument == "--repeat" || argument == "--pick" || argument == "--backend" ||
+                   argument == "--time-range" || argument == "--fps" || argument == "--orbit") {
             throw app::UsageError(argument + ": a nacre-shot option that does not apply to the viewer");
         } else {
             shotArguments.push_back(argument);
@@ -95,6 +104,7 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
         options.shot.scene.clear();
         options.noScene = true;
     }
+    options.shot.animation = animation;
     return options;
 }
 

@@ -5,6 +5,7 @@
 #include "image/Image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -46,16 +47,46 @@ std::optional<std::string> Viewer::load(const std::filesystem::path& file) {
     return std::nullopt;
 }
 
+namespace {
+// The selection --animation names; a dropped scene that lacks it plays all of its animations (the
+// command line's own scene was checked before the window opened).
+scene::AnimationSelection startSelection(const scene::Scene& scene, const std::string& animation) {
+    try {
+        return scene::parseAnimationSelection(scene, animation);
+    } catch (const std::invalid_argument& error) {
+        std::cerr << "nacre-view: --animation: " << error.what() << ": playing all\n";
+        return {};
+    }
+}
+
+void flattenAgain(app::LoadedScene& loaded) {
+    if (!loaded.scene.scenes.empty()) loaded.flat = scene::flatten(loaded.scene, loaded.flat.sceneIndex);
+}
+} // namespace
+
+// The animation starts as --time says (paused at that time, as nacre-shot poses it), else playing from
+// its start in the window, else (scripted mode) paused at the rest pose, nacre-shot's frame without
+// --time, until the script sets a time, plays or selects an animation.
 void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-view: warning: " << warning << "\n";
     auto next = std::make_unique<SceneState>();
     next->file = file;
     next->loaded = std::move(loaded);
+    next->rest = next->loaded.flat;
+    next->animation =
+        AnimationPlayer(next->loaded.scene, startSelection(next->loaded.scene, options_.shot.animation));
+    if (options_.shot.time)
+        next->animation.setTime(*options_.shot.time);
+    else if (options_.frames == 0)
+        next->animation.play();
+    // Posed before the upload, as nacre-shot poses the scene before it makes its GpuScene.
+    if (next->animation.update()) flattenAgain(next->loaded);
     next->gpu = std::make_unique<render::GpuScene>(next->loaded.scene, next->loaded.flat,
                                                    render::TextureSettings{options_.shot.anisotropy});
-    next->picker = std::make_unique<app::ScenePicker>(next->loaded, *next->gpu);
+    if (next->animation.posed()) next->gpu->setPose(next->loaded.flat); // as nacre-shot --time does
     next->lights = lightEditsOf(next->loaded);
     scene_ = std::move(next);
+    lastTick_.reset();
     state_.cullingLock.reset(); // a frozen frustum of the previous scene means nothing here
     error_.clear();
     sceneCamera_ = options_.shot.cameraIndex;
@@ -67,13 +98,18 @@ void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
 
 // ---- the camera -----------------------------------------------------------------------------------
 // --camera as nacre-shot reads it: a camera the file lacks is bad input (std::out_of_range).
+// A glTF camera is seen as posed (it may be animated); the framing camera frames the rest pose, as
+// nacre-shot's chooseCamera does.
 void Viewer::resetCamera() {
     if (!scene_) return;
     const float aspect = aspectRatio();
     const auto& loaded = scene_->loaded;
+    const auto& rest = scene_->rest;
     render::CameraView chosen;
     if (!sceneCamera_) {
-        chosen = render::defaultCamera(loaded.scene, loaded.flat, aspect);
+        chosen = loaded.flat.cameras.empty()
+                     ? render::cameraFramingBounds(rest.boundsMin, rest.boundsMax, aspect)
+                     : render::defaultCamera(loaded.scene, loaded.flat, aspect);
     } else {
         try {
             chosen = render::cameraFromScene(loaded.scene, loaded.flat, *sceneCamera_, aspect);
@@ -81,8 +117,16 @@ void Viewer::resetCamera() {
             throw std::out_of_range(scene_->file.string() + ": " + error.what());
         }
     }
-    camera_.reset(chosen, 0.5 * (loaded.flat.boundsMin + loaded.flat.boundsMax));
+    camera_.reset(chosen, 0.5 * (rest.boundsMin + rest.boundsMax));
+    chosenView_ = camera_.view();
     changed();
+}
+
+// Exact comparison on purpose: any orbit, pan, zoom or fly changes one of them.
+bool Viewer::cameraUnmoved() const {
+    const render::CameraView& view = camera_.view();
+    return view.eye == chosenView_.eye && view.worldFromCamera == chosenView_.worldFromCamera &&
+           view.projection == chosenView_.projection && view.orthographic == chosenView_.orthographic;
 }
 
 void Viewer::useSceneCamera(std::optional<int> index) {
@@ -100,8 +144,8 @@ void Viewer::nextSceneCamera() {
 
 void Viewer::frameScene() {
     if (!scene_) return;
-    const auto& flat = scene_->loaded.flat;
-    camera_.frame(flat.boundsMin, flat.boundsMax, aspectRatio());
+    const auto& rest = scene_->rest; // as the framing camera: the rest pose, which holds still
+    camera_.frame(rest.boundsMin, rest.boundsMax, aspectRatio());
     changed();
 }
 
@@ -132,6 +176,61 @@ void Viewer::touched() {
     framesToDraw_ = FRAMES_AFTER_EVENT;
 }
 
+// ---- the animation --------------------------------------------------------------------------------
+void Viewer::advanceAnimation() {
+    if (!scene_ || !scene_->animation.playing()) {
+        lastTick_.reset();
+        return;
+    }
+    if (options_.frames > 0) {
+        scene_->animation.step();
+        return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (lastTick_) scene_->animation.advance(std::chrono::duration<double>(now - *lastTick_).count());
+    lastTick_ = now;
+}
+
+void Viewer::applyPose() {
+    if (!scene_ || !scene_->animation.update()) return;
+    app::LoadedScene& loaded = scene_->loaded;
+    flattenAgain(loaded);
+    scene_->gpu->setPose(loaded.flat);
+    followPose(scene_->lights, loaded.flat);
+    scene_->picker.reset();
+    if (sceneCamera_ || !loaded.flat.cameras.empty()) {
+        // A glTF camera follows its node while the user leaves it alone.
+        if (cameraUnmoved()) resetCamera();
+    }
+    changed();
+}
+
+void Viewer::setMorphWeight(const ScriptEvent& event) {
+    const std::string where = "line " + std::to_string(event.line) + ": weight: ";
+    const auto index = [&](std::size_t argument) {
+        const double value = event.number(argument);
+        if (value < 0 || value != std::floor(value) || value > 1e9)
+            throw ScriptError(where + "expected an index, got '" + event.arguments[argument] + "'");
+        return static_cast<std::size_t>(value);
+    };
+    const std::size_t node = index(0), target = index(1);
+    const double weight = event.number(2);
+    const scene::MeshInstance* found = nullptr;
+    if (scene_)
+        for (const auto& instance : scene_->loaded.flat.meshes)
+            if (static_cast<std::size_t>(instance.node) == node && !instance.morphWeights.empty())
+                found = &instance;
+    if (!found)
+        throw ScriptError(where + "node " + event.arguments[0] + " has no morph targets in the scene");
+    std::vector<double> weights = found->morphWeights;
+    if (target >= weights.size())
+        throw ScriptError(where + "node " + event.arguments[0] + " has " + std::to_string(weights.size()) +
+                          " morph target(s), no target " + event.arguments[1]);
+    weights[target] = weight;
+    scene_->animation.setWeights(found->node, std::move(weights));
+    applyPose();
+}
+
 // ---- what is under the cursor -----------------------------------------------------------------------
 void Viewer::setCursor(double x, double y) {
     cursor_ = {x, y};
@@ -141,6 +240,10 @@ void Viewer::setCursor(double x, double y) {
 
 const app::PickResult* Viewer::picked() {
     if (!scene_ || !cursor_) return nullptr;
+    if (!scene_->picker) {
+        scene_->picker = std::make_unique<app::ScenePicker>(scene_->loaded, *scene_->gpu);
+        pickStale_ = true;
+    }
     if (pickStale_) {
         const auto [width, height] = window_.framebufferSize();
         pick_ = scene_->picker->pick(camera_.view(), std::max(width, 1), std::max(height, 1), cursor_->x,
@@ -234,11 +337,15 @@ void Viewer::setFrameHooks(std::function<void()> beforeFrame, std::function<void
 
 void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
     if (beforeFrame_) beforeFrame_();
+    advanceAnimation();
+    applyPose();
     auto [width, height] = window_.framebufferSize();
     if (framesToDraw_ > 0) --framesToDraw_;
     if (width <= 0 || height <= 0) return; // minimized
     if (width != presenter_.width() || height != presenter_.height()) {
+        const bool unmoved = cameraUnmoved();
         camera_.setAspect(static_cast<float>(width) / static_cast<float>(height));
+        if (unmoved) chosenView_ = camera_.view(); // a resize is not a move: a glTF camera still follows
         dirty_ = true;
     }
     const bool screenshotDue = !screenshotFile.empty() || screenshotRequested_;

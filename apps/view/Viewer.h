@@ -1,6 +1,7 @@
 #pragma once
-// The viewer's core: the scene (loaded, uploaded, pickable, its light edits), the camera, the
-// Renderer and what it renders with, and one frame: render when something changed, present it on the
+// The viewer's core: the scene (loaded, uploaded, pickable, its light edits, its animations), the
+// camera, the Renderer and what it renders with, and one frame: pose the scene when its animation
+// moved, render when something changed, present it on the
 // GPU (Presenter.h, ChannelViewPass.h), save a screenshot, draw the panel, swap. Input (Input.h), the panel
 // (Panel.h), the script player (ScriptPlayer.h) and the shader watcher (ShaderWatcher.h) act on it through
 // the handlers below.
@@ -13,6 +14,7 @@
 #include "gl/Window.h"
 #include "render/CullingOverlay.h"
 #include "render/Renderer.h"
+#include "view/AnimationPlayer.h"
 #include "view/ChannelView.h"
 #include "view/ChannelViewPass.h"
 #include "view/LightEdits.h"
@@ -21,6 +23,7 @@
 #include "view/ViewOptions.h"
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -51,10 +54,16 @@ struct ViewState {
 
 struct SceneState {
     std::filesystem::path file;
-    app::LoadedScene loaded;
+    app::LoadedScene loaded; // loaded.flat: the current pose
+    // The flat scene as loaded (the rest pose): the framing camera and the orbit target come from it,
+    // as nacre-shot frames the rest pose, so that the framing holds still while the scene moves.
+    scene::FlatScene rest;
     std::unique_ptr<render::GpuScene> gpu;
-    std::unique_ptr<app::ScenePicker> picker; // reads `loaded` and `gpu`
+    // Reads `loaded` and `gpu`; it copies the drawables' transforms, so a new pose drops it and the
+    // next pick builds it again (Viewer::picked).
+    std::unique_ptr<app::ScenePicker> picker;
     std::vector<LightEdit> lights;
+    AnimationPlayer animation; // plays loaded.scene's animations
 };
 
 class Viewer {
@@ -82,7 +91,19 @@ class Viewer {
 
     void changed(); // the image must be rendered again
     void touched(); // the panel may change, not the image
-    bool wantsFrame() const { return framesToDraw_ > 0 || dirty_; }
+    // A playing animation wants every frame; otherwise only a change or an event does.
+    bool wantsFrame() const { return framesToDraw_ > 0 || dirty_ || (scene_ && scene_->animation.playing()); }
+
+    // The scene's animations (null without a scene): the panel and the script change them, and the
+    // change shows from the next applyPose (the start of every frame, or a script's event).
+    AnimationPlayer* animation() { return scene_ ? &scene_->animation : nullptr; }
+    // When the animation's pose changed: the nodes posed, the scene flattened again, the GpuScene's
+    // drawables and BVH posed (GpuScene::setPose), the lights not moved by hand at their nodes, and a
+    // glTF camera the user has not moved since it was chosen placed where its node is now.
+    void applyPose();
+    // A script's `weight NODE K W`: morph weight K of node NODE. Throws ScriptError (naming the line) for
+    // a node that has no morph targets in the scene shown, or a target it lacks.
+    void setMorphWeight(const ScriptEvent& event);
 
     // Renders when something changed, presents, saves the screenshot when one is due (`file`, or P's
     // nacre-view-N.png) before the panel is drawn over it, draws the panel, swaps. `beforeFrame` runs
@@ -131,6 +152,10 @@ class Viewer {
     static constexpr int FRAMES_AFTER_EVENT = 3;
 
     void resetCamera();
+    // The time that passed since the last frame, for a playing animation: wall clock, or in scripted
+    // mode (--frames) one fixed step, so that a scripted run is the same at any frame rate.
+    void advanceAnimation();
+    bool cameraUnmoved() const; // the view is still the one resetCamera chose (or its resize)
     render::LightSet lights(const render::CameraView& view) const;
     render::FrameSettings frameSettings(int width, int height, render::Output output) const;
     // keepRadiance: the final image's frame also keeps its radiance, for a screenshot's EXR.
@@ -156,6 +181,8 @@ class Viewer {
     std::unique_ptr<SceneState> scene_;
     std::optional<int> sceneCamera_;
     OrbitCamera camera_;
+    render::CameraView chosenView_; // the view resetCamera set (the aspect kept up to date)
+    std::optional<std::chrono::steady_clock::time_point> lastTick_; // the last frame that advanced time
     ViewState state_;
     render::FrameStats stats_;
     bool dirty_ = true;

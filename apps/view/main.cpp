@@ -10,6 +10,7 @@
 #include "common/SceneLoading.h"
 #include "gl/Window.h"
 #include "render/CameraView.h"
+#include "scene/Animation.h"
 #include "view/Input.h"
 #include "view/Panel.h"
 #include "view/Script.h"
@@ -23,6 +24,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -33,6 +35,20 @@ namespace {
 
 using namespace nacre;
 using app::EXIT_BAD_INPUT, app::EXIT_INTERNAL, app::EXIT_OK;
+
+// After a scripted run: where the animation stopped, to the last digit (the tests check the clock).
+void reportAnimation(view::Viewer& viewer) {
+    const view::AnimationPlayer* animation = viewer.animation();
+    if (!animation || !animation->hasAnimations()) return;
+    const scene::AnimationSelection& selection = animation->selection();
+    std::cerr << "nacre-view: animation "
+              << (selection.all ? std::string("all") : std::to_string(selection.index));
+    if (animation->posed())
+        std::cerr << " at " << std::setprecision(17) << animation->time() << std::setprecision(6) << " s";
+    else
+        std::cerr << " at the rest pose";
+    std::cerr << (animation->playing() ? ", playing\n" : ", paused\n");
+}
 
 int run(const view::ViewOptions& options) {
     // Everything that is bad input is found before the window opens, as nacre-shot does.
@@ -47,6 +63,13 @@ int run(const view::ViewOptions& options) {
             render::cameraFromScene(loaded.scene, loaded.flat, *options.shot.cameraIndex, 1.0f);
         } catch (const std::out_of_range& error) {
             throw std::out_of_range(options.shot.scene.string() + ": " + error.what());
+        }
+    }
+    if (!options.noScene) { // an animation the file lacks: bad input (exit 2), as nacre-shot's --animation
+        try {
+            scene::parseAnimationSelection(loaded.scene, options.shot.animation);
+        } catch (const std::invalid_argument& error) {
+            throw std::out_of_range(std::string("--animation: ") + error.what());
         }
     }
     std::optional<environment::EnvironmentMap> environmentMap =
@@ -102,6 +125,7 @@ int run(const view::ViewOptions& options) {
             viewer.drawFrame(frame + 1 == options.frames ? options.screenshot : std::filesystem::path());
         }
         if (options.printPick) viewer.printPick(std::cout);
+        reportAnimation(viewer);
     } else {
         const double quitAt = options.quitAfter > 0.0 ? glfwGetTime() + options.quitAfter : 0.0;
         while (!window.shouldClose()) {

@@ -88,18 +88,22 @@ def skinned_strip(eight_influences=False, origin=(0.0, 0.0, 0.0)):
     normals = [(0.0, 0.0, 1.0)] * len(positions)
     attributes = {"POSITION": buffer.floats(positions, "VEC3"), "NORMAL": buffer.floats(normals, "VEC3")}
     if eight_influences:
-        # Each vertex's joint spread over both sets: a quarter of its weight in four slots.
-        attributes["JOINTS_0"] = buffer.add([(j, j, 0, 0) for j in joints], "4B", 5121, len(joints), "VEC4")
-        attributes["WEIGHTS_0"] = buffer.floats([(0.25, 0.25, 0.0, 0.0)] * len(joints), "VEC4")
-        attributes["JOINTS_1"] = buffer.add([(j, 0, j, 0) for j in joints], "4B", 5121, len(joints), "VEC4")
-        attributes["WEIGHTS_1"] = buffer.floats([(0.25, 0.0, 0.25, 0.0)] * len(joints), "VEC4")
+        # Five distinct joints a vertex, a fifth of its weight each, over both sets: its own joint (0 or 1)
+        # and the four joints that ride on it (skin joints 2-5 on the root, 6-9 on the tip, at the same
+        # place). Left out, the second set's fifth would be missing: the strip would shrink.
+        riders = lambda j: [2, 3, 4, 5] if j == 0 else [6, 7, 8, 9]
+        attributes["JOINTS_0"] = buffer.add([(j, *riders(j)[:3]) for j in joints], "4B", 5121, len(joints), "VEC4")
+        attributes["WEIGHTS_0"] = buffer.floats([(0.2, 0.2, 0.2, 0.2)] * len(joints), "VEC4")
+        attributes["JOINTS_1"] = buffer.add([(riders(j)[3], 0, 0, 0) for j in joints], "4B", 5121, len(joints), "VEC4")
+        attributes["WEIGHTS_1"] = buffer.floats([(0.2, 0.0, 0.0, 0.0)] * len(joints), "VEC4")
     else:
         attributes["JOINTS_0"] = buffer.add([(j, 0, 0, 0) for j in joints], "4B", 5121, len(joints), "VEC4")
         attributes["WEIGHTS_0"] = buffer.floats([(1.0, 0.0, 0.0, 0.0)] * len(joints), "VEC4")
     index_accessor = buffer.add(indices, "H", 5123, len(indices), "SCALAR")
     identity = (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1)
     at_one = (1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1)
-    inverse_bind = buffer.floats([identity, at_one], "MAT4")
+    inverse_bind = buffer.floats([identity, at_one] + ([identity] * 4 + [at_one] * 4 if eight_influences else []),
+                                 "MAT4")
     times = buffer.floats([0.0, 1.0], "SCALAR")
     rotations = buffer.floats([bend_quaternion(0.0), bend_quaternion(BEND_DEGREES)], "VEC4")
     document = {
@@ -116,12 +120,18 @@ def skinned_strip(eight_influences=False, origin=(0.0, 0.0, 0.0)):
         "meshes": [{"primitives": [{"attributes": attributes, "indices": index_accessor, "material": 0}]}],
         "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1], "metallicFactor": 0},
                        "doubleSided": True}],
-        "skins": [{"joints": [1, 2], "inverseBindMatrices": inverse_bind}],
+        "skins": [{"joints": [1, 2] + (list(range(5, 13)) if eight_influences else []),
+                   "inverseBindMatrices": inverse_bind}],
         "animations": [{"name": "bend",
                         "samplers": [{"input": times, "output": rotations}],
                         "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}],
         "cameras": [CAMERA],
     }
+    if eight_influences:
+        # Nodes 5-8 ride on the root (node 1), 9-12 on the tip (node 2), at their joint's place.
+        document["nodes"] += [{"name": f"rider{i}"} for i in range(8)]
+        document["nodes"][1]["children"] = [2, 5, 6, 7, 8]
+        document["nodes"][2]["children"] = [9, 10, 11, 12]
     return buffer.document(document)
 
 

@@ -1,6 +1,7 @@
 """Tests of nacre-view as a program, in scripted mode (--frames N --screenshot FILE [--script FILE]):
 its screenshot equals nacre-shot's image of the same scene, camera, size and options; a scripted
-orbit changes the image and R resets it; the G-buffer views show the channels; bad input exits 2.
+orbit changes the image and R resets it; the G-buffer views show the channels; an animated model at
+a scripted time is nacre-shot's frame at that --time; bad input exits 2.
 CTest runs each case under `xvfb-run -a` (tests/view/CMakeLists.txt). Python 3 standard library only;
 the shared helpers are tests/apps/shotlib.py."""
 
@@ -28,6 +29,16 @@ class ViewEnv(Env):
     def __init__(self, args, work):
         super().__init__(args, work)
         self.view_path = args.view
+        self.shared = Path(args.shared) if args.shared else None
+
+    def shared_asset(self, relative):
+        """A Khronos sample model under NACRE_SHARED_ASSETS; the case is skipped when it is absent."""
+        if self.shared is None:
+            raise TestSkipped("no --shared folder given (NACRE_SHARED_ASSETS)")
+        path = self.shared / relative
+        if not path.exists():
+            raise TestSkipped(f"{path} is absent (NACRE_SHARED_ASSETS, ../shared/assets)")
+        return path
 
     def view(self, *arguments, env=None, timeout=120):
         command = [self.view_path, *[str(a) for a in arguments]]
@@ -633,6 +644,247 @@ def case_idle(env):
     check(cpu < 2.0, f"{cpu:.2f} s of CPU time in 3 s of idling")
 
 
+# ---- animation (the panel's Animation section, script events animation/time/play/pause/speed/weight) ----
+CESIUM_MAN = "gltf/CesiumMan/glTF/CesiumMan.gltf"  # skinned, one animation from 1/24 s to 2 s
+MORPH_CUBE = "gltf/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf"  # two morph targets, one weights animation
+
+
+def check_same(env, viewed, expected, what):
+    """The viewer's PNG equals `expected` exactly, and its EXR the EXR beside `expected` when there is one."""
+    largest, fraction = difference(env, viewed, expected)
+    print(f"{what}: max {largest:.6f}, {100 * fraction:.3f}% of pixels differ")
+    check(largest <= MATCH_TOLERANCE, f"{what}: the viewer's screenshot differs from {expected.name} by {largest} "
+          f"(tolerance {MATCH_TOLERANCE}) on {100 * fraction:.2f}% of the pixels")
+    if expected.with_suffix(".exr").exists():
+        relative = relative_difference(env, viewed.with_suffix(".exr"), expected.with_suffix(".exr"))
+        check(relative <= 1e-6, f"{what}: the viewer's EXR differs from {expected.with_suffix('.exr').name} by "
+              f"{relative} (relative)")
+
+
+def animation_report(result):
+    """(selection, time or None for the rest pose, playing) from the viewer's last stderr line about it."""
+    import re
+    match = re.search(r"nacre-view: animation (\S+) at (?:([-0-9.e+]+) s|the rest pose), (playing|paused)",
+                      result.stderr)
+    check(match is not None, "no 'animation ... at' line on stderr" + result.describe())
+    return match.group(1), None if match.group(2) is None else float(match.group(2)), match.group(3) == "playing"
+
+
+def scripted(env, name, scene, script, frames=2, *arguments):
+    """A scripted run that must succeed: (screenshot, result)."""
+    output = env.work / name
+    result = env.view(scene, "--size", SIZE, "--frames", frames, "--screenshot", output, "--hidden", "--script",
+                      write_script(env, Path(name).stem, script), *arguments)
+    check(result.returncode == EXIT_OK, f"{script!r}: nacre-view failed" + result.describe())
+    return output, result
+
+
+def case_animation_matches_shot(env):
+    """CesiumMan (skinned): `time 1` gives nacre-shot --time 1's frame exactly (PNG, EXR within 1e-6), and
+    so do `animation 0` + `time 1`, the viewer's own --time 1, and 30 scripted frames played from
+    `time 0.5` (1/60 s a frame: 1 s exactly, not the wall clock); unscripted, the viewer shows the rest
+    pose, nacre-shot's frame without --time. The rest pose differs from time 1 (the comparison can fail).
+    An animation the file lacks is bad input, on the command line and in a script."""
+    scene = env.shared_asset(CESIUM_MAN)
+    shot = env.shot_image("shot-t1.png", scene, "--time", "1")
+    env.shot_image("shot-t1.exr", scene, "--time", "1")
+    for name, script, frames, expected in (("script-t1.png", "time 1\n", 2, ("all", 1.0, False)),
+                                           ("animation0-t1.png", "animation 0\ntime 1\n", 2, ("0", 1.0, False)),
+                                           ("played.png", "time 0.5\nplay\n", 30, ("all", 1.0, True))):
+        viewed, result = scripted(env, name, scene, script, frames)
+        check(animation_report(result) == expected,
+              f"{script!r}: stderr says {animation_report(result)}, expected {expected}" + result.describe())
+        check_same(env, viewed, shot, f"{script.strip()!r}, {frames} frames vs nacre-shot --time 1")
+    check_matches_shot(env, scene, "--time", "1")
+    rest = check_matches_shot(env, scene)  # no script, no --time: the rest pose in both
+    largest, fraction = difference(env, rest, shot)
+    print(f"rest pose vs time 1: max {largest:.3f}, {100 * fraction:.1f}% of pixels differ")
+    check(largest > 0.1 and fraction > 0.01, f"the rest pose and time 1 differ by only {largest} on "
+          f"{100 * fraction:.2f}% of the pixels: the comparison could not tell poses apart")
+
+    result = env.view(scene, "--frames", 1, "--hidden", "--animation", "walk")
+    check(result.returncode == EXIT_BAD_INPUT and "walk" in result.stderr,
+          "--animation walk on a file without it: expected exit 2 naming it" + result.describe())
+    result = env.view(scene, "--frames", 1, "--hidden", "--script", write_script(env, "walk", "animation walk\n"))
+    check(result.returncode == EXIT_BAD_INPUT and "line 1" in result.stderr and "walk" in result.stderr,
+          "script 'animation walk': expected exit 2 naming the line" + result.describe())
+
+
+def case_animation_time(env):
+    """The clock: `time 0` and `time 1` give different frames; `pause` stops the scripted clock (30 frames
+    after play + pause still show time 0.5); `speed 2` plays 15 frames from 0.5 s to 1 s exactly (nacre-shot
+    --time 1's frame); playing past the end wraps to the start (1.5 s + 60 frames of 1/60 s over CesiumMan's
+    [1/24, 2] is 2.5 - (2 - 1/24) s); a time past the end is not wrapped: `time 5` is the last key's pose,
+    as nacre-shot --time 5."""
+    scene = env.shared_asset(CESIUM_MAN)
+    t0, _ = scripted(env, "t0.png", scene, "time 0\n")
+    t1, _ = scripted(env, "t1.png", scene, "time 1\n")
+    largest, fraction = difference(env, t0, t1)
+    print(f"time 0 vs time 1: max {largest:.3f}, {100 * fraction:.1f}% of pixels differ")
+    check(largest > 0.1 and fraction > 0.01, f"time 0 and time 1 differ by only {largest} on "
+          f"{100 * fraction:.2f}% of the pixels")
+
+    paused, result = scripted(env, "paused.png", scene, "time 0.5\nplay\npause\n", 30)
+    check(animation_report(result) == ("all", 0.5, False), f"after pause: {animation_report(result)}")
+    check_same(env, paused, env.shot_image("shot-t0.5.png", scene, "--time", "0.5"), "play, pause, 30 frames")
+
+    fast, result = scripted(env, "fast.png", scene, "time 0.5\nspeed 2\nplay\n", 15)
+    check(animation_report(result) == ("all", 1.0, True), f"speed 2, 15 frames from 0.5 s: {animation_report(result)}")
+    check_same(env, fast, env.shot_image("shot-t1.png", scene, "--time", "1"), "speed 2, 15 frames from 0.5 s")
+
+    _, result = scripted(env, "wrapped.png", scene, "time 1.5\nplay\n", 60)
+    document = read_gltf(scene)  # the span: the samplers' first and last keys, as the accessors bound them
+    inputs = [document["accessors"][s["input"]] for a in document["animations"] for s in a["samplers"]]
+    start, end = min(a["min"][0] for a in inputs), max(a["max"][0] for a in inputs)
+    check(abs(start - 1 / 24) < 1e-6 and end == 2.0, f"CesiumMan's span is [{start}, {end}], not [1/24, 2]")
+    _, time, playing = animation_report(result)
+    expected = 2.5 - (end - start)
+    print(f"1.5 s + 60 frames: {time} s (expected {expected})")
+    check(playing and time is not None and abs(time - expected) < 1e-9,
+          f"playing past the end: {time} s, expected {expected} (wrapped to the start)")
+
+    late, _ = scripted(env, "t5.png", scene, "time 5\n")
+    check_same(env, late, env.shot_image("shot-t5.png", scene, "--time", "5"), "time 5 vs nacre-shot --time 5")
+
+
+def morph_cube_copies(env):
+    """AnimatedMorphCube in the work folder, seen by a glTF camera from above and to the side (a framing
+    camera would follow the morphed bounds of the rest pose): `cube.gltf` as the file has it, and
+    `weights.gltf`, without its animation, node 0's weights set to (1, 0.25)."""
+    import json
+    import math
+    source = env.shared_asset(MORPH_CUBE)
+    shutil.copy(source.with_suffix(".bin"), env.work / source.with_suffix(".bin").name)
+    document = json.loads(source.read_text())
+    yaw, pitch, distance = math.radians(35), math.radians(-25), 5.0
+    qy = (0.0, math.sin(yaw / 2), 0.0, math.cos(yaw / 2))
+    qx = (math.sin(pitch / 2), 0.0, 0.0, math.cos(pitch / 2))
+    rotation = (qy[3] * qx[0], qy[1] * qx[3], -qy[1] * qx[0], qy[3] * qx[3])  # qy * qx, (x, y, z, w)
+    eye = (distance * math.cos(pitch) * math.sin(yaw), -distance * math.sin(pitch),
+           distance * math.cos(pitch) * math.cos(yaw))
+    document["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.7, "znear": 0.1}}]
+    document["nodes"].append({"camera": 0, "translation": list(eye), "rotation": list(rotation)})
+    document["scenes"][0]["nodes"].append(len(document["nodes"]) - 1)
+    cube = write_json(env.work / "cube.gltf", document)
+    del document["animations"]
+    document["nodes"][0]["weights"] = [1.0, 0.25]
+    return cube, write_json(env.work / "weights.gltf", document)
+
+
+def case_morph_weight(env):
+    """`weight NODE K W` (the panel's morph weight sliders) on AnimatedMorphCube: weights (1, 0.25) set on
+    the rest pose give nacre-shot's frame of the file with those node weights and no animation, exactly,
+    and set at time 1 (paused) too; a `time` after them poses the animation again, which writes the
+    weights back (nacre-shot --time 1's frame); the edited frame differs from the unedited one; a target
+    or a node without morph targets is bad input."""
+    cube, weighted = morph_cube_copies(env)
+    expected = env.shot_image("shot-weights.png", weighted)
+    env.shot_image("shot-weights.exr", weighted)
+    edit = "weight 0 0 1\nweight 0 1 0.25\n"
+    edited, _ = scripted(env, "edited.png", cube, edit)
+    check_same(env, edited, expected, "weights (1, 0.25) on the rest pose")
+    at_time, _ = scripted(env, "edited-t1.png", cube, "time 1\n" + edit)
+    check_same(env, at_time, expected, "weights (1, 0.25) at time 1, paused")
+    rest = env.shot_image("shot-rest.png", cube)
+    largest, fraction = difference(env, edited, rest)
+    print(f"edited vs unedited: max {largest:.3f}, {100 * fraction:.1f}% of pixels differ")
+    check(largest > 0.1 and fraction > 0.01, f"weights (1, 0.25) changed only {100 * fraction:.2f}% of the pixels")
+    again, _ = scripted(env, "again.png", cube, edit + "time 1\n")
+    check_same(env, again, env.shot_image("shot-t1.png", cube, "--time", "1"), "weights, then time 1")
+    for script, says in (("weight 0 2 1\n", "no target 2"), ("weight 1 0 1\n", "no morph targets")):
+        result = env.view(cube, "--frames", 1, "--hidden", "--script", write_script(env, "bad-weight", script))
+        check(result.returncode == EXIT_BAD_INPUT and "line 1" in result.stderr and says in result.stderr,
+              f"{script.strip()!r}: expected exit 2 saying {says!r}" + result.describe())
+
+
+def animated_light_and_camera(env):
+    """quad_gltf's quad, its orthographic camera and a point light, both nodes animated over [0, 1] s (LINEAR
+    translations): the light from (-0.8, 0, 1) to (0.8, 0, 1), the camera from (0, 0, 5) to (0.5, 0.3, 5).
+    Returns (the file, its document, the light node's index)."""
+    import base64
+    import struct
+    document, _ = quad_gltf(lights=[{"type": "point", "intensity": 0.6, "color": [1, 0.9, 0.8]}])
+    light_node, camera_node = 2, 1
+    times = struct.pack("<2f", 0.0, 1.0)
+    light = struct.pack("<6f", -0.8, 0.0, 1.0, 0.8, 0.0, 1.0)
+    camera = struct.pack("<6f", 0.0, 0.0, 5.0, 0.5, 0.3, 5.0)
+    data = times + light + camera
+    document["buffers"].append({"byteLength": len(data),
+                                "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()})
+    first_view, first_accessor = len(document["bufferViews"]), len(document["accessors"])
+    for offset, length in ((0, len(times)), (len(times), len(light)), (len(times) + len(light), len(camera))):
+        document["bufferViews"].append({"buffer": 1, "byteOffset": offset, "byteLength": length})
+    document["accessors"] += [
+        {"bufferView": first_view, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
+        {"bufferView": first_view + 1, "componentType": 5126, "count": 2, "type": "VEC3"},
+        {"bufferView": first_view + 2, "componentType": 5126, "count": 2, "type": "VEC3"}]
+    document["animations"] = [{"name": "move", "samplers": [
+        {"input": first_accessor, "output": first_accessor + 1, "interpolation": "LINEAR"},
+        {"input": first_accessor, "output": first_accessor + 2, "interpolation": "LINEAR"}], "channels": [
+        {"sampler": 0, "target": {"node": light_node, "path": "translation"}},
+        {"sampler": 1, "target": {"node": camera_node, "path": "translation"}}]}]
+    document["nodes"][light_node]["translation"] = [-0.8, 0.0, 1.0]
+    return write_json(env.work / "moving.gltf", document), document, light_node
+
+
+def case_animation_lights_camera(env):
+    """A light and a glTF camera moved by an animation (a generated quad scene, no shared assets): `time 1`
+    gives nacre-shot --time 1's frame exactly, so the lights and the camera come from the posed scene
+    (the light edits follow their node; the camera follows while unmoved), and it differs from `time 0`;
+    an intensity edit still applies (brighter than nacre-shot's) and keeps the light on its node; a
+    light placed by hand (`light 0 position`) stays there at time 1: nacre-shot's frame of the file
+    whose light node is not animated and stands there."""
+    import copy
+    scene, document, light_node = animated_light_and_camera(env)
+    shot = env.shot_image("shot-t1.png", scene, "--tonemap", "none", "--time", "1")
+    env.shot_image("shot-t1.exr", scene, "--tonemap", "none", "--time", "1")
+    posed, _ = scripted(env, "t1.png", scene, "time 1\n", 2, "--tonemap", "none")
+    check_same(env, posed, shot, "time 1 vs nacre-shot --time 1")
+    start, _ = scripted(env, "t0.png", scene, "time 0\n", 2, "--tonemap", "none")
+    check_same(env, start, env.shot_image("shot-t0.png", scene, "--tonemap", "none", "--time", "0"), "time 0")
+    largest, fraction = difference(env, start, posed)
+    print(f"time 0 vs time 1: max {largest:.3f}, {100 * fraction:.1f}% of pixels differ")
+    check(largest > 0.1 and fraction > 0.2, f"the moving light and camera changed only {100 * fraction:.2f}% "
+          "of the pixels")
+
+    brighter, _ = scripted(env, "brighter.png", scene, "light 0 intensity 1.2\ntime 1\n", 2, "--tonemap", "none")
+    _, _, _, rows_b = env.pixels(brighter)
+    _, _, _, rows_s = env.pixels(shot)
+    width, height = len(rows_s[0]), len(rows_s)
+    # Under the light at time 1 (x 0.8 on the quad, seen from the camera moved by 0.5): brighter.
+    x, y = int(width / 2 + (0.8 - 0.5) * height / 3), int(height / 2 + 0.3 * height / 3)
+    check(luminance(rows_b[y][x][:3]) > luminance(rows_s[y][x][:3]) + 0.02,
+          f"intensity 1.2 at time 1: pixel {x},{y} is {rows_b[y][x][:3]}, nacre-shot's 0.6 {rows_s[y][x][:3]}")
+
+    placed = copy.deepcopy(document)
+    placed["animations"][0]["channels"] = [c for c in placed["animations"][0]["channels"]
+                                           if c["target"]["node"] != light_node]
+    placed["nodes"][light_node]["translation"] = [0.0, 0.5, 1.0]
+    placed_file = write_json(env.work / "placed.gltf", placed)
+    expected = env.shot_image("shot-placed.png", placed_file, "--tonemap", "none", "--time", "1")
+    kept, _ = scripted(env, "placed.png", scene, "light 0 position 0 0.5 1\ntime 1\n", 2, "--tonemap", "none")
+    check_same(env, kept, expected, "a light placed by hand, at time 1")
+
+
+def case_animation_bad_script(env):
+    """Animation events with a bad argument, and the nacre-shot options the viewer does not take: exit 2
+    naming the file and line (or the option), before any window opens (no X server needed)."""
+    for number, (script, says) in enumerate((("time x\n", "time: expected a number, got 'x'"),
+                                             ("play\nspeed 0\n", "speed: must be > 0"),
+                                             ("pause now\n", "pause takes 0 argument(s)"),
+                                             ("weight 0 first 1\n", "weight: expected a number, got 'first'"))):
+        file = write_script(env, f"bad-{number}", script)
+        line = script.count("\n")
+        result = env.view(env.asset(DEFAULT), "--frames", 1, "--script", file)
+        check(result.returncode == EXIT_BAD_INPUT, f"{script!r}: expected exit 2" + result.describe())
+        check(f"bad-{number}.script:{line}: {says}" in result.stderr,
+              f"{script!r}: no 'bad-{number}.script:{line}: {says}' in the message" + result.describe())
+    for option in (("--time-range", "0:1"), ("--fps", "24"), ("--orbit", "90")):
+        result = env.view(env.asset(DEFAULT), "--frames", 1, *option)
+        check(result.returncode == EXIT_BAD_INPUT and option[0] in result.stderr and "viewer" in result.stderr,
+              f"{' '.join(option)}: expected exit 2, not for the viewer" + result.describe())
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 
@@ -643,6 +895,7 @@ def main():
     parser.add_argument("--pixels", required=True)
     parser.add_argument("--source", required=True)
     parser.add_argument("--work", required=True)
+    parser.add_argument("--shared", help="NACRE_SHARED_ASSETS: the Khronos sample models")
     parser.add_argument("--skip", help="the reason this machine cannot run the case")
     parser.add_argument("case", choices=sorted(CASES))
     args = parser.parse_args()
