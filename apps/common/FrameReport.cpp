@@ -64,7 +64,9 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     report["variants"] = last.variants;
     report["memory_bytes"] = {{"gbuffer", context.gbufferBytes},
                               {"textures", context.textureBytes},
-                              {"buffers", context.bufferBytes}};
+                              {"buffers", context.bufferBytes},
+                              {"estimated_gpu", context.estimatedGpuBytes},
+                              {"peak_resident", context.peakMemoryBytes}};
     if (context.environment) {
         const EnvironmentReport& e = *context.environment;
         report["environment"] = {

@@ -3,6 +3,7 @@
 
 #include "render/FrameStats.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct ReportContext {
     std::string renderer; // GL_RENDERER
     int width = 0, height = 0;
     std::size_t gbufferBytes = 0, textureBytes = 0, bufferBytes = 0;
+    std::uint64_t estimatedGpuBytes = 0; // app::estimatedGpuBytes, checked against --max-gpu-bytes
+    std::uint64_t peakMemoryBytes = 0;   // the process's peak resident memory when the report is written
     std::optional<EnvironmentReport> environment; // absent: "environment": null
     std::optional<MotionReport> motion; // absent: "motion": null (nothing animated, skinned or morphed)
 };

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace nacre::app {
 namespace {
@@ -15,16 +16,11 @@ int parseInt(const std::string& option, const std::string& text, int minimum) {
     return value;
 }
 
-float parseFloat(const std::string& option, const std::string& text) {
-    std::size_t used = 0;
-    float value = 0.0f;
-    try {
-        value = std::stof(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || !std::isfinite(value))
-        throw UsageError(option + ": expected a finite number, got '" + text + "'");
+std::uint64_t parseCount(const std::string& option, const std::string& text) {
+    std::uint64_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value == 0)
+        throw UsageError(option + ": expected a whole number >= 1, got '" + text + "'");
     return value;
 }
 
@@ -39,6 +35,14 @@ double parseDouble(const std::string& option, const std::string& text) {
     if (used != text.size() || !std::isfinite(value))
         throw UsageError(option + ": expected a finite number, got '" + text + "'");
     return value;
+}
+
+// A number that must also fit a float (a double beyond the float range would become infinite).
+float parseFloat(const std::string& option, const std::string& text) {
+    const double value = parseDouble(option, text);
+    if (std::abs(value) > static_cast<double>(std::numeric_limits<float>::max()))
+        throw UsageError(option + ": expected a finite number, got '" + text + "'");
+    return static_cast<float>(value);
 }
 
 // The largest sequence nacre-shot writes (a typo such as --fps 30000 should not fill the disk).
@@ -89,6 +93,12 @@ std::string shotUsage() {
            "  --anisotropy N          anisotropic texture filtering, 1 (off, default) to 16\n"
            "  --max-triangles N       refuse a scene whose displacement makes more triangles (default "
            "20000000)\n"
+           "  --max-image-pixels N    refuse a texture of more pixels (default 67108864, 8192^2)\n"
+           "  --max-total-image-pixels N  refuse images of more pixels in all (default 100000000)\n"
+           "  --max-buffer-bytes N    refuse buffers declaring more bytes in all (default 1073741824)\n"
+           "  --max-node-depth N      refuse a node hierarchy deeper than N levels (default 1024)\n"
+           "  --max-gpu-bytes N       refuse a scene whose upload would take more GPU memory (default\n"
+           "                          1610612736, estimated before the upload)\n"
            "  --env FILE              equirectangular HDR environment (.hdr, .exr), +Y up\n"
            "  --env-intensity X       environment radiance scale (default 1)\n"
            "  --env-rotation DEG      environment rotation about +Y (default 0)\n"
@@ -181,6 +191,16 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             if (options.anisotropy > 16.0f) throw UsageError("--anisotropy: at most 16");
         } else if (argument == "--max-triangles") {
             options.maxTriangles = static_cast<std::uint64_t>(parseInt(argument, value(), 1));
+        } else if (argument == "--max-image-pixels") {
+            options.limits.maxImagePixels = parseCount(argument, value());
+        } else if (argument == "--max-total-image-pixels") {
+            options.limits.maxTotalImagePixels = parseCount(argument, value());
+        } else if (argument == "--max-buffer-bytes") {
+            options.limits.maxBufferBytes = parseCount(argument, value());
+        } else if (argument == "--max-node-depth") {
+            options.limits.maxNodeDepth = parseInt(argument, value(), 1);
+        } else if (argument == "--max-gpu-bytes") {
+            options.maxGpuBytes = parseCount(argument, value());
         } else if (argument == "--env") {
             options.environment = value();
         } else if (argument == "--env-intensity") {

@@ -5,6 +5,7 @@
 #include "gl/Context.h"
 #include "render/EnvironmentSettings.h"
 #include "render/FrameSettings.h"
+#include "scene/Gltf.h"
 
 #include <filesystem>
 #include <optional>
@@ -38,6 +39,11 @@ struct ShotOptions {
     float anisotropy = 1.0f;                 // texture anisotropic filtering, 1 = off
     // --max-triangles: refuse a displaced scene above (docs/displacement.md)
     std::uint64_t maxTriangles = geometry::kDefaultMaxTriangles;
+    // What a file may ask for (scene::LoadLimits, docs/reliability.md): --max-image-pixels,
+    // --max-total-image-pixels, --max-buffer-bytes, --max-node-depth; and the GPU memory its upload
+    // would take, estimated before it (--max-gpu-bytes).
+    scene::LoadLimits limits;
+    std::uint64_t maxGpuBytes = std::uint64_t{3} << 29; // 1.5 GiB
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;

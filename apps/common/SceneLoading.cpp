@@ -6,6 +6,7 @@
 #include <chrono>
 #include <iostream>
 #include <stdexcept>
+#include <sys/resource.h>
 
 namespace nacre::app {
 namespace {
@@ -15,10 +16,12 @@ double msSince(std::chrono::steady_clock::time_point start) {
 } // namespace
 
 LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
-                      std::uint64_t maxTriangles) {
+                      std::uint64_t maxTriangles, const scene::LoadLimits& limits) {
     LoadedScene loaded;
     auto start = std::chrono::steady_clock::now();
-    loaded.scene = scene::loadGltf(file);
+    scene::LoadOptions options;
+    options.limits = limits;
+    loaded.scene = scene::loadGltf(file, options);
     loaded.loadMs = msSince(start);
 
     start = std::chrono::steady_clock::now();
@@ -42,6 +45,40 @@ LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> scen
     }
     loaded.prepareMs = msSince(start);
     return loaded;
+}
+
+std::uint64_t estimatedGpuBytes(const scene::Scene& scene) {
+    std::uint64_t bytes = 0;
+    // RGBA8 and its mipmap chain (a third more); an image uploaded in two color spaces is rare.
+    for (const scene::Image& image : scene.images)
+        bytes += std::uint64_t(image.width) * std::uint64_t(image.height) * 4 * 4 / 3;
+    for (const scene::Mesh& mesh : scene.meshes)
+        for (const scene::Primitive& p : mesh.primitives) {
+            const std::uint64_t v = p.positions.size();
+            bytes +=
+                v * (sizeof(glm::vec3) * 2 + (p.tangents.empty() ? 0 : sizeof(glm::vec4)) +
+                     p.texCoords.size() * sizeof(glm::vec2) + (p.colors.empty() ? 0 : sizeof(glm::vec4)) +
+                     p.influences.size() * (sizeof(glm::u16vec4) + sizeof(glm::vec4)));
+            bytes += p.indices.size() * sizeof(std::uint32_t);
+            for (const scene::MorphTarget& t : p.targets)
+                bytes +=
+                    v * sizeof(glm::vec3) * (1 + (t.normals.empty() ? 0 : 1) + (t.tangents.empty() ? 0 : 1));
+        }
+    return bytes;
+}
+
+void checkGpuBytes(const std::filesystem::path& file, const scene::Scene& scene, std::uint64_t limit) {
+    const std::uint64_t bytes = estimatedGpuBytes(scene);
+    if (bytes > limit)
+        throw scene::LoadError(file.string() + ": the scene would take about " + std::to_string(bytes) +
+                               " bytes of GPU memory, over the limit of " + std::to_string(limit) +
+                               " (nacre-shot --max-gpu-bytes N raises it)");
+}
+
+std::uint64_t peakMemoryBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return std::uint64_t(usage.ru_maxrss) * 1024; // Linux: kilobytes
 }
 
 std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,

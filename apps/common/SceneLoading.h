@@ -8,6 +8,7 @@
 #include "render/CameraView.h"
 #include "render/GpuEnvironment.h"
 #include "render/LightData.h"
+#include "scene/Gltf.h"
 #include "scene/Scene.h"
 
 #include <cstdint>
@@ -30,8 +31,20 @@ struct LoadedScene {
 // (both with a message naming the file).
 // Displacement (docs/displacement.md) may make at most `maxTriangles` triangles (else LoadError, before
 // any allocation); its progress goes to stderr when a primitive takes over a second.
+// `limits`: what the file may ask for (scene::LoadLimits, nacre-shot's --max-* options).
 LoadedScene loadScene(const std::filesystem::path& file, std::optional<int> sceneIndex,
-                      std::uint64_t maxTriangles = geometry::kDefaultMaxTriangles);
+                      std::uint64_t maxTriangles = geometry::kDefaultMaxTriangles,
+                      const scene::LoadLimits& limits = {});
+
+// The GPU memory a scene's upload would take, estimated from its images (RGBA8 with mipmaps, once per
+// image) and vertex and index data, before any of it is uploaded.
+std::uint64_t estimatedGpuBytes(const scene::Scene& scene);
+
+// Refuses (scene::LoadError naming --max-gpu-bytes) a scene whose estimatedGpuBytes exceeds `limit`.
+void checkGpuBytes(const std::filesystem::path& file, const scene::Scene& scene, std::uint64_t limit);
+
+// The process's peak resident memory so far (getrusage's ru_maxrss), in bytes.
+std::uint64_t peakMemoryBytes();
 
 // --env FILE (none when `file` is empty): environment::loadEnvironmentMap, which throws for an
 // unreadable map (bad input); texels that were NaN, infinite or negative, replaced, are counted on

@@ -120,7 +120,9 @@ std::string pickJson(const nacre::app::LoadedScene& loaded, const nacre::render:
 
 int run(const nacre::app::ShotOptions& options) {
     using namespace nacre;
-    app::LoadedScene loaded = app::loadScene(options.scene, options.sceneIndex, options.maxTriangles);
+    app::LoadedScene loaded =
+        app::loadScene(options.scene, options.sceneIndex, options.maxTriangles, options.limits);
+    app::checkGpuBytes(options.scene, loaded.scene, options.maxGpuBytes); // before any context or upload
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-shot: warning: " << warning << "\n";
 
     // The rest pose frames the default camera; --time poses the scene before anything else looks at it.
@@ -243,6 +245,8 @@ int run(const nacre::app::ShotOptions& options) {
         report.textureBytes = gpuScene.textureBytes();
         report.bufferBytes = gpuScene.bufferBytes();
         report.gbufferBytes = renderer.gbufferBytes();
+        report.estimatedGpuBytes = app::estimatedGpuBytes(loaded.scene);
+        report.peakMemoryBytes = app::peakMemoryBytes();
         if (gpuEnvironment) {
             const render::EnvironmentStats& stats = gpuEnvironment->stats();
             app::EnvironmentReport environment;

@@ -37,7 +37,8 @@ void Viewer::dropped(const std::filesystem::path& file) {
 
 std::optional<std::string> Viewer::load(const std::filesystem::path& file) {
     try {
-        adopt(file, app::loadScene(file, options_.shot.sceneIndex, options_.shot.maxTriangles));
+        adopt(file, app::loadScene(file, options_.shot.sceneIndex, options_.shot.maxTriangles,
+                                   options_.shot.limits));
     } catch (const std::exception& error) {
         error_ = error.what();
         std::cerr << "nacre-view: " << error_ << "\n";

@@ -55,8 +55,11 @@ int run(const view::ViewOptions& options) {
     std::vector<view::ScriptEvent> script;
     if (!options.script.empty()) script = view::readScript(options.script);
     app::LoadedScene loaded;
-    if (!options.noScene)
-        loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles);
+    if (!options.noScene) {
+        loaded = app::loadScene(options.shot.scene, options.shot.sceneIndex, options.shot.maxTriangles,
+                                options.shot.limits);
+        app::checkGpuBytes(options.shot.scene, loaded.scene, options.shot.maxGpuBytes);
+    }
     if (options.shot.cameraIndex &&
         !options.noScene) { // a camera the file lacks: std::out_of_range naming the file, exit 2
         try {

@@ -57,7 +57,8 @@ std::string firstLines(const std::string& text) {
 
 // Everything tinygltf parsed, converted to the scene model. Conversion order follows the references:
 // images <- textures <- materials <- meshes <- nodes <- scenes.
-Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedImages, LoadContext& context) {
+Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedImages, const LoadLimits& limits,
+                   LoadContext& context) {
     Scene scene;
     scene.images = gltf::convertImages(model, undecodedImages, context);
     scene.samplers = gltf::convertSamplers(model, context);
@@ -76,7 +77,7 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
         scene.meshes.push_back(gltf::convertMesh(model, m, reader, context));
     scene.cameras = gltf::convertCameras(model, context);
     scene.lights = gltf::convertLights(model, context);
-    scene.nodes = gltf::convertNodes(model, context);
+    scene.nodes = gltf::convertNodes(model, limits.maxNodeDepth, context);
     gltf::convertScenes(model, scene, context);
     gltf::convertInstancing(model, scene.nodes, reader, context);
     scene.skins = gltf::convertSkins(model, reader, context);
@@ -87,7 +88,7 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
 
 } // namespace
 
-Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/) {
+Scene loadGltf(const std::filesystem::path& file, const LoadOptions& options) {
     LoadContext context(file.string());
     const std::vector<std::uint8_t> bytes = readWholeFile(file, context);
 
@@ -105,8 +106,17 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
 
     gltf::ConfinedFileSystem fileSystem(file.parent_path().empty() ? std::filesystem::path(".")
                                                                    : file.parent_path());
+    // LoadLimits, before tinygltf allocates what the JSON claims.
+    const std::uint64_t bufferBytes = summary.dataBufferBytes;
+    if (bufferBytes > options.limits.maxBufferBytes)
+        context.fail("the buffers declare " + std::to_string(bufferBytes) + " bytes, over the limit of " +
+                         std::to_string(options.limits.maxBufferBytes) +
+                         " (nacre-shot --max-buffer-bytes N raises it)",
+                     "buffers");
     gltf::ImageDecodeLog imageLog;
     imageLog.leaveUndecoded = summary.basisuOnlyImages;
+    imageLog.maxImagePixels = options.limits.maxImagePixels;
+    imageLog.maxTotalPixels = options.limits.maxTotalImagePixels;
     tinygltf::TinyGLTF parser;
     parser.SetFsCallbacks(fileSystem.callbacks());
     parser.SetImageLoader(&gltf::decodeImageForTinygltf, &imageLog);
@@ -148,7 +158,7 @@ Scene loadGltf(const std::filesystem::path& file, const LoadOptions& /*options*/
     }
     if (!parsed) context.fail("invalid glTF: " + firstLines(error), "tinygltf");
 
-    Scene scene = convertModel(model, summary.basisuOnlyImages, context);
+    Scene scene = convertModel(model, summary.basisuOnlyImages, options.limits, context);
     scene.sourcePath = file.string();
     scene.warnings = context.takeWarnings();
     return scene;

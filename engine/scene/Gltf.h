@@ -3,6 +3,7 @@
 
 #include "scene/Scene.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -16,9 +17,22 @@ class LoadError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// What one file may ask for, checked before it is allocated (docs/reliability.md): a hostile file's
+// image header or buffer length can claim gigabytes. Exceeding one is a LoadError naming the limit and
+// the nacre-shot option that raises it. The defaults let every Khronos sample model through and keep
+// a small file's peak memory well under 2 GiB.
+struct LoadLimits {
+    std::uint64_t maxImagePixels = std::uint64_t{8192} * 8192; // one texture (--max-image-pixels)
+    std::uint64_t maxTotalImagePixels =
+        std::uint64_t{100} * 1000 * 1000;                  // all of them (--max-total-image-pixels)
+    std::uint64_t maxBufferBytes = std::uint64_t{1} << 30; // the buffers' byteLength sum (--max-buffer-bytes)
+    int maxNodeDepth = 1024;                               // nodes from a root to a leaf (--max-node-depth)
+};
+
 struct LoadOptions {
     // Warnings (ignored optional extensions, BLEND drawn opaque, ...) are stored in Scene::warnings;
     // the apps print them to stderr.
+    LoadLimits limits;
 };
 
 // Loads a .gltf or .glb file. Every uri (buffers, images) must resolve inside the model's folder;

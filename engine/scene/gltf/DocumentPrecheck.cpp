@@ -216,6 +216,19 @@ DocumentSummary precheckDocument(std::string_view jsonText, LoadContext& context
         DocumentSummary summary;
         summary.imageLabels = checkImages(root, bufferViewCount, context);
         summary.basisuOnlyImages = basisuOnlyImages(root, summary.imageLabels.size());
+        const Json& buffers = arrayOrEmpty(root, "buffers", context);
+        for (std::size_t i = 0; i < buffers.size(); ++i) {
+            const Json* meshopt = nullptr;
+            if (const auto ext = buffers[i].find("extensions"); ext != buffers[i].end() && ext->is_object())
+                if (const auto m = ext->find("EXT_meshopt_compression"); m != ext->end() && m->is_object())
+                    meshopt = &*m;
+            const bool fallback = meshopt && meshopt->value("fallback", false) && !buffers[i].contains("uri");
+            // Saturating: lengths near 2^64 must not wrap the sum below the limit.
+            if (!fallback)
+                summary.dataBufferBytes = bufferLengths[i] > ~std::uint64_t{0} - summary.dataBufferBytes
+                                              ? ~std::uint64_t{0}
+                                              : summary.dataBufferBytes + bufferLengths[i];
+        }
         checkPrimitiveIndices(root, context);
         return summary;
     } catch (const Json::exception& error) {

@@ -9,6 +9,7 @@
 
 #include "LoadContext.h"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,10 @@ struct DocumentSummary {
     // source. Nacre cannot decode KTX2 (Debian 12 has no library for it), and needs not: such a texture
     // falls back to its PNG or JPEG source, so the image is left undecoded.
     std::vector<bool> basisuOnlyImages;
+    // The byteLength sum of the buffers that hold data (LoadLimits::maxBufferBytes):
+    // EXT_meshopt_compression's fallback buffers are left out, since the meshopt decoder bounds what it
+    // writes into them itself.
+    std::uint64_t dataBufferBytes = 0;
 };
 
 DocumentSummary precheckDocument(std::string_view jsonText, LoadContext& context);

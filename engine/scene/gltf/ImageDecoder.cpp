@@ -8,9 +8,6 @@
 namespace nacre::scene::gltf {
 namespace {
 
-// Far above any texture a GPU takes (16384^2); refuses decompression bombs before allocating.
-constexpr std::int64_t kMaxPixels = std::int64_t{16384} * 16384;
-
 // OIIO picks its reader from the file name's extension, so name the memory buffer after its signature.
 std::string formatNameFor(std::span<const std::uint8_t> encoded) {
     static constexpr std::uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
@@ -29,7 +26,7 @@ std::string formatNameFor(std::span<const std::uint8_t> encoded) {
 
 } // namespace
 
-DecodedImage decodeImage(std::span<const std::uint8_t> encoded) {
+DecodedImage decodeImage(std::span<const std::uint8_t> encoded, std::uint64_t maxPixels) {
     const std::string name = formatNameFor(encoded);
     OIIO::Filesystem::IOMemReader reader(encoded.data(), encoded.size());
     OIIO::ImageSpec config;
@@ -45,9 +42,13 @@ DecodedImage decodeImage(std::span<const std::uint8_t> encoded) {
     if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1)
         throw std::runtime_error("invalid image size " + std::to_string(spec.width) + "x" +
                                  std::to_string(spec.height));
-    if (std::int64_t{spec.width} * spec.height > kMaxPixels)
-        throw std::runtime_error("image too large: " + std::to_string(spec.width) + "x" +
-                                 std::to_string(spec.height));
+    // Refused from the header, before the pixels are allocated (a decompression bomb is a few KB).
+    const std::uint64_t pixels = std::uint64_t(spec.width) * std::uint64_t(spec.height);
+    if (pixels > std::min(maxPixels, kMaxImagePixels))
+        throw std::runtime_error("the image's " + std::to_string(spec.width) + "x" +
+                                 std::to_string(spec.height) + " pixels are over the limit of " +
+                                 std::to_string(std::min(maxPixels, kMaxImagePixels)) +
+                                 " pixels a texture (nacre-shot --max-image-pixels N raises it)");
     const int channels = spec.nchannels;
     if (channels < 1 || channels > 4)
         throw std::runtime_error("unsupported channel count " + std::to_string(channels));
@@ -96,7 +97,15 @@ bool decodeImageForTinygltf(tinygltf::Image* image, int imageIndex, std::string*
         return true; // left empty: only a KHR_texture_basisu source, which no texture samples
     try {
         if (bytes == nullptr || size <= 0) throw std::runtime_error("no image data");
-        DecodedImage decoded = decodeImage({bytes, static_cast<std::size_t>(size)});
+        const std::uint64_t maxPixels = log ? log->maxImagePixels : kMaxImagePixels;
+        DecodedImage decoded = decodeImage({bytes, static_cast<std::size_t>(size)}, maxPixels);
+        if (log) {
+            log->totalPixels += std::uint64_t(decoded.width) * std::uint64_t(decoded.height);
+            if (log->totalPixels > log->maxTotalPixels)
+                throw std::runtime_error("the images so far hold " + std::to_string(log->totalPixels) +
+                                         " pixels, over the limit of " + std::to_string(log->maxTotalPixels) +
+                                         " in all (nacre-shot --max-total-image-pixels N raises it)");
+        }
         image->width = decoded.width;
         image->height = decoded.height;
         image->component = 4;

@@ -136,7 +136,7 @@ void checkIndex(int index, std::size_t count, const char* what, const LoadContex
                      where);
 }
 
-void checkForest(const std::vector<Node>& nodes, const LoadContext& context) {
+void checkForest(const std::vector<Node>& nodes, int maxDepth, const LoadContext& context) {
     std::vector<int> parent(nodes.size(), -1);
     for (std::size_t n = 0; n < nodes.size(); ++n)
         for (const int child : nodes[n].children) {
@@ -149,13 +149,29 @@ void checkForest(const std::vector<Node>& nodes, const LoadContext& context) {
                              at("nodes", n) + ".children");
             parent[c] = static_cast<int>(n);
         }
-    // With at most one parent each, a cycle is a loop of parent links: walk up from every node.
+    // With at most one parent each, a cycle is a loop of parent links. Each node's depth (1 at a root)
+    // is found by walking up to a node whose depth is known, so that a long chain costs one walk, not
+    // one a node; a walk longer than the node count is a cycle.
+    std::vector<int> depth(nodes.size(), 0);
+    std::vector<std::size_t> chain;
     for (std::size_t start = 0; start < nodes.size(); ++start) {
-        std::size_t steps = 0;
-        for (int n = parent[start]; n >= 0; n = parent[static_cast<std::size_t>(n)])
-            if (++steps > nodes.size() || n == static_cast<int>(start))
+        chain.clear();
+        int n = static_cast<int>(start);
+        while (n >= 0 && depth[static_cast<std::size_t>(n)] == 0) {
+            chain.push_back(static_cast<std::size_t>(n));
+            if (chain.size() > nodes.size())
                 context.fail("node cycle through nodes[" + std::to_string(start) + "]",
                              at("nodes", start) + ".children");
+            n = parent[static_cast<std::size_t>(n)];
+        }
+        int known = n >= 0 ? depth[static_cast<std::size_t>(n)] : 0;
+        for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+            depth[*it] = ++known;
+            if (known > maxDepth)
+                context.fail("the node hierarchy is deeper than the limit of " + std::to_string(maxDepth) +
+                                 " levels (nacre-shot --max-node-depth N raises it)",
+                             at("nodes", *it));
+        }
     }
 }
 
@@ -175,7 +191,7 @@ std::vector<Light> convertLights(const tinygltf::Model& model, const LoadContext
     return lights;
 }
 
-std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& context) {
+std::vector<Node> convertNodes(const tinygltf::Model& model, int maxDepth, LoadContext& context) {
     std::vector<Node> nodes;
     for (std::size_t i = 0; i < model.nodes.size(); ++i) {
         const tinygltf::Node& source = model.nodes[i];
@@ -213,7 +229,7 @@ std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& contex
         node.weights = source.weights;
         nodes.push_back(std::move(node));
     }
-    checkForest(nodes, context);
+    checkForest(nodes, maxDepth, context);
     return nodes;
 }
 

@@ -12,8 +12,9 @@ std::vector<Camera> convertCameras(const tinygltf::Model& model, const LoadConte
 std::vector<Light> convertLights(const tinygltf::Model& model, const LoadContext& context);
 
 // Nodes with their local matrices; checks every index they hold and that the hierarchy is a forest
-// (no cycles, no node with two parents: §3.5.3 "disjoint strict trees").
-std::vector<Node> convertNodes(const tinygltf::Model& model, LoadContext& context);
+// (no cycles, no node with two parents: §3.5.3 "disjoint strict trees") no deeper than `maxDepth`
+// levels (LoadLimits::maxNodeDepth).
+std::vector<Node> convertNodes(const tinygltf::Model& model, int maxDepth, LoadContext& context);
 
 // Scenes and the default scene (the file's `scene`, or 0).
 void convertScenes(const tinygltf::Model& model, Scene& scene, LoadContext& context);
