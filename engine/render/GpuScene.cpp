@@ -272,12 +272,9 @@ void pose(Drawable& drawable, const scene::MeshInstance& instance, const scene::
     // judged by the first joint's matrix (a skin whose joints mirror differently has no one answer).
     const glm::dmat4& basis = skinned ? drawable.skinMatrices.front() : instance.world;
     drawable.mirrored = glm::determinant(glm::dmat3(basis)) < 0.0;
-    scene::MeshInstance posed;
-    posed.world = instance.world;
-    posed.skin = skinned ? instance.skin : -1;
-    posed.skinMatrices = drawable.skinMatrices;
-    posed.morphWeights = drawable.morphWeights;
-    scene::posedBounds(primitive, posed, drawable.jointBoxes, drawable.worldBoundsMin,
+    // posedBounds skins and morphs under the same conditions as above (influences and skin matrices;
+    // targets and weights): the instance itself is the pose.
+    scene::posedBounds(primitive, instance, drawable.jointBoxes, drawable.worldBoundsMin,
                        drawable.worldBoundsMax);
 }
 
