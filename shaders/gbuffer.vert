@@ -39,10 +39,10 @@ layout(std140, binding = SKIN_MATRICES_BLOCK) uniform SkinMatrices {
 // the primitive's targets move them (uMorphNormalTexel, uMorphTangentTexel: their texel, -1: none).
 layout(binding = MORPH_DELTAS_UNIT) uniform samplerBuffer uMorphDeltas;
 // The draw's targets with a non-zero weight, (target index, weight), uMorphCount of them from uMorphBase.
-layout(std430, binding = MORPH_WEIGHTS_BINDING) readonly buffer MorphWeights {
-    vec2 morphWeights[];
+// Two pairs a vec4 (std140 pads a vec2 array to 16 bytes an element); the block is bound at the draw's range.
+layout(std140, binding = MORPH_WEIGHTS_BLOCK) uniform MorphWeights {
+    vec4 morphPairs[MAX_MORPH_TARGETS / 2];
 };
-uniform int uMorphBase;
 uniform int uMorphCount;
 uniform int uMorphVertexCount;
 uniform int uMorphTexels;
@@ -88,7 +88,8 @@ void main() {
     // Only the targets with a non-zero weight are in the list: a mesh of many targets of which a few
     // move costs only those few.
     for (int i = 0; i < uMorphCount; ++i) {
-        vec2 entry = morphWeights[uMorphBase + i];
+        vec4 pair = morphPairs[i >> 1];
+        vec2 entry = (i & 1) == 0 ? pair.xy : pair.zw;
         int first = (int(entry.x) * uMorphVertexCount + gl_VertexID) * uMorphTexels;
         objectPosition += entry.y * texelFetch(uMorphDeltas, first).xyz;
         if (uMorphNormalTexel >= 0) objectNormal += entry.y * texelFetch(uMorphDeltas, first + uMorphNormalTexel).xyz;

@@ -31,12 +31,20 @@ void appendMotion(const Drawable& drawable, const glm::dvec3& eye, int uniformAl
         relative[3] = glm::dvec4(glm::dvec3(skin[3]) - eye, 1.0);
         matrices.push_back(glm::mat4(relative));
     }
+    // The morph list too: its range starts aligned, and ends on a whole vec4 (two pairs).
+    if (!drawable.morphWeights.empty())
+        while ((morph.size() * sizeof(glm::vec2)) % static_cast<std::size_t>(uniformAlignment) != 0)
+            morph.emplace_back(0.0f);
     placed.morphBase = static_cast<int>(morph.size());
     for (std::size_t t = 0; t < drawable.morphWeights.size(); ++t) {
         const double weight = drawable.morphWeights[t];
         if (weight != 0.0) morph.emplace_back(static_cast<float>(t), static_cast<float>(weight));
     }
     placed.morphCount = static_cast<int>(morph.size()) - placed.morphBase;
+    // A bound range of at least one whole vec4 (two pairs), so that even an empty list can be bound.
+    if (!drawable.morphWeights.empty())
+        while (morph.size() - static_cast<std::size_t>(placed.morphBase) < 2 || morph.size() % 2 != 0)
+            morph.emplace_back(0.0f);
 }
 
 std::size_t appendInstanceRun(std::span<const Drawable* const> visible, std::size_t first,
@@ -76,8 +84,6 @@ void DrawUploadPass::run(const FrameContext& frame) {
     upload(data.skinMatrices, skinMatrices);
     upload(data.morphWeights, morph);
     upload(data.instanceMatrices, instanceMatrices);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::MORPH_WEIGHTS_BINDING),
-                     data.morphWeights.name());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, unit(shading::INSTANCE_MATRICES_BINDING),
                      data.instanceMatrices.name());
 }

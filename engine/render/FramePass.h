@@ -55,9 +55,9 @@ struct DrawSlot {
 };
 
 // The frame's per-draw data (DrawUploadPass writes it, gbuffer.vert reads it): camera-relative skin
-// matrices (SKIN_MATRICES_BLOCK, a uniform block), active morph targets (MORPH_WEIGHTS_BINDING) and
-// camera-relative instance matrices (INSTANCE_MATRICES_BINDING), and per entry of the frame's visible list
-// where its own are.
+// matrices (SKIN_MATRICES_BLOCK, a uniform block), active morph targets (MORPH_WEIGHTS_BLOCK, a uniform
+// block) and camera-relative instance matrices (INSTANCE_MATRICES_BINDING), and per entry of the frame's
+// visible list where its own are.
 struct FrameDrawData {
     gl::Buffer skinMatrices, morphWeights, instanceMatrices;
     std::vector<DrawSlot> draws;

@@ -9,14 +9,18 @@ namespace {
 
 // Where gbuffer.vert finds this draw's skin matrices and morph targets (DrawUploadPass put them).
 void setMotion(const gl::Program& program, const Drawable& drawable, const GpuPrimitive& primitive,
-               const DrawSlot& motion, GLuint skinMatrices) {
+               const DrawSlot& motion, GLuint skinMatrices, GLuint morphWeights) {
     if (!drawable.skinMatrices.empty())
         glBindBufferRange(GL_UNIFORM_BUFFER, unit(shading::SKIN_MATRICES_BLOCK), skinMatrices,
                           static_cast<GLintptr>(motion.skinBase) * static_cast<GLintptr>(sizeof(glm::mat4)),
                           static_cast<GLsizeiptr>(drawable.skinMatrices.size() * sizeof(glm::mat4)));
     if (drawable.morphWeights.empty()) return;
     const GpuMorphTargets& morph = primitive.morph;
-    program.set("uMorphBase", motion.morphBase);
+    // The draw's range of the block: at least one vec4, whole vec4s (DrawUploadPass pads the list so).
+    const std::size_t pairs = static_cast<std::size_t>(std::max(motion.morphCount, 1));
+    glBindBufferRange(GL_UNIFORM_BUFFER, unit(shading::MORPH_WEIGHTS_BLOCK), morphWeights,
+                      static_cast<GLintptr>(motion.morphBase) * static_cast<GLintptr>(sizeof(glm::vec2)),
+                      static_cast<GLsizeiptr>((pairs + pairs % 2) * sizeof(glm::vec2)));
     program.set("uMorphCount", motion.morphCount);
     program.set("uMorphVertexCount", morph.vertexCount);
     program.set("uMorphTexels", morph.texels);
@@ -118,7 +122,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         const DrawSlot* slot = drawable->needsDrawData() ? &frame.resources.drawData.draws.at(v) : nullptr;
         if (slot && slot->instanceCount == 0) continue; // an instance its run's first draws
         if (drawable->moves())
-            setMotion(*program, *drawable, primitive, *slot, frame.resources.drawData.skinMatrices.name());
+            setMotion(*program, *drawable, primitive, *slot, frame.resources.drawData.skinMatrices.name(),
+                      frame.resources.drawData.morphWeights.name());
         const GLsizei instances = slot ? slot->instanceCount : 1;
         if (drawable->instanceGroup >= 0) program->set("uInstanceBase", slot->instanceBase);
 

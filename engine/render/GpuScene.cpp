@@ -401,6 +401,11 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
     for (Drawable& drawable : drawables_) {
         const GpuPrimitive& gpu = primitive(drawable.mesh, drawable.primitive);
         drawable.variantBits = gpu.variantBits;
+        if (drawable.morphWeights.size() > static_cast<std::size_t>(shading::MAX_MORPH_TARGETS))
+            throw std::out_of_range(scene.sourcePath + ": a mesh of " +
+                                    std::to_string(drawable.morphWeights.size()) + " morph targets (meshes[" +
+                                    std::to_string(drawable.mesh) + "]): Nacre morphs with at most " +
+                                    std::to_string(shading::MAX_MORPH_TARGETS) + " targets a mesh");
         if (drawable.skinMatrices.size() > static_cast<std::size_t>(shading::MAX_SKIN_JOINTS))
             throw std::out_of_range(
                 scene.sourcePath + ": a skin of " + std::to_string(drawable.skinMatrices.size()) +

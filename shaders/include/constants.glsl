@@ -123,10 +123,13 @@ NACRE_CONSTANT(int, CHANNEL_RANGE_BINDING, 4)
 // Motion (gbuffer.vert, render::DrawUploadPass): the draw's camera-relative skin matrices (a uniform
 // block: llvmpipe reads a uniform array indexed per vertex twice as fast as a storage buffer, measured
 // in docs/motion.md), at most MAX_SKIN_JOINTS (16 KiB, the least GL 4.5 guarantees a block); the
-// frame's active morph targets as (target, weight) pairs; the morph displacements' buffer texture.
+// draw's active morph targets as (target, weight) pairs, at most MAX_MORPH_TARGETS (a uniform block too,
+// for the same reason: the morphed grid of docs/motion.md went from 1.64x to 1.26x its baked pass); the
+// morph displacements' buffer texture.
 NACRE_CONSTANT(int, SKIN_MATRICES_BLOCK, 5)
 NACRE_CONSTANT(int, MAX_SKIN_JOINTS, 256)
-NACRE_CONSTANT(int, MORPH_WEIGHTS_BINDING, 6)
+NACRE_CONSTANT(int, MORPH_WEIGHTS_BLOCK, 6)
+NACRE_CONSTANT(int, MAX_MORPH_TARGETS, 2048)
 NACRE_CONSTANT(int, MORPH_DELTAS_UNIT, 12)
 // EXT_mesh_gpu_instancing (gbuffer.vert's HAS_INSTANCES): the instances' camera-relative model matrices.
 NACRE_CONSTANT(int, INSTANCE_MATRICES_BINDING, 7)
