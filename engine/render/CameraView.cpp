@@ -78,6 +78,12 @@ CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& bo
     return view;
 }
 
+glm::mat4 cameraRelative(const glm::dmat4& world, const glm::dvec3& eye) {
+    glm::dmat4 relative = world;
+    relative[3] = glm::dvec4(glm::dvec3(world[3]) - eye, 1.0);
+    return glm::mat4(relative);
+}
+
 CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double degrees) {
     const double angle = glm::radians(degrees);
     const double c = std::cos(angle), s = std::sin(angle);

@@ -31,6 +31,10 @@ CameraView cameraFromScene(const scene::Scene& scene, const scene::FlatScene& fl
 // fits both the vertical and horizontal field of view.
 CameraView cameraFramingBounds(const glm::dvec3& boundsMin, const glm::dvec3& boundsMax, float aspect);
 
+// A world transform made relative to the eye (its translation minus the eye, in double), then cast to
+// float: how every model, skin and instance matrix reaches the GPU (docs/numerics.md).
+glm::mat4 cameraRelative(const glm::dmat4& world, const glm::dvec3& eye);
+
 // The view turned by `degrees` about the vertical (+Y) axis through `center`: eye and orientation
 // alike (a turntable; counter-clockwise seen from above).
 CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double degrees);

@@ -17,24 +17,21 @@ template <typename T> void upload(gl::Buffer& buffer, const std::vector<T>& valu
                              values.data());
 }
 
+// Pads `values` so that what is appended next starts at a multiple of `alignment` bytes (a draw binds
+// its own range of a uniform block there).
+template <typename T> void padToAlignment(std::vector<T>& values, int alignment, const T& padding) {
+    while ((values.size() * sizeof(T)) % static_cast<std::size_t>(alignment) != 0) values.push_back(padding);
+}
+
 } // namespace
 
 void appendMotion(const Drawable& drawable, const glm::dvec3& eye, int uniformAlignment,
                   std::vector<glm::mat4>& matrices, std::vector<glm::vec2>& morph, DrawSlot& placed) {
-    // Each draw binds its own range of the block: it starts at the GL's uniform buffer offset alignment.
-    if (!drawable.skinMatrices.empty())
-        while ((matrices.size() * sizeof(glm::mat4)) % static_cast<std::size_t>(uniformAlignment) != 0)
-            matrices.emplace_back(1.0f);
+    if (!drawable.skinMatrices.empty()) padToAlignment(matrices, uniformAlignment, glm::mat4(1.0f));
     placed.skinBase = static_cast<int>(matrices.size());
-    for (const glm::dmat4& skin : drawable.skinMatrices) {
-        glm::dmat4 relative = skin;
-        relative[3] = glm::dvec4(glm::dvec3(skin[3]) - eye, 1.0);
-        matrices.push_back(glm::mat4(relative));
-    }
+    for (const glm::dmat4& skin : drawable.skinMatrices) matrices.push_back(cameraRelative(skin, eye));
     // The morph list too: its range starts aligned, and ends on a whole vec4 (two pairs).
-    if (!drawable.morphWeights.empty())
-        while ((morph.size() * sizeof(glm::vec2)) % static_cast<std::size_t>(uniformAlignment) != 0)
-            morph.emplace_back(0.0f);
+    if (!drawable.morphWeights.empty()) padToAlignment(morph, uniformAlignment, glm::vec2(0.0f));
     placed.morphBase = static_cast<int>(morph.size());
     for (std::size_t t = 0; t < drawable.morphWeights.size(); ++t) {
         const double weight = drawable.morphWeights[t];
@@ -57,9 +54,7 @@ std::size_t appendInstanceRun(std::span<const Drawable* const> visible, std::siz
     while (end < visible.size() && visible[end]->instanceGroup == lead.instanceGroup &&
            visible[end]->mesh == lead.mesh && visible[end]->primitive == lead.primitive &&
            visible[end]->mirrored == lead.mirrored) {
-        glm::dmat4 relative = visible[end]->world;
-        relative[3] = glm::dvec4(glm::dvec3(relative[3]) - eye, 1.0);
-        matrices.push_back(glm::mat4(relative));
+        matrices.push_back(cameraRelative(visible[end]->world, eye));
         slots[end].instanceCount = 0; // drawn by the run's first
         ++end;
     }

@@ -115,9 +115,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         }
 
         // Model matrix relative to the eye, composed in double before the cast to float.
-        glm::dmat4 relative = drawable->world;
-        relative[3] = glm::dvec4(glm::dvec3(drawable->world[3]) - view.eye, 1.0);
-        program->set("uModelRelative", glm::mat4(relative));
+        program->set("uModelRelative", cameraRelative(drawable->world, view.eye));
         program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));
         const DrawSlot* slot = drawable->needsDrawData() ? &frame.resources.drawData.draws.at(v) : nullptr;
         if (slot && slot->instanceCount == 0) continue; // an instance its run's first draws

@@ -33,6 +33,29 @@ int texCoordSet(const std::string& name) {
     return set;
 }
 
+// The indices of a non-indexed primitive (0, 1, ..., vertexCount - 1) when `indices` is empty: strips,
+// fans and loops are converted through their index list.
+std::vector<std::uint32_t> orSequential(std::vector<std::uint32_t> indices, std::size_t vertexCount) {
+    if (indices.empty()) {
+        indices.resize(vertexCount);
+        std::iota(indices.begin(), indices.end(), 0u);
+    }
+    return indices;
+}
+
+// A list of `per`-vertex elements whose count is not a multiple of `per` loses its incomplete last one,
+// with a warning. A non-indexed primitive keeps its vertices: the draw counts only whole elements.
+void dropIncomplete(std::vector<std::uint32_t>& indices, std::size_t vertexCount, std::size_t per,
+                    const char* what, const char* consequence, const std::string& where,
+                    const LoadContext& context) {
+    const std::size_t corners = indices.empty() ? vertexCount : indices.size();
+    if (corners % per != 0)
+        context.warn(std::string(what) + " of " + std::to_string(corners) +
+                         " vertices is not a multiple of " + std::to_string(per) + ": " + consequence,
+                     where);
+    indices.resize(indices.size() - indices.size() % per);
+}
+
 // JOINTS_n / WEIGHTS_n for n = 0, 1 (glTF 2.0 §3.7.3.3), each vertex's weights normalized to sum 1
 // over both sets. Sets beyond the second are left out with a warning (Nacre skins with 8 influences).
 template <typename ReadAttribute>
@@ -221,33 +244,19 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
                mode == TINYGLTF_MODE_LINE_STRIP) {
         primitive.topology = Topology::Lines;
         if (mode != TINYGLTF_MODE_LINE) {
-            if (indices.empty()) {
-                indices.resize(vertexCount);
-                std::iota(indices.begin(), indices.end(), 0u);
-            }
-            indices = lineStripToList(indices, mode == TINYGLTF_MODE_LINE_LOOP);
+            indices = lineStripToList(orSequential(std::move(indices), vertexCount),
+                                      mode == TINYGLTF_MODE_LINE_LOOP);
         } else {
-            const std::size_t corners = indices.empty() ? vertexCount : indices.size();
-            if (corners % 2 != 0)
-                context.warn("line list of " + std::to_string(corners) +
-                                 " vertices is not a multiple of 2: the last vertex is dropped",
-                             where);
-            indices.resize(indices.size() - indices.size() % 2);
+            dropIncomplete(indices, vertexCount, 2, "line list", "the last vertex is dropped", where,
+                           context);
         }
     } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
-        if (indices.empty()) {
-            indices.resize(vertexCount);
-            std::iota(indices.begin(), indices.end(), 0u);
-        }
+        indices = orSequential(std::move(indices), vertexCount);
         indices =
             mode == TINYGLTF_MODE_TRIANGLE_STRIP ? triangleStripToList(indices) : triangleFanToList(indices);
     } else {
-        const std::size_t corners = indices.empty() ? vertexCount : indices.size();
-        if (corners % 3 != 0)
-            context.warn("triangle list of " + std::to_string(corners) +
-                             " vertices is not a multiple of 3: the last incomplete triangle is dropped",
-                         where);
-        indices.resize(indices.size() - indices.size() % 3);
+        dropIncomplete(indices, vertexCount, 3, "triangle list", "the last incomplete triangle is dropped",
+                       where, context);
     }
 
     // An empty index list means "non-indexed" in Scene.h, so a primitive left without elements must go.
