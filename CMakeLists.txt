@@ -20,6 +20,17 @@ set(NACRE_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
 
 option(NACRE_BUILD_TESTS "Build the tests" ON)
 option(NACRE_BUILD_BENCH "Build nacre-bench (Google Benchmark)" ON)
+# scripts/fuzz.sh's build (clang-14 only): every library instrumented for libFuzzer, ASan and UBSan,
+# and the fuzz-* targets of fuzz/ (docs/reliability.md).
+option(NACRE_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
+if(NACRE_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "NACRE_FUZZ needs clang (scripts/fuzz.sh configures it)")
+    endif()
+    set(NACRE_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+    add_compile_options(-fsanitize=fuzzer-no-link ${NACRE_FUZZ_SANITIZERS} -fno-omit-frame-pointer)
+    add_link_options(${NACRE_FUZZ_SANITIZERS})
+endif()
 
 include(cmake/NacreWarnings.cmake)
 include(cmake/NacreDependencies.cmake)
@@ -32,4 +43,7 @@ add_subdirectory(shaders)
 add_subdirectory(apps)
 if(NACRE_BUILD_TESTS)
     add_subdirectory(tests)
+endif()
+if(NACRE_FUZZ)
+    add_subdirectory(fuzz)
 endif()

@@ -23,6 +23,12 @@ packages=(
     git clang-format                         # repo.format: the tree formatted as .clang-format says
 )
 
+# --fuzz: also clang-14 and its runtimes (libFuzzer, ASan, UBSan), for scripts/fuzz.sh only: the
+# normal build, the tests and CI never need them.
+if [ "${1:-}" = "--fuzz" ]; then
+    packages+=(clang-14 libclang-rt-14-dev)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

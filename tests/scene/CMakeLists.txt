@@ -19,4 +19,5 @@ nacre_add_gtest(NAME scene_tests
         PrintableMessageTest.cpp
         AnimationTest.cpp
         SkinTest.cpp
+        FuzzRegressionTest.cpp
     DEPS nacre::scene nacre::shading nacre_test_names nacre_tinygltf nlohmann_json::nlohmann_json nacre_draco meshoptimizer::meshoptimizer)

@@ -198,6 +198,8 @@ DocumentSummary precheckDocument(std::string_view jsonText, LoadContext& context
         root = Json::parse(jsonText.begin(), jsonText.end());
     } catch (const Json::parse_error& error) {
         context.fail(std::string("malformed JSON: ") + error.what(), "byte " + std::to_string(error.byte));
+    } catch (const Json::exception& error) { // a number out of double's range (out_of_range.406)
+        context.fail(std::string("malformed JSON: ") + error.what());
     }
     if (!root.is_object()) context.fail("the JSON document is not an object", "root");
     try {
