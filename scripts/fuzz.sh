@@ -7,7 +7,7 @@
 # SECONDS (default 3600) bounds the run. The corpus grows in build-fuzz/corpus/TARGET and is kept
 # between runs; each finding (crash, leak, UB, a hang past 10 s, memory past 2 GiB) is written to
 # build-fuzz/findings/TARGET/. Once fixed, a finding is kept as a regression case in
-# tests/scene/fuzz-cases/ (FuzzRegressionTest loads it with the normal build).
+# tests/fuzz-cases/ (FuzzRegressionTest loads it with the normal build).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 targets=(gltf glb image environment script draco)
@@ -64,7 +64,7 @@ if [ -z "$(ls -A "$corpus")" ]; then
                 python3 "$root/fuzz/draco_streams.py" "$glb" "$corpus" || true
             done ;;
     esac
-    for case in "$root/tests/scene/fuzz-cases/$target"/*; do seed "$case"; done
+    for case in "$root/tests/fuzz-cases/$target"/*; do seed "$case"; done
 fi
 echo "fuzz.sh: $target for ${seconds}s, corpus $(ls "$corpus" | wc -l) files, findings in $findings"
 

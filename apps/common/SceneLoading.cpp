@@ -82,9 +82,9 @@ std::uint64_t peakMemoryBytes() {
 }
 
 std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,
-                                                           const char* program) {
+                                                           std::uint64_t maxPixels, const char* program) {
     if (file.empty()) return std::nullopt;
-    environment::EnvironmentMap map = environment::loadEnvironmentMap(file);
+    environment::EnvironmentMap map = environment::loadEnvironmentMap(file, maxPixels);
     const environment::SanitizeReport& sanitized = map.sanitized;
     if (sanitized.total() > 0)
         std::cerr << program << ": warning: " << file.string() << ": " << sanitized.total()

@@ -50,7 +50,7 @@ std::uint64_t peakMemoryBytes();
 // unreadable map (bad input); texels that were NaN, infinite or negative, replaced, are counted on
 // stderr as "PROGRAM: warning: FILE: N texel channel(s) were NaN, infinite or negative (...): replaced".
 std::optional<environment::EnvironmentMap> loadEnvironment(const std::filesystem::path& file,
-                                                           const char* program);
+                                                           std::uint64_t maxPixels, const char* program);
 
 // The environment's preprocessing cache could not be written (EnvironmentStats::cacheNotWritten): says
 // so once on stderr, "PROGRAM: warning: cannot write the environment cache in FOLDER: ...".

@@ -148,7 +148,7 @@ int run(const nacre::app::ShotOptions& options) {
 
     // The environment map is read before the context too: an unreadable map is bad input.
     const std::optional<environment::EnvironmentMap> environmentMap =
-        app::loadEnvironment(options.environment, "nacre-shot");
+        app::loadEnvironment(options.environment, options.limits.maxImagePixels, "nacre-shot");
 
     auto start = std::chrono::steady_clock::now();
     auto context = gl::createHeadlessContext({options.backend, true});

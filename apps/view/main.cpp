@@ -76,7 +76,7 @@ int run(const view::ViewOptions& options) {
         }
     }
     std::optional<environment::EnvironmentMap> environmentMap =
-        app::loadEnvironment(options.shot.environment, "nacre-view");
+        app::loadEnvironment(options.shot.environment, options.shot.limits.maxImagePixels, "nacre-view");
 
     gl::Window window({options.shot.width, options.shot.height,
                        options.noScene ? std::string("nacre-view (drop a glTF)")

@@ -44,13 +44,13 @@ std::uint64_t fnv1a64(const void* data, std::size_t bytes, std::uint64_t seed) {
     return hash;
 }
 
-EnvironmentMap loadEnvironmentMap(const std::filesystem::path& file) {
+EnvironmentMap loadEnvironmentMap(const std::filesystem::path& file, std::uint64_t maxPixels) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw EnvironmentError(file.string() + ": cannot open the environment map");
     std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     image::ImageF image;
     try {
-        image = image::readImage(file);
+        image = image::readImage(file, maxPixels);
     } catch (const std::exception& error) {
         throw EnvironmentError(file.string() + ": cannot read the environment map: " + error.what());
     }

@@ -43,8 +43,12 @@ struct EnvironmentMap {
 // Reads an equirectangular map through OpenImageIO. NaN, -Inf and negative texels become 0 and +Inf
 // the largest finite value of the map (a very bright texel stays the brightest), counted in
 // `sanitized`. Throws EnvironmentError naming the file for an unreadable file or a map that is not
-// 2:1 (within a texel).
-EnvironmentMap loadEnvironmentMap(const std::filesystem::path& file);
+// 2:1 (within a texel), and before any texel is allocated for one of more than `maxPixels` texels (the
+// apps pass --max-image-pixels: 8192^2 by default, a 11585x5792 map, about 1.6 GB of float texels
+// in the two copies loading holds at once).
+inline constexpr std::uint64_t DEFAULT_MAX_ENVIRONMENT_PIXELS = std::uint64_t{8192} * 8192;
+EnvironmentMap loadEnvironmentMap(const std::filesystem::path& file,
+                                  std::uint64_t maxPixels = DEFAULT_MAX_ENVIRONMENT_PIXELS);
 
 // A map made in code (tests, generated assets); sanitized the same way.
 EnvironmentMap environmentFromTexels(int width, int height, std::vector<glm::vec3> texels, std::string name);

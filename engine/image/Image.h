@@ -35,8 +35,11 @@ struct ImageF {
 
 // Reads any format OpenImageIO knows (PNG, JPEG, EXR, HDR, ...). Integer pixels become value / max
 // (8-bit: value / 255) with no transfer function and no alpha premultiplication, so an 8-bit PNG reads
-// back exactly as it was written. Throws ImageError naming the file.
-ImageF readImage(const std::filesystem::path& path);
+// back exactly as it was written. Throws ImageError naming the file, and before any pixel is allocated
+// when the file declares more than `maxPixels` pixels or, for OpenEXR, headers that run past its end
+// (image/ExrHeaderCheck.h).
+inline constexpr std::uint64_t DEFAULT_MAX_READ_PIXELS = std::uint64_t{16384} * 16384;
+ImageF readImage(const std::filesystem::path& path, std::uint64_t maxPixels = DEFAULT_MAX_READ_PIXELS);
 
 // Writes 8-bit PNG (1 to 4 channels, interleaved, rows top to bottom). Atomic: the target either keeps
 // its old contents or gets the complete new file, never a partial one.

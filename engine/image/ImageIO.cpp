@@ -1,9 +1,12 @@
 #include "image/AtomicFile.h"
+#include "image/ExrHeaderCheck.h"
 #include "image/Image.h"
 
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -82,9 +85,22 @@ void requireShape(const std::filesystem::path& path, int width, int height, int 
     }
 }
 
+// OpenEXR allocates what its headers declare before reading it: they are walked first.
+void checkExrHeaders(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::uint8_t magic[4] = {};
+    if (!in.read(reinterpret_cast<char*>(magic), 4) || !startsWithExrMagic(magic)) return;
+    in.seekg(0);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                          std::istreambuf_iterator<char>());
+    if (const auto problem = exrHeaderProblem(bytes))
+        throw ImageError("cannot read " + path.string() + ": malformed OpenEXR headers: " + *problem);
+}
+
 } // namespace
 
-ImageF readImage(const std::filesystem::path& path) {
+ImageF readImage(const std::filesystem::path& path, std::uint64_t maxPixels) {
+    checkExrHeaders(path);
     oiio::ImageSpec config;
     // Keep PNG/TIFF alpha as stored: by default OIIO premultiplies it on read, which would change RGB.
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -99,6 +115,12 @@ ImageF readImage(const std::filesystem::path& path) {
     image.channels = spec.nchannels;
     if (image.width <= 0 || image.height <= 0 || image.channels <= 0) {
         throw ImageError("cannot read " + path.string() + ": empty image");
+    }
+    const std::uint64_t pixels = std::uint64_t(image.width) * std::uint64_t(image.height);
+    if (pixels > maxPixels) {
+        throw ImageError("cannot read " + path.string() + ": " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + " pixels, over the limit of " +
+                         std::to_string(maxPixels) + " (--max-image-pixels raises it)");
     }
     const std::size_t count = valueCount(image.width, image.height, image.channels);
     // 8- and 16-bit files are read as stored and divided here: OIIO's own conversion multiplies by

@@ -1,5 +1,5 @@
 // The fuzzers' findings (scripts/fuzz.sh, docs/reliability.md), each kept as the input that found it
-// under tests/scene/fuzz-cases/<target>/ and replayed here by the normal build, without clang or
+// under tests/fuzz-cases/<target>/ and replayed here by the normal build, without clang or
 // sanitizers: every case must load or be refused with the loader's own error (a LoadError for glTF
 // and GLB, a std::runtime_error for an image), never escape with anything else. One test row a file;
 // the case's name says what it found.
@@ -29,7 +29,7 @@ struct FuzzCase {
 };
 
 fs::path casesFolder() {
-    return fs::path(NACRE_SOURCE_DIR) / "tests" / "scene" / "fuzz-cases";
+    return fs::path(NACRE_SOURCE_DIR) / "tests" / "fuzz-cases";
 }
 
 std::vector<FuzzCase> fuzzCases() {
