@@ -2,7 +2,10 @@
 # Builds one libFuzzer target (fuzz/, docs/reliability.md) with clang-14, ASan and UBSan into
 # build-fuzz/, seeds its corpus from the sample models and the project's own assets, and runs it.
 #
-#   scripts/fuzz.sh TARGET [SECONDS]     TARGET: gltf glb image environment script draco (or "list")
+#   scripts/fuzz.sh TARGET [SECONDS [LIBFUZZER_FLAGS...]]
+#       TARGET: gltf glb image environment script draco (or "list")
+#   scripts/fuzz.sh gltf 3600 -fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1
+#       a campaign that keeps going after a finding (each one still written to findings/)
 #
 # SECONDS (default 3600) bounds the run. The corpus grows in build-fuzz/corpus/TARGET and is kept
 # between runs; each finding (crash, leak, UB, a hang past 10 s, memory past 2 GiB) is written to
@@ -13,6 +16,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 targets=(gltf glb image environment script draco)
 target="${1:-}"
 seconds="${2:-3600}"
+extra=("${@:3}")
 if [ "$target" = "list" ] || [ -z "$target" ]; then
     echo "fuzz targets: ${targets[*]}"
     [ -n "$target" ] && exit 0
@@ -82,4 +86,4 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 cd "$findings"
 exec "$build/bin/fuzz-$target" "$corpus" "${dict[@]}" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -malloc_limit_mb=2048 -max_len=1048576 -print_final_stats=1 \
-    -artifact_prefix="$findings/"
+    -artifact_prefix="$findings/" "${extra[@]}"

@@ -94,6 +94,9 @@ vec3 surfaceNormal() {
 #if defined(METALROUGH_IN_ALPHA) && defined(METALROUGH_MAP)
 #undef METALROUGH_IN_ALPHA
 #endif
+#if defined(UNLIT_MATERIAL) && !defined(FORWARD) && !(defined(WRITE_SPECULAR) && defined(WRITE_EMISSION))
+#error "UNLIT_MATERIAL: the unlit surface needs the specular and emission targets (GpuScene's unlitVariant)"
+#endif
 #if defined(METALROUGH_IN_ALPHA) && !(defined(BASECOLOR_MAP) && defined(NORMAL_MAP) && defined(HAS_TANGENTS))
 #error "METALROUGH_IN_ALPHA: the roughness and metallic are carried by the base color and normal maps"
 #endif
@@ -116,6 +119,25 @@ void main() {
 #ifdef ALPHA_MASK
     // glTF 2.0 §3.9.4: MASK renders the fragment fully opaque when alpha >= alphaCutoff, else drops it.
     if (baseColor.a < uAlphaCutoff) discard;
+#endif
+
+#ifdef UNLIT_MATERIAL
+    // KHR_materials_unlit: the color is the radiance. The forward path outputs it as it is; the
+    // G-buffer stores it as emission over a surface that reflects nothing: base color 0, metallic 0 and
+    // specular weight 0 make every light's BRDF and the environment's term exactly 0 (brdf.glsl: both
+    // Fresnel ends and the diffuse weight vanish), and ambient occlusion 0 drops the environment term
+    // outright. No lighting variant, branch or target bit is needed for it; the lighting pass adds the
+    // emission as it does for any emitter (half floats: 2^-11 relative, finer than the 8-bit color).
+    vec3 unlitColor = clamp(baseColor.rgb, 0.0, MAX_EMISSION_GBUFFER);
+#ifdef FORWARD
+    shadeUnlit(unlitColor);
+#else
+    outSurface = uvec4(packNormal(surfaceNormal()), packUnorm2x16(vec2(1.0, 0.0)),
+                       packBaseColorOcclusion(vec3(0.0), 0.0), floatBitsToUint(gl_FragCoord.z));
+    outSpecular = packUnorm4x16(vec4(0.0));
+    outEmission = packHalf3(unlitColor);
+#endif
+    return;
 #endif
 
     float roughness = uRoughnessFactor;

@@ -199,6 +199,29 @@ gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) 
     return sampler;
 }
 
+// An unlit material's (KHR_materials_unlit) features: its base color map and vertex colors, its alpha
+// mode and sides, and the two targets its zero-reflectance surface and emitted color need.
+std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, std::uint32_t vertex) {
+    const int uvSet = material.baseColorTexture.effectiveTexCoord();
+    const std::pair<bool, std::uint32_t> bits[] = {
+        {baseColorMap && uvSet == 0 && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
+        {baseColorMap && uvSet == 1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
+        {baseColorMap && material.baseColorTexture.transform.has_value(),
+         variantBit("gbuffer", "HAS_UV_TRANSFORM")},
+        {(vertex & VERTEX_COLOR0) != 0, variantBit("gbuffer", "HAS_COLOR0")},
+        {baseColorMap, variantBit("gbuffer", "BASECOLOR_MAP")},
+        {material.alphaMode == scene::AlphaMode::Mask, variantBit("gbuffer", "ALPHA_MASK")},
+        {material.doubleSided, variantBit("gbuffer", "DOUBLE_SIDED")},
+        {true, variantBit("gbuffer", "WRITE_SPECULAR")},
+        {true, variantBit("gbuffer", "WRITE_EMISSION")},
+        {true, variantBit("gbuffer", "UNLIT_MATERIAL")},
+    };
+    std::uint32_t variant = 0;
+    for (const auto& [on, bit] : bits)
+        if (on) variant |= bit;
+    return variant;
+}
+
 // The G-buffer program's features of a primitive drawn with this material in this scene. Texture
 // coordinates and tangents are interpolated only where a sampled map needs them (a varying costs its
 // interpolation at every fragment), and KHR_texture_transform only where a sampled map has one (the
@@ -207,6 +230,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
                                const MaterialTextures& textures, const SceneFeatures& features) {
     const std::uint32_t vertex = primitive.vertexFeatures;
     const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
+    if (material.unlit) return unlitVariant(material, hasUv && textures.baseColor, vertex);
     const bool baseColorMap = hasUv && textures.baseColor;
     const bool metalRoughMap = hasUv && textures.metallicRoughness;
     // The constructor packs a material's maps only where each of its primitives samples both carriers.
@@ -348,6 +372,15 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         if (!materialUsed[m]) continue;
         const auto& material = scene.materials[m];
         auto& textures = materialTextures_[m];
+        if (material.unlit) {
+            // KHR_materials_unlit: only the base color is sampled (no other map is uploaded). The
+            // G-buffer stores the color as emission over a surface that reflects nothing (gbuffer.frag,
+            // UNLIT_MATERIAL), which needs the specular and emission targets.
+            textures.baseColor = textureFor(material.baseColorTexture, true);
+            features_.specularTarget = true;
+            features_.emission = true;
+            continue;
+        }
         // Packed only where every primitive drawn with the material samples both carriers: it has their
         // TEXCOORD set and tangents (primitiveVariant's NORMAL_MAP), so no primitive needs the map itself.
         const int uvSet = material.baseColorTexture.effectiveTexCoord();

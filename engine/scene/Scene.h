@@ -134,6 +134,10 @@ struct Material {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
 
+    // KHR_materials_unlit: the surface's color (base color x texture x vertex color) is its radiance,
+    // whatever the lights and the environment; only the base color, alpha and double-sidedness apply.
+    bool unlit = false;
+
     // KHR_materials_ior
     float ior = 1.5f;
     // KHR_materials_specular

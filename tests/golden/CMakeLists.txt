@@ -71,6 +71,9 @@ foreach(model Box Duck)
 endforeach()
 
 # Cameras holds a perspective (0) and an orthographic (1) camera; MultipleScenes two scenes.
+# KHR_materials_unlit: flat colors, whatever the default light (render/UnlitGLTest.cpp holds the
+# radiance to the base color).
+nacre_add_sample_golden(UnlitTest)
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)

@@ -152,6 +152,18 @@ TEST(Material, EmissiveStrengthIorAndSpecularExtensions) {
     EXPECT_TRUE(m.usesSpecularExtension);
 }
 
+TEST(Material, UnlitExtension) {
+    GltfWriter writer = texturedWriter(Json::array({
+        {{"extensions", {{"KHR_materials_unlit", Json::object()}}}},
+        Json::object(),
+    }));
+    writer.document["extensionsRequired"] = {"KHR_materials_unlit"};
+    writer.document["extensionsUsed"] = {"KHR_materials_unlit"};
+    const auto scene = writer.load(testFolder() / "unlit.gltf");
+    EXPECT_TRUE(scene.materials.at(0).unlit);
+    EXPECT_FALSE(scene.materials.at(1).unlit);
+}
+
 TEST(Sampler, GlEnumsAndDefaultsForUndefinedFilters) {
     GltfWriter writer;
     writer.push("images", {{"uri", pngDataUri()}});

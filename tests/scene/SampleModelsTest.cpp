@@ -21,7 +21,6 @@ struct Refusal {
 // KHR_texture_basisu: AnisotropyBarnLamp's textures point at KTX2 images directly, with no PNG or
 // JPEG to fall back to; Debian 12 has no KTX2 library, so it stays refused.
 const Refusal REFUSALS[] = {
-    {"KHR_materials_unlit", "required extension KHR_materials_unlit is not supported"},
     {"KHR_texture_basisu", "KTX2 data (KHR_texture_basisu)"},
 };
 

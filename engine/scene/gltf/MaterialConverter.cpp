@@ -105,6 +105,8 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
         material.emissiveStrength = nonNegative(
             optionalNumber(*strength, "emissiveStrength", context, place).value_or(1.0), context, place);
     }
+    // KHR_materials_unlit has no properties: its presence is the whole of it.
+    if (findExtension(source.extensions, "KHR_materials_unlit", context, where)) material.unlit = true;
     if (const auto* ior = findExtension(source.extensions, "KHR_materials_ior", context, where)) {
         const std::string place = where + ".extensions.KHR_materials_ior";
         material.ior = static_cast<float>(optionalNumber(*ior, "ior", context, place).value_or(1.5));
