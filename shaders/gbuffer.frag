@@ -36,6 +36,10 @@ layout(std140, binding = MATERIAL_BLOCK) uniform Material {
     float uIorF0;              // ((ior-1)/(ior+1))^2, KHR_materials_ior (0.04 for ior 1.5)
     vec3 uSpecularColorFactor; // KHR_materials_specular
     float uSpecularWeight;     // KHR_materials_specular specularFactor
+    float uClearcoat;          // KHR_materials_clearcoat clearcoatFactor (0: no coat)
+    float uClearcoatRoughness;
+    float uClearcoatNormalScale;
+    float uMaterialPadding;
     int uTexCoord[MATERIAL_MAP_COUNT];
     mat3 uUvTransform[MATERIAL_MAP_COUNT]; // identity for a map without one (read with HAS_UV_TRANSFORM)
 };
@@ -48,6 +52,9 @@ layout(binding = MATERIAL_OCCLUSION_UNIT) uniform sampler2D uOcclusionTexture;
 layout(binding = MATERIAL_EMISSIVE_UNIT) uniform sampler2D uEmissiveTexture;
 layout(binding = MATERIAL_SPECULAR_UNIT) uniform sampler2D uSpecularTexture;
 layout(binding = MATERIAL_SPECULAR_COLOR_UNIT) uniform sampler2D uSpecularColorTexture;
+layout(binding = MATERIAL_CLEARCOAT_UNIT) uniform sampler2D uClearcoatTexture;
+layout(binding = MATERIAL_CLEARCOAT_ROUGHNESS_UNIT) uniform sampler2D uClearcoatRoughnessTexture;
+layout(binding = MATERIAL_CLEARCOAT_NORMAL_UNIT) uniform sampler2D uClearcoatNormalTexture;
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
@@ -59,6 +66,9 @@ layout(location = GBUFFER_SPECULAR) out uvec2 outSpecular;
 #endif
 #ifdef WRITE_EMISSION
 layout(location = GBUFFER_EMISSION) out uvec2 outEmission;
+#endif
+#ifdef WRITE_COAT
+layout(location = GBUFFER_COAT) out uvec2 outCoat;
 #endif
 #endif  // FORWARD
 
@@ -88,6 +98,29 @@ vec3 surfaceNormal() {
 #endif
     return n;
 }
+
+#ifdef HAS_TANGENTS
+// The tangent frame at n (glTF 2.0 §3.9.3): the interpolated tangent made orthogonal to n, and the
+// bitangent from the tangent's sign; a double-sided back face reverses both with the normal.
+mat3 tangentFrame(vec3 n) {
+    vec3 t = vTangent.xyz - n * dot(n, vTangent.xyz);
+    t = dot(t, t) > MIN_NORMAL_LENGTH_SQUARED ? normalize(t) : anyPerpendicular(n);
+    vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
+#ifdef DOUBLE_SIDED
+    if (!gl_FrontFacing) b = -b, t = -t;
+#endif
+    return mat3(t, b, n);
+}
+
+// A tangent-space normal map's normal: normalize(TBN * ((2 texel - 1) * (scale, scale, 1))), or n
+// itself where that vanishes.
+vec3 mappedNormal(vec3 n, vec3 texel, float scale) {
+    vec3 mapped = texel * 2.0 - 1.0;
+    mapped.xy *= scale;
+    vec3 perturbed = tangentFrame(n) * mapped;
+    return dot(perturbed, perturbed) > MIN_NORMAL_LENGTH_SQUARED ? normalize(perturbed) : n;
+}
+#endif
 
 // GpuScene sets one of METALROUGH_MAP and METALROUGH_IN_ALPHA, never both; glslang's all-features
 // check sets both, and the map itself is then sampled.
@@ -136,6 +169,9 @@ void main() {
                        packBaseColorOcclusion(vec3(0.0), 0.0), floatBitsToUint(gl_FragCoord.z));
     outSpecular = packUnorm4x16(vec4(0.0));
     outEmission = packHalf3(unlitColor);
+#ifdef WRITE_COAT
+    outCoat = uvec2(packNormal(surfaceNormal()), 0u);  // no coat
+#endif
 #endif
     return;
 #endif
@@ -150,23 +186,40 @@ void main() {
     roughness *= baseColorTexel.a;  // the metallic-roughness map's green (and the metallic below)
 #endif
 
-    vec3 n = surfaceNormal();
+    vec3 geometricNormal = surfaceNormal();
+    vec3 n = geometricNormal;
 #if defined(NORMAL_MAP) && defined(HAS_TANGENTS)
-    // Tangent-space normal map (glTF 2.0 §3.9.3): n = normalize(TBN * ((2 t - 1) * (scale, scale, 1))).
-    vec3 t = vTangent.xyz - n * dot(n, vTangent.xyz);
-    t = dot(t, t) > MIN_NORMAL_LENGTH_SQUARED ? normalize(t) : anyPerpendicular(n);
-    vec3 b = cross(n, t) * (vTangent.w < 0.0 ? -1.0 : 1.0);
-#ifdef DOUBLE_SIDED
-    if (!gl_FrontFacing) b = -b, t = -t;
-#endif
     vec4 normalTexel = texture(uNormalTexture, uvFor(2));
 #ifdef METALROUGH_IN_ALPHA
     metallic *= normalTexel.a;  // the metallic-roughness map's blue
 #endif
-    vec3 mapped = normalTexel.xyz * 2.0 - 1.0;
-    mapped.xy *= uNormalScale;
-    vec3 perturbed = mat3(t, b, n) * mapped;
-    n = dot(perturbed, perturbed) > MIN_NORMAL_LENGTH_SQUARED ? normalize(perturbed) : n;
+    n = mappedNormal(n, normalTexel.xyz, uNormalScale);
+#endif
+
+#ifdef WRITE_COAT
+    // KHR_materials_clearcoat: factor x texture R, roughness x texture G, and the coat's own normal: its
+    // normal map over the geometric normal, or the geometric normal (the base's map does not apply).
+    // A material without a coat writes factor 0 (the target is never cleared).
+    float coatFactor = uClearcoat;
+    float coatRoughness = uClearcoatRoughness;
+#ifdef COAT_MAP
+    coatFactor *= texture(uClearcoatTexture, uvFor(7)).r;
+#endif
+#ifdef COAT_ROUGHNESS_MAP
+    coatRoughness *= texture(uClearcoatRoughnessTexture, uvFor(8)).g;
+#endif
+    vec3 coatNormal = geometricNormal;
+#if defined(COAT_NORMAL_MAP) && defined(HAS_TANGENTS)
+    coatNormal = mappedNormal(geometricNormal, texture(uClearcoatNormalTexture, uvFor(9)).xyz, uClearcoatNormalScale);
+#endif
+    vec2 coat = clamp(vec2(coatFactor, coatRoughness), 0.0, 1.0);
+#ifdef FORWARD
+    pixelCoat.weight = coat.x;
+    pixelCoat.perceptualRoughness = coat.y;
+    pixelCoat.n = coatNormal;
+#else
+    outCoat = uvec2(packNormal(coatNormal), packUnorm2x16(coat));
+#endif
 #endif
 
     float occlusion = 1.0;

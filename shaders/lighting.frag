@@ -44,10 +44,17 @@ void main() {
     vec3 v = vOrthographic != 0 ? -vViewForward : normalize(-position);
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
+#ifdef HAS_COAT
+    pixelCoat = readCoat(pixel, v);
+#endif
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
+#ifdef HAS_COAT
+    radiance += readEmission(pixel) * pixelCoat.baseWeight;  // KHR_materials_clearcoat: under the coat
+#else
     radiance += readEmission(pixel);
+#endif
 #endif
 #ifdef TILED_CULLING
     // Only the lights that reach this pixel's tile, in the order of the unculled loop. Every listed
@@ -75,7 +82,12 @@ void main() {
     return;
 #endif
 #ifdef HAS_ENVIRONMENT
+#ifdef HAS_COAT
+    radiance += environmentLight(material, n, v, occlusion) * pixelCoat.baseWeight +
+                coatEnvironmentLight(pixelCoat, occlusion);
+#else
     radiance += environmentLight(material, n, v, occlusion);
+#endif
 #endif
     outColor = display(radiance);
 #ifdef KEEP_RADIANCE

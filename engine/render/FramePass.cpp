@@ -89,6 +89,8 @@ void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     glBindTextureUnit(GBUFFER_SURFACE, gbuffer.surface.name());
     if (specular && gbuffer.hasSpecular()) glBindTextureUnit(GBUFFER_SPECULAR, gbuffer.specular.name());
     if (emission && gbuffer.hasEmission()) glBindTextureUnit(GBUFFER_EMISSION, gbuffer.emission.name());
+    // The coat changes every light's and the emission's contribution: every reader has it.
+    if (gbuffer.hasCoat()) glBindTextureUnit(GBUFFER_COAT, gbuffer.coat.name());
 }
 
 } // namespace nacre::render

@@ -34,7 +34,7 @@ bool choosesTiledCulling(const FrameSettings& settings, const LightSummary& ligh
 // The G-buffer's targets for this scene (the optional ones only where a material needs them).
 std::uint32_t gbufferTargets(const SceneFeatures& features) {
     return TARGET_DEPTH | TARGET_SURFACE | (features.specularTarget ? TARGET_SPECULAR : 0u) |
-           (features.emission ? TARGET_EMISSION : 0u);
+           (features.emission ? TARGET_EMISSION : 0u) | (features.coatTarget ? TARGET_COAT : 0u);
 }
 
 // lighting.frag's defines: the G-buffer's optional targets, the display transform, the environment,
@@ -45,6 +45,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
     std::vector<gl::ShaderDefine> defines;
     addIf(defines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
     addIf(defines, in.features.emission, "HAS_EMISSION_TARGET");
+    addIf(defines, in.features.coatTarget, "HAS_COAT_TARGET");
     if (toDisplay) append(defines, displayDefines(in.settings.tonemap));
     addIf(defines, keepRadiance, "KEEP_RADIANCE");
     if (environment) {
@@ -149,6 +150,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         plan.lighting = LightingMode::None;
         plan.passes = {PassKind::Geometry, PassKind::Aov};
         addIf(plan.aovDefines, in.features.emission, "HAS_EMISSION_TARGET");
+        addIf(plan.aovDefines, in.features.coatTarget, "HAS_COAT_TARGET");
         return plan;
     }
     if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
@@ -173,6 +175,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         plan.lightingDefines = lightingDefinesFor(in, in.fullScreenLights, false, in.environment.has_value(),
                                                   false, false, false);
         addIf(plan.volumeDefines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
+        addIf(plan.volumeDefines, in.features.coatTarget, "HAS_COAT_TARGET");
         addIf(plan.volumeDefines, in.volumeLights.point, "HAS_POINT");
         addIf(plan.volumeDefines, in.volumeLights.spot, "HAS_SPOT");
         addIf(plan.volumeDefines, in.volumeLights.classic, "HAS_CLASSIC");

@@ -10,8 +10,9 @@ namespace {
 constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT0 + GBUFFER_SURFACE;
 constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT0 + GBUFFER_SPECULAR;
 constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
+constexpr GLenum ATTACH_COAT = GL_COLOR_ATTACHMENT0 + GBUFFER_COAT;
 constexpr std::uint32_t GBUFFER_BITS =
-    TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION;
+    TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION | TARGET_COAT;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
@@ -57,16 +58,18 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     surface = makeTarget(SURFACE_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_SPECULAR) specular = makeTarget(SPECULAR_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_EMISSION) emission = makeTarget(EMISSION_FORMAT, width, height, bytes_);
+    if (layout_ & TARGET_COAT) coat = makeTarget(COAT_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
+    if (coat) glNamedFramebufferTexture(geometryPass.name(), ATTACH_COAT, coat.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
     const GLenum drawBuffers[] = {GL_NONE, ATTACH_SURFACE, specular ? ATTACH_SPECULAR : GL_NONE,
-                                  emission ? ATTACH_EMISSION : GL_NONE};
-    glNamedFramebufferDrawBuffers(geometryPass.name(), 4, drawBuffers);
+                                  emission ? ATTACH_EMISSION : GL_NONE, coat ? ATTACH_COAT : GL_NONE};
+    glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 }
 

@@ -103,13 +103,15 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
                              scene.materialBlock(primitive.material));
             const MaterialTextures& textures = scene.textures(primitive.material);
             const GLuint names[shading::MATERIAL_MAP_COUNT] = {
-                textures.baseColor, textures.metallicRoughness, textures.normal,       textures.occlusion,
-                textures.emissive,  textures.specular,          textures.specularColor};
+                textures.baseColor,      textures.metallicRoughness, textures.normal,
+                textures.occlusion,      textures.emissive,          textures.specular,
+                textures.specularColor,  textures.clearcoat,         textures.clearcoatRoughness,
+                textures.clearcoatNormal};
             const auto maps = materialMaps(material);
             for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
                 if (names[slot] == 0) continue;
-                glBindTextureUnit(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot), names[slot]);
-                glBindSampler(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot),
+                glBindTextureUnit(unit(MATERIAL_UNITS[slot]), names[slot]);
+                glBindSampler(unit(MATERIAL_UNITS[slot]),
                               scene.sampler(maps[static_cast<std::size_t>(slot)]->texture));
             }
         }
@@ -144,7 +146,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     }
     frame.resources.state.apply(PipelineState{});
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot)
-        glBindSampler(unit(shading::MATERIAL_BASE_COLOR_UNIT + slot), 0);
+        glBindSampler(unit(MATERIAL_UNITS[slot]), 0);
 }
 
 } // namespace nacre::render

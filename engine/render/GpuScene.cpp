@@ -201,7 +201,8 @@ gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) 
 
 // An unlit material's (KHR_materials_unlit) features: its base color map and vertex colors, its alpha
 // mode and sides, and the two targets its zero-reflectance surface and emitted color need.
-std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, std::uint32_t vertex) {
+std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, std::uint32_t vertex,
+                           const SceneFeatures& features) {
     const int uvSet = material.baseColorTexture.effectiveTexCoord();
     const std::pair<bool, std::uint32_t> bits[] = {
         {baseColorMap && uvSet == 0 && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
@@ -215,6 +216,7 @@ std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, s
         {true, variantBit("gbuffer", "WRITE_SPECULAR")},
         {true, variantBit("gbuffer", "WRITE_EMISSION")},
         {true, variantBit("gbuffer", "UNLIT_MATERIAL")},
+        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")}, // no coat: factor 0 written
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -230,7 +232,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
                                const MaterialTextures& textures, const SceneFeatures& features) {
     const std::uint32_t vertex = primitive.vertexFeatures;
     const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
-    if (material.unlit) return unlitVariant(material, hasUv && textures.baseColor, vertex);
+    if (material.unlit) return unlitVariant(material, hasUv && textures.baseColor, vertex, features);
     const bool baseColorMap = hasUv && textures.baseColor;
     const bool metalRoughMap = hasUv && textures.metallicRoughness;
     // The constructor packs a material's maps only where each of its primitives samples both carriers.
@@ -241,10 +243,17 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     const bool emissiveMap = features.emission && hasUv && textures.emissive;
     const bool specularMap = features.specularTarget && hasUv && textures.specular;
     const bool specularColorMap = features.specularTarget && hasUv && textures.specularColor;
-    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,    metalRoughMap || metalRoughInAlpha,
-                                                    normalMap,       occlusionMap,
-                                                    emissiveMap,     specularMap,
-                                                    specularColorMap};
+    // KHR_materials_clearcoat: only a coated material samples its maps; every material of a scene with
+    // a coat writes the coat target (factor 0 where it has none).
+    const bool coated = features.coatTarget && material.hasClearcoat();
+    const bool coatMap = coated && hasUv && textures.clearcoat;
+    const bool coatRoughnessMap = coated && hasUv && textures.clearcoatRoughness;
+    const bool coatNormalMap = coated && hasUv && textures.clearcoatNormal && (vertex & VERTEX_TANGENTS);
+    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,     metalRoughMap || metalRoughInAlpha,
+                                                    normalMap,        occlusionMap,
+                                                    emissiveMap,      specularMap,
+                                                    specularColorMap, coatMap,
+                                                    coatRoughnessMap, coatNormalMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -254,7 +263,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         anyTransform |= used[slot] && ref.transform.has_value();
     }
     const std::pair<bool, std::uint32_t> bits[] = {
-        {normalMap, variantBit("gbuffer", "HAS_TANGENTS")},
+        {normalMap || coatNormalMap, variantBit("gbuffer", "HAS_TANGENTS")},
         {anyMap && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
         {anyMapOnUv1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
         {anyTransform && anyMap, variantBit("gbuffer", "HAS_UV_TRANSFORM")},
@@ -271,6 +280,10 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         {specularMap, variantBit("gbuffer", "SPECULAR_MAP")},
         {specularColorMap, variantBit("gbuffer", "SPECULAR_COLOR_MAP")},
         {features.emission, variantBit("gbuffer", "WRITE_EMISSION")},
+        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},
+        {coatMap, variantBit("gbuffer", "COAT_MAP")},
+        {coatRoughnessMap, variantBit("gbuffer", "COAT_ROUGHNESS_MAP")},
+        {coatNormalMap, variantBit("gbuffer", "COAT_NORMAL_MAP")},
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -399,6 +412,12 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         }
         textures.occlusion = textureFor(material.occlusionTexture, false);
         textures.emissive = textureFor(material.emissiveTexture, true);
+        if (material.hasClearcoat()) {
+            textures.clearcoat = textureFor(material.clearcoatTexture, false);
+            textures.clearcoatRoughness = textureFor(material.clearcoatRoughnessTexture, false);
+            textures.clearcoatNormal = textureFor(material.clearcoatNormalTexture, false);
+            features_.coatTarget = true;
+        }
         if (material.usesSpecularExtension) {
             textures.specular = textureFor(material.specularTexture, false);
             textures.specularColor = textureFor(material.specularColorTexture, true);

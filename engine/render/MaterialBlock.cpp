@@ -4,9 +4,16 @@ namespace nacre::render {
 
 std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT>
 materialMaps(const scene::Material& material) {
-    return {&material.baseColorTexture,    &material.metallicRoughnessTexture, &material.normalTexture,
-            &material.occlusionTexture,    &material.emissiveTexture,          &material.specularTexture,
-            &material.specularColorTexture};
+    return {&material.baseColorTexture,
+            &material.metallicRoughnessTexture,
+            &material.normalTexture,
+            &material.occlusionTexture,
+            &material.emissiveTexture,
+            &material.specularTexture,
+            &material.specularColorTexture,
+            &material.clearcoatTexture,
+            &material.clearcoatRoughnessTexture,
+            &material.clearcoatNormalTexture};
 }
 
 MaterialBlock makeMaterialBlock(const scene::Material& material) {
@@ -23,6 +30,9 @@ MaterialBlock makeMaterialBlock(const scene::Material& material) {
     block.iorF0 = iorRatio * iorRatio;
     block.specularColorFactor = material.specularColorFactor;
     block.specularWeight = material.specularFactor;
+    block.clearcoat = material.clearcoatFactor;
+    block.clearcoatRoughness = material.clearcoatRoughnessFactor;
+    block.clearcoatNormalScale = material.clearcoatNormalScale;
     const auto maps = materialMaps(material);
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
         const scene::TextureRef& ref = *maps[static_cast<std::size_t>(slot)];

@@ -17,13 +17,30 @@ struct MaterialBlock {
     glm::vec3 emission{0.0f};                                                                          // 32
     float alphaCutoff = 0.5f;                                                                          // 44
     float iorF0 = 0.04f;                                                                               // 48
-    float padding[3] = {};                                      // a vec3 starts on 16 bytes
-    glm::vec3 specularColorFactor{1.0f};                        // 64
-    float specularWeight = 1.0f;                                // 76
-    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 80: std140 int[] strides 16
-    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 192: mat3 columns as vec4
+    float padding[3] = {};               // a vec3 starts on 16 bytes
+    glm::vec3 specularColorFactor{1.0f}; // 64
+    float specularWeight = 1.0f;         // 76
+    float clearcoat = 0.0f, clearcoatRoughness = 0.0f,
+          clearcoatNormalScale = 1.0f;                          // 80: KHR_materials_clearcoat
+    float padding2 = 0.0f;                                      // 92
+    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 96: std140 int[] strides 16
+    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 256: mat3 columns as vec4
 };
-static_assert(sizeof(MaterialBlock) == 528, "MaterialBlock must match gbuffer.frag's std140 Material block");
+static_assert(sizeof(MaterialBlock) == 736, "MaterialBlock must match gbuffer.frag's std140 Material block");
+
+// The texture unit of each material slot (MATERIAL_*_UNIT): the clearcoat maps' units are not
+// contiguous with the others' (constants.glsl).
+inline constexpr int MATERIAL_UNITS[shading::MATERIAL_MAP_COUNT] = {
+    shading::MATERIAL_BASE_COLOR_UNIT,
+    shading::MATERIAL_METAL_ROUGH_UNIT,
+    shading::MATERIAL_NORMAL_UNIT,
+    shading::MATERIAL_OCCLUSION_UNIT,
+    shading::MATERIAL_EMISSIVE_UNIT,
+    shading::MATERIAL_SPECULAR_UNIT,
+    shading::MATERIAL_SPECULAR_COLOR_UNIT,
+    shading::MATERIAL_CLEARCOAT_UNIT,
+    shading::MATERIAL_CLEARCOAT_ROUGHNESS_UNIT,
+    shading::MATERIAL_CLEARCOAT_NORMAL_UNIT};
 
 // The block of a material (its texture slots in MATERIAL_*_UNIT order).
 MaterialBlock makeMaterialBlock(const scene::Material& material);

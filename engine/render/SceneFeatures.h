@@ -7,6 +7,7 @@ namespace nacre::render {
 struct SceneFeatures {
     bool specularTarget = false;  // any material with KHR_materials_ior/specular away from defaults
     bool emission = false;        // any material that emits
+    bool coatTarget = false;      // any material with KHR_materials_clearcoat (a factor above 0)
     bool drawData = false;        // any drawable skinned, morphed or instanced: DrawUpload runs first
     bool unlitPrimitives = false; // lines or points without normals: the Unlit pass draws them
 };

@@ -138,6 +138,17 @@ struct Material {
     // whatever the lights and the environment; only the base color, alpha and double-sidedness apply.
     bool unlit = false;
 
+    // KHR_materials_clearcoat: a colorless dielectric coat (ior 1.5) over the material. Absent (factor
+    // 0) for every material without the extension; the coat's normal is the geometric one unless its
+    // own normal texture is given (the base's normal map does not apply to it).
+    float clearcoatFactor = 0.0f;
+    TextureRef clearcoatTexture; // linear, R channel
+    float clearcoatRoughnessFactor = 0.0f;
+    TextureRef clearcoatRoughnessTexture; // linear, G channel
+    TextureRef clearcoatNormalTexture;    // linear, tangent space
+    float clearcoatNormalScale = 1.0f;
+    bool hasClearcoat() const { return clearcoatFactor > 0.0f; }
+
     // KHR_materials_ior
     float ior = 1.5f;
     // KHR_materials_specular

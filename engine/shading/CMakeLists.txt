@@ -10,4 +10,5 @@ nacre_add_library(shading
         Vectors.cpp
         ShIrradiance.cpp
         Ibl.cpp
+        Clearcoat.cpp
     DEPS nacre::math glm::glm)

@@ -108,7 +108,12 @@ NACRE_CONSTANT(int, MATERIAL_OCCLUSION_UNIT, 3)
 NACRE_CONSTANT(int, MATERIAL_EMISSIVE_UNIT, 4)
 NACRE_CONSTANT(int, MATERIAL_SPECULAR_UNIT, 5)
 NACRE_CONSTANT(int, MATERIAL_SPECULAR_COLOR_UNIT, 6)
-NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 7)
+// KHR_materials_clearcoat's maps: slots 7-9 of the material block, on units past those the forward
+// path's lights and environment take (7-9) and the morph deltas (12).
+NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_UNIT, 13)
+NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_ROUGHNESS_UNIT, 14)
+NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_NORMAL_UNIT, 15)
+NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 10)
 // The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
 // environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
 NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)
@@ -187,6 +192,9 @@ NACRE_CONSTANT(float, MAX_RADIANCE, 1e30)
 // F0 of a glTF dielectric without KHR_materials_ior/specular: ((1.5 - 1) / (1.5 + 1))^2 = 0.04
 // (glTF 2.0 Appendix B).
 NACRE_CONSTANT(float, DEFAULT_DIELECTRIC_F0, 0.04)
+// KHR_materials_clearcoat: the coat's index of refraction is fixed at 1.5 ("The clearcoat layer's
+// IOR is fixed"), so its F0 = ((1.5 - 1) / (1.5 + 1))^2 = 0.04, and its F90 is 1.
+NACRE_CONSTANT(float, CLEARCOAT_F0, 0.04)
 // Light types, as GpuLight.directionType.w stores them (engine/render/LightData.h).
 NACRE_CONSTANT(int, LIGHT_DIRECTIONAL, 0)
 NACRE_CONSTANT(int, LIGHT_POINT, 1)

@@ -52,6 +52,21 @@ vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) 
     return environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
 }
 
+#ifdef HAS_COAT
+// The coat's share of the environment light (clearcoat.glsl's coatEnvironmentTimesBrdf): the radiance
+// prefiltered at the coat's roughness around the reflection off the coat's normal, its DFG at N_c.V.
+vec3 coatEnvironmentLight(CoatPoint c, float occlusion) {
+    vec2 dfg = texture(uDfg, vec2(c.NdotV, c.perceptualRoughness)).rg;
+    vec3 reflected = ENV_FROM_WORLD * reflect(-c.v, c.n);
+#ifdef ENV_SPECULAR_SH
+    vec3 prefiltered = specularFromSh(reflected, c.perceptualRoughness) * ENV_INTENSITY;
+#else
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, c.perceptualRoughness * ENV_MAX_LEVEL).rgb * ENV_INTENSITY;
+#endif
+    return coatEnvironmentTimesBrdf(c, prefiltered, dfg) * occlusion;
+}
+#endif
+
 #ifdef ENV_BACKGROUND
 // The environment seen through a pixel of a `size` image (no surface there).
 vec3 environmentBackground(ivec2 pixel, vec2 size, bool orthographic, vec3 viewForward) {

@@ -24,11 +24,22 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
+#ifdef HAS_COAT
+    // gbuffer.frag set the coat's factor, roughness and normal; the view is known only here.
+    pixelCoat = prepareCoatPoint(pixelCoat.weight, pixelCoat.perceptualRoughness, pixelCoat.n, v);
+    radiance += emission * pixelCoat.baseWeight;  // KHR_materials_clearcoat: under the coat
+#else
     radiance += emission;
+#endif
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
         radiance += lightContribution(lightAt(i), point, position);
 #ifdef HAS_ENVIRONMENT
+#ifdef HAS_COAT
+    radiance += environmentLight(material, n, v, occlusion) * pixelCoat.baseWeight +
+                coatEnvironmentLight(pixelCoat, occlusion);
+#else
     radiance += environmentLight(material, n, v, occlusion);
+#endif
 #endif
     outColor = display(radiance);
 #ifdef KEEP_RADIANCE

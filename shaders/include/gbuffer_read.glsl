@@ -8,6 +8,9 @@
 
 #include "include/gbuffer_position.glsl"
 #include "include/gbuffer_packing.glsl"
+#ifdef HAS_COAT_TARGET
+#include "include/clearcoat.glsl"
+#endif
 
 layout(binding = GBUFFER_SURFACE) uniform usampler2D gSurface;
 #ifdef HAS_SPECULAR_TARGET
@@ -15,6 +18,9 @@ layout(binding = GBUFFER_SPECULAR) uniform usampler2D gSpecular;
 #endif
 #ifdef HAS_EMISSION_TARGET
 layout(binding = GBUFFER_EMISSION) uniform usampler2D gEmission;
+#endif
+#ifdef HAS_COAT_TARGET
+layout(binding = GBUFFER_COAT) uniform usampler2D gCoat;
 #endif
 
 // The camera-relative world position of a covered pixel. The surface target is not cleared: its words
@@ -53,6 +59,16 @@ MaterialInputs readMaterial(ivec2 pixel, uvec4 surface, out float occlusion) {
 #ifdef HAS_EMISSION_TARGET
 vec3 readEmission(ivec2 pixel) {
     return unpackHalf3(texelFetch(gEmission, pixel, 0).xy);
+}
+#endif
+
+#ifdef HAS_COAT_TARGET
+// The coat at a covered pixel (KHR_materials_clearcoat; factor 0 where the material has none), ready
+// for the light loop: clearcoat.glsl's prepareCoatPoint.
+CoatPoint readCoat(ivec2 pixel, vec3 v) {
+    uvec2 word = texelFetch(gCoat, pixel, 0).xy;
+    vec2 factorRoughness = unpackUnorm2x16(word.y);
+    return prepareCoatPoint(factorRoughness.x, factorRoughness.y, unpackNormal(word.x), v);
 }
 #endif
 

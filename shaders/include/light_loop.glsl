@@ -37,6 +37,14 @@ uniform int uLightCount;
 #define LIGHT_LOOP_COUNT uLightCount
 #endif
 
+// HAS_COAT (the deferred passes' HAS_COAT_TARGET, the forward path's WRITE_COAT): the pixel's coat
+// (clearcoat.glsl), set once before the loop; every light's response is the coated one.
+#if defined(HAS_COAT_TARGET) || (defined(FORWARD) && defined(WRITE_COAT))
+#define HAS_COAT
+#include "include/clearcoat.glsl"
+CoatPoint pixelCoat;
+#endif
+
 // f(v, l) (n . l) E for one light at a camera-relative position (`point`: prepareBrdfPoint of the
 // pixel's material, normal and view direction, computed once for all its lights).
 vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
@@ -68,7 +76,11 @@ vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
 #endif
 #endif
     }
+#ifdef HAS_COAT
+    return coatedBrdfTimesCosineAt(point, pixelCoat, l) * light.intensityModel.rgb * attenuation;
+#else
     return brdfTimesCosineAt(point, l) * light.intensityModel.rgb * attenuation;
+#endif
 }
 
 #endif  // NACRE_LIGHT_LOOP_GLSL

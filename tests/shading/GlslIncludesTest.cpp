@@ -1,5 +1,5 @@
 // The GLSL half of nacre::shading: shaders/include/{brdf,lights,tonemap,normal_encoding,vectors,
-// gbuffer_packing}.glsl.
+// gbuffer_packing,clearcoat}.glsl.
 //  1. They compile: a fragment shader calling every function is assembled as the engine's loader does
 //     (engine/gl/ShaderSource.cpp: `#version 450 core`, NACRE_CONSTANT defined, `#include "..."` lines
 //     replaced by the file, each file once) and glslangValidator checks it as OpenGL GLSL 4.50.
@@ -44,6 +44,10 @@ void main() {
          * spotAttenuation(vec3(1.0), vec3(-1.0), 0.7, 0.9) * rangeWindow(1.0, 3.0);
     c += vec3(D_GGX(0.9, 0.1) * V_SmithGGXCorrelated(0.5, 0.5, 0.1)) * F_Schlick(vec3(0.04), vec3(1.0), 0.5)
          + diffuseLambert(vec3(0.5)) * alphaFromPerceptualRoughness(0.3) * maxOfComponents(c);
+    CoatPoint coat = prepareCoatPoint(0.5, 0.3, n, vec3(0.0, 0.0, 1.0));
+    c += coatedBrdfTimesCosineAt(prepareBrdfPoint(m, n, vec3(0.0, 0.0, 1.0)), coat, normalize(vec3(0.1, 0.2, 1.0)))
+         + coatEnvironmentTimesBrdf(coat, vec3(1.0), vec2(0.9, 0.05))
+         + vec3(coatTimesCosineAt(coat, vec3(0.0, 0.0, 1.0)) + clearcoatFresnel(0.5));
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
@@ -62,7 +66,7 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     {
         std::ofstream out(body);
         for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl",
-                                    "vectors.glsl", "gbuffer_packing.glsl"})
+                                    "vectors.glsl", "gbuffer_packing.glsl", "clearcoat.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -105,9 +109,13 @@ std::map<std::string, std::string> functionDefinitions(const std::filesystem::pa
 
 TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
     const std::pair<std::vector<const char*>, const char*> twins[] = {
-        {{"BrdfTerms.cpp", "Brdf.cpp"}, "brdf.glsl"},        {{"Lights.cpp"}, "lights.glsl"},
-        {{"Tonemap.cpp", "ColorSpace.cpp"}, "tonemap.glsl"}, {{"NormalEncoding.cpp"}, "normal_encoding.glsl"},
-        {{"GBufferPacking.cpp"}, "gbuffer_packing.glsl"},    {{"Vectors.cpp"}, "vectors.glsl"},
+        {{"BrdfTerms.cpp", "Brdf.cpp"}, "brdf.glsl"},
+        {{"Lights.cpp"}, "lights.glsl"},
+        {{"Tonemap.cpp", "ColorSpace.cpp"}, "tonemap.glsl"},
+        {{"NormalEncoding.cpp"}, "normal_encoding.glsl"},
+        {{"GBufferPacking.cpp"}, "gbuffer_packing.glsl"},
+        {{"Vectors.cpp"}, "vectors.glsl"},
+        {{"Clearcoat.cpp"}, "clearcoat.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;

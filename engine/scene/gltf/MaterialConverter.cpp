@@ -107,6 +107,27 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
     }
     // KHR_materials_unlit has no properties: its presence is the whole of it.
     if (findExtension(source.extensions, "KHR_materials_unlit", context, where)) material.unlit = true;
+    if (const auto* coat = findExtension(source.extensions, "KHR_materials_clearcoat", context, where)) {
+        const std::string place = where + ".extensions.KHR_materials_clearcoat";
+        const auto unitInterval = [&](const char* key) {
+            const double value = optionalNumber(*coat, key, context, place).value_or(0.0);
+            if (!(value >= 0.0 && value <= 1.0))
+                context.fail(std::string(key) + " must be in [0, 1]", place + "." + key);
+            return static_cast<float>(value);
+        };
+        material.clearcoatFactor = unitInterval("clearcoatFactor");
+        material.clearcoatRoughnessFactor = unitInterval("clearcoatRoughnessFactor");
+        material.clearcoatTexture = textureRefFromValue(*coat, "clearcoatTexture", textures, context, place);
+        material.clearcoatRoughnessTexture =
+            textureRefFromValue(*coat, "clearcoatRoughnessTexture", textures, context, place);
+        material.clearcoatNormalTexture =
+            textureRefFromValue(*coat, "clearcoatNormalTexture", textures, context, place);
+        if (coat->Has("clearcoatNormalTexture") && coat->Get("clearcoatNormalTexture").IsObject())
+            material.clearcoatNormalScale =
+                static_cast<float>(optionalNumber(coat->Get("clearcoatNormalTexture"), "scale", context,
+                                                  place + ".clearcoatNormalTexture")
+                                       .value_or(1.0));
+    }
     if (const auto* ior = findExtension(source.extensions, "KHR_materials_ior", context, where)) {
         const std::string place = where + ".extensions.KHR_materials_ior";
         material.ior = static_cast<float>(optionalNumber(*ior, "ior", context, place).value_or(1.5));
