@@ -17,6 +17,8 @@ const int AOV_ROUGHNESS = 3;
 const int AOV_METALLIC = 4;
 const int AOV_DEPTH = 5;
 const int AOV_EMISSIVE = 6;
+const int AOV_CLEARCOAT = 8;         // (factor, roughness, 0)
+const int AOV_CLEARCOAT_NORMAL = 9;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -33,6 +35,12 @@ void main() {
     else if (uChannel == AOV_DEPTH) value = vec3(dot(position, uViewForward));  // view-space depth
 #ifdef HAS_EMISSION_TARGET
     else if (uChannel == AOV_EMISSIVE) value = readEmission(pixel);
+#endif
+#ifdef HAS_COAT_TARGET
+    else if (uChannel == AOV_CLEARCOAT) value = vec3(unpackUnorm2x16(texelFetch(gCoat, pixel, 0).y), 0.0);
+    else if (uChannel == AOV_CLEARCOAT_NORMAL) value = unpackNormal(texelFetch(gCoat, pixel, 0).x);
+#else
+    else if (uChannel == AOV_CLEARCOAT_NORMAL) value = surfaceNormal(surface);  // no coat: the surface's
 #endif
     outValue = vec4(value, 1.0);
 }

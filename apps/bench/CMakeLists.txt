@@ -1,7 +1,7 @@
 # nacre-bench: renders scenes N frames and prints per-pass medians beside this machine's G-buffer
 # floor (apps/bench/RenderBench.cpp, docs/lights.md), then every quality knob's error against time
 # (KnobBench.cpp, docs/quality-knobs.md). Always built: it needs only the engine.
-add_executable(nacre-bench RenderBench.cpp KnobBench.cpp MotionBench.cpp)
+add_executable(nacre-bench RenderBench.cpp KnobBench.cpp MotionBench.cpp MaterialBench.cpp)
 target_link_libraries(nacre-bench PRIVATE nacre::render nacre::shading nacre_app_common nacre_warnings)
 target_compile_definitions(nacre-bench PRIVATE NACRE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NACRE_SHARED_ASSETS="${NACRE_SHARED_ASSETS}")

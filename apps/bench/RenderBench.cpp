@@ -1,6 +1,6 @@
 // nacre-bench [SCENES...] [--size WxH] [--frames N] [--csv FILE] [--plot FILE.svg] [--backend egl|osmesa]
 //             [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] [--max-subdivision N]
-//             [--shared-assets DIR] [--motion-only]
+//             [--shared-assets DIR] [--motion-only] [--materials-only]
 // Renders each scene N frames after a warm-up and prints per-pass medians (min, max) beside this
 // machine's floor (a G-buffer of the same size written and read back with trivial shaders), the lights
 // evaluated per pixel (docs/lights.md); the floor and the scenes are measured in interleaved rounds and
@@ -10,6 +10,7 @@
 // (from NACRE_SHARED_ASSETS, skipped when absent) and assets/many/city.gltf. The light scenes of at most
 // FORWARD_MAX_LIGHTS lights are rendered forward too, and the forward/deferred frame-time ratio printed.
 #include "KnobBench.h"
+#include "MaterialBench.h"
 #include "MotionBench.h"
 #include "common/SceneLoading.h"
 #include "gl/Context.h"
@@ -217,7 +218,7 @@ int usage(const char* message) {
            "[--backend egl|osmesa]\n"
            "                   [--knobs-only | --no-knobs] [--knobs LIST] [--knob-size WxH] "
            "[--max-subdivision N]\n"
-           "                   [--shared-assets DIR] [--motion-only]\n"
+           "                   [--shared-assets DIR] [--motion-only] [--materials-only]\n"
            "  SCENES            glTF files (default: the benchmark set, docs/lights.md)\n"
            "  --size WxH        frame size of the scenes and the light cut-off knob (default 1280x720)\n"
            "  --frames N        measured frames per scene or setting, after a warm-up (default 5)\n"
@@ -226,6 +227,8 @@ int usage(const char* message) {
            "  --knobs-only      only the quality knobs (docs/quality-knobs.md), no scenes\n"
            "  --motion-only     only the motion rows: skinning and morphing against the pose baked "
            "(docs/motion.md)\n"
+           "  --materials-only  only the material rows: ClearCoatTest against its coat removed "
+           "(docs/shading.md)\n"
            "  --no-knobs        only the scenes\n"
            "  --knobs LIST      knob groups, comma-separated, of: "
         << bench::KNOB_GROUPS
@@ -244,7 +247,7 @@ int main(int argc, char** argv) {
     int width = 1280, height = 720, frames = 5;
     std::string csvFile, plotFile;
     gl::Backend backend = gl::Backend::Auto;
-    bool knobsOnly = false, noKnobs = false, motionOnly = false;
+    bool knobsOnly = false, noKnobs = false, motionOnly = false, materialsOnly = false;
     std::filesystem::path sharedAssets = NACRE_SHARED_ASSETS;
     std::optional<std::pair<int, int>> knobSize;
     bench::KnobOptions knobs;
@@ -274,6 +277,8 @@ int main(int argc, char** argv) {
                 knobsOnly = true;
             else if (a == "--motion-only")
                 motionOnly = true;
+            else if (a == "--materials-only")
+                materialsOnly = true;
             else if (a == "--no-knobs")
                 noKnobs = true;
             else if (a == "--knobs") {
@@ -334,6 +339,10 @@ int main(int argc, char** argv) {
         }
         // The knob columns stay empty in the scene rows.
         const std::string knobColumns(bench::KNOB_CSV_COLUMN_COUNT, ',');
+        if (materialsOnly) {
+            bench::runMaterialBench({width, height, frames, sharedAssets}, std::cout, std::cerr);
+            return 0;
+        }
         if (motionOnly) {
             bench::runMotionBench({width, height, frames, sharedAssets}, std::cout, std::cerr);
             return 0;

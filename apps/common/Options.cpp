@@ -79,7 +79,8 @@ std::string shotUsage() {
            "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR "
            "Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
-           "                          metallic depth emissive light-count (lights evaluated per pixel)\n"
+           "                          metallic depth emissive clearcoat clearcoat-normal\n"
+           "                          light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --aov\n"
            "  --light-culling auto|tiled|none|volumes   light culling of the deferred path (default auto:\n"
@@ -171,7 +172,7 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.aov = render::parseAov(name);
             if (!options.aov)
                 throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, "
-                                 "emissive or light-count, got '" +
+                                 "emissive, clearcoat, clearcoat-normal or light-count, got '" +
                                  name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;

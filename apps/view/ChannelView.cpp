@@ -88,6 +88,7 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
             float shown = v;
             switch (aov) {
             case render::Aov::Normal:
+            case render::Aov::ClearcoatNormal:
                 shown = v * 0.5f + 0.5f;
                 break;
             case render::Aov::Albedo:

@@ -6,9 +6,11 @@ namespace nacre::render {
 
 std::optional<Aov> parseAov(const std::string& name) {
     static const std::pair<const char*, Aov> names[] = {
-        {"position", Aov::Position},   {"normal", Aov::Normal},         {"albedo", Aov::Albedo},
-        {"roughness", Aov::Roughness}, {"metallic", Aov::Metallic},     {"depth", Aov::Depth},
-        {"emissive", Aov::Emissive},   {"light-count", Aov::LightCount}};
+        {"position", Aov::Position},   {"normal", Aov::Normal},
+        {"albedo", Aov::Albedo},       {"roughness", Aov::Roughness},
+        {"metallic", Aov::Metallic},   {"depth", Aov::Depth},
+        {"emissive", Aov::Emissive},   {"light-count", Aov::LightCount},
+        {"clearcoat", Aov::Clearcoat}, {"clearcoat-normal", Aov::ClearcoatNormal}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;

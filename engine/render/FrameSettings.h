@@ -22,7 +22,9 @@ enum class Aov {
     Metallic = 4,
     Depth = 5,
     Emissive = 6,
-    LightCount = 7
+    LightCount = 7,
+    Clearcoat = 8,       // KHR_materials_clearcoat: (factor, perceptual roughness, 0); 0 without a coat
+    ClearcoatNormal = 9, // the coat's normal (the geometric one, or its own normal map's)
 };
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"

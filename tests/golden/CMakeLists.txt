@@ -74,6 +74,9 @@ endforeach()
 # KHR_materials_unlit: flat colors, whatever the default light (render/UnlitGLTest.cpp holds the
 # radiance to the base color).
 nacre_add_sample_golden(UnlitTest)
+# KHR_materials_clearcoat, under the default light and with an environment (the coat's reflection).
+nacre_add_sample_golden(ClearCoatTest)
+nacre_add_sample_golden(ClearCoatTest NAME ClearCoatTest-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)

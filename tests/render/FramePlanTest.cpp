@@ -261,9 +261,17 @@ TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {
     in.lights = oneDirectional();
     EXPECT_FALSE(planFrame(in).hasTarget(TARGET_SPECULAR));
     EXPECT_FALSE(planFrame(in).hasTarget(TARGET_EMISSION));
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_COAT));
     in.features.specularTarget = in.features.emission = true;
     EXPECT_TRUE(planFrame(in).hasTarget(TARGET_SPECULAR));
     EXPECT_TRUE(planFrame(in).hasTarget(TARGET_EMISSION));
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_COAT));
+    EXPECT_TRUE(std::ranges::none_of(planFrame(in).lightingDefines,
+                                     [](const gl::ShaderDefine& d) { return d.name == "HAS_COAT_TARGET"; }));
+    in.features.coatTarget = true; // KHR_materials_clearcoat: the coat target and the lighting variant
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_COAT));
+    EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines,
+                                    [](const gl::ShaderDefine& d) { return d.name == "HAS_COAT_TARGET"; }));
     in.settings.path = RenderPath::Forward; // the forward path keeps no G-buffer target
     EXPECT_EQ(planFrame(in).targets, TARGET_DEPTH | TARGET_DISPLAY);
 }

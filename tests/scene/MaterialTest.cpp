@@ -164,6 +164,39 @@ TEST(Material, UnlitExtension) {
     EXPECT_FALSE(scene.materials.at(1).unlit);
 }
 
+TEST(Material, ClearcoatExtension) {
+    GltfWriter writer = texturedWriter(Json::array({
+        {{"extensions",
+          {{"KHR_materials_clearcoat",
+            {{"clearcoatFactor", 0.8},
+             {"clearcoatTexture", {{"index", 0}}},
+             {"clearcoatRoughnessFactor", 0.25},
+             {"clearcoatRoughnessTexture", {{"index", 0}, {"texCoord", 1}}},
+             {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}}}}},
+        Json::object(),
+    }));
+    const auto scene = writer.load(testFolder() / "clearcoat.gltf");
+    const auto& m = scene.materials.at(0);
+    EXPECT_FLOAT_EQ(m.clearcoatFactor, 0.8f);
+    EXPECT_FLOAT_EQ(m.clearcoatRoughnessFactor, 0.25f);
+    EXPECT_TRUE(m.clearcoatTexture.present());
+    EXPECT_EQ(m.clearcoatRoughnessTexture.texCoord, 1);
+    EXPECT_TRUE(m.clearcoatNormalTexture.present());
+    EXPECT_FLOAT_EQ(m.clearcoatNormalScale, 0.5f);
+    EXPECT_TRUE(m.hasClearcoat());
+    EXPECT_FALSE(scene.materials.at(1).hasClearcoat()); // the extension's default factor is 0
+
+    GltfWriter bad = texturedWriter(
+        Json::array({{{"extensions", {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.5}}}}}}}));
+    try {
+        (void)bad.load(testFolder() / "bad-clearcoat.gltf");
+        FAIL() << "loaded";
+    } catch (const nacre::scene::LoadError& error) {
+        EXPECT_NE(std::string(error.what()).find("clearcoatFactor must be in [0, 1]"), std::string::npos)
+            << error.what();
+    }
+}
+
 TEST(Sampler, GlEnumsAndDefaultsForUndefinedFilters) {
     GltfWriter writer;
     writer.push("images", {{"uri", pngDataUri()}});

@@ -1,6 +1,7 @@
 nacre_add_gtest(NAME shading_tests
     SOURCES
         BrdfTest.cpp
+        ClearcoatTest.cpp
         WhiteFurnaceTest.cpp
         LightsTest.cpp
         LightRadiusTest.cpp
