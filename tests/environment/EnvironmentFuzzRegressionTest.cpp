@@ -35,8 +35,9 @@ std::uint64_t peakResidentBytes() {
 class EnvironmentFuzzRegression : public testing::TestWithParam<fs::path> {};
 
 TEST_P(EnvironmentFuzzRegression, LoadsOrIsRefusedWithAnEnvironmentError) {
-    // The finding that made OpenEXR allocate 1.8 GB for a 5 KB file: the peak stays far below.
-    constexpr std::uint64_t PEAK_BOUND = std::uint64_t{512} << 20;
+    // The findings made OpenEXR allocate 1.8 GB (a 5 KB file) and 396 MB (518 bytes): the peak stays far
+    // below.
+    constexpr std::uint64_t PEAK_BOUND = std::uint64_t{128} << 20;
     try {
         (void)loadEnvironmentMap(GetParam());
     } catch (const EnvironmentError&) {

@@ -94,6 +94,26 @@ TEST(ExrHeaderCheck, HeadersCutShortAreRefused) {
     }
 }
 
+// The second finding: a 518-byte file whose data window is 4128769 pixels wide made OpenEXR allocate
+// 396 MB of decompression buffers at open. The data window, channel count and tiles are bounded.
+TEST(ExrHeaderCheck, AWideDataWindowIsRefusedBeforeOpening) {
+    auto bytes = smallExr();
+    const std::size_t field = sizeFieldOf(bytes, "dataWindow");
+    ASSERT_GT(field, 0u);
+    const std::int32_t xMax = 4128768; // the finding's width - 1
+    std::memcpy(bytes.data() + field + 4 + 8, &xMax, 4);
+    const auto problem = exrHeaderProblem(bytes);
+    ASSERT_TRUE(problem.has_value());
+    EXPECT_NE(problem->find("a scanline of 4128769 pixels x 3 channels"), std::string::npos) << *problem;
+    // Within the line bound but over a pixel limit: refused with the limit named.
+    const std::int32_t narrow = 3;
+    std::memcpy(bytes.data() + field + 4 + 8, &narrow, 4);
+    EXPECT_FALSE(exrHeaderProblem(bytes).has_value());
+    const auto limited = exrHeaderProblem(bytes, 7);
+    ASSERT_TRUE(limited.has_value());
+    EXPECT_NE(limited->find("4x2 pixels, over the limit of 7"), std::string::npos) << *limited;
+}
+
 TEST(ExrHeaderCheck, NotAnExrFile) {
     const std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G'};
     EXPECT_FALSE(startsWithExrMagic(png));
