@@ -239,10 +239,10 @@ TEST(Validation, RequiredUnsupportedExtensionIsNamed) {
 TEST(Validation, OptionalUnsupportedExtensionIsAWarning) {
     GltfWriter writer;
     writer.addMeshNode(trianglePrimitive(writer));
-    writer.document["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform"};
-    const auto scene = writer.load(testFolder() / "clearcoat.gltf");
+    writer.document["extensionsUsed"] = {"KHR_materials_sheen", "KHR_texture_transform"};
+    const auto scene = writer.load(testFolder() / "sheen.gltf");
     ASSERT_EQ(scene.warnings.size(), 1u);
-    EXPECT_NE(scene.warnings[0].find("KHR_materials_clearcoat"), std::string::npos);
+    EXPECT_NE(scene.warnings[0].find("KHR_materials_sheen"), std::string::npos);
     EXPECT_EQ(scene.meshes.size(), 1u);
 }
 
