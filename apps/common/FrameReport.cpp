@@ -114,6 +114,10 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     } else {
         report["motion"] = nullptr;
     }
+    report["material_variants"] = context.materialVariants;
+    report["material_variant"] = context.materialVariant.empty()
+                                     ? nlohmann::ordered_json(nullptr)
+                                     : nlohmann::ordered_json(context.materialVariant);
     report["load_ms"] = timings.loadMs;
     report["prepare_ms"] = timings.prepareMs;
     report["context_ms"] = timings.contextMs;

@@ -58,6 +58,9 @@ struct ReportContext {
     std::uint64_t peakMemoryBytes = 0;   // the process's peak resident memory when the report is written
     std::optional<EnvironmentReport> environment; // absent: "environment": null
     std::optional<MotionReport> motion; // absent: "motion": null (nothing animated, skinned or morphed)
+    // KHR_materials_variants: the file's variants, and the one drawn (empty: the file's defaults).
+    std::vector<std::string> materialVariants;
+    std::string materialVariant;
 };
 
 // With one frame, timings are plain numbers; with several (--repeat), each timing is

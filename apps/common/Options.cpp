@@ -109,6 +109,8 @@ std::string shotUsage() {
            "irradiance)\n"
            "  --time T                the animations' pose at T seconds (default: the rest pose)\n"
            "  --animation N|NAME|all  which animation plays (default all)\n"
+           "  --variant NAME|N        the KHR_materials_variants variant drawn (default: the file's\n"
+           "                          default materials; --json lists the variants)\n"
            "  --time-range START:END  a sequence: one image per frame from START to END seconds, both\n"
            "                          included; -o names the frames with a run of # (frame_####.png)\n"
            "  --fps F                 the sequence's frames per second (default 30)\n"
@@ -250,6 +252,8 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
         } else if (argument == "--fps") {
             options.fps = parseDouble(argument, value());
             if (!(options.fps > 0.0)) throw UsageError("--fps: must be > 0");
+        } else if (argument == "--variant") {
+            options.variant = value();
         } else if (argument == "--animation") {
             options.animation = value();
         } else if (argument == "--orbit") {

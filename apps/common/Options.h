@@ -55,6 +55,8 @@ struct ShotOptions {
     std::optional<std::pair<double, double>> timeRange;
     double fps = 30.0;
     std::string animation = "all";
+    // --variant NAME|N: the KHR_materials_variants variant drawn (empty: the file's default materials).
+    std::string variant;
     std::optional<double> orbitDegrees; // --orbit: the default camera turned about the scene's up axis
     bool help = false;
 };

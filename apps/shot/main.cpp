@@ -12,6 +12,7 @@
 #include "render/Renderer.h"
 #include "scene/Animation.h"
 #include "scene/Gltf.h"
+#include "scene/MaterialVariants.h"
 
 #include <chrono>
 #include <cstdio>
@@ -124,6 +125,9 @@ int run(const nacre::app::ShotOptions& options) {
         app::loadScene(options.scene, options.sceneIndex, options.maxTriangles, options.limits);
     app::checkGpuBytes(options.scene, loaded.scene, options.maxGpuBytes); // before any context or upload
     for (const auto& warning : loaded.warnings) std::cerr << "nacre-shot: warning: " << warning << "\n";
+    // A variant the file lacks is bad input (LoadError: exit 2, the message lists the file's variants).
+    if (!options.variant.empty())
+        scene::selectMaterialVariant(loaded.scene, scene::findMaterialVariant(loaded.scene, options.variant));
 
     // The rest pose frames the default camera; --time poses the scene before anything else looks at it.
     const scene::FlatScene rest = loaded.flat;
@@ -270,6 +274,10 @@ int run(const nacre::app::ShotOptions& options) {
             environment.sceneMinimumRoughness = gpuScene.minimumRoughness();
             report.environment = environment;
         }
+        report.materialVariants = loaded.scene.materialVariants;
+        if (!options.variant.empty())
+            report.materialVariant = loaded.scene.materialVariants[static_cast<std::size_t>(
+                scene::findMaterialVariant(loaded.scene, options.variant))];
         if (!loaded.scene.animations.empty() || gpuScene.features().drawData) {
             app::MotionReport motion;
             for (const auto& animation : loaded.scene.animations)

@@ -89,6 +89,7 @@ void Panel::draw() {
         ImGui::TextUnformatted("no environment (--env FILE)");
     }
     drawAnimation();
+    drawMaterialVariants();
     drawMorphWeights();
     drawPick();
     drawLights();
@@ -137,6 +138,19 @@ void Panel::drawLegend() {
         ImGui::Text("x %.4g..%.4g  y %.4g..%.4g  z %.4g..%.4g", range.lo[0], range.hi[0], range.lo[1],
                     range.hi[1], range.lo[2], range.hi[2]);
     }
+}
+
+// KHR_materials_variants: one button a variant, and the file's defaults.
+void Panel::drawMaterialVariants() {
+    SceneState* scene = viewer_.scene();
+    if (!scene || scene->loaded.scene.materialVariants.empty() ||
+        !ImGui::CollapsingHeader("material variants", ImGuiTreeNodeFlags_DefaultOpen))
+        return;
+    if (ImGui::RadioButton("default", !scene->variant)) viewer_.selectMaterialVariant("default");
+    const auto& names = scene->loaded.scene.materialVariants;
+    for (std::size_t v = 0; v < names.size(); ++v)
+        if (ImGui::RadioButton(names[v].c_str(), scene->variant == static_cast<int>(v)))
+            viewer_.selectMaterialVariant(std::to_string(v));
 }
 
 void Panel::drawAnimation() {

@@ -23,6 +23,7 @@ class Panel {
     // Shown only for a scene with animations. The edits go to the scene's AnimationPlayer; the next
     // frame poses the scene (Viewer::applyPose).
     void drawAnimation();
+    void drawMaterialVariants();
     void drawAnimationList(AnimationPlayer& animation);
     // Every node with morph targets (the viewer has no selection, only the hover pick, which the
     // cursor leaves on its way to the panel): a slider per target, the node under the cursor marked.

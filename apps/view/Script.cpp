@@ -42,7 +42,7 @@ std::vector<ScriptEvent> readScript(const std::filesystem::path& file) {
         {"cursor", {2, 2}}, {"light", {3, 5}},        {"fly", {3, 3}},       {"frame", {0, 0}},
         {"drop", {1, 16}},  {"wait-shaders", {1, 1}}, {"bvh-depth", {1, 1}}, {"animation", {1, 16}},
         {"time", {1, 1}},   {"play", {0, 0}},         {"pause", {0, 0}},     {"speed", {1, 1}},
-        {"weight", {3, 3}}};
+        {"weight", {3, 3}}, {"variant", {1, 1}}};
     // Verbs whose every argument is a number: checked here, so that a typo fails before the window opens.
     static const std::set<std::string> NUMERIC = {"orbit",  "pan",    "zoom",      "exposure",
                                                   "camera", "cursor", "fly",       "time",

@@ -19,6 +19,7 @@
 //   play, pause      play from the current time, or stop; a scripted frame plays 1/60 s times the speed
 //   speed S          the playback speed, S > 0 (1: real time)
 //   weight NODE K W  morph weight K of node NODE set to W, until the animation writes that node's weights
+//   variant NAME|N|default  the KHR_materials_variants variant drawn (default: the file's materials)
 //   frame            draw one frame now
 //   wait-shaders S   draw a frame, then wait up to S seconds for a file of the shader folder to change
 //                    and reload the shaders (the tests' hook into the change poll)

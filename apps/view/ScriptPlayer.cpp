@@ -43,6 +43,13 @@ void ScriptPlayer::play(const ScriptEvent& event) {
         playAnimationEvent(event);
     } else if (event.verb == "weight") {
         viewer_.setMorphWeight(event);
+    } else if (event.verb == "variant") {
+        if (!viewer_.scene()) throw ScriptError("line " + std::to_string(event.line) + ": variant: no scene");
+        try {
+            viewer_.selectMaterialVariant(event.arguments[0]);
+        } catch (const scene::LoadError& error) {
+            throw ScriptError("line " + std::to_string(event.line) + ": variant: " + error.what());
+        }
     } else if (event.verb == "bvh-depth") {
         state.overlaySettings.maxDepth = static_cast<int>(event.number(0));
         viewer_.changed();

@@ -3,6 +3,7 @@
 #include "gl/GL.h"
 #include "gl/ShaderSource.h"
 #include "image/Image.h"
+#include "scene/MaterialVariants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,10 @@ void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
         next->animation.setTime(*options_.shot.time);
     else if (options_.frames == 0)
         next->animation.play();
+    if (!options_.shot.variant.empty() && !next->loaded.scene.materialVariants.empty()) {
+        next->variant = scene::findMaterialVariant(next->loaded.scene, options_.shot.variant);
+        scene::selectMaterialVariant(next->loaded.scene, next->variant);
+    }
     // Posed before the upload, as nacre-shot poses the scene before it makes its GpuScene.
     if (next->animation.update()) flattenAgain(next->loaded);
     next->gpu = std::make_unique<render::GpuScene>(next->loaded.scene, next->loaded.flat,
@@ -95,6 +100,26 @@ void Viewer::adopt(const std::filesystem::path& file, app::LoadedScene loaded) {
         sceneCamera_.reset();
     rebuildEnvironment();
     resetCamera();
+}
+
+void Viewer::selectMaterialVariant(const std::string& nameOrIndex) {
+    if (!scene_) return;
+    scene::Scene& scene = scene_->loaded.scene;
+    const std::optional<int> variant =
+        nameOrIndex == "default" ? std::nullopt
+                                 : std::optional<int>(scene::findMaterialVariant(scene, nameOrIndex));
+    if (variant == scene_->variant) return;
+    scene::selectMaterialVariant(scene, variant);
+    scene_->variant = variant;
+    scene_->gpu = std::make_unique<render::GpuScene>(scene, scene_->loaded.flat,
+                                                     render::TextureSettings{options_.shot.anisotropy});
+    if (scene_->animation.posed()) scene_->gpu->setPose(scene_->loaded.flat);
+    scene_->picker.reset();
+    std::cerr << "nacre-view: material variant "
+              << (variant ? scene.materialVariants[static_cast<std::size_t>(*variant)]
+                          : std::string("default"))
+              << "\n";
+    changed();
 }
 
 // ---- the camera -----------------------------------------------------------------------------------

@@ -63,7 +63,8 @@ struct SceneState {
     // next pick builds it again (Viewer::picked).
     std::unique_ptr<app::ScenePicker> picker;
     std::vector<LightEdit> lights;
-    AnimationPlayer animation; // plays loaded.scene's animations
+    AnimationPlayer animation;  // plays loaded.scene's animations
+    std::optional<int> variant; // KHR_materials_variants: the variant drawn (none: the file's defaults)
 };
 
 class Viewer {
@@ -104,6 +105,10 @@ class Viewer {
     // A script's `weight NODE K W`: morph weight K of node NODE. Throws ScriptError (naming the line) for
     // a node that has no morph targets in the scene shown, or a target it lacks.
     void setMorphWeight(const ScriptEvent& event);
+    // KHR_materials_variants: "default", a variant's name or index. The scene's GpuScene is made again
+    // with that variant's materials (only the drawn materials are uploaded, as in nacre-shot). A name
+    // the scene lacks throws scene::LoadError (bad input), naming the variants.
+    void selectMaterialVariant(const std::string& nameOrIndex);
 
     // Renders when something changed, presents, saves the screenshot when one is due (`file`, or P's
     // nacre-view-N.png) before the panel is drawn over it, draws the panel, swaps. `beforeFrame` runs

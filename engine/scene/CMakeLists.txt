@@ -17,6 +17,7 @@ target_link_options(nacre_draco PRIVATE "LINKER:--exclude-libs,ALL")
 nacre_add_library(scene
     SOURCES
         Animation.cpp
+        MaterialVariants.cpp
         Flatten.cpp
         Node.cpp
         PosedBounds.cpp

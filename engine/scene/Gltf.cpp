@@ -64,6 +64,18 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
     scene.samplers = gltf::convertSamplers(model, context);
     scene.textures = gltf::convertTextures(model, context);
     scene.materials = gltf::convertMaterials(model, scene.textures, context);
+    if (const auto variants = model.extensions.find("KHR_materials_variants");
+        variants != model.extensions.end()) {
+        const tinygltf::Value& list = variants->second.Get("variants");
+        if (!list.IsArray()) context.fail("'variants' is not an array", "extensions.KHR_materials_variants");
+        for (std::size_t v = 0; v < list.ArrayLen(); ++v) {
+            const tinygltf::Value& name = list.Get(static_cast<int>(v)).Get("name");
+            if (!name.IsString())
+                context.fail("a variant needs a name",
+                             "extensions.KHR_materials_variants.variants[" + std::to_string(v) + "]");
+            scene.materialVariants.push_back(name.Get<std::string>());
+        }
+    }
     // KHR_materials_pbrSpecularGlossiness: converted to metallic-roughness here (SpecularGlossiness.h).
     std::vector<std::string> conversionWarnings;
     convertSpecularGlossiness(scene, conversionWarnings);

@@ -217,9 +217,13 @@ struct Primitive {
     std::vector<glm::vec4> colors;                 // COLOR_0 as RGBA (RGB sources get A = 1); empty if absent
     std::vector<std::uint32_t> indices;            // triangle list; empty: non-indexed (every 3 vertices)
     int material = -1;                             // -1: the glTF default material
-    std::vector<SkinInfluences> influences;        // JOINTS_n / WEIGHTS_n sets; empty: not skinned
-    std::vector<MorphTarget> targets;              // morph targets; empty: none
-    Topology topology = Topology::Triangles;       // lines and points: never given generated normals
+    // KHR_materials_variants: (variant, material) pairs, and the material the file gives the primitive
+    // outside any variant (selectMaterialVariant switches `material` between them).
+    std::vector<std::pair<int, int>> variantMaterials;
+    int defaultMaterial = -1;
+    std::vector<SkinInfluences> influences;  // JOINTS_n / WEIGHTS_n sets; empty: not skinned
+    std::vector<MorphTarget> targets;        // morph targets; empty: none
+    Topology topology = Topology::Triangles; // lines and points: never given generated normals
 
     glm::vec3 boundsMin{0.0f}; // object-space bounds of positions (from the data, not the accessor)
     glm::vec3 boundsMax{0.0f};
@@ -341,6 +345,7 @@ struct Scene {
     std::vector<Sampler> samplers;
     std::vector<Texture> textures;
     std::vector<Material> materials;
+    std::vector<std::string> materialVariants; // KHR_materials_variants: the variants' names, in order
     std::vector<Mesh> meshes;
     std::vector<Camera> cameras;
     std::vector<Light> lights;

@@ -57,6 +57,8 @@ nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov
 # sequences, --json, refused command lines.
 nacre_add_shot_tests(motion skin-bend skin-eight-influences morph-lift far-from-origin sequence json instancing
     unknown-animation animation-without-time sequence-without-frame-number time-and-range)
+# KHR_materials_variants: --variant, --json, refusals.
+nacre_add_shot_tests(variants selects json unknown bad-mapping)
 # Points and lines: drawn, unlit without normals, strips and loops as segments.
 nacre_add_shot_tests(primitive_modes unlit-lines strips-and-loops points lit-lines)
 nacre_add_shot_tests(environment unreadable sanitized cache cache-not-writable specular-from-sh left-out)

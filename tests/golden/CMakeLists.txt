@@ -76,6 +76,10 @@ endforeach()
 nacre_add_sample_golden(UnlitTest)
 # KHR_materials_clearcoat, under the default light and with an environment (the coat's reflection).
 nacre_add_sample_golden(ClearCoatTest)
+# KHR_materials_variants: each of the shoe's three variants (the default is midnight's materials).
+foreach(variant midnight beach street)
+    nacre_add_sample_golden(MaterialsVariantsShoe NAME MaterialsVariantsShoe-${variant} ARGS --variant ${variant})
+endforeach()
 nacre_add_sample_golden(ClearCoatTest NAME ClearCoatTest-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)

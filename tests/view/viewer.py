@@ -885,6 +885,31 @@ def case_animation_bad_script(env):
               f"{' '.join(option)}: expected exit 2, not for the viewer" + result.describe())
 
 
+SHOE = "gltf/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf"  # KHR_materials_variants: 3 variants
+
+
+def case_material_variant(env):
+    """KHR_materials_variants: `variant beach` gives nacre-shot --variant beach's frame exactly, as does the
+    viewer's own --variant beach; `variant default` goes back to the file's materials (nacre-shot without
+    --variant); beach differs from the default (the comparison can fail); a variant the file lacks is bad
+    input, naming the line."""
+    scene = env.shared_asset(SHOE)
+    beach = env.shot_image("shot-beach.png", scene, "--variant", "beach")
+    plain = env.shot_image("shot-default.png", scene)
+    viewed, result = scripted(env, "variant-beach.png", scene, "variant beach\n")
+    check("material variant beach" in result.stderr, "no 'material variant beach' on stderr" + result.describe())
+    check_same(env, viewed, beach, "script 'variant beach' vs nacre-shot --variant beach")
+    viewed, _ = scripted(env, "variant-default.png", scene, "variant 1\nvariant default\n")
+    check_same(env, viewed, plain, "'variant 1' then 'variant default' vs nacre-shot")
+    check_matches_shot(env, scene, "--variant", "beach")
+    largest, fraction = difference(env, beach, plain)
+    check(largest > 0.1 and fraction > 0.01, f"beach and the default differ by only {largest} on "
+          f"{100 * fraction:.2f}% of the pixels: the comparison could not tell variants apart")
+    result = env.view(scene, "--frames", 1, "--hidden", "--script", write_script(env, "sapphire", "variant sapphire\n"))
+    check(result.returncode == EXIT_BAD_INPUT and "line 1" in result.stderr and "sapphire" in result.stderr,
+          "script 'variant sapphire': expected exit 2 naming the line" + result.describe())
+
+
 CASES = {name[len("case_"):].replace("_", "-"): f for name, f in globals().items() if name.startswith("case_")}
 
 

@@ -277,7 +277,41 @@ std::optional<Primitive> convertPrimitive(const tinygltf::Model& model, const ti
         context.fail("material index " + std::to_string(source.material) + " out of range (" +
                          std::to_string(model.materials.size()) + " materials)",
                      where + ".material");
-    primitive.material = source.material;
+    primitive.material = primitive.defaultMaterial = source.material;
+    if (const auto variants = source.extensions.find("KHR_materials_variants");
+        variants != source.extensions.end()) {
+        // {"mappings": [{"material": m, "variants": [v, ...]}, ...]}: indices checked against the file's.
+        const std::string place = where + ".extensions.KHR_materials_variants";
+        const tinygltf::Value& mappings = variants->second.Get("mappings");
+        if (!mappings.IsArray()) context.fail("'mappings' is not an array", place);
+        std::size_t variantCount = 0;
+        if (const auto root = model.extensions.find("KHR_materials_variants"); root != model.extensions.end())
+            if (root->second.Get("variants").IsArray())
+                variantCount = root->second.Get("variants").ArrayLen();
+        for (std::size_t m = 0; m < mappings.ArrayLen(); ++m) {
+            const tinygltf::Value& mapping = mappings.Get(static_cast<int>(m));
+            const std::string at = place + ".mappings[" + std::to_string(m) + "]";
+            const tinygltf::Value& material = mapping.Get("material");
+            const tinygltf::Value& list = mapping.Get("variants");
+            if (!(material.IsInt() || material.IsNumber()) || !list.IsArray())
+                context.fail("a mapping needs a 'material' index and a 'variants' array", at);
+            const int materialIndex = material.GetNumberAsInt();
+            if (materialIndex < 0 || static_cast<std::size_t>(materialIndex) >= model.materials.size())
+                context.fail("material index " + std::to_string(materialIndex) + " out of range (" +
+                                 std::to_string(model.materials.size()) + " materials)",
+                             at + ".material");
+            for (std::size_t v = 0; v < list.ArrayLen(); ++v) {
+                const tinygltf::Value& variant = list.Get(static_cast<int>(v));
+                const int variantIndex =
+                    variant.IsInt() || variant.IsNumber() ? variant.GetNumberAsInt() : -1;
+                if (variantIndex < 0 || static_cast<std::size_t>(variantIndex) >= variantCount)
+                    context.fail("variant index " + std::to_string(variantIndex) + " out of range (" +
+                                     std::to_string(variantCount) + " variants)",
+                                 at + ".variants[" + std::to_string(v) + "]");
+                primitive.variantMaterials.emplace_back(variantIndex, materialIndex);
+            }
+        }
+    }
 
     primitive.boundsMin = primitive.boundsMax = primitive.positions.front();
     for (const auto& p : primitive.positions) {
