@@ -216,7 +216,7 @@ void main() {
 #ifdef FORWARD
     pixelCoat.weight = coat.x;
     pixelCoat.perceptualRoughness = coat.y;
-    pixelCoat.n = coatNormal;
+    pixelCoat.lobe.n = coatNormal;
 #else
     outCoat = uvec2(packNormal(coatNormal), packUnorm2x16(coat));
 #endif

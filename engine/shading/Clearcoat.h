@@ -12,15 +12,10 @@ namespace nacre::shading {
 // F_Schlick(CLEARCOAT_F0, 1, cosine).
 float clearcoatFresnel(float cosine);
 
-// Same struct, same field order, in clearcoat.glsl.
+// Same struct, same field order, in clearcoat.glsl: the coat's lobe is the base's BrdfPoint of a
+// colorless dielectric without a diffuse lobe (F0 CLEARCOAT_F0, F90 1, base color 0).
 struct CoatPoint {
-    vec3 n;
-    vec3 v;
-    float NdotVUnclamped;
-    float NdotV;
-    float alphaV2;
-    float lambdaV;
-    float alphaD2;
+    BrdfPoint lobe;
     float perceptualRoughness;
     float weight;     // clearcoat factor x texture, in [0, 1]
     float baseWeight; // 1 - weight F_c(N_c.V)

@@ -19,52 +19,36 @@ float clearcoatFresnel(float cosine) {
     return CLEARCOAT_F0 + (1.0f - CLEARCOAT_F0) * (x2 * x2 * x);
 }
 
-// What the coat's lobe needs at a surface point whatever the light, as BrdfPoint for the base.
+// What the coat's lobe needs at a surface point whatever the light: the base's BrdfPoint of a
+// colorless dielectric without a diffuse lobe (base color 0, F0 CLEARCOAT_F0, F90 1), whose
+// brdfTimesCosineAt is then exactly F_c(V.H) V D (N_c.L): the coat's lobe is the base's specular lobe
+// with the coat's roughness and normal, the same code.
 struct CoatPoint {
-    vec3 n;               // the coat's normal (its own normal map, or the geometric normal)
-    vec3 v;
-    float NdotVUnclamped; // N_c.V
-    float NdotV;          // clamped to [MIN_N_DOT_V, 1]
-    float alphaV2;        // the coat's alpha^2 in V_SmithGGXCorrelated
-    float lambdaV;        // sqrt(NdotV^2 (1 - alpha^2) + alpha^2)
-    float alphaD2;        // the coat's alpha^2 in D_GGX (clamped as D_GGX clamps it)
+    BrdfPoint lobe;            // on the coat's normal (its own normal map, or the geometric normal)
     float perceptualRoughness; // the coat's, for the prefiltered environment and the DFG table
-    float weight;         // clearcoat factor x texture, in [0, 1]
-    float baseWeight;     // 1 - weight F_c(N_c.V): what the base keeps under the coat
+    float weight;              // clearcoat factor x texture, in [0, 1]
+    float baseWeight;          // 1 - weight F_c(N_c.V): what the base keeps under the coat
 };
 
 CoatPoint prepareCoatPoint(float clearcoat, float perceptualRoughness, vec3 n, vec3 v) {
+    MaterialInputs coat;
+    coat.baseColor = vec3(0.0f);
+    coat.metallic = 0.0f;
+    coat.perceptualRoughness = perceptualRoughness;
+    coat.dielectricF0 = vec3(CLEARCOAT_F0);
+    coat.specularWeight = 1.0f;
     CoatPoint c;
-    c.n = n;
-    c.v = v;
-    c.NdotVUnclamped = dot(n, v);
-    c.NdotV = clamp(c.NdotVUnclamped, MIN_N_DOT_V, 1.0f);
-    float alpha = alphaFromPerceptualRoughness(perceptualRoughness);
-    c.alphaV2 = alpha * alpha;
-    c.lambdaV = sqrt(c.NdotV * c.NdotV * (1.0f - c.alphaV2) + c.alphaV2);
-    float alphaD = max(alpha, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS);
-    c.alphaD2 = alphaD * alphaD;
+    c.lobe = prepareBrdfPoint(coat, n, v);
     c.perceptualRoughness = perceptualRoughness;
     c.weight = clamp(clearcoat, 0.0f, 1.0f);
-    c.baseWeight = 1.0f - c.weight * clearcoatFresnel(c.NdotV);
+    c.baseWeight = 1.0f - c.weight * clearcoatFresnel(c.lobe.NdotV);
     return c;
 }
 
-// The coat's lobe times the cosine for one light of unit irradiance: weight F_c(V.H) V D (N_c.L), in
-// the same operations as brdfTimesCosineAt's specular half. Grey: the coat is a colorless dielectric.
+// The coat's lobe times the cosine for one light of unit irradiance: weight F_c(V.H) V D (N_c.L). Grey:
+// the coat is a colorless dielectric.
 float coatTimesCosineAt(CoatPoint c, vec3 l) {
-    float NdotLUnclamped = dot(c.n, l);
-    float NdotL = clamp(NdotLUnclamped, 0.0f, 1.0f);
-    vec3 vPlusL = c.v + l;
-    float vPlusLLength = length(vPlusL);
-    bool hasHalfVector = vPlusLLength > MIN_HALF_VECTOR_LENGTH;
-    float NdotH =
-        clamp(hasHalfVector ? (c.NdotVUnclamped + NdotLUnclamped) / vPlusLLength : 1.0f, 0.0f, 1.0f);
-    float VdotH = clamp(hasHalfVector ? 0.5f * vPlusLLength : c.NdotVUnclamped, 0.0f, 1.0f);
-    float GGX = NdotL * c.lambdaV + c.NdotV * sqrt(NdotL * NdotL * (1.0f - c.alphaV2) + c.alphaV2);
-    float f = (NdotH * NdotH) * (c.alphaD2 - 1.0f) + 1.0f;
-    float specular = GGX > 0.0f ? 0.5f * c.alphaD2 / (GGX * PI * f * f) : 0.0f;
-    return NdotLUnclamped > 0.0f ? c.weight * clearcoatFresnel(VdotH) * specular * NdotL : 0.0f;
+    return c.weight * brdfTimesCosineAt(c.lobe, l).x;
 }
 
 // The coated response to one light: the base's under the coat, plus the coat's lobe.

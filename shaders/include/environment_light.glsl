@@ -56,8 +56,8 @@ vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) 
 // The coat's share of the environment light (clearcoat.glsl's coatEnvironmentTimesBrdf): the radiance
 // prefiltered at the coat's roughness around the reflection off the coat's normal, its DFG at N_c.V.
 vec3 coatEnvironmentLight(CoatPoint c, float occlusion) {
-    vec2 dfg = texture(uDfg, vec2(c.NdotV, c.perceptualRoughness)).rg;
-    vec3 reflected = ENV_FROM_WORLD * reflect(-c.v, c.n);
+    vec2 dfg = texture(uDfg, vec2(c.lobe.NdotV, c.perceptualRoughness)).rg;
+    vec3 reflected = ENV_FROM_WORLD * reflect(-c.lobe.v, c.lobe.n);
 #ifdef ENV_SPECULAR_SH
     vec3 prefiltered = specularFromSh(reflected, c.perceptualRoughness) * ENV_INTENSITY;
 #else

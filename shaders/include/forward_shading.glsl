@@ -26,7 +26,7 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
     vec3 radiance = vec3(0.0);
 #ifdef HAS_COAT
     // gbuffer.frag set the coat's factor, roughness and normal; the view is known only here.
-    pixelCoat = prepareCoatPoint(pixelCoat.weight, pixelCoat.perceptualRoughness, pixelCoat.n, v);
+    pixelCoat = prepareCoatPoint(pixelCoat.weight, pixelCoat.perceptualRoughness, pixelCoat.lobe.n, v);
     radiance += emission * pixelCoat.baseWeight;  // KHR_materials_clearcoat: under the coat
 #else
     radiance += emission;
