@@ -213,11 +213,7 @@ void main() {
     coatNormal = mappedNormal(geometricNormal, texture(uClearcoatNormalTexture, uvFor(9)).xyz, uClearcoatNormalScale);
 #endif
     vec2 coat = clamp(vec2(coatFactor, coatRoughness), 0.0, 1.0);
-#ifdef FORWARD
-    pixelCoat.weight = coat.x;
-    pixelCoat.perceptualRoughness = coat.y;
-    pixelCoat.lobe.n = coatNormal;
-#else
+#ifndef FORWARD
     outCoat = uvec2(packNormal(coatNormal), packUnorm2x16(coat));
 #endif
 #endif
@@ -281,7 +277,11 @@ void main() {
 #ifdef UNLIT
     shadeUnlit(baseColor.rgb);
 #else
+#ifdef WRITE_COAT
+    shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0), coat, coatNormal);
+#else
     shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0));
+#endif
 #endif
 #endif
 }

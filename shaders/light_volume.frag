@@ -24,8 +24,10 @@ void main() {
     vec3 n = surfaceNormal(surface);
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
 #ifdef HAS_COAT
-    pixelCoat = readCoat(pixel, v);
-#endif
+    vec3 radiance =
+        lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), readCoat(pixel, v), position);
+#else
     vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position);
+#endif
     outColor = vec4(min(radiance, vec3(MAX_RADIANCE)), 0.0);  // alpha keeps the base pass's coverage
 }

@@ -45,13 +45,13 @@ void main() {
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
 #ifdef HAS_COAT
-    pixelCoat = readCoat(pixel, v);
+    CoatPoint coat = readCoat(pixel, v);
 #endif
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
 #ifdef HAS_COAT
-    radiance += readEmission(pixel) * pixelCoat.baseWeight;  // KHR_materials_clearcoat: under the coat
+    radiance += readEmission(pixel) * coat.baseWeight;  // KHR_materials_clearcoat: under the coat
 #else
     radiance += readEmission(pixel);
 #endif
@@ -69,12 +69,20 @@ void main() {
     // which costs less than a remainder test's per-lane loop mask (docs/performance.md).
     for (int k = 0; k < tileCount; k += 4) {
         uvec4 indices = texelFetch(uTileLists, tileBase + TILE_LIST_HEADER_UINTS / 4 + k / 4);
+#ifdef HAS_COAT
+        for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, coat, position);
+#else
         for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, position);
+#endif
     }
     evaluated = tileCount;
 #else
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
+#ifdef HAS_COAT
+        radiance += lightContribution(lightAt(i), point, coat, position);
+#else
         radiance += lightContribution(lightAt(i), point, position);
+#endif
     evaluated = uLightCount;
 #endif
 #ifdef LIGHT_COUNT
@@ -83,8 +91,7 @@ void main() {
 #endif
 #ifdef HAS_ENVIRONMENT
 #ifdef HAS_COAT
-    radiance += environmentLight(material, n, v, occlusion) * pixelCoat.baseWeight +
-                coatEnvironmentLight(pixelCoat, occlusion);
+    radiance += environmentLight(material, n, v, occlusion) * coat.baseWeight + coatEnvironmentLight(coat, occlusion);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

@@ -19,24 +19,31 @@ uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view dir
 
 layout(location = 0) out vec4 outColor;
 
-void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission, float occlusion) {
+// HAS_COAT: the coat's factor and roughness, and its normal (gbuffer.frag's WRITE_COAT values).
+void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission, float occlusion
+#ifdef HAS_COAT
+                  , vec2 coatFactorRoughness, vec3 coatNormal
+#endif
+) {
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
 #ifdef HAS_COAT
-    // gbuffer.frag set the coat's factor, roughness and normal; the view is known only here.
-    pixelCoat = prepareCoatPoint(pixelCoat.weight, pixelCoat.perceptualRoughness, pixelCoat.lobe.n, v);
-    radiance += emission * pixelCoat.baseWeight;  // KHR_materials_clearcoat: under the coat
+    CoatPoint coat = prepareCoatPoint(coatFactorRoughness.x, coatFactorRoughness.y, coatNormal, v);
+    radiance += emission * coat.baseWeight;  // KHR_materials_clearcoat: under the coat
 #else
     radiance += emission;
 #endif
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
+#ifdef HAS_COAT
+        radiance += lightContribution(lightAt(i), point, coat, position);
+#else
         radiance += lightContribution(lightAt(i), point, position);
+#endif
 #ifdef HAS_ENVIRONMENT
 #ifdef HAS_COAT
-    radiance += environmentLight(material, n, v, occlusion) * pixelCoat.baseWeight +
-                coatEnvironmentLight(pixelCoat, occlusion);
+    radiance += environmentLight(material, n, v, occlusion) * coat.baseWeight + coatEnvironmentLight(coat, occlusion);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

@@ -38,19 +38,19 @@ uniform int uLightCount;
 #endif
 
 // HAS_COAT (the deferred passes' HAS_COAT_TARGET, the forward path's WRITE_COAT): the pixel's coat
-// (clearcoat.glsl), set once before the loop; every light's response is the coated one.
+// (clearcoat.glsl) is passed to lightContribution's coated overload, which every light's response
+// then goes through. Passed, not a global: Mesa warns of a global read in a function as used
+// uninitialized.
 #if defined(HAS_COAT_TARGET) || (defined(FORWARD) && defined(WRITE_COAT))
 #define HAS_COAT
 #include "include/clearcoat.glsl"
-CoatPoint pixelCoat;
 #endif
 
-// f(v, l) (n . l) E for one light at a camera-relative position (`point`: prepareBrdfPoint of the
-// pixel's material, normal and view direction, computed once for all its lights).
-vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
-    vec3 n = point.n;
+// The direction `l` to a light from a camera-relative position, and its attenuation there (range
+// window, inverse square or the classic polynomial, spot cone).
+float lightAttenuation(GpuLight light, vec3 n, vec3 position, out vec3 l) {
     int type = int(light.directionType.w);
-    vec3 l = n;
+    l = n;
     float attenuation = 1.0;
 #ifdef HAS_DIRECTIONAL
     if (type == LIGHT_DIRECTIONAL) {
@@ -76,11 +76,24 @@ vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
 #endif
 #endif
     }
-#ifdef HAS_COAT
-    return coatedBrdfTimesCosineAt(point, pixelCoat, l) * light.intensityModel.rgb * attenuation;
-#else
-    return brdfTimesCosineAt(point, l) * light.intensityModel.rgb * attenuation;
-#endif
+    return attenuation;
 }
+
+// f(v, l) (n . l) E for one light at a camera-relative position (`point`: prepareBrdfPoint of the
+// pixel's material, normal and view direction, computed once for all its lights).
+vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
+    vec3 l;
+    float attenuation = lightAttenuation(light, point.n, position, l);
+    return brdfTimesCosineAt(point, l) * light.intensityModel.rgb * attenuation;
+}
+
+#ifdef HAS_COAT
+// The same under KHR_materials_clearcoat's coat (clearcoat.glsl's coatedBrdfTimesCosineAt).
+vec3 lightContribution(GpuLight light, BrdfPoint point, CoatPoint coat, vec3 position) {
+    vec3 l;
+    float attenuation = lightAttenuation(light, point.n, position, l);
+    return coatedBrdfTimesCosineAt(point, coat, l) * light.intensityModel.rgb * attenuation;
+}
+#endif
 
 #endif  // NACRE_LIGHT_LOOP_GLSL
