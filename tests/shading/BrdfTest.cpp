@@ -1,5 +1,6 @@
 #include "shading/Brdf.h"
 
+#include "HemisphereSampling.h"
 #include "shading/Constants.h"
 
 #include <cmath>
@@ -12,11 +13,7 @@ namespace {
 
 const vec3 N(0.0f, 0.0f, 1.0f);
 
-// A unit vector at polar angle acos(cosTheta) from +z and azimuth phi.
-vec3 direction(float cosTheta, float phi) {
-    const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
-    return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
-}
+using test::direction;
 
 bool finiteAndNonNegative(const vec3& c) {
     for (int i = 0; i < 3; ++i) {

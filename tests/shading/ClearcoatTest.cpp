@@ -10,6 +10,7 @@
 //    normal facing away from the view).
 #include "shading/Clearcoat.h"
 
+#include "HemisphereSampling.h"
 #include "shading/Constants.h"
 
 #include <algorithm>
@@ -22,10 +23,8 @@ namespace {
 
 const vec3 N(0.0f, 0.0f, 1.0f);
 
-vec3 direction(float cosTheta, float phi) {
-    const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
-    return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
-}
+using test::direction;
+using test::radicalInverse2;
 
 MaterialInputs base() {
     MaterialInputs m;
@@ -75,15 +74,6 @@ TEST(ClearcoatTest, BaseKeepsOneMinusTheCoatsFresnelAtTheView) {
     }
     EXPECT_NEAR(clearcoatFresnel(1.0f), 0.04f, 1e-7f); // normal incidence: F0 of ior 1.5
     EXPECT_NEAR(clearcoatFresnel(0.0f), 1.0f, 1e-7f);  // grazing: F90
-}
-
-double radicalInverse2(std::uint32_t bits) {
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    return static_cast<double>(bits) * 2.3283064365386963e-10;
 }
 
 // E_coat(v) = integral of coatTimesCosineAt over the hemisphere, by GGX importance sampling of the half

@@ -16,6 +16,7 @@
 // dielectric reaches E = 1.07 at N.V = 0.4 and 1.87 at N.V = 1e-4 (docs/shading.md has the table). The
 // test checks E <= 1 where the model keeps it (N.V >= 0.6) and bounds the excess elsewhere.
 
+#include "HemisphereSampling.h"
 #include "shading/Brdf.h"
 #include "shading/Constants.h"
 
@@ -29,14 +30,7 @@ namespace {
 constexpr int SAMPLE_COUNT = 1 << 16;
 constexpr double INTEGRATOR_TOLERANCE = 0.01;
 
-double radicalInverse2(std::uint32_t bits) {
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    return static_cast<double>(bits) * 2.3283064365386963e-10; // / 2^32
-}
+using test::radicalInverse2;
 
 double ggxDensity(double NdotH, double alpha) {
     const double a2 = alpha * alpha;
