@@ -11,4 +11,6 @@ nacre_add_library(shading
         ShIrradiance.cpp
         Ibl.cpp
         Clearcoat.cpp
+        Sheen.cpp
+        SheenAlbedo.cpp
     DEPS nacre::math glm::glm)

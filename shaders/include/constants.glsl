@@ -113,7 +113,14 @@ NACRE_CONSTANT(int, MATERIAL_SPECULAR_COLOR_UNIT, 6)
 NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_UNIT, 13)
 NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_ROUGHNESS_UNIT, 14)
 NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_NORMAL_UNIT, 15)
-NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 10)
+// KHR_materials_sheen's maps: slots 10-11, past the 16 units GL 4.5 guarantees a stage (llvmpipe and
+// the desktop drivers give 32); GpuScene refuses a sheen scene on a context with fewer (its message
+// names GL_MAX_TEXTURE_IMAGE_UNITS). The sheen's directional albedo table (sheen_albedo.glsl) has its
+// own unit, the same in the lighting passes and the forward path.
+NACRE_CONSTANT(int, MATERIAL_SHEEN_COLOR_UNIT, 16)
+NACRE_CONSTANT(int, MATERIAL_SHEEN_ROUGHNESS_UNIT, 17)
+NACRE_CONSTANT(int, SHEEN_ALBEDO_UNIT, 18)
+NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 12)
 // The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
 // environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
 NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)
@@ -195,6 +202,17 @@ NACRE_CONSTANT(float, DEFAULT_DIELECTRIC_F0, 0.04)
 // KHR_materials_clearcoat: the coat's index of refraction is fixed at 1.5 ("The clearcoat layer's
 // IOR is fixed"), so its F0 = ((1.5 - 1) / (1.5 + 1))^2 = 0.04, and its F90 is 1.
 NACRE_CONSTANT(float, CLEARCOAT_F0, 0.04)
+// KHR_materials_sheen: the smallest sheen roughness shaded. The Charlie distribution
+// (2 + 1/alpha) sin(theta_h)^(1/alpha) / (2 pi), alpha = r^2, narrows towards the tangent plane as r
+// falls: at r = 0.07 (alpha = 0.0049) it is a rim within ~10 degrees of grazing half vectors, and
+// below it the lobe's integral (the albedo table) and its fp32 pow (sin^204 at r = 0.07) lose accuracy
+// while the sheen it draws is a vanishing grazing rim either way. 0.07 is the clamp of Filament's cloth
+// model and three.js's sheen (the Khronos Sample Viewer clamps at 1e-6: docs/shading.md compares).
+NACRE_CONSTANT(float, MIN_SHEEN_ROUGHNESS, 0.07)
+// The sheen's directional albedo table E(N.V, r) (engine/shading/SheenAlbedo.h): SHEEN_ALBEDO_SIZE^2
+// texels at the cell centers, like the DFG table, each integrated with SHEEN_ALBEDO_SAMPLES^2 points.
+NACRE_CONSTANT(int, SHEEN_ALBEDO_SIZE, 32)
+NACRE_CONSTANT(int, SHEEN_ALBEDO_SAMPLES, 64)
 // Light types, as GpuLight.directionType.w stores them (engine/render/LightData.h).
 NACRE_CONSTANT(int, LIGHT_DIRECTIONAL, 0)
 NACRE_CONSTANT(int, LIGHT_POINT, 1)

@@ -2,6 +2,7 @@ nacre_add_gtest(NAME shading_tests
     SOURCES
         BrdfTest.cpp
         ClearcoatTest.cpp
+        SheenTest.cpp
         WhiteFurnaceTest.cpp
         LightsTest.cpp
         LightRadiusTest.cpp

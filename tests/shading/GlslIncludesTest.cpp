@@ -48,6 +48,12 @@ void main() {
     c += coatedBrdfTimesCosineAt(prepareBrdfPoint(m, n, vec3(0.0, 0.0, 1.0)), coat, normalize(vec3(0.1, 0.2, 1.0)))
          + coatEnvironmentTimesBrdf(coat, vec3(1.0), vec2(0.9, 0.05))
          + vec3(coatTimesCosineAt(coat, vec3(0.0, 0.0, 1.0)) + clearcoatFresnel(0.5));
+    BrdfPoint base = prepareBrdfPoint(m, n, vec3(0.0, 0.0, 1.0));
+    SheenPoint sheen = prepareSheenPoint(vec3(0.5), 0.3, base, 0.4);
+    c += sheenedBrdfTimesCosineAt(base, sheen, normalize(vec3(0.1, 0.2, 1.0)), 0.3)
+         + sheenEnvironmentTimesBrdf(sheen, vec3(1.0)) + sheenTimesCosineAt(sheen, base, vec3(0.0, 0.0, 1.0))
+         + vec3(D_Charlie(0.5, 0.2) * V_Sheen(0.5, 0.5, lambdaSheen(0.5, 0.2), lambdaSheenNumericHelper(0.3, 0.2))
+                + sheenBaseWeightAt(sheen, 0.2));
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
@@ -66,7 +72,7 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     {
         std::ofstream out(body);
         for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl",
-                                    "vectors.glsl", "gbuffer_packing.glsl", "clearcoat.glsl"})
+                                    "vectors.glsl", "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -116,6 +122,7 @@ TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
         {{"GBufferPacking.cpp"}, "gbuffer_packing.glsl"},
         {{"Vectors.cpp"}, "vectors.glsl"},
         {{"Clearcoat.cpp"}, "clearcoat.glsl"},
+        {{"Sheen.cpp"}, "sheen.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;
