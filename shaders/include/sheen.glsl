@@ -39,9 +39,9 @@ float lambdaSheenNumericHelper(float x, float alpha) {
 // Lambda(cos theta) = exp(L(cos theta)) below cos theta = 0.5, and exp(2 L(0.5) - L(1 - cos theta))
 // above it (their eq. 3: the fit mirrored so that Lambda is smooth and stays small towards the normal).
 float lambdaSheen(float cosTheta, float alpha) {
-    return abs(cosTheta) < 0.5f
-               ? exp(lambdaSheenNumericHelper(cosTheta, alpha))
-               : exp(2.0f * lambdaSheenNumericHelper(0.5f, alpha) - lambdaSheenNumericHelper(1.0f - cosTheta, alpha));
+    return abs(cosTheta) < 0.5f ? exp(lambdaSheenNumericHelper(cosTheta, alpha))
+                                : exp(2.0f * lambdaSheenNumericHelper(0.5f, alpha) -
+                                      lambdaSheenNumericHelper(1.0f - cosTheta, alpha));
 }
 
 // The visibility 1 / ((1 + Lambda(N.V) + Lambda(N.L)) 4 N.V N.L), clamped to [0, 1] as the Sample
@@ -81,9 +81,11 @@ vec3 sheenTimesCosineAt(SheenPoint s, BrdfPoint p, vec3 l) {
     float NdotLUnclamped = dot(p.n, l);
     float NdotL = clamp(NdotLUnclamped, 0.0f, 1.0f);
     float vPlusLLength = length(p.v + l);
-    float NdotH = clamp(vPlusLLength > MIN_HALF_VECTOR_LENGTH ? (p.NdotVUnclamped + NdotLUnclamped) / vPlusLLength : 1.0f,
-                        0.0f, 1.0f);
-    float lobe = D_Charlie(NdotH, s.alpha) * V_Sheen(p.NdotV, NdotL, s.lambdaV, lambdaSheen(NdotL, s.alpha)) * NdotL;
+    float NdotH = clamp(
+        vPlusLLength > MIN_HALF_VECTOR_LENGTH ? (p.NdotVUnclamped + NdotLUnclamped) / vPlusLLength : 1.0f,
+        0.0f, 1.0f);
+    float lobe =
+        D_Charlie(NdotH, s.alpha) * V_Sheen(p.NdotV, NdotL, s.lambdaV, lambdaSheen(NdotL, s.alpha)) * NdotL;
     return NdotLUnclamped > 0.0f ? s.color * lobe : vec3(0.0f);
 }
 
