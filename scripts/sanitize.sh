@@ -13,7 +13,10 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BUILD_DIR:-$root/build-sanitize}"
 "$root/scripts/install-deps.sh"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# -Wno-error=maybe-uninitialized: GCC 12's flow analysis under ASan's instrumentation reports
+# std::function inside libstdc++'s <regex> (engine/gl/ShaderSource.cpp) as maybe uninitialized, a known
+# false positive reported against GCC 12 and std::regex; it stays a warning, every other one an error.
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-error=maybe-uninitialized"
 python=()
 if [ -x /usr/bin/python3 ]; then python=(-DPython3_EXECUTABLE=/usr/bin/python3); fi
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNACRE_WERROR=ON \

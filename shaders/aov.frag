@@ -19,6 +19,8 @@ const int AOV_DEPTH = 5;
 const int AOV_EMISSIVE = 6;
 const int AOV_CLEARCOAT = 8;         // (factor, roughness, 0)
 const int AOV_CLEARCOAT_NORMAL = 9;
+const int AOV_SHEEN = 10;            // the sheen color
+const int AOV_SHEEN_ROUGHNESS = 11;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -41,6 +43,10 @@ void main() {
     else if (uChannel == AOV_CLEARCOAT_NORMAL) value = unpackNormal(texelFetch(gCoat, pixel, 0).x);
 #else
     else if (uChannel == AOV_CLEARCOAT_NORMAL) value = surfaceNormal(surface);  // no coat: the surface's
+#endif
+#ifdef HAS_SHEEN_TARGET
+    if (uChannel == AOV_SHEEN) value = readSheen(pixel).rgb;
+    else if (uChannel == AOV_SHEEN_ROUGHNESS) value = vec3(readSheen(pixel).a);
 #endif
     outValue = vec4(value, 1.0);
 }

@@ -40,6 +40,8 @@ layout(std140, binding = MATERIAL_BLOCK) uniform Material {
     float uClearcoatRoughness;
     float uClearcoatNormalScale;
     float uMaterialPadding;
+    vec3 uSheenColor;          // KHR_materials_sheen sheenColorFactor (0: no sheen)
+    float uSheenRoughness;
     int uTexCoord[MATERIAL_MAP_COUNT];
     mat3 uUvTransform[MATERIAL_MAP_COUNT]; // identity for a map without one (read with HAS_UV_TRANSFORM)
 };
@@ -55,6 +57,8 @@ layout(binding = MATERIAL_SPECULAR_COLOR_UNIT) uniform sampler2D uSpecularColorT
 layout(binding = MATERIAL_CLEARCOAT_UNIT) uniform sampler2D uClearcoatTexture;
 layout(binding = MATERIAL_CLEARCOAT_ROUGHNESS_UNIT) uniform sampler2D uClearcoatRoughnessTexture;
 layout(binding = MATERIAL_CLEARCOAT_NORMAL_UNIT) uniform sampler2D uClearcoatNormalTexture;
+layout(binding = MATERIAL_SHEEN_COLOR_UNIT) uniform sampler2D uSheenColorTexture;
+layout(binding = MATERIAL_SHEEN_ROUGHNESS_UNIT) uniform sampler2D uSheenRoughnessTexture;
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
@@ -69,6 +73,9 @@ layout(location = GBUFFER_EMISSION) out uvec2 outEmission;
 #endif
 #ifdef WRITE_COAT
 layout(location = GBUFFER_COAT) out uvec2 outCoat;
+#endif
+#ifdef WRITE_SHEEN
+layout(location = GBUFFER_SHEEN) out uint outSheen;
 #endif
 #endif  // FORWARD
 
@@ -172,6 +179,9 @@ void main() {
 #ifdef WRITE_COAT
     outCoat = uvec2(packNormal(surfaceNormal()), 0u);  // no coat
 #endif
+#ifdef WRITE_SHEEN
+    outSheen = 0u;  // no sheen
+#endif
 #endif
     return;
 #endif
@@ -215,6 +225,27 @@ void main() {
     vec2 coat = clamp(vec2(coatFactor, coatRoughness), 0.0, 1.0);
 #ifndef FORWARD
     outCoat = uvec2(packNormal(coatNormal), packUnorm2x16(coat));
+#endif
+#endif
+
+#ifdef WRITE_SHEEN
+    // KHR_materials_sheen: color factor x texture RGB (sRGB), roughness factor x texture A. A material
+    // without sheen writes color 0 (the target is never cleared).
+    vec3 sheenColor = uSheenColor;
+    float sheenRoughness = uSheenRoughness;
+#ifdef SHEEN_COLOR_MAP
+    vec4 sheenTexel = texture(uSheenColorTexture, uvFor(10));
+    sheenColor *= sheenTexel.rgb;
+#ifdef SHEEN_ROUGHNESS_IN_COLOR_MAP
+    sheenRoughness *= sheenTexel.a;  // one image, the same coordinates: GpuScene's primitiveVariant
+#endif
+#endif
+#ifdef SHEEN_ROUGHNESS_MAP
+    sheenRoughness *= texture(uSheenRoughnessTexture, uvFor(11)).a;
+#endif
+    vec4 sheen = clamp(vec4(sheenColor, sheenRoughness), 0.0, 1.0);
+#ifndef FORWARD
+    outSheen = packBaseColorOcclusion(sheen.rgb, sheen.a);
 #endif
 #endif
 
@@ -277,8 +308,16 @@ void main() {
 #ifdef UNLIT
     shadeUnlit(baseColor.rgb);
 #else
+#ifdef HAS_LAYERS
+    LayerInputs layerInputs;
 #ifdef WRITE_COAT
-    shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0), coat, coatNormal);
+    layerInputs.coatFactorRoughness = coat;
+    layerInputs.coatNormal = coatNormal;
+#endif
+#ifdef WRITE_SHEEN
+    layerInputs.sheenColorRoughness = sheen;
+#endif
+    shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0), layerInputs);
 #else
     shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0));
 #endif

@@ -23,9 +23,9 @@ void main() {
     MaterialInputs material = readMaterial(pixel, surface, occlusion);
     vec3 n = surfaceNormal(surface);
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
-#ifdef HAS_COAT
-    vec3 radiance =
-        lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), readCoat(pixel, v), position);
+#ifdef HAS_LAYERS
+    BrdfPoint point = prepareBrdfPoint(material, n, v);
+    vec3 radiance = lightContribution(lightAt(uLightIndex), point, readLayers(pixel, point), position);
 #else
     vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position);
 #endif

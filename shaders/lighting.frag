@@ -44,14 +44,14 @@ void main() {
     vec3 v = vOrthographic != 0 ? -vViewForward : normalize(-position);
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
-#ifdef HAS_COAT
-    CoatPoint coat = readCoat(pixel, v);
+#ifdef HAS_LAYERS
+    SurfaceLayers layers = readLayers(pixel, point);
 #endif
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
 #ifdef HAS_EMISSION_TARGET
-#ifdef HAS_COAT
-    radiance += readEmission(pixel) * coat.baseWeight;  // KHR_materials_clearcoat: under the coat
+#ifdef HAS_LAYERS
+    radiance += readEmission(pixel) * layersBaseWeight(layers);  // under the coat and the sheen
 #else
     radiance += readEmission(pixel);
 #endif
@@ -69,8 +69,8 @@ void main() {
     // which costs less than a remainder test's per-lane loop mask (docs/performance.md).
     for (int k = 0; k < tileCount; k += 4) {
         uvec4 indices = texelFetch(uTileLists, tileBase + TILE_LIST_HEADER_UINTS / 4 + k / 4);
-#ifdef HAS_COAT
-        for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, coat, position);
+#ifdef HAS_LAYERS
+        for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, layers, position);
 #else
         for (int j = 0; j < 4; ++j) radiance += lightContribution(lightAt(int(indices[j])), point, position);
 #endif
@@ -78,8 +78,8 @@ void main() {
     evaluated = tileCount;
 #else
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
-#ifdef HAS_COAT
-        radiance += lightContribution(lightAt(i), point, coat, position);
+#ifdef HAS_LAYERS
+        radiance += lightContribution(lightAt(i), point, layers, position);
 #else
         radiance += lightContribution(lightAt(i), point, position);
 #endif
@@ -90,8 +90,8 @@ void main() {
     return;
 #endif
 #ifdef HAS_ENVIRONMENT
-#ifdef HAS_COAT
-    radiance += environmentLight(material, n, v, occlusion) * coat.baseWeight + coatEnvironmentLight(coat, occlusion);
+#ifdef HAS_LAYERS
+    radiance += layeredEnvironmentLight(material, n, v, occlusion, layers);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

@@ -79,7 +79,8 @@ std::string shotUsage() {
            "  --tonemap neutral|aces|none   display transform (PNG only, default neutral: Khronos PBR "
            "Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
-           "                          metallic depth emissive clearcoat clearcoat-normal\n"
+           "                          metallic depth emissive clearcoat clearcoat-normal sheen\n"
+           "                          sheen-roughness\n"
            "                          light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --aov\n"
@@ -173,9 +174,10 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             const std::string& name = value();
             options.aov = render::parseAov(name);
             if (!options.aov)
-                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, "
-                                 "emissive, clearcoat, clearcoat-normal or light-count, got '" +
-                                 name + "'");
+                throw UsageError(
+                    "--aov: expected position, normal, albedo, roughness, metallic, depth, "
+                    "emissive, clearcoat, clearcoat-normal, sheen, sheen-roughness or light-count, got '" +
+                    name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;
         } else if (argument == "--light-culling") {

@@ -93,6 +93,7 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
                 break;
             case render::Aov::Albedo:
             case render::Aov::Emissive:
+            case render::Aov::Sheen:
                 shown = srgbEncode(v);
                 break;
             case render::Aov::Position:

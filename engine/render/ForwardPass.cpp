@@ -14,6 +14,7 @@ void ForwardPass::run(const FrameContext& frame) {
     const float farDepth = 0.0f;
     glClearNamedFramebufferfv(framebuffer, GL_DEPTH, 0, &farDepth);
     if (frame.environment) bindEnvironmentResources(*frame.environment); // once: the draws set their uniforms
+    bindLayerResources(frame.scene);
     const ForwardDraw forward{plan.forwardDefines, toDisplay};
     drawGeometry(frame, &forward);
     frame.endPass();

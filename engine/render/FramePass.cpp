@@ -91,6 +91,12 @@ void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     if (emission && gbuffer.hasEmission()) glBindTextureUnit(GBUFFER_EMISSION, gbuffer.emission.name());
     // The coat changes every light's and the emission's contribution: every reader has it.
     if (gbuffer.hasCoat()) glBindTextureUnit(GBUFFER_COAT, gbuffer.coat.name());
+    if (gbuffer.hasSheen()) glBindTextureUnit(GBUFFER_SHEEN, gbuffer.sheen.name());
+}
+
+void bindLayerResources(const GpuScene& scene) {
+    if (scene.features().sheenTarget)
+        glBindTextureUnit(unit(shading::SHEEN_ALBEDO_UNIT), scene.sheenAlbedoTable());
 }
 
 } // namespace nacre::render

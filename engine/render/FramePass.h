@@ -133,6 +133,9 @@ void setEnvironmentUniforms(const gl::Program& program, const GpuEnvironment& en
 // holds the depth, so no pass samples the depth texture it tests against), and the specular and
 // emission targets where the pass reads them and the G-buffer has them.
 void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission);
+// What the layered materials' shading reads besides the G-buffer: KHR_materials_sheen's albedo table
+// (SHEEN_ALBEDO_UNIT), when the scene has sheen. The lighting passes and the forward pass bind it.
+void bindLayerResources(const GpuScene& scene);
 
 // The state of a full-screen pass that shades only where a surface was drawn: its triangle lies at
 // window depth 0 (the reversed-Z clear value), tested LESS against the G-buffer's depth, so llvmpipe's

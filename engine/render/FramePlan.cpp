@@ -34,7 +34,8 @@ bool choosesTiledCulling(const FrameSettings& settings, const LightSummary& ligh
 // The G-buffer's targets for this scene (the optional ones only where a material needs them).
 std::uint32_t gbufferTargets(const SceneFeatures& features) {
     return TARGET_DEPTH | TARGET_SURFACE | (features.specularTarget ? TARGET_SPECULAR : 0u) |
-           (features.emission ? TARGET_EMISSION : 0u) | (features.coatTarget ? TARGET_COAT : 0u);
+           (features.emission ? TARGET_EMISSION : 0u) | (features.coatTarget ? TARGET_COAT : 0u) |
+           (features.sheenTarget ? TARGET_SHEEN : 0u);
 }
 
 // lighting.frag's defines: the G-buffer's optional targets, the display transform, the environment,
@@ -46,6 +47,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
     addIf(defines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
     addIf(defines, in.features.emission, "HAS_EMISSION_TARGET");
     addIf(defines, in.features.coatTarget, "HAS_COAT_TARGET");
+    addIf(defines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
     if (toDisplay) append(defines, displayDefines(in.settings.tonemap));
     addIf(defines, keepRadiance, "KEEP_RADIANCE");
     if (environment) {
@@ -151,6 +153,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         plan.passes = {PassKind::Geometry, PassKind::Aov};
         addIf(plan.aovDefines, in.features.emission, "HAS_EMISSION_TARGET");
         addIf(plan.aovDefines, in.features.coatTarget, "HAS_COAT_TARGET");
+        addIf(plan.aovDefines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
         return plan;
     }
     if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
@@ -176,6 +179,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
                                                   false, false, false);
         addIf(plan.volumeDefines, in.features.specularTarget, "HAS_SPECULAR_TARGET");
         addIf(plan.volumeDefines, in.features.coatTarget, "HAS_COAT_TARGET");
+        addIf(plan.volumeDefines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
         addIf(plan.volumeDefines, in.volumeLights.point, "HAS_POINT");
         addIf(plan.volumeDefines, in.volumeLights.spot, "HAS_SPOT");
         addIf(plan.volumeDefines, in.volumeLights.classic, "HAS_CLASSIC");
@@ -219,8 +223,8 @@ FramePlan planFrame(const FramePlanInputs& in) {
 }
 
 PassIo passIo(PassKind kind, const FramePlan& plan) {
-    const std::uint32_t gbuffer =
-        plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION);
+    const std::uint32_t gbuffer = plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR |
+                                                  TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN);
     const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;

@@ -10,7 +10,8 @@ std::optional<Aov> parseAov(const std::string& name) {
         {"albedo", Aov::Albedo},       {"roughness", Aov::Roughness},
         {"metallic", Aov::Metallic},   {"depth", Aov::Depth},
         {"emissive", Aov::Emissive},   {"light-count", Aov::LightCount},
-        {"clearcoat", Aov::Clearcoat}, {"clearcoat-normal", Aov::ClearcoatNormal}};
+        {"clearcoat", Aov::Clearcoat}, {"clearcoat-normal", Aov::ClearcoatNormal},
+        {"sheen", Aov::Sheen},         {"sheen-roughness", Aov::SheenRoughness}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;

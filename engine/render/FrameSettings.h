@@ -25,6 +25,8 @@ enum class Aov {
     LightCount = 7,
     Clearcoat = 8,       // KHR_materials_clearcoat: (factor, perceptual roughness, 0); 0 without a coat
     ClearcoatNormal = 9, // the coat's normal (the geometric one, or its own normal map's)
+    Sheen = 10,          // KHR_materials_sheen: the sheen color (linear); 0 without sheen
+    SheenRoughness = 11, // the sheen roughness, as stored (before the shading's clamp)
 };
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"

@@ -11,8 +11,9 @@ constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT0 + GBUFFER_SURFACE;
 constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT0 + GBUFFER_SPECULAR;
 constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
 constexpr GLenum ATTACH_COAT = GL_COLOR_ATTACHMENT0 + GBUFFER_COAT;
-constexpr std::uint32_t GBUFFER_BITS =
-    TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION | TARGET_COAT;
+constexpr GLenum ATTACH_SHEEN = GL_COLOR_ATTACHMENT0 + GBUFFER_SHEEN;
+constexpr std::uint32_t GBUFFER_BITS = TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR |
+                                       TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
@@ -29,6 +30,7 @@ std::size_t bytesPerPixel(GLenum format) {
     case GL_SRGB8_ALPHA8:
     case GL_RGBA8:
     case GL_R32F:
+    case GL_R32UI:
         return 4;
     default:
         return 16;
@@ -38,7 +40,7 @@ std::size_t bytesPerPixel(GLenum format) {
 gl::Texture makeTarget(GLenum format, int width, int height, std::size_t& bytes) {
     bytes += bytesPerPixel(format) * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     gl::Texture target = gl::Texture::create2D(format, width, height, 1);
-    if (format == GL_RGBA32UI || format == GL_RG32UI) {
+    if (format == GL_RGBA32UI || format == GL_RG32UI || format == GL_R32UI) {
         // An integer texture is complete only with NEAREST filters (GL 4.5 §8.17); the default LINEAR
         // magnification filter would make every texelFetch of it return 0.
         glTextureParameteri(target.name(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -59,17 +61,23 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (layout_ & TARGET_SPECULAR) specular = makeTarget(SPECULAR_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_EMISSION) emission = makeTarget(EMISSION_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_COAT) coat = makeTarget(COAT_FORMAT, width, height, bytes_);
+    if (layout_ & TARGET_SHEEN) sheen = makeTarget(SHEEN_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
     if (specular) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SPECULAR, specular.name(), 0);
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     if (coat) glNamedFramebufferTexture(geometryPass.name(), ATTACH_COAT, coat.name(), 0);
+    if (sheen) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SHEEN, sheen.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
-    const GLenum drawBuffers[] = {GL_NONE, ATTACH_SURFACE, specular ? ATTACH_SPECULAR : GL_NONE,
-                                  emission ? ATTACH_EMISSION : GL_NONE, coat ? ATTACH_COAT : GL_NONE};
-    glNamedFramebufferDrawBuffers(geometryPass.name(), 5, drawBuffers);
+    const GLenum drawBuffers[] = {GL_NONE,
+                                  ATTACH_SURFACE,
+                                  specular ? ATTACH_SPECULAR : GL_NONE,
+                                  emission ? ATTACH_EMISSION : GL_NONE,
+                                  coat ? ATTACH_COAT : GL_NONE,
+                                  sheen ? ATTACH_SHEEN : GL_NONE};
+    glNamedFramebufferDrawBuffers(geometryPass.name(), 6, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 }
 

@@ -103,10 +103,10 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
                              scene.materialBlock(primitive.material));
             const MaterialTextures& textures = scene.textures(primitive.material);
             const GLuint names[shading::MATERIAL_MAP_COUNT] = {
-                textures.baseColor,      textures.metallicRoughness, textures.normal,
-                textures.occlusion,      textures.emissive,          textures.specular,
-                textures.specularColor,  textures.clearcoat,         textures.clearcoatRoughness,
-                textures.clearcoatNormal};
+                textures.baseColor,       textures.metallicRoughness, textures.normal,
+                textures.occlusion,       textures.emissive,          textures.specular,
+                textures.specularColor,   textures.clearcoat,         textures.clearcoatRoughness,
+                textures.clearcoatNormal, textures.sheenColor,        textures.sheenRoughness};
             const auto maps = materialMaps(material);
             for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
                 if (names[slot] == 0) continue;

@@ -3,6 +3,7 @@
 #include "render/MaterialBlock.h"
 #include "render/MetallicRoughnessInAlpha.h"
 #include "render/ProgramVariants.h"
+#include "shading/SheenAlbedo.h"
 
 #include <algorithm>
 #include <array>
@@ -216,7 +217,8 @@ std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, s
         {true, variantBit("gbuffer", "WRITE_SPECULAR")},
         {true, variantBit("gbuffer", "WRITE_EMISSION")},
         {true, variantBit("gbuffer", "UNLIT_MATERIAL")},
-        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")}, // no coat: factor 0 written
+        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},   // no coat: factor 0 written
+        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")}, // no sheen: color 0 written
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -249,11 +251,20 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     const bool coatMap = coated && hasUv && textures.clearcoat;
     const bool coatRoughnessMap = coated && hasUv && textures.clearcoatRoughness;
     const bool coatNormalMap = coated && hasUv && textures.clearcoatNormal && (vertex & VERTEX_TANGENTS);
+    // KHR_materials_sheen: likewise, only a material with sheen samples its maps.
+    const bool sheened = features.sheenTarget && material.hasSheen();
+    const bool sheenColorMap = sheened && hasUv && textures.sheenColor;
+    // The color and roughness are often one RGBA image read at the same coordinates (SheenCloth's):
+    // then one sample gives both (the alpha of an sRGB texture is not decoded: it is the linear
+    // roughness). A sample saved is a trilinear, anisotropic fetch a fragment on llvmpipe.
+    const bool sheenRoughnessInColor = sheenColorMap && textures.sheenRoughnessInColor;
+    const bool sheenRoughnessMap = sheened && hasUv && textures.sheenRoughness && !sheenRoughnessInColor;
     const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,     metalRoughMap || metalRoughInAlpha,
                                                     normalMap,        occlusionMap,
                                                     emissiveMap,      specularMap,
                                                     specularColorMap, coatMap,
-                                                    coatRoughnessMap, coatNormalMap};
+                                                    coatRoughnessMap, coatNormalMap,
+                                                    sheenColorMap,    sheenRoughnessMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -284,6 +295,10 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         {coatMap, variantBit("gbuffer", "COAT_MAP")},
         {coatRoughnessMap, variantBit("gbuffer", "COAT_ROUGHNESS_MAP")},
         {coatNormalMap, variantBit("gbuffer", "COAT_NORMAL_MAP")},
+        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")},
+        {sheenColorMap, variantBit("gbuffer", "SHEEN_COLOR_MAP")},
+        {sheenRoughnessMap, variantBit("gbuffer", "SHEEN_ROUGHNESS_MAP")},
+        {sheenRoughnessInColor, variantBit("gbuffer", "SHEEN_ROUGHNESS_IN_COLOR_MAP")},
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -418,6 +433,17 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             textures.clearcoatNormal = textureFor(material.clearcoatNormalTexture, false);
             features_.coatTarget = true;
         }
+        if (material.hasSheen()) {
+            const scene::TextureRef &color = material.sheenColorTexture,
+                                    &roughness = material.sheenRoughnessTexture;
+            textures.sheenColor = textureFor(color, true);
+            // One RGBA image read at the same coordinates: its alpha is the roughness, and no second copy
+            // of it (linear) is uploaded.
+            textures.sheenRoughnessInColor =
+                textures.sheenColor && roughness.texture == color.texture && roughness.mapsLike(color);
+            if (!textures.sheenRoughnessInColor) textures.sheenRoughness = textureFor(roughness, false);
+            features_.sheenTarget = true;
+        }
         if (material.usesSpecularExtension) {
             textures.specular = textureFor(material.specularTexture, false);
             textures.specularColor = textureFor(material.specularColorTexture, true);
@@ -436,6 +462,26 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             }
         }
         minimumRoughness_ = std::min(minimumRoughness_, material.roughnessFactor * leastGreen);
+    }
+
+    if (features_.sheenTarget) {
+        // The sheen's maps and albedo table sit on units past the 16 GL 4.5 guarantees (constants.glsl).
+        GLint units = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+        if (units <= shading::SHEEN_ALBEDO_UNIT)
+            throw std::out_of_range(scene.sourcePath + ": KHR_materials_sheen needs " +
+                                    std::to_string(shading::SHEEN_ALBEDO_UNIT + 1) +
+                                    " fragment texture units, this OpenGL context has " +
+                                    std::to_string(units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+        const std::vector<float>& table = shading::sheenAlbedoTable();
+        constexpr int size = shading::SHEEN_ALBEDO_SIZE;
+        sheenAlbedo_ = gl::Texture::create2D(GL_R32F, size, size, 1);
+        glTextureSubImage2D(sheenAlbedo_.name(), 0, 0, 0, size, size, GL_RED, GL_FLOAT, table.data());
+        glTextureParameteri(sheenAlbedo_.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(sheenAlbedo_.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(sheenAlbedo_.name(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(sheenAlbedo_.name(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        textureBytes_ += table.size() * sizeof(float);
     }
 
     // Each used material's block, once; each primitive's program features, now that the scene's are known.

@@ -90,10 +90,14 @@ struct PoseUpdate {
 
 struct MaterialTextures {
     GLuint baseColor = 0, metallicRoughness = 0, normal = 0, occlusion = 0, emissive = 0, specular = 0,
-           specularColor = 0, clearcoat = 0, clearcoatRoughness = 0, clearcoatNormal = 0;
+           specularColor = 0, clearcoat = 0, clearcoatRoughness = 0, clearcoatNormal = 0, sheenColor = 0,
+           sheenRoughness = 0;
     // The roughness in baseColor's alpha and the metallic in normal's, metallicRoughness 0
     // (MetallicRoughnessInAlpha.h: one texture sample fewer).
     bool metallicRoughnessInAlpha = false;
+    // KHR_materials_sheen's roughness read from the sheen color map's alpha (same image and
+    // coordinates), sheenRoughness 0.
+    bool sheenRoughnessInColor = false;
 };
 
 struct TextureSettings {
@@ -121,6 +125,9 @@ class GpuScene {
     // The material's std140 block (MaterialBlock.h), uploaded once; -1: the glTF default material.
     GLuint materialBlock(int material) const;
     const SceneFeatures& features() const { return features_; }
+    // KHR_materials_sheen's directional albedo table (shading/SheenAlbedo.h, R32F, sheen_albedo.glsl's
+    // uSheenAlbedo); 0 unless a material has sheen (features().sheenTarget).
+    GLuint sheenAlbedoTable() const { return sheenAlbedo_.name(); }
     // A new pose of the same flat scene (the same instances: scene::applyAnimations changes only
     // transforms and weights): every drawable's transform, skin matrices, morph weights and box, and the
     // object BVH refitted.
@@ -155,6 +162,7 @@ class GpuScene {
     std::vector<gl::Buffer> materialBlocks_;         // per material, then the default material
     scene::Material defaultMaterial_;
     SceneFeatures features_;
+    gl::Texture sheenAlbedo_;
     std::size_t textureBytes_ = 0, bufferBytes_ = 0;
     float minimumRoughness_ = 1.0f;
 };

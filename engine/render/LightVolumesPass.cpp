@@ -106,6 +106,7 @@ void LightVolumesPass::run(const FrameContext& frame) {
     // it is written.
     setPositionReconstruction(shade, view, frame.settings.width, frame.settings.height);
     bindGBufferInputs(frame.gbuffer(), true, false);
+    bindLayerResources(frame.scene);
     const GLint zero = 0;
     glClearNamedFramebufferiv(framebuffer, GL_STENCIL, 0, &zero);
     glBindVertexArray(vertexArray_.name());

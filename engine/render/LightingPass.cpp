@@ -43,6 +43,7 @@ void LightingPass::run(const FrameContext& frame) {
         clearBackground(framebuffer, toDisplay, toDisplay && plan.keepRadiance);
     setPositionReconstruction(lighting, view, frame.settings.width, frame.settings.height);
     bindGBufferInputs(frame.gbuffer(), true, true);
+    bindLayerResources(frame.scene);
     if (environment) {
         bindEnvironmentResources(*environment);
         setEnvironmentUniforms(lighting, *environment, view);

@@ -13,7 +13,9 @@ materialMaps(const scene::Material& material) {
             &material.specularColorTexture,
             &material.clearcoatTexture,
             &material.clearcoatRoughnessTexture,
-            &material.clearcoatNormalTexture};
+            &material.clearcoatNormalTexture,
+            &material.sheenColorTexture,
+            &material.sheenRoughnessTexture};
 }
 
 MaterialBlock makeMaterialBlock(const scene::Material& material) {
@@ -33,6 +35,8 @@ MaterialBlock makeMaterialBlock(const scene::Material& material) {
     block.clearcoat = material.clearcoatFactor;
     block.clearcoatRoughness = material.clearcoatRoughnessFactor;
     block.clearcoatNormalScale = material.clearcoatNormalScale;
+    block.sheenColor = material.sheenColorFactor;
+    block.sheenRoughness = material.sheenRoughnessFactor;
     const auto maps = materialMaps(material);
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
         const scene::TextureRef& ref = *maps[static_cast<std::size_t>(slot)];

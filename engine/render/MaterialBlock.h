@@ -23,13 +23,15 @@ struct MaterialBlock {
     float clearcoat = 0.0f, clearcoatRoughness = 0.0f,
           clearcoatNormalScale = 1.0f;                          // 80: KHR_materials_clearcoat
     float padding2 = 0.0f;                                      // 92
-    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 96: std140 int[] strides 16
-    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 256: mat3 columns as vec4
+    glm::vec3 sheenColor{0.0f};                                 // 96: KHR_materials_sheen
+    float sheenRoughness = 0.0f;                                // 108
+    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 112: std140 int[] strides 16
+    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 304: mat3 columns as vec4
 };
-static_assert(sizeof(MaterialBlock) == 736, "MaterialBlock must match gbuffer.frag's std140 Material block");
+static_assert(sizeof(MaterialBlock) == 880, "MaterialBlock must match gbuffer.frag's std140 Material block");
 
-// The texture unit of each material slot (MATERIAL_*_UNIT): the clearcoat maps' units are not
-// contiguous with the others' (constants.glsl).
+// The texture unit of each material slot (MATERIAL_*_UNIT): the clearcoat and sheen maps' units are
+// not contiguous with the others' (constants.glsl).
 inline constexpr int MATERIAL_UNITS[shading::MATERIAL_MAP_COUNT] = {
     shading::MATERIAL_BASE_COLOR_UNIT,
     shading::MATERIAL_METAL_ROUGH_UNIT,
@@ -40,7 +42,9 @@ inline constexpr int MATERIAL_UNITS[shading::MATERIAL_MAP_COUNT] = {
     shading::MATERIAL_SPECULAR_COLOR_UNIT,
     shading::MATERIAL_CLEARCOAT_UNIT,
     shading::MATERIAL_CLEARCOAT_ROUGHNESS_UNIT,
-    shading::MATERIAL_CLEARCOAT_NORMAL_UNIT};
+    shading::MATERIAL_CLEARCOAT_NORMAL_UNIT,
+    shading::MATERIAL_SHEEN_COLOR_UNIT,
+    shading::MATERIAL_SHEEN_ROUGHNESS_UNIT};
 
 // The block of a material (its texture slots in MATERIAL_*_UNIT order).
 MaterialBlock makeMaterialBlock(const scene::Material& material);

@@ -8,6 +8,7 @@ struct SceneFeatures {
     bool specularTarget = false;  // any material with KHR_materials_ior/specular away from defaults
     bool emission = false;        // any material that emits
     bool coatTarget = false;      // any material with KHR_materials_clearcoat (a factor above 0)
+    bool sheenTarget = false;     // any material with KHR_materials_sheen (a color above 0)
     bool drawData = false;        // any drawable skinned, morphed or instanced: DrawUpload runs first
     bool unlitPrimitives = false; // lines or points without normals: the Unlit pass draws them
 };

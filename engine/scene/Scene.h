@@ -149,6 +149,17 @@ struct Material {
     float clearcoatNormalScale = 1.0f;
     bool hasClearcoat() const { return clearcoatFactor > 0.0f; }
 
+    // KHR_materials_sheen: fibres over the material (cloth), a grazing lobe of their own color and
+    // roughness on the base's normal. Absent (color 0) for every material without the extension: the
+    // texture multiplies the factor, so a black factor is no sheen whatever its texture.
+    glm::vec3 sheenColorFactor{0.0f};
+    TextureRef sheenColorTexture; // sRGB, RGB channels
+    float sheenRoughnessFactor = 0.0f;
+    TextureRef sheenRoughnessTexture; // linear, A channel
+    bool hasSheen() const {
+        return sheenColorFactor.x > 0.0f || sheenColorFactor.y > 0.0f || sheenColorFactor.z > 0.0f;
+    }
+
     // KHR_materials_ior
     float ior = 1.5f;
     // KHR_materials_specular

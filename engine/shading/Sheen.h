@@ -14,7 +14,7 @@ namespace nacre::shading {
 float D_Charlie(float NdotH, float alpha);
 // Estevez and Kulla's L(x) and Lambda(cos theta).
 float lambdaSheenNumericHelper(float x, float alpha);
-float lambdaSheen(float cosTheta, float alpha);
+float lambdaSheen(float cosTheta, float alpha, float fitAtHalf); // fitAtHalf: the helper at 0.5
 // 1 / ((1 + Lambda(N.V) + Lambda(N.L)) 4 N.V N.L), clamped to [0, 1].
 float V_Sheen(float NdotV, float NdotL, float lambdaV, float lambdaL);
 
@@ -23,6 +23,7 @@ struct SheenPoint {
     vec3 color;       // sheen color factor x texture, linear, in [0, 1]
     float roughness;  // clamped to [MIN_SHEEN_ROUGHNESS, 1]
     float alpha;      // roughness^2
+    float fitAtHalf;  // lambdaSheenNumericHelper(0.5, alpha)
     float lambdaV;    // lambdaSheen(N.V)
     float maxColor;   // max3(color)
     float albedoV;    // E(N.V, roughness)

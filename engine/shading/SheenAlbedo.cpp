@@ -15,7 +15,8 @@ float integrateSheenAlbedo(float NdotV, float roughness, int samples) {
     const float r = std::clamp(roughness, MIN_SHEEN_ROUGHNESS, 1.0f);
     const float alpha = r * r;
     const vec3 v(std::sqrt(1.0f - clampedNdotV * clampedNdotV), 0.0f, clampedNdotV);
-    const float lambdaV = lambdaSheen(clampedNdotV, alpha);
+    const float fitAtHalf = lambdaSheenNumericHelper(0.5f, alpha);
+    const float lambdaV = lambdaSheen(clampedNdotV, alpha, fitAtHalf);
     const int thetaSteps = samples, phiSteps = 2 * samples;
     const double dTheta = 0.5 * static_cast<double>(PI) / thetaSteps;
     const double dPhi = static_cast<double>(PI) / phiSteps;
@@ -24,7 +25,7 @@ float integrateSheenAlbedo(float NdotV, float roughness, int samples) {
         const double theta = (i + 0.5) * dTheta;
         const float NdotL = static_cast<float>(std::cos(theta));
         const float sinTheta = static_cast<float>(std::sin(theta));
-        const float visibility = V_Sheen(clampedNdotV, NdotL, lambdaV, lambdaSheen(NdotL, alpha));
+        const float visibility = V_Sheen(clampedNdotV, NdotL, lambdaV, lambdaSheen(NdotL, alpha, fitAtHalf));
         double row = 0.0;
         for (int j = 0; j < phiSteps; ++j) {
             const double phi = (j + 0.5) * dPhi;

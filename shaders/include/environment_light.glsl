@@ -67,6 +67,36 @@ vec3 coatEnvironmentLight(CoatPoint c, float occlusion) {
 }
 #endif
 
+#ifdef HAS_SHEEN
+// The sheen's share of the environment light (sheen.glsl's sheenEnvironmentTimesBrdf): the radiance
+// prefiltered at the sheen roughness around the reflection off the base's normal (Filament's
+// evaluateSheenIBL reads its GGX cube the same way; docs/shading.md says what that approximates).
+vec3 sheenEnvironmentLight(SheenPoint s, vec3 n, vec3 v, float occlusion) {
+    vec3 reflected = ENV_FROM_WORLD * reflect(-v, n);
+#ifdef ENV_SPECULAR_SH
+    vec3 prefiltered = specularFromSh(reflected, s.roughness) * ENV_INTENSITY;
+#else
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, s.roughness * ENV_MAX_LEVEL).rgb * ENV_INTENSITY;
+#endif
+    return sheenEnvironmentTimesBrdf(s, prefiltered) * occlusion;
+}
+#endif
+
+#ifdef HAS_LAYERS
+// The environment light under the layers, in light_loop.glsl's order: the base's scaled by each layer's
+// weight towards the eye, plus the layer's own share.
+vec3 layeredEnvironmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion, SurfaceLayers layers) {
+    vec3 radiance = environmentLight(material, n, v, occlusion);
+#ifdef HAS_SHEEN
+    radiance = radiance * layers.sheen.baseWeight + sheenEnvironmentLight(layers.sheen, n, v, occlusion);
+#endif
+#ifdef HAS_COAT
+    radiance = radiance * layers.coat.baseWeight + coatEnvironmentLight(layers.coat, occlusion);
+#endif
+    return radiance;
+}
+#endif
+
 #ifdef ENV_BACKGROUND
 // The environment seen through a pixel of a `size` image (no surface there).
 vec3 environmentBackground(ivec2 pixel, vec2 size, bool orthographic, vec3 viewForward) {

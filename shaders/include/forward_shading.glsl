@@ -19,31 +19,53 @@ uniform vec3 uViewForward;  // camera's -Z in world space (orthographic view dir
 
 layout(location = 0) out vec4 outColor;
 
-// HAS_COAT: the coat's factor and roughness, and its normal (gbuffer.frag's WRITE_COAT values).
-void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission, float occlusion
+#ifdef HAS_LAYERS
+// The layers' values as gbuffer.frag evaluated them (WRITE_COAT, WRITE_SHEEN), clamped as the G-buffer
+// stores them but not quantized.
+struct LayerInputs {
 #ifdef HAS_COAT
-                  , vec2 coatFactorRoughness, vec3 coatNormal
+    vec2 coatFactorRoughness;
+    vec3 coatNormal;
+#endif
+#ifdef HAS_SHEEN
+    vec4 sheenColorRoughness;
+#endif
+};
+#endif
+
+void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission, float occlusion
+#ifdef HAS_LAYERS
+                  , LayerInputs inputs
 #endif
 ) {
     // The eye is at the origin of camera-relative space; an orthographic view looks along one axis.
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
     BrdfPoint point = prepareBrdfPoint(material, n, v);
     vec3 radiance = vec3(0.0);
+#ifdef HAS_LAYERS
+    // gbuffer_read.glsl's readLayers from the unquantized values.
+    SurfaceLayers layers;
+#ifdef HAS_SHEEN
+    float sheenRoughness = clamp(inputs.sheenColorRoughness.a, MIN_SHEEN_ROUGHNESS, 1.0);
+    layers.sheen = prepareSheenPoint(inputs.sheenColorRoughness.rgb, inputs.sheenColorRoughness.a, point,
+                                     sheenAlbedo(point.NdotV, sheenRoughness));
+#endif
 #ifdef HAS_COAT
-    CoatPoint coat = prepareCoatPoint(coatFactorRoughness.x, coatFactorRoughness.y, coatNormal, v);
-    radiance += emission * coat.baseWeight;  // KHR_materials_clearcoat: under the coat
+    layers.coat = prepareCoatPoint(inputs.coatFactorRoughness.x, inputs.coatFactorRoughness.y, inputs.coatNormal, v);
+#endif
+    radiance += emission * layersBaseWeight(layers);  // under the coat and the sheen
 #else
     radiance += emission;
 #endif
     for (int i = 0; i < LIGHT_LOOP_COUNT; ++i)
-#ifdef HAS_COAT
-        radiance += lightContribution(lightAt(i), point, coat, position);
+#ifdef HAS_LAYERS
+        radiance += lightContribution(lightAt(i), point, layers, position);
 #else
         radiance += lightContribution(lightAt(i), point, position);
 #endif
 #ifdef HAS_ENVIRONMENT
-#ifdef HAS_COAT
-    radiance += environmentLight(material, n, v, occlusion) * coat.baseWeight + coatEnvironmentLight(coat, occlusion);
+#ifdef HAS_LAYERS
+    radiance += layeredEnvironmentLight(material, n, v, occlusion, layers);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

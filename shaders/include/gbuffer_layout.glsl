@@ -5,7 +5,7 @@
 // words (gbuffer_packing.glsl packs and unpacks them): llvmpipe fetches an integer texel without a
 // format conversion (docs/performance.md). A target is allocated only when the scene needs it: the
 // specular target with KHR_materials_ior/specular, emission with emissive (or unlit) materials, coat
-// with KHR_materials_clearcoat.
+// with KHR_materials_clearcoat, sheen with KHR_materials_sheen.
 //   0 depth      DEPTH32F   reversed Z, for the depth test and the tile culling's depth bounds; the
 //                           lighting pass reads the same depth from the surface target's w.
 //                           Texture unit 0; no color output at location 0.
@@ -17,9 +17,12 @@
 //   3 emission   RG32UI     emitted radiance, 3 x half float, clamped to the half-float maximum
 //   4 coat       RG32UI     KHR_materials_clearcoat: x: the coat's octahedral normal (2 x unorm16);
 //                           y: clearcoat factor (low 16 bits) and perceptual roughness (high), unorm16
+//   5 sheen      R32UI      KHR_materials_sheen: sheen color (3 x sRGB-encoded unorm8) and roughness
+//                           (unorm8, high byte): packBaseColorOcclusion's word
 #define GBUFFER_DEPTH 0
 #define GBUFFER_SURFACE 1
 #define GBUFFER_SPECULAR 2
 #define GBUFFER_EMISSION 3
 #define GBUFFER_COAT 4
+#define GBUFFER_SHEEN 5
 #endif

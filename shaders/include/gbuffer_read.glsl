@@ -22,6 +22,9 @@ layout(binding = GBUFFER_EMISSION) uniform usampler2D gEmission;
 #ifdef HAS_COAT_TARGET
 layout(binding = GBUFFER_COAT) uniform usampler2D gCoat;
 #endif
+#ifdef HAS_SHEEN_TARGET
+layout(binding = GBUFFER_SHEEN) uniform usampler2D gSheen;
+#endif
 
 // The camera-relative world position of a covered pixel. The surface target is not cleared: its words
 // mean something only where a surface was drawn, the only pixels the passes that read it shade (their
@@ -69,6 +72,30 @@ CoatPoint readCoat(ivec2 pixel, vec3 v) {
     uvec2 word = texelFetch(gCoat, pixel, 0).xy;
     vec2 factorRoughness = unpackUnorm2x16(word.y);
     return prepareCoatPoint(factorRoughness.x, factorRoughness.y, unpackNormal(word.x), v);
+}
+#endif
+
+#ifdef HAS_SHEEN_TARGET
+// The sheen color (rgb) and roughness (a) at a covered pixel (KHR_materials_sheen; color 0 where the
+// material has none).
+vec4 readSheen(ivec2 pixel) {
+    return unpackBaseColorOcclusion(texelFetch(gSheen, pixel, 0).x);
+}
+#endif
+
+#ifdef HAS_LAYERS
+// The layers at a covered pixel over its base point (light_loop.glsl's SurfaceLayers).
+SurfaceLayers readLayers(ivec2 pixel, BrdfPoint point) {
+    SurfaceLayers layers;
+#ifdef HAS_SHEEN
+    vec4 sheen = readSheen(pixel);
+    float roughness = clamp(sheen.a, MIN_SHEEN_ROUGHNESS, 1.0);
+    layers.sheen = prepareSheenPoint(sheen.rgb, sheen.a, point, sheenAlbedo(point.NdotV, roughness));
+#endif
+#ifdef HAS_COAT
+    layers.coat = readCoat(pixel, point.v);
+#endif
+    return layers;
 }
 #endif
 

@@ -37,13 +37,46 @@ uniform int uLightCount;
 #define LIGHT_LOOP_COUNT uLightCount
 #endif
 
-// HAS_COAT (the deferred passes' HAS_COAT_TARGET, the forward path's WRITE_COAT): the pixel's coat
-// (clearcoat.glsl) is passed to lightContribution's coated overload, which every light's response
-// then goes through. Passed, not a global: Mesa warns of a global read in a function as used
-// uninitialized.
+// The layers over the base material, each where the scene has it: HAS_COAT (the deferred passes'
+// HAS_COAT_TARGET, the forward path's WRITE_COAT), KHR_materials_clearcoat's coat (clearcoat.glsl);
+// HAS_SHEEN (HAS_SHEEN_TARGET, WRITE_SHEEN), KHR_materials_sheen's fibres (sheen.glsl). With either,
+// HAS_LAYERS: the pixel's SurfaceLayers are passed to lightContribution's layered overload, which
+// every light's response then goes through. Passed, not a global: Mesa warns of a global read in a
+// function as used uninitialized.
 #if defined(HAS_COAT_TARGET) || (defined(FORWARD) && defined(WRITE_COAT))
 #define HAS_COAT
 #include "include/clearcoat.glsl"
+#endif
+#if defined(HAS_SHEEN_TARGET) || (defined(FORWARD) && defined(WRITE_SHEEN))
+#define HAS_SHEEN
+#include "include/sheen.glsl"
+#include "include/sheen_albedo.glsl"
+#endif
+#if defined(HAS_COAT) || defined(HAS_SHEEN)
+#define HAS_LAYERS
+// The glTF layering, inside out (the Khronos Sample Viewer's "Layer blending"): the base, under the
+// sheen (sheen.glsl), under the coat (clearcoat.glsl). Each layer scales what is under it and adds its
+// own lobe.
+struct SurfaceLayers {
+#ifdef HAS_SHEEN
+    SheenPoint sheen;
+#endif
+#ifdef HAS_COAT
+    CoatPoint coat;
+#endif
+};
+
+// What the base keeps of its emission and environment light under the layers, towards the eye.
+float layersBaseWeight(SurfaceLayers layers) {
+    float weight = 1.0f;
+#ifdef HAS_SHEEN
+    weight *= layers.sheen.baseWeight;
+#endif
+#ifdef HAS_COAT
+    weight *= layers.coat.baseWeight;
+#endif
+    return weight;
+}
 #endif
 
 // The direction `l` to a light from a camera-relative position, and its attenuation there (range
@@ -87,12 +120,22 @@ vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
     return brdfTimesCosineAt(point, l) * light.intensityModel.rgb * attenuation;
 }
 
-#ifdef HAS_COAT
-// The same under KHR_materials_clearcoat's coat (clearcoat.glsl's coatedBrdfTimesCosineAt).
-vec3 lightContribution(GpuLight light, BrdfPoint point, CoatPoint coat, vec3 position) {
+#ifdef HAS_LAYERS
+// The same under the layers: sheen.glsl's sheenedBrdfTimesCosineAt (the base scaled by the sheen's
+// min(1 - c E(N.V), 1 - c E(N.L)), plus its lobe), then clearcoat.glsl's coatedBrdfTimesCosineAt over
+// that (scaled by 1 - clearcoat F_c(N_c.V), plus the coat's lobe).
+vec3 lightContribution(GpuLight light, BrdfPoint point, SurfaceLayers layers, vec3 position) {
     vec3 l;
     float attenuation = lightAttenuation(light, point.n, position, l);
-    return coatedBrdfTimesCosineAt(point, coat, l) * light.intensityModel.rgb * attenuation;
+    vec3 response = brdfTimesCosineAt(point, l);
+#ifdef HAS_SHEEN
+    float albedoL = sheenAlbedo(clamp(dot(point.n, l), 0.0f, 1.0f), layers.sheen.roughness);
+    response = response * sheenBaseWeightAt(layers.sheen, albedoL) + sheenTimesCosineAt(layers.sheen, point, l);
+#endif
+#ifdef HAS_COAT
+    response = response * layers.coat.baseWeight + vec3(coatTimesCosineAt(layers.coat, l));
+#endif
+    return response * light.intensityModel.rgb * attenuation;
 }
 #endif
 

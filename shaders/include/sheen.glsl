@@ -38,10 +38,11 @@ float lambdaSheenNumericHelper(float x, float alpha) {
 
 // Lambda(cos theta) = exp(L(cos theta)) below cos theta = 0.5, and exp(2 L(0.5) - L(1 - cos theta))
 // above it (their eq. 3: the fit mirrored so that Lambda is smooth and stays small towards the normal).
-float lambdaSheen(float cosTheta, float alpha) {
-    return abs(cosTheta) < 0.5f ? exp(lambdaSheenNumericHelper(cosTheta, alpha))
-                                : exp(2.0f * lambdaSheenNumericHelper(0.5f, alpha) -
-                                      lambdaSheenNumericHelper(1.0f - cosTheta, alpha));
+// One L evaluated, at the argument the branch takes; fitAtHalf = L(0.5), once per pixel (SheenPoint).
+float lambdaSheen(float cosTheta, float alpha, float fitAtHalf) {
+    bool nearHorizon = abs(cosTheta) < 0.5f;
+    float fit = lambdaSheenNumericHelper(nearHorizon ? cosTheta : 1.0f - cosTheta, alpha);
+    return exp(nearHorizon ? fit : 2.0f * fitAtHalf - fit);
 }
 
 // The visibility 1 / ((1 + Lambda(N.V) + Lambda(N.L)) 4 N.V N.L), clamped to [0, 1] as the Sample
@@ -57,6 +58,7 @@ struct SheenPoint {
     vec3 color;       // sheen color factor x texture, linear, in [0, 1]
     float roughness;  // clamped to [MIN_SHEEN_ROUGHNESS, 1]: the albedo table's row
     float alpha;      // roughness^2
+    float fitAtHalf;  // lambdaSheenNumericHelper(0.5, alpha)
     float lambdaV;    // lambdaSheen(N.V)
     float maxColor;   // max3(color): how much of the base the fibres take
     float albedoV;    // E(N.V, roughness)
@@ -68,7 +70,8 @@ SheenPoint prepareSheenPoint(vec3 color, float roughness, BrdfPoint p, float alb
     s.color = clamp(color, 0.0f, 1.0f);
     s.roughness = clamp(roughness, MIN_SHEEN_ROUGHNESS, 1.0f);
     s.alpha = s.roughness * s.roughness;
-    s.lambdaV = lambdaSheen(p.NdotV, s.alpha);
+    s.fitAtHalf = lambdaSheenNumericHelper(0.5f, s.alpha);
+    s.lambdaV = lambdaSheen(p.NdotV, s.alpha, s.fitAtHalf);
     s.maxColor = maxOfComponents(s.color);
     s.albedoV = albedoV;
     s.baseWeight = 1.0f - s.maxColor * albedoV;
@@ -84,8 +87,8 @@ vec3 sheenTimesCosineAt(SheenPoint s, BrdfPoint p, vec3 l) {
     float NdotH = clamp(
         vPlusLLength > MIN_HALF_VECTOR_LENGTH ? (p.NdotVUnclamped + NdotLUnclamped) / vPlusLLength : 1.0f,
         0.0f, 1.0f);
-    float lobe =
-        D_Charlie(NdotH, s.alpha) * V_Sheen(p.NdotV, NdotL, s.lambdaV, lambdaSheen(NdotL, s.alpha)) * NdotL;
+    float lobe = D_Charlie(NdotH, s.alpha) *
+                 V_Sheen(p.NdotV, NdotL, s.lambdaV, lambdaSheen(NdotL, s.alpha, s.fitAtHalf)) * NdotL;
     return NdotLUnclamped > 0.0f ? s.color * lobe : vec3(0.0f);
 }
 

@@ -272,6 +272,13 @@ TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {
     EXPECT_TRUE(planFrame(in).hasTarget(TARGET_COAT));
     EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines,
                                     [](const gl::ShaderDefine& d) { return d.name == "HAS_COAT_TARGET"; }));
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_SHEEN));
+    in.features.sheenTarget = true; // KHR_materials_sheen: the sheen target and the lighting variant
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_SHEEN));
+    EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines,
+                                    [](const gl::ShaderDefine& d) { return d.name == "HAS_SHEEN_TARGET"; }));
+    EXPECT_TRUE(passIo(PassKind::Geometry, planFrame(in)).writes & TARGET_SHEEN);
+    EXPECT_TRUE(passIo(PassKind::Lighting, planFrame(in)).reads & TARGET_SHEEN);
     in.settings.path = RenderPath::Forward; // the forward path keeps no G-buffer target
     EXPECT_EQ(planFrame(in).targets, TARGET_DEPTH | TARGET_DISPLAY);
 }

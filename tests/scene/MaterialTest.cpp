@@ -197,6 +197,45 @@ TEST(Material, ClearcoatExtension) {
     }
 }
 
+TEST(Material, SheenExtension) {
+    GltfWriter writer = texturedWriter(Json::array({
+        {{"extensions",
+          {{"KHR_materials_sheen",
+            {{"sheenColorFactor", {0.9, 0.5, 0.1}},
+             {"sheenColorTexture", {{"index", 0}}},
+             {"sheenRoughnessFactor", 0.4},
+             {"sheenRoughnessTexture", {{"index", 0}, {"texCoord", 1}}}}}}}},
+        {{"extensions", {{"KHR_materials_sheen", Json::object()}}}},
+        Json::object(),
+    }));
+    const auto scene = writer.load(testFolder() / "sheen.gltf");
+    const auto& m = scene.materials.at(0);
+    EXPECT_EQ(m.sheenColorFactor, glm::vec3(0.9f, 0.5f, 0.1f));
+    EXPECT_FLOAT_EQ(m.sheenRoughnessFactor, 0.4f);
+    EXPECT_TRUE(m.sheenColorTexture.present());
+    EXPECT_EQ(m.sheenRoughnessTexture.texCoord, 1);
+    EXPECT_TRUE(m.hasSheen());
+    EXPECT_FALSE(scene.materials.at(1).hasSheen()); // the extension's default color is black: no sheen
+    EXPECT_FALSE(scene.materials.at(2).hasSheen());
+
+    const std::pair<Json, const char*> bad[] = {
+        {{{"sheenColorFactor", {0.5, 1.5, 0.5}}}, "sheenColorFactor components must be in [0, 1]"},
+        {{{"sheenRoughnessFactor", -0.1}}, "sheenRoughnessFactor must be in [0, 1]"},
+    };
+    for (const auto& [extension, message] : bad) {
+        GltfWriter badWriter =
+            texturedWriter(Json::array({{{"extensions", {{"KHR_materials_sheen", extension}}}}}));
+        try {
+            (void)badWriter.load(testFolder() / "bad-sheen.gltf");
+            ADD_FAILURE() << "loaded " << extension.dump();
+        } catch (const nacre::scene::LoadError& error) {
+            EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+            EXPECT_NE(std::string(error.what()).find("KHR_materials_sheen"), std::string::npos)
+                << error.what();
+        }
+    }
+}
+
 TEST(Sampler, GlEnumsAndDefaultsForUndefinedFilters) {
     GltfWriter writer;
     writer.push("images", {{"uri", pngDataUri()}});

@@ -52,7 +52,7 @@ void main() {
     SheenPoint sheen = prepareSheenPoint(vec3(0.5), 0.3, base, 0.4);
     c += sheenedBrdfTimesCosineAt(base, sheen, normalize(vec3(0.1, 0.2, 1.0)), 0.3)
          + sheenEnvironmentTimesBrdf(sheen, vec3(1.0)) + sheenTimesCosineAt(sheen, base, vec3(0.0, 0.0, 1.0))
-         + vec3(D_Charlie(0.5, 0.2) * V_Sheen(0.5, 0.5, lambdaSheen(0.5, 0.2), lambdaSheenNumericHelper(0.3, 0.2))
+         + vec3(D_Charlie(0.5, 0.2) * V_Sheen(0.5, 0.5, lambdaSheen(0.5, 0.2, 0.1), lambdaSheenNumericHelper(0.3, 0.2))
                 + sheenBaseWeightAt(sheen, 0.2));
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);

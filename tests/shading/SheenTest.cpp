@@ -90,10 +90,20 @@ TEST(SheenTest, LambdaIsEstevezKullasFit) {
         EXPECT_NEAR(lambdaSheenNumericHelper(x, 1.0f), fit(x, 21.5473, 3.82987, 0.19823, -1.97760, -4.32054),
                     1e-4);
     }
-    // Lambda is continuous where the mirrored fit takes over (cos theta = 0.5).
-    for (float alpha : {0.01f, 0.25f, 1.0f})
-        EXPECT_NEAR(lambdaSheen(0.4999f, alpha), lambdaSheen(0.5001f, alpha),
-                    1e-3f * lambdaSheen(0.5f, alpha));
+    // Lambda: exp(L(x)) below x = 0.5, exp(2 L(0.5) - L(1 - x)) above (their eq. 3), continuous where the
+    // mirrored fit takes over.
+    for (float alpha : {0.01f, 0.25f, 1.0f}) {
+        const float half = lambdaSheenNumericHelper(0.5f, alpha);
+        for (float x : {0.05f, 0.3f, 0.49f})
+            EXPECT_NEAR(lambdaSheen(x, alpha, half), std::exp(lambdaSheenNumericHelper(x, alpha)),
+                        1e-5f * lambdaSheen(x, alpha, half));
+        for (float x : {0.5f, 0.7f, 1.0f})
+            EXPECT_NEAR(lambdaSheen(x, alpha, half),
+                        std::exp(2.0f * half - lambdaSheenNumericHelper(1.0f - x, alpha)),
+                        1e-5f * lambdaSheen(x, alpha, half));
+        EXPECT_NEAR(lambdaSheen(0.4999f, alpha, half), lambdaSheen(0.5001f, alpha, half),
+                    1e-3f * lambdaSheen(0.5f, alpha, half));
+    }
 }
 
 TEST(SheenTest, LobeIsColorTimesCharlieTimesVisibility) {
@@ -107,8 +117,10 @@ TEST(SheenTest, LobeIsColorTimesCharlieTimesVisibility) {
                     const SheenPoint s = sheenAt(color, roughness, p);
                     const vec3 h = normalize(v + l);
                     const float alpha = roughness * roughness;
+                    const float half = lambdaSheenNumericHelper(0.5f, alpha);
                     const double visibility = std::min(
-                        1.0, 1.0 / ((1.0 + lambdaSheen(cv, alpha) + lambdaSheen(cl, alpha)) * 4.0 * cv * cl));
+                        1.0, 1.0 / ((1.0 + lambdaSheen(cv, alpha, half) + lambdaSheen(cl, alpha, half)) *
+                                    4.0 * cv * cl));
                     const double expected = D_Charlie(dot(N, h), alpha) * visibility * cl;
                     const vec3 lobe = sheenTimesCosineAt(s, p, l);
                     for (int c = 0; c < 3; ++c)

@@ -18,6 +18,7 @@ constexpr std::array kSupportedExtensions = {
     std::string_view("KHR_materials_ior"),
     std::string_view("KHR_materials_specular"),
     std::string_view("KHR_materials_clearcoat"), // Material::clearcoat*: the coat target (docs/pipeline.md)
+    std::string_view("KHR_materials_sheen"),     // Material::sheen*: the sheen target (docs/pipeline.md)
     std::string_view("KHR_materials_variants"),  // Scene::materialVariants, scene/MaterialVariants.h
     std::string_view("KHR_materials_unlit"),     // Material::unlit: the base color is the radiance
     std::string_view("KHR_draco_mesh_compression"), // DracoDecoder.h, with Debian's libdraco

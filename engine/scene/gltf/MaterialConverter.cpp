@@ -128,6 +128,23 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
                                                   place + ".clearcoatNormalTexture")
                                        .value_or(1.0));
     }
+    if (const auto* sheen = findExtension(source.extensions, "KHR_materials_sheen", context, where)) {
+        const std::string place = where + ".extensions.KHR_materials_sheen";
+        const glm::dvec3 color =
+            optionalVector<3>(*sheen, "sheenColorFactor", context, place).value_or(glm::dvec3(0.0));
+        for (int c = 0; c < 3; ++c)
+            if (!(color[c] >= 0.0 && color[c] <= 1.0))
+                context.fail("sheenColorFactor components must be in [0, 1]", place + ".sheenColorFactor");
+        material.sheenColorFactor = glm::vec3(color);
+        const double roughness = optionalNumber(*sheen, "sheenRoughnessFactor", context, place).value_or(0.0);
+        if (!(roughness >= 0.0 && roughness <= 1.0))
+            context.fail("sheenRoughnessFactor must be in [0, 1]", place + ".sheenRoughnessFactor");
+        material.sheenRoughnessFactor = static_cast<float>(roughness);
+        material.sheenColorTexture =
+            textureRefFromValue(*sheen, "sheenColorTexture", textures, context, place);
+        material.sheenRoughnessTexture =
+            textureRefFromValue(*sheen, "sheenRoughnessTexture", textures, context, place);
+    }
     if (const auto* ior = findExtension(source.extensions, "KHR_materials_ior", context, where)) {
         const std::string place = where + ".extensions.KHR_materials_ior";
         material.ior = static_cast<float>(optionalNumber(*ior, "ior", context, place).value_or(1.5));
