@@ -1,8 +1,8 @@
 // One G-buffer channel for the viewer's screen (apps/view/ChannelViewPass.h): the floats of an
 // RGBA32F AOV image (Output::AovImage) remapped to 8-bit sRGB, exactly as view::channelToDisplay
 // (apps/view/ChannelView.h), its CPU twin, maps them. No shading: a value remap only.
-//  normal                      n * 0.5 + 0.5
-//  albedo, emissive            clamped to [0, 1], sRGB-encoded
+//  normal, clearcoat-normal    n * 0.5 + 0.5
+//  albedo, emissive, sheen     clamped to [0, 1], sRGB-encoded
 //  roughness, metallic         the value as grey
 //  position, depth             per channel, from the covered pixels' min to max (channel_range.comp)
 //  light-count                 count / (the frame's largest count) through the inferno heat ramp
@@ -25,6 +25,8 @@ const int AOV_ALBEDO = 2;
 const int AOV_EMISSIVE = 6;
 const int AOV_DEPTH = 5;
 const int AOV_LIGHT_COUNT = 7;
+const int AOV_CLEARCOAT_NORMAL = 9;
+const int AOV_SHEEN = 10;
 const float BACKGROUND = 32.0;
 
 // matplotlib's inferno sampled at t = 0, 0.1, ..., 1, as 8-bit sRGB (view::heatRamp's table).
@@ -69,9 +71,9 @@ void main() {
         for (int c = 0; c < 3; ++c) {
             float v = value[c];
             float shown = v;
-            if (uChannel == AOV_NORMAL) {
+            if (uChannel == AOV_NORMAL || uChannel == AOV_CLEARCOAT_NORMAL) {
                 shown = v * 0.5 + 0.5;
-            } else if (uChannel == AOV_ALBEDO || uChannel == AOV_EMISSIVE) {
+            } else if (uChannel == AOV_ALBEDO || uChannel == AOV_EMISSIVE || uChannel == AOV_SHEEN) {
                 shown = srgbEncode(v);
             } else if (uChannel == AOV_POSITION || uChannel == AOV_DEPTH) {
                 float lo = fromKey(rangeLo[c]), hi = fromKey(rangeHi[c]);
