@@ -21,6 +21,8 @@ const int AOV_CLEARCOAT = 8;         // (factor, roughness, 0)
 const int AOV_CLEARCOAT_NORMAL = 9;
 const int AOV_SHEEN = 10;            // the sheen color
 const int AOV_SHEEN_ROUGHNESS = 11;
+const int AOV_ANISOTROPY = 12;            // (strength, 0, 0)
+const int AOV_ANISOTROPY_DIRECTION = 13;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -47,6 +49,10 @@ void main() {
 #ifdef HAS_SHEEN_TARGET
     if (uChannel == AOV_SHEEN) value = readSheen(pixel).rgb;
     else if (uChannel == AOV_SHEEN_ROUGHNESS) value = vec3(readSheen(pixel).a);
+#endif
+#ifdef HAS_ANISOTROPY_TARGET
+    if (uChannel == AOV_ANISOTROPY) value = vec3(readAnisotropy(pixel).w, 0.0, 0.0);
+    else if (uChannel == AOV_ANISOTROPY_DIRECTION) value = readAnisotropy(pixel).xyz;
 #endif
     outValue = vec4(value, 1.0);
 }

@@ -1,7 +1,8 @@
 // One G-buffer channel for the viewer's screen (apps/view/ChannelViewPass.h): the floats of an
 // RGBA32F AOV image (Output::AovImage) remapped to 8-bit sRGB, exactly as view::channelToDisplay
 // (apps/view/ChannelView.h), its CPU twin, maps them. No shading: a value remap only.
-//  normal, clearcoat-normal    n * 0.5 + 0.5
+//  normal, clearcoat-normal,   n * 0.5 + 0.5
+//  anisotropy-direction
 //  albedo, emissive, sheen     clamped to [0, 1], sRGB-encoded
 //  roughness, metallic         the value as grey
 //  position, depth             per channel, from the covered pixels' min to max (channel_range.comp)
@@ -27,6 +28,7 @@ const int AOV_DEPTH = 5;
 const int AOV_LIGHT_COUNT = 7;
 const int AOV_CLEARCOAT_NORMAL = 9;
 const int AOV_SHEEN = 10;
+const int AOV_ANISOTROPY_DIRECTION = 13;
 const float BACKGROUND = 32.0;
 
 // matplotlib's inferno sampled at t = 0, 0.1, ..., 1, as 8-bit sRGB (view::heatRamp's table).
@@ -71,7 +73,7 @@ void main() {
         for (int c = 0; c < 3; ++c) {
             float v = value[c];
             float shown = v;
-            if (uChannel == AOV_NORMAL || uChannel == AOV_CLEARCOAT_NORMAL) {
+            if (uChannel == AOV_NORMAL || uChannel == AOV_CLEARCOAT_NORMAL || uChannel == AOV_ANISOTROPY_DIRECTION) {
                 shown = v * 0.5 + 0.5;
             } else if (uChannel == AOV_ALBEDO || uChannel == AOV_EMISSIVE || uChannel == AOV_SHEEN) {
                 shown = srgbEncode(v);

@@ -42,6 +42,7 @@ layout(std140, binding = MATERIAL_BLOCK) uniform Material {
     float uMaterialPadding;
     vec3 uSheenColor;          // KHR_materials_sheen sheenColorFactor (0: no sheen)
     float uSheenRoughness;
+    vec4 uAnisotropy;          // KHR_materials_anisotropy: strength (0: none), cos and sin of the rotation
     int uTexCoord[MATERIAL_MAP_COUNT];
     mat3 uUvTransform[MATERIAL_MAP_COUNT]; // identity for a map without one (read with HAS_UV_TRANSFORM)
 };
@@ -59,6 +60,7 @@ layout(binding = MATERIAL_CLEARCOAT_ROUGHNESS_UNIT) uniform sampler2D uClearcoat
 layout(binding = MATERIAL_CLEARCOAT_NORMAL_UNIT) uniform sampler2D uClearcoatNormalTexture;
 layout(binding = MATERIAL_SHEEN_COLOR_UNIT) uniform sampler2D uSheenColorTexture;
 layout(binding = MATERIAL_SHEEN_ROUGHNESS_UNIT) uniform sampler2D uSheenRoughnessTexture;
+layout(binding = MATERIAL_ANISOTROPY_UNIT) uniform sampler2D uAnisotropyTexture;
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
@@ -76,6 +78,9 @@ layout(location = GBUFFER_COAT) out uvec2 outCoat;
 #endif
 #ifdef WRITE_SHEEN
 layout(location = GBUFFER_SHEEN) out uint outSheen;
+#endif
+#ifdef WRITE_ANISOTROPY
+layout(location = GBUFFER_ANISOTROPY) out uvec2 outAnisotropy;
 #endif
 #endif  // FORWARD
 
@@ -182,6 +187,9 @@ void main() {
 #ifdef WRITE_SHEEN
     outSheen = 0u;  // no sheen
 #endif
+#ifdef WRITE_ANISOTROPY
+    outAnisotropy = uvec2(packNormal(surfaceNormal()), 0u);  // no anisotropy
+#endif
 #endif
     return;
 #endif
@@ -246,6 +254,33 @@ void main() {
     vec4 sheen = clamp(vec4(sheenColor, sheenRoughness), 0.0, 1.0);
 #ifndef FORWARD
     outSheen = packBaseColorOcclusion(sheen.rgb, sheen.a);
+#endif
+#endif
+
+#ifdef WRITE_ANISOTROPY
+    // KHR_materials_anisotropy: the direction in tangent space, (1, 0) or the texture's RG mapped to
+    // [-1, 1], rotated by the material's rotation, taken to the surface by the tangent frame about the
+    // shading normal and made orthogonal to it; the strength is the factor times the texture's B. Without
+    // tangents there is no direction: strength 0 (GpuScene samples no map then).
+    float anisotropyStrength = 0.0;
+    vec3 anisotropyDirection = anyPerpendicular(n);
+#ifdef HAS_TANGENTS
+    anisotropyStrength = uAnisotropy.x;
+    vec2 direction = vec2(1.0, 0.0);
+#ifdef ANISOTROPY_MAP
+    vec3 anisotropyTexel = texture(uAnisotropyTexture, uvFor(12)).rgb;
+    direction = anisotropyTexel.xy * 2.0 - 1.0;
+    anisotropyStrength *= anisotropyTexel.z;
+#endif
+    direction = mat2(uAnisotropy.y, uAnisotropy.z, -uAnisotropy.z, uAnisotropy.y) * direction;
+    vec3 towards = tangentFrame(n) * vec3(direction, 0.0);
+    towards -= n * dot(n, towards);
+    if (dot(towards, towards) > MIN_NORMAL_LENGTH_SQUARED) anisotropyDirection = normalize(towards);
+    else anisotropyStrength = 0.0;  // a zero direction (texel (0.5, 0.5)): no stretch
+#endif
+    vec4 anisotropy = vec4(anisotropyDirection, clamp(anisotropyStrength, 0.0, 1.0));
+#ifndef FORWARD
+    outAnisotropy = uvec2(packNormal(anisotropy.xyz), packUnorm2x16(vec2(anisotropy.w, 0.0)));
 #endif
 #endif
 
@@ -316,6 +351,9 @@ void main() {
 #endif
 #ifdef WRITE_SHEEN
     layerInputs.sheenColorRoughness = sheen;
+#endif
+#ifdef WRITE_ANISOTROPY
+    layerInputs.anisotropy = anisotropy;
 #endif
     shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0), layerInputs);
 #else

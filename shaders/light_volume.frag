@@ -25,7 +25,7 @@ void main() {
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
 #ifdef HAS_LAYERS
     BrdfPoint point = prepareBrdfPoint(material, n, v);
-    vec3 radiance = lightContribution(lightAt(uLightIndex), point, readLayers(pixel, point), position);
+    vec3 radiance = lightContribution(lightAt(uLightIndex), point, readLayers(pixel, point, material.perceptualRoughness), position);
 #else
     vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position);
 #endif

@@ -45,7 +45,7 @@ void main() {
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
 #ifdef HAS_LAYERS
-    SurfaceLayers layers = readLayers(pixel, point);
+    SurfaceLayers layers = readLayers(pixel, point, material.perceptualRoughness);
 #endif
     vec3 radiance = vec3(0.0);
     int evaluated = 0;
@@ -91,7 +91,7 @@ void main() {
 #endif
 #ifdef HAS_ENVIRONMENT
 #ifdef HAS_LAYERS
-    radiance += layeredEnvironmentLight(material, n, v, occlusion, layers);
+    radiance += layeredEnvironmentLight(material, point, occlusion, layers);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

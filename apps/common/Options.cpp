@@ -80,7 +80,7 @@ std::string shotUsage() {
            "Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive clearcoat clearcoat-normal sheen\n"
-           "                          sheen-roughness\n"
+           "                          sheen-roughness anisotropy anisotropy-direction\n"
            "                          light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --aov\n"
@@ -174,10 +174,10 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             const std::string& name = value();
             options.aov = render::parseAov(name);
             if (!options.aov)
-                throw UsageError(
-                    "--aov: expected position, normal, albedo, roughness, metallic, depth, "
-                    "emissive, clearcoat, clearcoat-normal, sheen, sheen-roughness or light-count, got '" +
-                    name + "'");
+                throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, "
+                                 "emissive, clearcoat, clearcoat-normal, sheen, sheen-roughness, anisotropy, "
+                                 "anisotropy-direction or light-count, got '" +
+                                 name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;
         } else if (argument == "--light-culling") {

@@ -89,6 +89,7 @@ std::vector<std::uint8_t> channelToDisplay(render::Aov aov, const std::vector<fl
             switch (aov) {
             case render::Aov::Normal:
             case render::Aov::ClearcoatNormal:
+            case render::Aov::AnisotropyDirection:
                 shown = v * 0.5f + 0.5f;
                 break;
             case render::Aov::Albedo:

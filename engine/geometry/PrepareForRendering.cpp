@@ -81,15 +81,21 @@ PreparationReport prepareForRendering(scene::Scene& scene, const PreparationOpti
             const bool hasMaterial = primitive.material >= 0 &&
                                      static_cast<std::size_t>(primitive.material) < scene.materials.size();
             if (!hasMaterial || !primitive.tangents.empty()) continue;
-            const scene::TextureRef& normalMap =
-                scene.materials[static_cast<std::size_t>(primitive.material)].normalTexture;
-            if (!normalMap.present()) continue;
-            const int set = normalMap.effectiveTexCoord();
+            const scene::Material& material = scene.materials[static_cast<std::size_t>(primitive.material)];
+            const scene::TextureRef& normalMap = material.normalTexture;
+            // KHR_materials_anisotropy's direction is the tangent's, rotated: tangents from its texture's
+            // set (or TEXCOORD_0) where the normal map does not ask for them.
+            if (!normalMap.present() && !material.hasAnisotropy()) continue;
+            const int set = normalMap.present() ? normalMap.effectiveTexCoord()
+                            : material.anisotropyTexture.present()
+                                ? material.anisotropyTexture.effectiveTexCoord()
+                                : 0;
             if (static_cast<std::size_t>(set) >= primitive.texCoords.size()) {
                 report.warnings.push_back(
-                    "the normal texture reads TEXCOORD_" + std::to_string(set) +
-                    ", which the primitive lacks: no tangents, the normal map cannot apply (" + place(m, p) +
-                    ")");
+                    std::string(normalMap.present() ? "the normal texture" : "the anisotropy") +
+                    " reads TEXCOORD_" + std::to_string(set) + ", which the primitive lacks: no tangents, " +
+                    (normalMap.present() ? "the normal map cannot apply (" : "no anisotropy direction (") +
+                    place(m, p) + ")");
                 continue;
             }
             generateTangents(primitive, set);

@@ -92,6 +92,7 @@ void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     // The coat changes every light's and the emission's contribution: every reader has it.
     if (gbuffer.hasCoat()) glBindTextureUnit(GBUFFER_COAT, gbuffer.coat.name());
     if (gbuffer.hasSheen()) glBindTextureUnit(GBUFFER_SHEEN, gbuffer.sheen.name());
+    if (gbuffer.hasAnisotropy()) glBindTextureUnit(GBUFFER_ANISOTROPY, gbuffer.anisotropy.name());
 }
 
 void bindLayerResources(const GpuScene& scene) {

@@ -23,10 +23,12 @@ enum class Aov {
     Depth = 5,
     Emissive = 6,
     LightCount = 7,
-    Clearcoat = 8,       // KHR_materials_clearcoat: (factor, perceptual roughness, 0); 0 without a coat
-    ClearcoatNormal = 9, // the coat's normal (the geometric one, or its own normal map's)
-    Sheen = 10,          // KHR_materials_sheen: the sheen color (linear); 0 without sheen
-    SheenRoughness = 11, // the sheen roughness, as stored (before the shading's clamp)
+    Clearcoat = 8,            // KHR_materials_clearcoat: (factor, perceptual roughness, 0); 0 without a coat
+    ClearcoatNormal = 9,      // the coat's normal (the geometric one, or its own normal map's)
+    Sheen = 10,               // KHR_materials_sheen: the sheen color (linear); 0 without sheen
+    SheenRoughness = 11,      // the sheen roughness, as stored (before the shading's clamp)
+    Anisotropy = 12,          // KHR_materials_anisotropy: (strength, 0, 0); 0 without anisotropy
+    AnisotropyDirection = 13, // the anisotropy direction (world space, unit, in the surface plane)
 };
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"

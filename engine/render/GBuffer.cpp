@@ -12,8 +12,9 @@ constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT0 + GBUFFER_SPECULAR;
 constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
 constexpr GLenum ATTACH_COAT = GL_COLOR_ATTACHMENT0 + GBUFFER_COAT;
 constexpr GLenum ATTACH_SHEEN = GL_COLOR_ATTACHMENT0 + GBUFFER_SHEEN;
+constexpr GLenum ATTACH_ANISOTROPY = GL_COLOR_ATTACHMENT0 + GBUFFER_ANISOTROPY;
 constexpr std::uint32_t GBUFFER_BITS = TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR |
-                                       TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN;
+                                       TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN | TARGET_ANISOTROPY;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
@@ -62,6 +63,7 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (layout_ & TARGET_EMISSION) emission = makeTarget(EMISSION_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_COAT) coat = makeTarget(COAT_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_SHEEN) sheen = makeTarget(SHEEN_FORMAT, width, height, bytes_);
+    if (layout_ & TARGET_ANISOTROPY) anisotropy = makeTarget(ANISOTROPY_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
@@ -69,6 +71,7 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (emission) glNamedFramebufferTexture(geometryPass.name(), ATTACH_EMISSION, emission.name(), 0);
     if (coat) glNamedFramebufferTexture(geometryPass.name(), ATTACH_COAT, coat.name(), 0);
     if (sheen) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SHEEN, sheen.name(), 0);
+    if (anisotropy) glNamedFramebufferTexture(geometryPass.name(), ATTACH_ANISOTROPY, anisotropy.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
     const GLenum drawBuffers[] = {GL_NONE,
@@ -76,8 +79,9 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
                                   specular ? ATTACH_SPECULAR : GL_NONE,
                                   emission ? ATTACH_EMISSION : GL_NONE,
                                   coat ? ATTACH_COAT : GL_NONE,
-                                  sheen ? ATTACH_SHEEN : GL_NONE};
-    glNamedFramebufferDrawBuffers(geometryPass.name(), 6, drawBuffers);
+                                  sheen ? ATTACH_SHEEN : GL_NONE,
+                                  anisotropy ? ATTACH_ANISOTROPY : GL_NONE};
+    glNamedFramebufferDrawBuffers(geometryPass.name(), 7, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 }
 

@@ -106,7 +106,8 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
                 textures.baseColor,       textures.metallicRoughness, textures.normal,
                 textures.occlusion,       textures.emissive,          textures.specular,
                 textures.specularColor,   textures.clearcoat,         textures.clearcoatRoughness,
-                textures.clearcoatNormal, textures.sheenColor,        textures.sheenRoughness};
+                textures.clearcoatNormal, textures.sheenColor,        textures.sheenRoughness,
+                textures.anisotropy};
             const auto maps = materialMaps(material);
             for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
                 if (names[slot] == 0) continue;

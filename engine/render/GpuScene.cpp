@@ -217,8 +217,9 @@ std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, s
         {true, variantBit("gbuffer", "WRITE_SPECULAR")},
         {true, variantBit("gbuffer", "WRITE_EMISSION")},
         {true, variantBit("gbuffer", "UNLIT_MATERIAL")},
-        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},   // no coat: factor 0 written
-        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")}, // no sheen: color 0 written
+        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},             // no coat: factor 0 written
+        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")},           // no sheen: color 0 written
+        {features.anisotropyTarget, variantBit("gbuffer", "WRITE_ANISOTROPY")}, // strength 0 written
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -259,12 +260,18 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     // roughness). A sample saved is a trilinear, anisotropic fetch a fragment on llvmpipe.
     const bool sheenRoughnessInColor = sheenColorMap && textures.sheenRoughnessInColor;
     const bool sheenRoughnessMap = sheened && hasUv && textures.sheenRoughness && !sheenRoughnessInColor;
+    // KHR_materials_anisotropy: the direction is the tangent's, rotated; without tangents the material
+    // has no direction and writes strength 0 (PrepareForRendering generates them where it can).
+    const bool anisotropic =
+        features.anisotropyTarget && material.hasAnisotropy() && (vertex & VERTEX_TANGENTS);
+    const bool anisotropyMap = anisotropic && hasUv && textures.anisotropy;
     const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,     metalRoughMap || metalRoughInAlpha,
                                                     normalMap,        occlusionMap,
                                                     emissiveMap,      specularMap,
                                                     specularColorMap, coatMap,
                                                     coatRoughnessMap, coatNormalMap,
-                                                    sheenColorMap,    sheenRoughnessMap};
+                                                    sheenColorMap,    sheenRoughnessMap,
+                                                    anisotropyMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -274,7 +281,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         anyTransform |= used[slot] && ref.transform.has_value();
     }
     const std::pair<bool, std::uint32_t> bits[] = {
-        {normalMap || coatNormalMap, variantBit("gbuffer", "HAS_TANGENTS")},
+        {normalMap || coatNormalMap || anisotropic, variantBit("gbuffer", "HAS_TANGENTS")},
         {anyMap && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
         {anyMapOnUv1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
         {anyTransform && anyMap, variantBit("gbuffer", "HAS_UV_TRANSFORM")},
@@ -299,6 +306,8 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         {sheenColorMap, variantBit("gbuffer", "SHEEN_COLOR_MAP")},
         {sheenRoughnessMap, variantBit("gbuffer", "SHEEN_ROUGHNESS_MAP")},
         {sheenRoughnessInColor, variantBit("gbuffer", "SHEEN_ROUGHNESS_IN_COLOR_MAP")},
+        {features.anisotropyTarget, variantBit("gbuffer", "WRITE_ANISOTROPY")},
+        {anisotropyMap, variantBit("gbuffer", "ANISOTROPY_MAP")},
     };
     std::uint32_t variant = 0;
     for (const auto& [on, bit] : bits)
@@ -444,6 +453,10 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             if (!textures.sheenRoughnessInColor) textures.sheenRoughness = textureFor(roughness, false);
             features_.sheenTarget = true;
         }
+        if (material.hasAnisotropy()) {
+            textures.anisotropy = textureFor(material.anisotropyTexture, false);
+            features_.anisotropyTarget = true;
+        }
         if (material.usesSpecularExtension) {
             textures.specular = textureFor(material.specularTexture, false);
             textures.specularColor = textureFor(material.specularColorTexture, true);
@@ -464,15 +477,21 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         minimumRoughness_ = std::min(minimumRoughness_, material.roughnessFactor * leastGreen);
     }
 
-    if (features_.sheenTarget) {
-        // The sheen's maps and albedo table sit on units past the 16 GL 4.5 guarantees (constants.glsl).
+    // The sheen's and anisotropy's maps (and the sheen's albedo table) sit on units past the 16 GL 4.5
+    // guarantees a stage (constants.glsl).
+    if (features_.sheenTarget || features_.anisotropyTarget) {
+        const int needed = features_.anisotropyTarget ? shading::MATERIAL_ANISOTROPY_UNIT + 1
+                                                      : shading::SHEEN_ALBEDO_UNIT + 1;
         GLint units = 0;
         glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-        if (units <= shading::SHEEN_ALBEDO_UNIT)
-            throw std::out_of_range(scene.sourcePath + ": KHR_materials_sheen needs " +
-                                    std::to_string(shading::SHEEN_ALBEDO_UNIT + 1) +
-                                    " fragment texture units, this OpenGL context has " +
-                                    std::to_string(units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+        if (units < needed)
+            throw std::out_of_range(
+                scene.sourcePath + ": " +
+                (features_.anisotropyTarget ? "KHR_materials_anisotropy" : "KHR_materials_sheen") +
+                " needs " + std::to_string(needed) + " fragment texture units, this OpenGL context has " +
+                std::to_string(units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+    }
+    if (features_.sheenTarget) {
         const std::vector<float>& table = shading::sheenAlbedoTable();
         constexpr int size = shading::SHEEN_ALBEDO_SIZE;
         sheenAlbedo_ = gl::Texture::create2D(GL_R32F, size, size, 1);

@@ -91,7 +91,7 @@ struct PoseUpdate {
 struct MaterialTextures {
     GLuint baseColor = 0, metallicRoughness = 0, normal = 0, occlusion = 0, emissive = 0, specular = 0,
            specularColor = 0, clearcoat = 0, clearcoatRoughness = 0, clearcoatNormal = 0, sheenColor = 0,
-           sheenRoughness = 0;
+           sheenRoughness = 0, anisotropy = 0;
     // The roughness in baseColor's alpha and the metallic in normal's, metallicRoughness 0
     // (MetallicRoughnessInAlpha.h: one texture sample fewer).
     bool metallicRoughnessInAlpha = false;

@@ -1,5 +1,7 @@
 #include "render/MaterialBlock.h"
 
+#include <cmath>
+
 namespace nacre::render {
 
 std::array<const scene::TextureRef*, shading::MATERIAL_MAP_COUNT>
@@ -15,7 +17,8 @@ materialMaps(const scene::Material& material) {
             &material.clearcoatRoughnessTexture,
             &material.clearcoatNormalTexture,
             &material.sheenColorTexture,
-            &material.sheenRoughnessTexture};
+            &material.sheenRoughnessTexture,
+            &material.anisotropyTexture};
 }
 
 MaterialBlock makeMaterialBlock(const scene::Material& material) {
@@ -37,6 +40,8 @@ MaterialBlock makeMaterialBlock(const scene::Material& material) {
     block.clearcoatNormalScale = material.clearcoatNormalScale;
     block.sheenColor = material.sheenColorFactor;
     block.sheenRoughness = material.sheenRoughnessFactor;
+    block.anisotropy = glm::vec4(material.anisotropyStrength, std::cos(material.anisotropyRotation),
+                                 std::sin(material.anisotropyRotation), 0.0f);
     const auto maps = materialMaps(material);
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
         const scene::TextureRef& ref = *maps[static_cast<std::size_t>(slot)];

@@ -156,6 +156,14 @@ struct Material {
     TextureRef sheenColorTexture; // sRGB, RGB channels
     float sheenRoughnessFactor = 0.0f;
     TextureRef sheenRoughnessTexture; // linear, A channel
+    // KHR_materials_anisotropy: the specular lobe stretched along a direction in the surface plane: the
+    // tangent rotated by anisotropyRotation (radians, counter-clockwise) and by the texture's direction.
+    // Absent (strength 0) without the extension.
+    float anisotropyStrength = 0.0f;
+    float anisotropyRotation = 0.0f;
+    TextureRef anisotropyTexture; // linear: RG direction in [-1, 1] (tangent space), B strength
+    bool hasAnisotropy() const { return anisotropyStrength > 0.0f; }
+
     bool hasSheen() const {
         return sheenColorFactor.x > 0.0f || sheenColorFactor.y > 0.0f || sheenColorFactor.z > 0.0f;
     }

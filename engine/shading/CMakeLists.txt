@@ -13,4 +13,5 @@ nacre_add_library(shading
         Clearcoat.cpp
         Sheen.cpp
         SheenAlbedo.cpp
+        Anisotropy.cpp
     DEPS nacre::math glm::glm)

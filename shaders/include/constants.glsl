@@ -120,7 +120,9 @@ NACRE_CONSTANT(int, MATERIAL_CLEARCOAT_NORMAL_UNIT, 15)
 NACRE_CONSTANT(int, MATERIAL_SHEEN_COLOR_UNIT, 16)
 NACRE_CONSTANT(int, MATERIAL_SHEEN_ROUGHNESS_UNIT, 17)
 NACRE_CONSTANT(int, SHEEN_ALBEDO_UNIT, 18)
-NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 12)
+// KHR_materials_anisotropy's map (direction RG, strength B): slot 12.
+NACRE_CONSTANT(int, MATERIAL_ANISOTROPY_UNIT, 19)
+NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 13)
 // The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
 // environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
 NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)

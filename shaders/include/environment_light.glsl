@@ -39,17 +39,23 @@ uniform float uBackgroundLevel;       // cube level shown behind the scene (0: s
 // The environment's reflected radiance at a surface point. Ambient occlusion darkens the environment
 // light only (glTF 2.0 §3.9.3: it applies to indirect lighting); irradiance is clamped at 0 against SH
 // ringing (docs/environment.md).
-vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) {
+// reflectionNormal: the normal the specular reflection is taken about (n; KHR_materials_anisotropy's
+// bent normal, anisotropy.glsl).
+vec3 environmentLightAbout(MaterialInputs material, vec3 n, vec3 v, vec3 reflectionNormal, float occlusion) {
     vec3 irradianceOverPi = max(shIrradianceOverPi(ENV_FROM_WORLD * n), vec3(0.0f)) * ENV_INTENSITY;
     float NdotV = clamp(dot(n, v), MIN_N_DOT_V, 1.0f);
     vec2 dfg = texture(uDfg, vec2(NdotV, material.perceptualRoughness)).rg;
-    vec3 reflected = ENV_FROM_WORLD * reflect(-v, n);
+    vec3 reflected = ENV_FROM_WORLD * reflect(-v, reflectionNormal);
 #ifdef ENV_SPECULAR_SH
     vec3 prefiltered = specularFromSh(reflected, material.perceptualRoughness) * ENV_INTENSITY;
 #else
     vec3 prefiltered = textureLod(uEnvSpecular, reflected, material.perceptualRoughness * ENV_MAX_LEVEL).rgb * ENV_INTENSITY;
 #endif
     return environmentTimesBrdf(material, irradianceOverPi, prefiltered, dfg) * occlusion;
+}
+
+vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) {
+    return environmentLightAbout(material, n, v, n, occlusion);
 }
 
 #ifdef HAS_COAT
@@ -83,10 +89,17 @@ vec3 sheenEnvironmentLight(SheenPoint s, vec3 n, vec3 v, float occlusion) {
 #endif
 
 #ifdef HAS_LAYERS
-// The environment light under the layers, in light_loop.glsl's order: the base's scaled by each layer's
-// weight towards the eye, plus the layer's own share.
-vec3 layeredEnvironmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion, SurfaceLayers layers) {
+// The environment light under the layers, in light_loop.glsl's order: the base's (its reflection about
+// the anisotropic bent normal with HAS_ANISOTROPY) scaled by each layer's weight towards the eye, plus
+// the layer's own share.
+vec3 layeredEnvironmentLight(MaterialInputs material, BrdfPoint point, float occlusion, SurfaceLayers layers) {
+    vec3 n = point.n, v = point.v;
+#ifdef HAS_ANISOTROPY
+    vec3 radiance = environmentLightAbout(
+        material, n, v, anisotropicBentNormal(layers.anisotropy, point, material.perceptualRoughness), occlusion);
+#else
     vec3 radiance = environmentLight(material, n, v, occlusion);
+#endif
 #ifdef HAS_SHEEN
     radiance = radiance * layers.sheen.baseWeight + sheenEnvironmentLight(layers.sheen, n, v, occlusion);
 #endif

@@ -30,6 +30,9 @@ struct LayerInputs {
 #ifdef HAS_SHEEN
     vec4 sheenColorRoughness;
 #endif
+#ifdef HAS_ANISOTROPY
+    vec4 anisotropy;  // direction (unit), strength
+#endif
 };
 #endif
 
@@ -45,6 +48,10 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
 #ifdef HAS_LAYERS
     // gbuffer_read.glsl's readLayers from the unquantized values.
     SurfaceLayers layers;
+#ifdef HAS_ANISOTROPY
+    layers.anisotropy =
+        prepareAnisotropyPoint(inputs.anisotropy.xyz, inputs.anisotropy.w, material.perceptualRoughness, point);
+#endif
 #ifdef HAS_SHEEN
     float sheenRoughness = clamp(inputs.sheenColorRoughness.a, MIN_SHEEN_ROUGHNESS, 1.0);
     layers.sheen = prepareSheenPoint(inputs.sheenColorRoughness.rgb, inputs.sheenColorRoughness.a, point,
@@ -65,7 +72,7 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
 #endif
 #ifdef HAS_ENVIRONMENT
 #ifdef HAS_LAYERS
-    radiance += layeredEnvironmentLight(material, n, v, occlusion, layers);
+    radiance += layeredEnvironmentLight(material, point, occlusion, layers);
 #else
     radiance += environmentLight(material, n, v, occlusion);
 #endif

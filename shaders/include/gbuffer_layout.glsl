@@ -5,7 +5,8 @@
 // words (gbuffer_packing.glsl packs and unpacks them): llvmpipe fetches an integer texel without a
 // format conversion (docs/performance.md). A target is allocated only when the scene needs it: the
 // specular target with KHR_materials_ior/specular, emission with emissive (or unlit) materials, coat
-// with KHR_materials_clearcoat, sheen with KHR_materials_sheen.
+// with KHR_materials_clearcoat, sheen with KHR_materials_sheen, anisotropy with
+// KHR_materials_anisotropy.
 //   0 depth      DEPTH32F   reversed Z, for the depth test and the tile culling's depth bounds; the
 //                           lighting pass reads the same depth from the surface target's w.
 //                           Texture unit 0; no color output at location 0.
@@ -19,10 +20,13 @@
 //                           y: clearcoat factor (low 16 bits) and perceptual roughness (high), unorm16
 //   5 sheen      R32UI      KHR_materials_sheen: sheen color (3 x sRGB-encoded unorm8) and roughness
 //                           (unorm8, high byte): packBaseColorOcclusion's word
+//   6 anisotropy RG32UI     KHR_materials_anisotropy: x: the direction (octahedral, 2 x unorm16);
+//                           y: strength (unorm16, low bits)
 #define GBUFFER_DEPTH 0
 #define GBUFFER_SURFACE 1
 #define GBUFFER_SPECULAR 2
 #define GBUFFER_EMISSION 3
 #define GBUFFER_COAT 4
 #define GBUFFER_SHEEN 5
+#define GBUFFER_ANISOTROPY 6
 #endif

@@ -25,6 +25,9 @@ layout(binding = GBUFFER_COAT) uniform usampler2D gCoat;
 #ifdef HAS_SHEEN_TARGET
 layout(binding = GBUFFER_SHEEN) uniform usampler2D gSheen;
 #endif
+#ifdef HAS_ANISOTROPY_TARGET
+layout(binding = GBUFFER_ANISOTROPY) uniform usampler2D gAnisotropy;
+#endif
 
 // The camera-relative world position of a covered pixel. The surface target is not cleared: its words
 // mean something only where a surface was drawn, the only pixels the passes that read it shade (their
@@ -83,10 +86,24 @@ vec4 readSheen(ivec2 pixel) {
 }
 #endif
 
+#ifdef HAS_ANISOTROPY_TARGET
+// The anisotropy direction (xyz, unit) and strength (w) at a covered pixel (KHR_materials_anisotropy;
+// strength 0 where the material has none).
+vec4 readAnisotropy(ivec2 pixel) {
+    uvec2 word = texelFetch(gAnisotropy, pixel, 0).xy;
+    return vec4(unpackNormal(word.x), unpackUnorm2x16(word.y).x);
+}
+#endif
+
 #ifdef HAS_LAYERS
-// The layers at a covered pixel over its base point (light_loop.glsl's SurfaceLayers).
-SurfaceLayers readLayers(ivec2 pixel, BrdfPoint point) {
+// The layers at a covered pixel over its base point (light_loop.glsl's SurfaceLayers); baseRoughness:
+// the base's perceptual roughness.
+SurfaceLayers readLayers(ivec2 pixel, BrdfPoint point, float baseRoughness) {
     SurfaceLayers layers;
+#ifdef HAS_ANISOTROPY
+    vec4 anisotropy = readAnisotropy(pixel);
+    layers.anisotropy = prepareAnisotropyPoint(anisotropy.xyz, anisotropy.w, baseRoughness, point);
+#endif
 #ifdef HAS_SHEEN
     vec4 sheen = readSheen(pixel);
     float roughness = clamp(sheen.a, MIN_SHEEN_ROUGHNESS, 1.0);

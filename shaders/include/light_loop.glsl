@@ -52,12 +52,19 @@ uniform int uLightCount;
 #include "include/sheen.glsl"
 #include "include/sheen_albedo.glsl"
 #endif
-#if defined(HAS_COAT) || defined(HAS_SHEEN)
+#if defined(HAS_ANISOTROPY_TARGET) || (defined(FORWARD) && defined(WRITE_ANISOTROPY))
+#define HAS_ANISOTROPY
+#include "include/anisotropy.glsl"
+#endif
+#if defined(HAS_COAT) || defined(HAS_SHEEN) || defined(HAS_ANISOTROPY)
 #define HAS_LAYERS
-// The glTF layering, inside out (the Khronos Sample Viewer's "Layer blending"): the base, under the
-// sheen (sheen.glsl), under the coat (clearcoat.glsl). Each layer scales what is under it and adds its
-// own lobe.
+// The glTF layering, inside out (the Khronos Sample Viewer's "Layer blending"): the base (its specular
+// lobe stretched with HAS_ANISOTROPY, anisotropy.glsl), under the sheen (sheen.glsl), under the coat
+// (clearcoat.glsl). Each layer scales what is under it and adds its own lobe.
 struct SurfaceLayers {
+#ifdef HAS_ANISOTROPY
+    AnisotropyPoint anisotropy;
+#endif
 #ifdef HAS_SHEEN
     SheenPoint sheen;
 #endif
@@ -121,13 +128,18 @@ vec3 lightContribution(GpuLight light, BrdfPoint point, vec3 position) {
 }
 
 #ifdef HAS_LAYERS
-// The same under the layers: sheen.glsl's sheenedBrdfTimesCosineAt (the base scaled by the sheen's
+// The same under the layers: the base's response (anisotropy.glsl's anisotropicBrdfTimesCosineAt with
+// HAS_ANISOTROPY), sheen.glsl's sheenedBrdfTimesCosineAt (the base scaled by the sheen's
 // min(1 - c E(N.V), 1 - c E(N.L)), plus its lobe), then clearcoat.glsl's coatedBrdfTimesCosineAt over
 // that (scaled by 1 - clearcoat F_c(N_c.V), plus the coat's lobe).
 vec3 lightContribution(GpuLight light, BrdfPoint point, SurfaceLayers layers, vec3 position) {
     vec3 l;
     float attenuation = lightAttenuation(light, point.n, position, l);
+#ifdef HAS_ANISOTROPY
+    vec3 response = anisotropicBrdfTimesCosineAt(point, layers.anisotropy, l);
+#else
     vec3 response = brdfTimesCosineAt(point, l);
+#endif
 #ifdef HAS_SHEEN
     float albedoL = sheenAlbedo(clamp(dot(point.n, l), 0.0f, 1.0f), layers.sheen.roughness);
     response = response * sheenBaseWeightAt(layers.sheen, albedoL) + sheenTimesCosineAt(layers.sheen, point, l);

@@ -51,6 +51,28 @@ TEST(PrepareForRendering, TextureTransformTexCoordOverrideChoosesTheSet) {
     EXPECT_EQ(geometry::prepareForRendering(scene).tangentPrimitives, 1u);
 }
 
+// KHR_materials_anisotropy's direction is the tangent's: an anisotropic material without a normal map
+// gets tangents too (TEXCOORD_0 without an anisotropy texture); without any UV set, a warning.
+TEST(PrepareForRendering, TangentsForAnisotropicPrimitives) {
+    scene::Scene scene = normalMappedScene(0);
+    scene.materials[0].normalTexture = {};
+    scene.materials[0].anisotropyStrength = 0.5f;
+    const auto report = geometry::prepareForRendering(scene);
+    EXPECT_EQ(report.tangentPrimitives, 1u);
+    const scene::Primitive& quad = scene.meshes[0].primitives[0];
+    ASSERT_EQ(quad.tangents.size(), quad.vertexCount());
+    EXPECT_TRUE(report.warnings.empty());
+
+    scene::Scene noUv = normalMappedScene(0);
+    noUv.materials[0].normalTexture = {};
+    noUv.materials[0].anisotropyStrength = 0.5f;
+    noUv.meshes[0].primitives[0].texCoords.clear();
+    const auto warned = geometry::prepareForRendering(noUv);
+    EXPECT_EQ(warned.tangentPrimitives, 0u);
+    ASSERT_EQ(warned.warnings.size(), 1u);
+    EXPECT_NE(warned.warnings[0].find("no anisotropy direction"), std::string::npos) << warned.warnings[0];
+}
+
 TEST(PrepareForRendering, RepairsAreCountedAndWarned) {
     scene::Scene scene;
     scene::Primitive quad = uprightQuad();

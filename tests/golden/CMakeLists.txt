@@ -84,6 +84,10 @@ nacre_add_sample_golden(ClearCoatTest NAME ClearCoatTest-env ARGS --env ${NACRE_
 # KHR_materials_sheen: the cloth's grazing sheen under the default light and with an environment.
 nacre_add_sample_golden(SheenCloth)
 nacre_add_sample_golden(SheenCloth NAME SheenCloth-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
+# KHR_materials_anisotropy: highlights stretched along the tangents, more with strength (rows) and
+# roughness (columns); the environment shows the bent reflection.
+nacre_add_sample_golden(AnisotropyStrengthTest)
+nacre_add_sample_golden(AnisotropyStrengthTest NAME AnisotropyStrengthTest-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)

@@ -279,6 +279,12 @@ TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {
                                     [](const gl::ShaderDefine& d) { return d.name == "HAS_SHEEN_TARGET"; }));
     EXPECT_TRUE(passIo(PassKind::Geometry, planFrame(in)).writes & TARGET_SHEEN);
     EXPECT_TRUE(passIo(PassKind::Lighting, planFrame(in)).reads & TARGET_SHEEN);
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_ANISOTROPY));
+    in.features.anisotropyTarget = true; // KHR_materials_anisotropy: its target and lighting variant
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_ANISOTROPY));
+    EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines, [](const gl::ShaderDefine& d) {
+        return d.name == "HAS_ANISOTROPY_TARGET";
+    }));
     in.settings.path = RenderPath::Forward; // the forward path keeps no G-buffer target
     EXPECT_EQ(planFrame(in).targets, TARGET_DEPTH | TARGET_DISPLAY);
 }

@@ -9,9 +9,9 @@
 #include "environment/EnvironmentMap.h"
 #include "render/Renderer.h"
 #include "shading/Clearcoat.h"
+#include "shading/Lights.h"
 #include "shading/Sheen.h"
 #include "shading/SheenAlbedo.h"
-#include "shading/Lights.h"
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
@@ -50,7 +50,8 @@ scene::Material sheened(bool sheen, bool coat) {
 }
 
 struct Frame {
-    std::vector<float> radiance, position, normal, albedo, roughness, metallic, sheen, sheenRoughness, coat, coatNormal;
+    std::vector<float> radiance, position, normal, albedo, roughness, metallic, sheen, sheenRoughness, coat,
+        coatNormal;
     bool coated = false;
 };
 
@@ -87,13 +88,14 @@ Frame render(bool sheen, render::RenderPath path, const render::GpuEnvironment* 
     frame.radiance = renderer.readLinear();
     settings.path = render::RenderPath::Deferred;
     settings.output = render::Output::AovImage;
-    const std::pair<render::Aov, std::vector<float>*> aovs[] = {{render::Aov::Position, &frame.position},
-                                                                {render::Aov::Normal, &frame.normal},
-                                                                {render::Aov::Albedo, &frame.albedo},
-                                                                {render::Aov::Roughness, &frame.roughness},
-                                                                {render::Aov::Metallic, &frame.metallic},
-                                                                {render::Aov::Sheen, &frame.sheen},
-                                                                {render::Aov::SheenRoughness, &frame.sheenRoughness}};
+    const std::pair<render::Aov, std::vector<float>*> aovs[] = {
+        {render::Aov::Position, &frame.position},
+        {render::Aov::Normal, &frame.normal},
+        {render::Aov::Albedo, &frame.albedo},
+        {render::Aov::Roughness, &frame.roughness},
+        {render::Aov::Metallic, &frame.metallic},
+        {render::Aov::Sheen, &frame.sheen},
+        {render::Aov::SheenRoughness, &frame.sheenRoughness}};
     if (coat) {
         settings.aov = render::Aov::Clearcoat;
         renderer.render(gpu, view, lights, settings, environment);
@@ -176,21 +178,21 @@ TEST_P(SheenGLTest, GpuMatchesTheCpuTwin) {
     const Comparison c = compare(frame, true);
     EXPECT_GT(c.covered, 8000); // the disc: pi (SIZE / 2.5)^2 = 8235
     EXPECT_LT(c.maxRelative, MAX_RELATIVE_TO_TWIN) << GetParam().name;
-    std::printf("[ sheen %s ] %d pixels, GPU vs CPU twin: max %.3g relative\n", GetParam().name,
-                c.covered, c.maxRelative);
+    std::printf("[ sheen %s ] %d pixels, GPU vs CPU twin: max %.3g relative\n", GetParam().name, c.covered,
+                c.maxRelative);
     // The twin without the sheen is far from the sheened image: the comparison can fail.
     EXPECT_GT(compare(frame, false).maxRelative, 10 * MAX_RELATIVE_TO_TWIN);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, SheenGLTest,
-                         ::testing::Values(PathCase{"Deferred", render::RenderPath::Deferred, render::LightCulling::Auto, false},
-                                           PathCase{"Volumes", render::RenderPath::Deferred, render::LightCulling::Volumes, false},
-                                           PathCase{"Forward", render::RenderPath::Forward, render::LightCulling::Auto, false},
-                                           PathCase{"DeferredCoated", render::RenderPath::Deferred, render::LightCulling::Auto, true},
-                                           PathCase{"ForwardCoated", render::RenderPath::Forward, render::LightCulling::Auto, true}),
-                         [](const testing::TestParamInfo<PathCase>& row) {
-                             return std::string(row.param.name);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Paths, SheenGLTest,
+    ::testing::Values(
+        PathCase{"Deferred", render::RenderPath::Deferred, render::LightCulling::Auto, false},
+        PathCase{"Volumes", render::RenderPath::Deferred, render::LightCulling::Volumes, false},
+        PathCase{"Forward", render::RenderPath::Forward, render::LightCulling::Auto, false},
+        PathCase{"DeferredCoated", render::RenderPath::Deferred, render::LightCulling::Auto, true},
+        PathCase{"ForwardCoated", render::RenderPath::Forward, render::LightCulling::Auto, true}),
+    [](const testing::TestParamInfo<PathCase>& row) { return std::string(row.param.name); });
 
 class SheenEnvironmentGLTest : public GlTest {};
 
@@ -215,9 +217,8 @@ TEST_F(SheenEnvironmentGLTest, DeferredMatchesForward) {
         largest = std::max(largest, std::abs(double(deferred.radiance[i]) - forward.radiance[i]) / peak);
         sheenEffect = std::max(sheenEffect, std::abs(double(deferred.radiance[i]) - bare.radiance[i]) / peak);
     }
-    std::printf(
-        "[ sheen environment ] deferred vs forward: max %.3g of the peak; the sheen changes %.3g\n", largest,
-        sheenEffect);
+    std::printf("[ sheen environment ] deferred vs forward: max %.3g of the peak; the sheen changes %.3g\n",
+                largest, sheenEffect);
     EXPECT_LT(largest, 1e-2);
     EXPECT_GT(sheenEffect, 0.05);
 }

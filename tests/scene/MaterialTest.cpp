@@ -236,6 +236,34 @@ TEST(Material, SheenExtension) {
     }
 }
 
+TEST(Material, AnisotropyExtension) {
+    GltfWriter writer = texturedWriter(Json::array({
+        {{"extensions",
+          {{"KHR_materials_anisotropy",
+            {{"anisotropyStrength", 0.6},
+             {"anisotropyRotation", 1.25},
+             {"anisotropyTexture", {{"index", 0}}}}}}}},
+        {{"extensions", {{"KHR_materials_anisotropy", Json::object()}}}},
+    }));
+    const auto scene = writer.load(testFolder() / "anisotropy.gltf");
+    const auto& m = scene.materials.at(0);
+    EXPECT_FLOAT_EQ(m.anisotropyStrength, 0.6f);
+    EXPECT_FLOAT_EQ(m.anisotropyRotation, 1.25f);
+    EXPECT_TRUE(m.anisotropyTexture.present());
+    EXPECT_TRUE(m.hasAnisotropy());
+    EXPECT_FALSE(scene.materials.at(1).hasAnisotropy()); // the extension's default strength is 0
+
+    GltfWriter bad = texturedWriter(
+        Json::array({{{"extensions", {{"KHR_materials_anisotropy", {{"anisotropyStrength", 2.0}}}}}}}));
+    try {
+        (void)bad.load(testFolder() / "bad-anisotropy.gltf");
+        FAIL() << "loaded";
+    } catch (const nacre::scene::LoadError& error) {
+        EXPECT_NE(std::string(error.what()).find("anisotropyStrength must be in [0, 1]"), std::string::npos)
+            << error.what();
+    }
+}
+
 TEST(Sampler, GlEnumsAndDefaultsForUndefinedFilters) {
     GltfWriter writer;
     writer.push("images", {{"uri", pngDataUri()}});

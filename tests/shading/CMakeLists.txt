@@ -3,6 +3,7 @@ nacre_add_gtest(NAME shading_tests
         BrdfTest.cpp
         ClearcoatTest.cpp
         SheenTest.cpp
+        AnisotropyTest.cpp
         WhiteFurnaceTest.cpp
         LightsTest.cpp
         LightRadiusTest.cpp

@@ -54,6 +54,9 @@ void main() {
          + sheenEnvironmentTimesBrdf(sheen, vec3(1.0)) + sheenTimesCosineAt(sheen, base, vec3(0.0, 0.0, 1.0))
          + vec3(D_Charlie(0.5, 0.2) * V_Sheen(0.5, 0.5, lambdaSheen(0.5, 0.2, 0.1), lambdaSheenNumericHelper(0.3, 0.2))
                 + sheenBaseWeightAt(sheen, 0.2));
+    AnisotropyPoint aniso = prepareAnisotropyPoint(vec3(1.0, 0.0, 0.0), 0.5, 0.3, base);
+    c += anisotropicBrdfTimesCosineAt(base, aniso, normalize(vec3(0.1, 0.2, 1.0))) + anisotropicBentNormal(aniso, base, 0.3)
+         + vec3(D_GGX_anisotropic(0.9, 0.1, 0.2, 0.3, 0.1));
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
@@ -71,8 +74,9 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     const std::filesystem::path body = outputDir / "all_includes_body.frag";
     {
         std::ofstream out(body);
-        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl",
-                                    "vectors.glsl", "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl"})
+        for (const char* include :
+             {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl",
+              "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl", "anisotropy.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -123,6 +127,7 @@ TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
         {{"Vectors.cpp"}, "vectors.glsl"},
         {{"Clearcoat.cpp"}, "clearcoat.glsl"},
         {{"Sheen.cpp"}, "sheen.glsl"},
+        {{"Anisotropy.cpp"}, "anisotropy.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;

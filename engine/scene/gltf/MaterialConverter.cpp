@@ -145,6 +145,22 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
         material.sheenRoughnessTexture =
             textureRefFromValue(*sheen, "sheenRoughnessTexture", textures, context, place);
     }
+    if (const auto* anisotropy =
+            findExtension(source.extensions, "KHR_materials_anisotropy", context, where)) {
+        const std::string place = where + ".extensions.KHR_materials_anisotropy";
+        const double strength =
+            optionalNumber(*anisotropy, "anisotropyStrength", context, place).value_or(0.0);
+        if (!(strength >= 0.0 && strength <= 1.0))
+            context.fail("anisotropyStrength must be in [0, 1]", place + ".anisotropyStrength");
+        const double rotation =
+            optionalNumber(*anisotropy, "anisotropyRotation", context, place).value_or(0.0);
+        if (!std::isfinite(rotation))
+            context.fail("anisotropyRotation must be finite", place + ".anisotropyRotation");
+        material.anisotropyStrength = static_cast<float>(strength);
+        material.anisotropyRotation = static_cast<float>(rotation);
+        material.anisotropyTexture =
+            textureRefFromValue(*anisotropy, "anisotropyTexture", textures, context, place);
+    }
     if (const auto* ior = findExtension(source.extensions, "KHR_materials_ior", context, where)) {
         const std::string place = where + ".extensions.KHR_materials_ior";
         material.ior = static_cast<float>(optionalNumber(*ior, "ior", context, place).value_or(1.5));
