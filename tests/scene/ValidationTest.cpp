@@ -239,10 +239,10 @@ TEST(Validation, RequiredUnsupportedExtensionIsNamed) {
 TEST(Validation, OptionalUnsupportedExtensionIsAWarning) {
     GltfWriter writer;
     writer.addMeshNode(trianglePrimitive(writer));
-    writer.document["extensionsUsed"] = {"KHR_materials_sheen", "KHR_texture_transform"};
-    const auto scene = writer.load(testFolder() / "sheen.gltf");
+    writer.document["extensionsUsed"] = {"EXT_lights_ies", "KHR_texture_transform"};
+    const auto scene = writer.load(testFolder() / "ies.gltf");
     ASSERT_EQ(scene.warnings.size(), 1u);
-    EXPECT_NE(scene.warnings[0].find("KHR_materials_sheen"), std::string::npos);
+    EXPECT_NE(scene.warnings[0].find("EXT_lights_ies"), std::string::npos);
     EXPECT_EQ(scene.meshes.size(), 1u);
 }
 
