@@ -23,6 +23,7 @@ const int AOV_SHEEN = 10;            // the sheen color
 const int AOV_SHEEN_ROUGHNESS = 11;
 const int AOV_ANISOTROPY = 12;            // (strength, 0, 0)
 const int AOV_ANISOTROPY_DIRECTION = 13;
+const int AOV_IRIDESCENCE = 14;           // (factor, film index, thickness nm)
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -53,6 +54,9 @@ void main() {
 #ifdef HAS_ANISOTROPY_TARGET
     if (uChannel == AOV_ANISOTROPY) value = vec3(readAnisotropy(pixel).w, 0.0, 0.0);
     else if (uChannel == AOV_ANISOTROPY_DIRECTION) value = readAnisotropy(pixel).xyz;
+#endif
+#ifdef HAS_IRIDESCENCE_TARGET
+    if (uChannel == AOV_IRIDESCENCE) value = readIridescence(pixel);
 #endif
     outValue = vec4(value, 1.0);
 }

@@ -43,6 +43,7 @@ layout(std140, binding = MATERIAL_BLOCK) uniform Material {
     vec3 uSheenColor;          // KHR_materials_sheen sheenColorFactor (0: no sheen)
     float uSheenRoughness;
     vec4 uAnisotropy;          // KHR_materials_anisotropy: strength (0: none), cos and sin of the rotation
+    vec4 uIridescence;         // KHR_materials_iridescence: factor (0: none), film index, thickness min, max
     int uTexCoord[MATERIAL_MAP_COUNT];
     mat3 uUvTransform[MATERIAL_MAP_COUNT]; // identity for a map without one (read with HAS_UV_TRANSFORM)
 };
@@ -61,6 +62,8 @@ layout(binding = MATERIAL_CLEARCOAT_NORMAL_UNIT) uniform sampler2D uClearcoatNor
 layout(binding = MATERIAL_SHEEN_COLOR_UNIT) uniform sampler2D uSheenColorTexture;
 layout(binding = MATERIAL_SHEEN_ROUGHNESS_UNIT) uniform sampler2D uSheenRoughnessTexture;
 layout(binding = MATERIAL_ANISOTROPY_UNIT) uniform sampler2D uAnisotropyTexture;
+layout(binding = MATERIAL_IRIDESCENCE_UNIT) uniform sampler2D uIridescenceTexture;
+layout(binding = MATERIAL_IRIDESCENCE_THICKNESS_UNIT) uniform sampler2D uIridescenceThicknessTexture;
 
 #ifdef FORWARD
 #include "include/forward_shading.glsl"
@@ -81,6 +84,9 @@ layout(location = GBUFFER_SHEEN) out uint outSheen;
 #endif
 #ifdef WRITE_ANISOTROPY
 layout(location = GBUFFER_ANISOTROPY) out uvec2 outAnisotropy;
+#endif
+#ifdef WRITE_IRIDESCENCE
+layout(location = GBUFFER_IRIDESCENCE) out uvec2 outIridescence;
 #endif
 #endif  // FORWARD
 
@@ -190,6 +196,9 @@ void main() {
 #ifdef WRITE_ANISOTROPY
     outAnisotropy = uvec2(packNormal(surfaceNormal()), 0u);  // no anisotropy
 #endif
+#ifdef WRITE_IRIDESCENCE
+    outIridescence = packHalf3(vec3(0.0));  // no film
+#endif
 #endif
     return;
 #endif
@@ -284,6 +293,23 @@ void main() {
 #endif
 #endif
 
+#ifdef WRITE_IRIDESCENCE
+    // KHR_materials_iridescence: factor x texture R; thickness mix(minimum, maximum, texture G), the
+    // maximum without a texture (the extension's definition).
+    float iridescenceFactor = uIridescence.x;
+#ifdef IRIDESCENCE_MAP
+    iridescenceFactor *= texture(uIridescenceTexture, uvFor(13)).r;
+#endif
+    float filmThickness = uIridescence.w;
+#ifdef IRIDESCENCE_THICKNESS_MAP
+    filmThickness = mix(uIridescence.z, uIridescence.w, texture(uIridescenceThicknessTexture, uvFor(14)).g);
+#endif
+    vec3 iridescence = vec3(clamp(iridescenceFactor, 0.0, 1.0), uIridescence.y, max(filmThickness, 0.0));
+#ifndef FORWARD
+    outIridescence = packHalf3(iridescence);
+#endif
+#endif
+
     float occlusion = 1.0;
 #ifdef OCCLUSION_MAP
     // glTF 2.0: occlusion = 1 + strength * (texel.r - 1).
@@ -354,6 +380,9 @@ void main() {
 #endif
 #ifdef WRITE_ANISOTROPY
     layerInputs.anisotropy = anisotropy;
+#endif
+#ifdef WRITE_IRIDESCENCE
+    layerInputs.iridescence = iridescence;
 #endif
     shadeForward(vPosition, n, material, emitted, clamp(occlusion, 0.0, 1.0), layerInputs);
 #else

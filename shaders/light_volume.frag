@@ -25,7 +25,8 @@ void main() {
     vec3 v = uOrthographic ? -uViewForward : normalize(-position);
 #ifdef HAS_LAYERS
     BrdfPoint point = prepareBrdfPoint(material, n, v);
-    vec3 radiance = lightContribution(lightAt(uLightIndex), point, readLayers(pixel, point, material.perceptualRoughness), position);
+    SurfaceLayers layers = readLayers(pixel, point, material);
+    vec3 radiance = lightContribution(lightAt(uLightIndex), point, layers, position);
 #else
     vec3 radiance = lightContribution(lightAt(uLightIndex), prepareBrdfPoint(material, n, v), position);
 #endif

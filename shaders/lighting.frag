@@ -45,7 +45,7 @@ void main() {
 
     BrdfPoint point = prepareBrdfPoint(material, n, v);
 #ifdef HAS_LAYERS
-    SurfaceLayers layers = readLayers(pixel, point, material.perceptualRoughness);
+    SurfaceLayers layers = readLayers(pixel, point, material);
 #endif
     vec3 radiance = vec3(0.0);
     int evaluated = 0;

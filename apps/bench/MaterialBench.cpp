@@ -41,6 +41,7 @@ std::vector<MaterialRow> runMaterialBench(const MaterialBenchOptions& options, s
     sample("ClearCoatTest", "clearcoat", [](scene::Material& m) { m.clearcoatFactor = 0.0f; });
     sample("SheenCloth", "sheen", [](scene::Material& m) { m.sheenColorFactor = glm::vec3(0.0f); });
     sample("AnisotropyStrengthTest", "anisotropy", [](scene::Material& m) { m.anisotropyStrength = 0.0f; });
+    sample("IridescenceSuzanne", "iridescence", [](scene::Material& m) { m.iridescenceFactor = 0.0f; });
 
     out << "\nmaterials: each model as it is against the same model with the extension removed, "
         << options.width << "x" << options.height << ", " << options.frames

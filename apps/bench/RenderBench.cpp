@@ -227,9 +227,9 @@ int usage(const char* message) {
            "  --knobs-only      only the quality knobs (docs/quality-knobs.md), no scenes\n"
            "  --motion-only     only the motion rows: skinning and morphing against the pose baked "
            "(docs/motion.md)\n"
-           "  --materials-only  only the material rows: ClearCoatTest, SheenCloth and "
-           "AnisotropyStrengthTest\n"
-           "                    against their coat, sheen and anisotropy removed (docs/shading.md)\n"
+           "  --materials-only  only the material rows: ClearCoatTest, SheenCloth, AnisotropyStrengthTest\n"
+           "                    and IridescenceSuzanne against their coat, sheen, anisotropy and film\n"
+           "                    removed (docs/shading.md)\n"
            "  --no-knobs        only the scenes\n"
            "  --knobs LIST      knob groups, comma-separated, of: "
         << bench::KNOB_GROUPS

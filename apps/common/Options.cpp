@@ -80,7 +80,7 @@ std::string shotUsage() {
            "Neutral)\n"
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive clearcoat clearcoat-normal sheen\n"
-           "                          sheen-roughness anisotropy anisotropy-direction\n"
+           "                          sheen-roughness anisotropy anisotropy-direction iridescence\n"
            "                          light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --aov\n"
@@ -176,7 +176,7 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             if (!options.aov)
                 throw UsageError("--aov: expected position, normal, albedo, roughness, metallic, depth, "
                                  "emissive, clearcoat, clearcoat-normal, sheen, sheen-roughness, anisotropy, "
-                                 "anisotropy-direction or light-count, got '" +
+                                 "anisotropy-direction, iridescence or light-count, got '" +
                                  name + "'");
         } else if (argument == "--forward") {
             options.path = render::RenderPath::Forward;

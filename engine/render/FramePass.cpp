@@ -93,6 +93,7 @@ void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     if (gbuffer.hasCoat()) glBindTextureUnit(GBUFFER_COAT, gbuffer.coat.name());
     if (gbuffer.hasSheen()) glBindTextureUnit(GBUFFER_SHEEN, gbuffer.sheen.name());
     if (gbuffer.hasAnisotropy()) glBindTextureUnit(GBUFFER_ANISOTROPY, gbuffer.anisotropy.name());
+    if (gbuffer.hasIridescence()) glBindTextureUnit(GBUFFER_IRIDESCENCE_UNIT, gbuffer.iridescence.name());
 }
 
 void bindLayerResources(const GpuScene& scene) {

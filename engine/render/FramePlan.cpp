@@ -35,7 +35,8 @@ bool choosesTiledCulling(const FrameSettings& settings, const LightSummary& ligh
 std::uint32_t gbufferTargets(const SceneFeatures& features) {
     return TARGET_DEPTH | TARGET_SURFACE | (features.specularTarget ? TARGET_SPECULAR : 0u) |
            (features.emission ? TARGET_EMISSION : 0u) | (features.coatTarget ? TARGET_COAT : 0u) |
-           (features.sheenTarget ? TARGET_SHEEN : 0u) | (features.anisotropyTarget ? TARGET_ANISOTROPY : 0u);
+           (features.sheenTarget ? TARGET_SHEEN : 0u) | (features.anisotropyTarget ? TARGET_ANISOTROPY : 0u) |
+           (features.iridescenceTarget ? TARGET_IRIDESCENCE : 0u);
 }
 
 // lighting.frag's defines: the G-buffer's optional targets, the display transform, the environment,
@@ -49,6 +50,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
     addIf(defines, in.features.coatTarget, "HAS_COAT_TARGET");
     addIf(defines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
     addIf(defines, in.features.anisotropyTarget, "HAS_ANISOTROPY_TARGET");
+    addIf(defines, in.features.iridescenceTarget, "HAS_IRIDESCENCE_TARGET");
     if (toDisplay) append(defines, displayDefines(in.settings.tonemap));
     addIf(defines, keepRadiance, "KEEP_RADIANCE");
     if (environment) {
@@ -156,6 +158,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         addIf(plan.aovDefines, in.features.coatTarget, "HAS_COAT_TARGET");
         addIf(plan.aovDefines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
         addIf(plan.aovDefines, in.features.anisotropyTarget, "HAS_ANISOTROPY_TARGET");
+        addIf(plan.aovDefines, in.features.iridescenceTarget, "HAS_IRIDESCENCE_TARGET");
         return plan;
     }
     if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
@@ -183,6 +186,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         addIf(plan.volumeDefines, in.features.coatTarget, "HAS_COAT_TARGET");
         addIf(plan.volumeDefines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
         addIf(plan.volumeDefines, in.features.anisotropyTarget, "HAS_ANISOTROPY_TARGET");
+        addIf(plan.volumeDefines, in.features.iridescenceTarget, "HAS_IRIDESCENCE_TARGET");
         addIf(plan.volumeDefines, in.volumeLights.point, "HAS_POINT");
         addIf(plan.volumeDefines, in.volumeLights.spot, "HAS_SPOT");
         addIf(plan.volumeDefines, in.volumeLights.classic, "HAS_CLASSIC");
@@ -228,7 +232,7 @@ FramePlan planFrame(const FramePlanInputs& in) {
 PassIo passIo(PassKind kind, const FramePlan& plan) {
     const std::uint32_t gbuffer =
         plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION | TARGET_COAT |
-                        TARGET_SHEEN | TARGET_ANISOTROPY);
+                        TARGET_SHEEN | TARGET_ANISOTROPY | TARGET_IRIDESCENCE);
     const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;

@@ -54,9 +54,10 @@ enum TargetBit : std::uint32_t {
     TARGET_SURFACE = 1u << 2,
     TARGET_SPECULAR = 1u << 4,
     TARGET_EMISSION = 1u << 5,
-    TARGET_COAT = 1u << 9,        // KHR_materials_clearcoat's normal, factor and roughness
-    TARGET_SHEEN = 1u << 13,      // KHR_materials_sheen's color and roughness
-    TARGET_ANISOTROPY = 1u << 14, // KHR_materials_anisotropy's direction and strength
+    TARGET_COAT = 1u << 9,         // KHR_materials_clearcoat's normal, factor and roughness
+    TARGET_SHEEN = 1u << 13,       // KHR_materials_sheen's color and roughness
+    TARGET_ANISOTROPY = 1u << 14,  // KHR_materials_anisotropy's direction and strength
+    TARGET_IRIDESCENCE = 1u << 15, // KHR_materials_iridescence's factor, film index and thickness
     TARGET_DISPLAY = 1u << 6,
     TARGET_RADIANCE = 1u << 7,
     TARGET_AOV = 1u << 8,

@@ -5,14 +5,21 @@
 namespace nacre::render {
 
 std::optional<Aov> parseAov(const std::string& name) {
-    static const std::pair<const char*, Aov> names[] = {
-        {"position", Aov::Position},     {"normal", Aov::Normal},
-        {"albedo", Aov::Albedo},         {"roughness", Aov::Roughness},
-        {"metallic", Aov::Metallic},     {"depth", Aov::Depth},
-        {"emissive", Aov::Emissive},     {"light-count", Aov::LightCount},
-        {"clearcoat", Aov::Clearcoat},   {"clearcoat-normal", Aov::ClearcoatNormal},
-        {"sheen", Aov::Sheen},           {"sheen-roughness", Aov::SheenRoughness},
-        {"anisotropy", Aov::Anisotropy}, {"anisotropy-direction", Aov::AnisotropyDirection}};
+    static const std::pair<const char*, Aov> names[] = {{"position", Aov::Position},
+                                                        {"normal", Aov::Normal},
+                                                        {"albedo", Aov::Albedo},
+                                                        {"roughness", Aov::Roughness},
+                                                        {"metallic", Aov::Metallic},
+                                                        {"depth", Aov::Depth},
+                                                        {"emissive", Aov::Emissive},
+                                                        {"light-count", Aov::LightCount},
+                                                        {"clearcoat", Aov::Clearcoat},
+                                                        {"clearcoat-normal", Aov::ClearcoatNormal},
+                                                        {"sheen", Aov::Sheen},
+                                                        {"sheen-roughness", Aov::SheenRoughness},
+                                                        {"anisotropy", Aov::Anisotropy},
+                                                        {"anisotropy-direction", Aov::AnisotropyDirection},
+                                                        {"iridescence", Aov::Iridescence}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;

@@ -29,6 +29,7 @@ enum class Aov {
     SheenRoughness = 11,      // the sheen roughness, as stored (before the shading's clamp)
     Anisotropy = 12,          // KHR_materials_anisotropy: (strength, 0, 0); 0 without anisotropy
     AnisotropyDirection = 13, // the anisotropy direction (world space, unit, in the surface plane)
+    Iridescence = 14,         // KHR_materials_iridescence: (factor, film index, thickness in nm)
 };
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"

@@ -13,8 +13,10 @@ constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
 constexpr GLenum ATTACH_COAT = GL_COLOR_ATTACHMENT0 + GBUFFER_COAT;
 constexpr GLenum ATTACH_SHEEN = GL_COLOR_ATTACHMENT0 + GBUFFER_SHEEN;
 constexpr GLenum ATTACH_ANISOTROPY = GL_COLOR_ATTACHMENT0 + GBUFFER_ANISOTROPY;
+constexpr GLenum ATTACH_IRIDESCENCE = GL_COLOR_ATTACHMENT0 + GBUFFER_IRIDESCENCE;
 constexpr std::uint32_t GBUFFER_BITS = TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR |
-                                       TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN | TARGET_ANISOTROPY;
+                                       TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN | TARGET_ANISOTROPY |
+                                       TARGET_IRIDESCENCE;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
@@ -64,6 +66,7 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (layout_ & TARGET_COAT) coat = makeTarget(COAT_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_SHEEN) sheen = makeTarget(SHEEN_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_ANISOTROPY) anisotropy = makeTarget(ANISOTROPY_FORMAT, width, height, bytes_);
+    if (layout_ & TARGET_IRIDESCENCE) iridescence = makeTarget(IRIDESCENCE_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
@@ -72,6 +75,8 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (coat) glNamedFramebufferTexture(geometryPass.name(), ATTACH_COAT, coat.name(), 0);
     if (sheen) glNamedFramebufferTexture(geometryPass.name(), ATTACH_SHEEN, sheen.name(), 0);
     if (anisotropy) glNamedFramebufferTexture(geometryPass.name(), ATTACH_ANISOTROPY, anisotropy.name(), 0);
+    if (iridescence)
+        glNamedFramebufferTexture(geometryPass.name(), ATTACH_IRIDESCENCE, iridescence.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
     const GLenum drawBuffers[] = {GL_NONE,
@@ -80,8 +85,9 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
                                   emission ? ATTACH_EMISSION : GL_NONE,
                                   coat ? ATTACH_COAT : GL_NONE,
                                   sheen ? ATTACH_SHEEN : GL_NONE,
-                                  anisotropy ? ATTACH_ANISOTROPY : GL_NONE};
-    glNamedFramebufferDrawBuffers(geometryPass.name(), 7, drawBuffers);
+                                  anisotropy ? ATTACH_ANISOTROPY : GL_NONE,
+                                  iridescence ? ATTACH_IRIDESCENCE : GL_NONE};
+    glNamedFramebufferDrawBuffers(geometryPass.name(), 8, drawBuffers);
     geometryPass.checkComplete("G-buffer");
 }
 

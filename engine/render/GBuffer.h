@@ -36,6 +36,8 @@ namespace nacre::render {
 //            textures give it).
 //  anisotropy RG32UI, only with KHR_materials_anisotropy: the anisotropy direction (octahedral, 2x16
 //            bits, as the normal) and its strength (unorm16).
+//  iridescence RG32UI, only with KHR_materials_iridescence: factor, film index and thickness (nm),
+//            3 x half float.
 //  radiance  RGBA32F: the lit image for linear output (EXR); a 10^5 lux sun beside a 0.01 cd candle
 //            stays exact, and no fp16 overflow to Inf is possible. Allocated only for EXR output:
 //            PNG output is tone mapped inside the lighting pass, straight into the 8-bit target.
@@ -49,6 +51,7 @@ constexpr GLenum EMISSION_FORMAT = GL_RG32UI;
 constexpr GLenum COAT_FORMAT = GL_RG32UI;
 constexpr GLenum SHEEN_FORMAT = GL_R32UI;
 constexpr GLenum ANISOTROPY_FORMAT = GL_RG32UI;
+constexpr GLenum IRIDESCENCE_FORMAT = GL_RG32UI;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
@@ -78,13 +81,14 @@ class GBuffer {
     bool hasCoat() const { return static_cast<bool>(coat); }
     bool hasSheen() const { return static_cast<bool>(sheen); }
     bool hasAnisotropy() const { return static_cast<bool>(anisotropy); }
+    bool hasIridescence() const { return static_cast<bool>(iridescence); }
     bool hasStencil() const { return (layout_ & TARGET_STENCIL) != 0; }
     std::size_t bytes() const { return bytes_; }
 
     // The bits of a plan's targets that GBuffer holds.
     static std::uint32_t layoutOf(std::uint32_t targets);
 
-    gl::Texture depth, surface, specular, emission, coat, sheen, anisotropy;
+    gl::Texture depth, surface, specular, emission, coat, sheen, anisotropy, iridescence;
     gl::Framebuffer geometryPass; // surface, [specular], [emission], [coat], [sheen], depth (not depth alone)
 
   private:

@@ -70,15 +70,16 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     // the environment's light (glTF 2.0 §3.9.3, "occlusionTexture": indirect lighting), so without an
     // environment its map is not sampled (one trilinear fetch a fragment: DamagedHelmet's G-buffer pass
     // 5 ms, docs/performance.md) and the G-buffer's occlusion byte holds 1.
-    const std::uint32_t frameMask = frame.environment ? ~0u : ~variantBit("gbuffer", "OCCLUSION_MAP");
+    const VariantBits frameMask =
+        frame.environment ? ~VariantBits{0} : ~variantBit("gbuffer", "OCCLUSION_MAP");
     const gl::Program* program = nullptr;
-    std::uint32_t programBits = 0;
+    VariantBits programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
     for (std::size_t v = 0; v < frame.visible.size(); ++v) {
         const Drawable* drawable = frame.visible[v];
         const GpuPrimitive& primitive = primitiveOf(drawable);
         if (primitive.unlit != (forward && forward->unlit)) continue; // the other pass's
-        const std::uint32_t variantBits = drawable->variantBits & frameMask;
+        const VariantBits variantBits = drawable->variantBits & frameMask;
         if (!program || variantBits != programBits) {
             std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", variantBits);
             if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
@@ -107,7 +108,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
                 textures.occlusion,       textures.emissive,          textures.specular,
                 textures.specularColor,   textures.clearcoat,         textures.clearcoatRoughness,
                 textures.clearcoatNormal, textures.sheenColor,        textures.sheenRoughness,
-                textures.anisotropy};
+                textures.anisotropy,      textures.iridescence,       textures.iridescenceThickness};
             const auto maps = materialMaps(material);
             for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
                 if (names[slot] == 0) continue;

@@ -202,10 +202,10 @@ gl::Sampler makeSampler(const scene::Sampler& description, float maxAnisotropy) 
 
 // An unlit material's (KHR_materials_unlit) features: its base color map and vertex colors, its alpha
 // mode and sides, and the two targets its zero-reflectance surface and emitted color need.
-std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, std::uint32_t vertex,
-                           const SceneFeatures& features) {
+VariantBits unlitVariant(const scene::Material& material, bool baseColorMap, std::uint32_t vertex,
+                         const SceneFeatures& features) {
     const int uvSet = material.baseColorTexture.effectiveTexCoord();
-    const std::pair<bool, std::uint32_t> bits[] = {
+    const std::pair<bool, VariantBits> bits[] = {
         {baseColorMap && uvSet == 0 && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
         {baseColorMap && uvSet == 1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
         {baseColorMap && material.baseColorTexture.transform.has_value(),
@@ -217,11 +217,12 @@ std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, s
         {true, variantBit("gbuffer", "WRITE_SPECULAR")},
         {true, variantBit("gbuffer", "WRITE_EMISSION")},
         {true, variantBit("gbuffer", "UNLIT_MATERIAL")},
-        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},             // no coat: factor 0 written
-        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")},           // no sheen: color 0 written
-        {features.anisotropyTarget, variantBit("gbuffer", "WRITE_ANISOTROPY")}, // strength 0 written
+        {features.coatTarget, variantBit("gbuffer", "WRITE_COAT")},               // no coat: factor 0 written
+        {features.sheenTarget, variantBit("gbuffer", "WRITE_SHEEN")},             // no sheen: color 0 written
+        {features.anisotropyTarget, variantBit("gbuffer", "WRITE_ANISOTROPY")},   // strength 0 written
+        {features.iridescenceTarget, variantBit("gbuffer", "WRITE_IRIDESCENCE")}, // factor 0 written
     };
-    std::uint32_t variant = 0;
+    VariantBits variant = 0;
     for (const auto& [on, bit] : bits)
         if (on) variant |= bit;
     return variant;
@@ -231,8 +232,8 @@ std::uint32_t unlitVariant(const scene::Material& material, bool baseColorMap, s
 // coordinates and tangents are interpolated only where a sampled map needs them (a varying costs its
 // interpolation at every fragment), and KHR_texture_transform only where a sampled map has one (the
 // identity's matrix product per map and fragment cost DamagedHelmet's G-buffer pass 4.5 ms).
-std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Material& material,
-                               const MaterialTextures& textures, const SceneFeatures& features) {
+VariantBits primitiveVariant(const GpuPrimitive& primitive, const scene::Material& material,
+                             const MaterialTextures& textures, const SceneFeatures& features) {
     const std::uint32_t vertex = primitive.vertexFeatures;
     const bool hasUv = (vertex & VERTEX_UV0) || (vertex & VERTEX_UV1);
     if (material.unlit) return unlitVariant(material, hasUv && textures.baseColor, vertex, features);
@@ -265,13 +266,25 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
     const bool anisotropic =
         features.anisotropyTarget && material.hasAnisotropy() && (vertex & VERTEX_TANGENTS);
     const bool anisotropyMap = anisotropic && hasUv && textures.anisotropy;
-    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,     metalRoughMap || metalRoughInAlpha,
-                                                    normalMap,        occlusionMap,
-                                                    emissiveMap,      specularMap,
-                                                    specularColorMap, coatMap,
-                                                    coatRoughnessMap, coatNormalMap,
-                                                    sheenColorMap,    sheenRoughnessMap,
-                                                    anisotropyMap};
+    // KHR_materials_iridescence: only a material with a film samples its maps.
+    const bool filmed = features.iridescenceTarget && material.hasIridescence();
+    const bool iridescenceMap = filmed && hasUv && textures.iridescence;
+    const bool iridescenceThicknessMap = filmed && hasUv && textures.iridescenceThickness;
+    const bool used[shading::MATERIAL_MAP_COUNT] = {baseColorMap,
+                                                    metalRoughMap || metalRoughInAlpha,
+                                                    normalMap,
+                                                    occlusionMap,
+                                                    emissiveMap,
+                                                    specularMap,
+                                                    specularColorMap,
+                                                    coatMap,
+                                                    coatRoughnessMap,
+                                                    coatNormalMap,
+                                                    sheenColorMap,
+                                                    sheenRoughnessMap,
+                                                    anisotropyMap,
+                                                    iridescenceMap,
+                                                    iridescenceThicknessMap};
     const auto maps = materialMaps(material);
     bool anyMap = false, anyMapOnUv1 = false, anyTransform = false;
     for (int slot = 0; slot < shading::MATERIAL_MAP_COUNT; ++slot) {
@@ -280,7 +293,7 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         anyMapOnUv1 |= used[slot] && ref.effectiveTexCoord() == 1;
         anyTransform |= used[slot] && ref.transform.has_value();
     }
-    const std::pair<bool, std::uint32_t> bits[] = {
+    const std::pair<bool, VariantBits> bits[] = {
         {normalMap || coatNormalMap || anisotropic, variantBit("gbuffer", "HAS_TANGENTS")},
         {anyMap && (vertex & VERTEX_UV0), variantBit("gbuffer", "HAS_UV0")},
         {anyMapOnUv1 && (vertex & VERTEX_UV1), variantBit("gbuffer", "HAS_UV1")},
@@ -308,8 +321,11 @@ std::uint32_t primitiveVariant(const GpuPrimitive& primitive, const scene::Mater
         {sheenRoughnessInColor, variantBit("gbuffer", "SHEEN_ROUGHNESS_IN_COLOR_MAP")},
         {features.anisotropyTarget, variantBit("gbuffer", "WRITE_ANISOTROPY")},
         {anisotropyMap, variantBit("gbuffer", "ANISOTROPY_MAP")},
+        {features.iridescenceTarget, variantBit("gbuffer", "WRITE_IRIDESCENCE")},
+        {iridescenceMap, variantBit("gbuffer", "IRIDESCENCE_MAP")},
+        {iridescenceThicknessMap, variantBit("gbuffer", "IRIDESCENCE_THICKNESS_MAP")},
     };
-    std::uint32_t variant = 0;
+    VariantBits variant = 0;
     for (const auto& [on, bit] : bits)
         if (on) variant |= bit;
     return variant;
@@ -457,6 +473,11 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             textures.anisotropy = textureFor(material.anisotropyTexture, false);
             features_.anisotropyTarget = true;
         }
+        if (material.hasIridescence()) {
+            textures.iridescence = textureFor(material.iridescenceTexture, false);
+            textures.iridescenceThickness = textureFor(material.iridescenceThicknessTexture, false);
+            features_.iridescenceTarget = true;
+        }
         if (material.usesSpecularExtension) {
             textures.specular = textureFor(material.specularTexture, false);
             textures.specularColor = textureFor(material.specularColorTexture, true);
@@ -477,19 +498,19 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
         minimumRoughness_ = std::min(minimumRoughness_, material.roughnessFactor * leastGreen);
     }
 
-    // The sheen's and anisotropy's maps (and the sheen's albedo table) sit on units past the 16 GL 4.5
-    // guarantees a stage (constants.glsl).
-    if (features_.sheenTarget || features_.anisotropyTarget) {
-        const int needed = features_.anisotropyTarget ? shading::MATERIAL_ANISOTROPY_UNIT + 1
-                                                      : shading::SHEEN_ALBEDO_UNIT + 1;
+    // The sheen's, anisotropy's and iridescence's maps (and the sheen's albedo table) sit on units past
+    // the 16 GL 4.5 guarantees a stage (constants.glsl).
+    if (features_.sheenTarget || features_.anisotropyTarget || features_.iridescenceTarget) {
+        const int needed = features_.iridescenceTarget  ? shading::MATERIAL_IRIDESCENCE_THICKNESS_UNIT + 1
+                           : features_.anisotropyTarget ? shading::MATERIAL_ANISOTROPY_UNIT + 1
+                                                        : shading::SHEEN_ALBEDO_UNIT + 1;
         GLint units = 0;
         glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
         if (units < needed)
-            throw std::out_of_range(
-                scene.sourcePath + ": " +
-                (features_.anisotropyTarget ? "KHR_materials_anisotropy" : "KHR_materials_sheen") +
-                " needs " + std::to_string(needed) + " fragment texture units, this OpenGL context has " +
-                std::to_string(units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
+            throw std::out_of_range(scene.sourcePath + ": this scene's materials (KHR_materials_sheen, " +
+                                    "anisotropy or iridescence) need " + std::to_string(needed) +
+                                    " fragment texture units, this OpenGL context has " +
+                                    std::to_string(units) + " (GL_MAX_TEXTURE_IMAGE_UNITS)");
     }
     if (features_.sheenTarget) {
         const std::vector<float>& table = shading::sheenAlbedoTable();

@@ -4,6 +4,7 @@
 // Built once at load; a frame only reads it.
 
 #include "gl/Objects.h"
+#include "render/ProgramVariants.h"
 #include "render/SceneFeatures.h"
 #include "scene/Scene.h"
 #include "spatial/ObjectBvh.h"
@@ -54,7 +55,7 @@ struct GpuPrimitive {
     // The G-buffer program's features this primitive draws with (variantBit("gbuffer", ...)): its vertex
     // attributes, the maps its material samples, its alpha and face modes, the scene's optional targets.
     // Baked at load: a draw only looks its program up.
-    std::uint32_t variantBits = 0;
+    VariantBits variantBits = 0;
 };
 
 struct Drawable {
@@ -66,7 +67,7 @@ struct Drawable {
     bool mirrored = false; // negative determinant: front faces wind clockwise (glTF 2.0 §3.7.4)
     // Its G-buffer program's features: the primitive's, and HAS_SKIN (HAS_SKIN_8), HAS_MORPH and
     // HAS_INSTANCES where this instance is skinned, morphed or one of EXT_mesh_gpu_instancing's.
-    std::uint32_t variantBits = 0;
+    VariantBits variantBits = 0;
     // Motion, as the last pose set it (DrawUploadPass makes it camera-relative each frame): per joint
     // world(joint) * inverseBind (empty: not skinned), and the morph weights (empty: no targets).
     std::vector<glm::dmat4> skinMatrices;
@@ -91,7 +92,7 @@ struct PoseUpdate {
 struct MaterialTextures {
     GLuint baseColor = 0, metallicRoughness = 0, normal = 0, occlusion = 0, emissive = 0, specular = 0,
            specularColor = 0, clearcoat = 0, clearcoatRoughness = 0, clearcoatNormal = 0, sheenColor = 0,
-           sheenRoughness = 0, anisotropy = 0;
+           sheenRoughness = 0, anisotropy = 0, iridescence = 0, iridescenceThickness = 0;
     // The roughness in baseColor's alpha and the metallic in normal's, metallicRoughness 0
     // (MetallicRoughnessInAlpha.h: one texture sample fewer).
     bool metallicRoughnessInAlpha = false;

@@ -18,7 +18,9 @@ materialMaps(const scene::Material& material) {
             &material.clearcoatNormalTexture,
             &material.sheenColorTexture,
             &material.sheenRoughnessTexture,
-            &material.anisotropyTexture};
+            &material.anisotropyTexture,
+            &material.iridescenceTexture,
+            &material.iridescenceThicknessTexture};
 }
 
 MaterialBlock makeMaterialBlock(const scene::Material& material) {
@@ -40,6 +42,8 @@ MaterialBlock makeMaterialBlock(const scene::Material& material) {
     block.clearcoatNormalScale = material.clearcoatNormalScale;
     block.sheenColor = material.sheenColorFactor;
     block.sheenRoughness = material.sheenRoughnessFactor;
+    block.iridescence = glm::vec4(material.iridescenceFactor, material.iridescenceIor,
+                                  material.iridescenceThicknessMinimum, material.iridescenceThicknessMaximum);
     block.anisotropy = glm::vec4(material.anisotropyStrength, std::cos(material.anisotropyRotation),
                                  std::sin(material.anisotropyRotation), 0.0f);
     const auto maps = materialMaps(material);

@@ -26,10 +26,11 @@ struct MaterialBlock {
     glm::vec3 sheenColor{0.0f};                                 // 96: KHR_materials_sheen
     float sheenRoughness = 0.0f;                                // 108
     glm::vec4 anisotropy{0.0f, 1.0f, 0.0f, 0.0f};               // 112: strength, cos and sin of the rotation
-    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 128: std140 int[] strides 16
-    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 336: mat3 columns as vec4
+    glm::vec4 iridescence{0.0f, 1.3f, 100.0f, 400.0f};          // 128: factor, ior, thickness min, max
+    glm::ivec4 texCoord[shading::MATERIAL_MAP_COUNT] = {};      // 144: std140 int[] strides 16
+    glm::vec4 uvTransform[shading::MATERIAL_MAP_COUNT][3] = {}; // 384: mat3 columns as vec4
 };
-static_assert(sizeof(MaterialBlock) == 960, "MaterialBlock must match gbuffer.frag's std140 Material block");
+static_assert(sizeof(MaterialBlock) == 1104, "MaterialBlock must match gbuffer.frag's std140 Material block");
 
 // The texture unit of each material slot (MATERIAL_*_UNIT): the clearcoat and sheen maps' units are
 // not contiguous with the others' (constants.glsl).
@@ -46,7 +47,9 @@ inline constexpr int MATERIAL_UNITS[shading::MATERIAL_MAP_COUNT] = {
     shading::MATERIAL_CLEARCOAT_NORMAL_UNIT,
     shading::MATERIAL_SHEEN_COLOR_UNIT,
     shading::MATERIAL_SHEEN_ROUGHNESS_UNIT,
-    shading::MATERIAL_ANISOTROPY_UNIT};
+    shading::MATERIAL_ANISOTROPY_UNIT,
+    shading::MATERIAL_IRIDESCENCE_UNIT,
+    shading::MATERIAL_IRIDESCENCE_THICKNESS_UNIT};
 
 // The block of a material (its texture slots in MATERIAL_*_UNIT order).
 MaterialBlock makeMaterialBlock(const scene::Material& material);

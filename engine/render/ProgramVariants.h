@@ -41,18 +41,22 @@ constexpr std::string_view nthDefine(std::string_view defines, int n) {
     }
 }
 
+// A program's variant key: one bit per feature define of its row (the G-buffer's has more than 32).
+using VariantBits = std::uint64_t;
+inline constexpr int MAX_VARIANT_DEFINES = 64;
+
 // The bit of a feature define in its program's variant key: 1 << its place in the table's row.
-consteval std::uint32_t variantBit(std::string_view program, std::string_view define) {
+consteval VariantBits variantBit(std::string_view program, std::string_view define) {
     const std::string_view defines = programRow(program).defines;
-    for (int i = 0; i < 32; ++i) {
+    for (int i = 0; i < MAX_VARIANT_DEFINES; ++i) {
         const std::string_view name = nthDefine(defines, i);
         if (name.empty()) break;
-        if (name == define) return 1u << i;
+        if (name == define) return VariantBits{1} << i;
     }
     throw "define not in the program's row of shaders/Programs.cmake";
 }
 
 // The defines of a variant key, in the table's order.
-std::vector<gl::ShaderDefine> variantDefines(std::string_view program, std::uint32_t bits);
+std::vector<gl::ShaderDefine> variantDefines(std::string_view program, VariantBits bits);
 
 } // namespace nacre::render

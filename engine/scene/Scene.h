@@ -164,6 +164,17 @@ struct Material {
     TextureRef anisotropyTexture; // linear: RG direction in [-1, 1] (tangent space), B strength
     bool hasAnisotropy() const { return anisotropyStrength > 0.0f; }
 
+    // KHR_materials_iridescence: a thin film over the material, of index iridescenceIor and thickness
+    // mix(minimum, maximum, thickness texture G) nanometres (the maximum without a texture). Absent
+    // (factor 0) without the extension.
+    float iridescenceFactor = 0.0f;
+    TextureRef iridescenceTexture; // linear, R channel
+    float iridescenceIor = 1.3f;
+    float iridescenceThicknessMinimum = 100.0f;
+    float iridescenceThicknessMaximum = 400.0f;
+    TextureRef iridescenceThicknessTexture; // linear, G channel
+    bool hasIridescence() const { return iridescenceFactor > 0.0f; }
+
     bool hasSheen() const {
         return sheenColorFactor.x > 0.0f || sheenColorFactor.y > 0.0f || sheenColorFactor.z > 0.0f;
     }

@@ -28,7 +28,7 @@ BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v) {
     p.dielectricF90 = m.specularWeight;
     float metallic = clamp(m.metallic, 0.0f, 1.0f);
     p.specularF0 = mix(p.dielectricF0, m.baseColor, metallic);
-    p.specularF90 = mix(p.dielectricF90, 1.0f, metallic);
+    p.specularF90 = vec3(mix(p.dielectricF90, 1.0f, metallic));
     p.diffuse = (1.0f - metallic) * diffuseLambert(m.baseColor);
     return p;
 }

@@ -35,7 +35,7 @@ struct BrdfPoint {
     vec3 dielectricF0;    // specularWeight * dielectricF0
     float dielectricF90;  // specularWeight
     vec3 specularF0;      // mix(dielectricF0, baseColor, metallic): both lobes' Fresnel in one
-    float specularF90;    // mix(dielectricF90, 1, metallic)
+    vec3 specularF90;     // mix(dielectricF90, 1, metallic), grey (KHR_materials_iridescence colors it)
     vec3 diffuse;         // (1 - metallic) diffuseLambert(baseColor)
 };
 BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v);

@@ -14,4 +14,5 @@ nacre_add_library(shading
         Sheen.cpp
         SheenAlbedo.cpp
         Anisotropy.cpp
+        Iridescence.cpp
     DEPS nacre::math glm::glm)

@@ -89,7 +89,7 @@ struct BrdfPoint {
     vec3 dielectricF0;    // specularWeight * dielectricF0
     float dielectricF90;  // specularWeight
     vec3 specularF0;      // mix(dielectricF0, baseColor, metallic): both lobes' Fresnel in one
-    float specularF90;    // mix(dielectricF90, 1, metallic)
+    vec3 specularF90;     // mix(dielectricF90, 1, metallic), grey (KHR_materials_iridescence colors it)
     vec3 diffuse;         // (1 - metallic) diffuseLambert(baseColor)
 };
 
@@ -108,7 +108,7 @@ BrdfPoint prepareBrdfPoint(MaterialInputs m, vec3 n, vec3 v) {
     p.dielectricF90 = m.specularWeight;
     float metallic = clamp(m.metallic, 0.0f, 1.0f);
     p.specularF0 = mix(p.dielectricF0, m.baseColor, metallic);
-    p.specularF90 = mix(p.dielectricF90, 1.0f, metallic);
+    p.specularF90 = vec3(mix(p.dielectricF90, 1.0f, metallic));
     p.diffuse = (1.0f - metallic) * diffuseLambert(m.baseColor);
     return p;
 }

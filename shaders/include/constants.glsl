@@ -122,7 +122,10 @@ NACRE_CONSTANT(int, MATERIAL_SHEEN_ROUGHNESS_UNIT, 17)
 NACRE_CONSTANT(int, SHEEN_ALBEDO_UNIT, 18)
 // KHR_materials_anisotropy's map (direction RG, strength B): slot 12.
 NACRE_CONSTANT(int, MATERIAL_ANISOTROPY_UNIT, 19)
-NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 13)
+// KHR_materials_iridescence's maps (factor R, thickness G): slots 13-14.
+NACRE_CONSTANT(int, MATERIAL_IRIDESCENCE_UNIT, 20)
+NACRE_CONSTANT(int, MATERIAL_IRIDESCENCE_THICKNESS_UNIT, 21)
+NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 15)
 // The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
 // environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
 NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)

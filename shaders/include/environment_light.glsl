@@ -58,6 +58,22 @@ vec3 environmentLight(MaterialInputs material, vec3 n, vec3 v, float occlusion) 
     return environmentLightAbout(material, n, v, n, occlusion);
 }
 
+#ifdef HAS_IRIDESCENCE
+// environmentLightAbout from a BrdfPoint's Fresnel ends and diffuse weight (an iridescent point's:
+// iridescence.glsl's environmentTimesBrdfAt) instead of the material's.
+vec3 environmentLightAt(BrdfPoint p, float roughness, vec3 reflectionNormal, float occlusion) {
+    vec3 irradianceOverPi = max(shIrradianceOverPi(ENV_FROM_WORLD * p.n), vec3(0.0f)) * ENV_INTENSITY;
+    vec2 dfg = texture(uDfg, vec2(p.NdotV, roughness)).rg;
+    vec3 reflected = ENV_FROM_WORLD * reflect(-p.v, reflectionNormal);
+#ifdef ENV_SPECULAR_SH
+    vec3 prefiltered = specularFromSh(reflected, roughness) * ENV_INTENSITY;
+#else
+    vec3 prefiltered = textureLod(uEnvSpecular, reflected, roughness * ENV_MAX_LEVEL).rgb * ENV_INTENSITY;
+#endif
+    return environmentTimesBrdfAt(p, irradianceOverPi, prefiltered, dfg) * occlusion;
+}
+#endif
+
 #ifdef HAS_COAT
 // The coat's share of the environment light (clearcoat.glsl's coatEnvironmentTimesBrdf): the radiance
 // prefiltered at the coat's roughness around the reflection off the coat's normal, its DFG at N_c.V.
@@ -94,11 +110,15 @@ vec3 sheenEnvironmentLight(SheenPoint s, vec3 n, vec3 v, float occlusion) {
 // the layer's own share.
 vec3 layeredEnvironmentLight(MaterialInputs material, BrdfPoint point, float occlusion, SurfaceLayers layers) {
     vec3 n = point.n, v = point.v;
+    vec3 reflectionNormal = n;
 #ifdef HAS_ANISOTROPY
-    vec3 radiance = environmentLightAbout(
-        material, n, v, anisotropicBentNormal(layers.anisotropy, point, material.perceptualRoughness), occlusion);
+    reflectionNormal = anisotropicBentNormal(layers.anisotropy, point, material.perceptualRoughness);
+#endif
+#ifdef HAS_IRIDESCENCE
+    // The split sum from the point's (iridescent) Fresnel ends: iridescence.glsl's environmentTimesBrdfAt.
+    vec3 radiance = environmentLightAt(point, material.perceptualRoughness, reflectionNormal, occlusion);
 #else
-    vec3 radiance = environmentLight(material, n, v, occlusion);
+    vec3 radiance = environmentLightAbout(material, n, v, reflectionNormal, occlusion);
 #endif
 #ifdef HAS_SHEEN
     radiance = radiance * layers.sheen.baseWeight + sheenEnvironmentLight(layers.sheen, n, v, occlusion);

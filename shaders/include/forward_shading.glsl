@@ -33,6 +33,9 @@ struct LayerInputs {
 #ifdef HAS_ANISOTROPY
     vec4 anisotropy;  // direction (unit), strength
 #endif
+#ifdef HAS_IRIDESCENCE
+    vec3 iridescence;  // factor, film index, thickness (nm)
+#endif
 };
 #endif
 
@@ -48,6 +51,12 @@ void shadeForward(vec3 position, vec3 n, MaterialInputs material, vec3 emission,
 #ifdef HAS_LAYERS
     // gbuffer_read.glsl's readLayers from the unquantized values.
     SurfaceLayers layers;
+#if !defined(HAS_ANISOTROPY) && !defined(HAS_SHEEN) && !defined(HAS_COAT)
+    layers.unused = 0.0f;  // the film alone: the placeholder (light_loop.glsl)
+#endif
+#ifdef HAS_IRIDESCENCE
+    point = iridescentBrdfPoint(point, material, inputs.iridescence.x, inputs.iridescence.y, inputs.iridescence.z);
+#endif
 #ifdef HAS_ANISOTROPY
     layers.anisotropy =
         prepareAnisotropyPoint(inputs.anisotropy.xyz, inputs.anisotropy.w, material.perceptualRoughness, point);

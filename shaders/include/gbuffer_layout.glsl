@@ -6,7 +6,8 @@
 // format conversion (docs/performance.md). A target is allocated only when the scene needs it: the
 // specular target with KHR_materials_ior/specular, emission with emissive (or unlit) materials, coat
 // with KHR_materials_clearcoat, sheen with KHR_materials_sheen, anisotropy with
-// KHR_materials_anisotropy.
+// KHR_materials_anisotropy, iridescence with KHR_materials_iridescence.
+//   (Each target is read on the texture unit of its location's number, but iridescence's: below.)
 //   0 depth      DEPTH32F   reversed Z, for the depth test and the tile culling's depth bounds; the
 //                           lighting pass reads the same depth from the surface target's w.
 //                           Texture unit 0; no color output at location 0.
@@ -22,6 +23,7 @@
 //                           (unorm8, high byte): packBaseColorOcclusion's word
 //   6 anisotropy RG32UI     KHR_materials_anisotropy: x: the direction (octahedral, 2 x unorm16);
 //                           y: strength (unorm16, low bits)
+//   7 iridescence RG32UI    KHR_materials_iridescence: factor, film index, thickness (nm), 3 x half float
 #define GBUFFER_DEPTH 0
 #define GBUFFER_SURFACE 1
 #define GBUFFER_SPECULAR 2
@@ -29,4 +31,10 @@
 #define GBUFFER_COAT 4
 #define GBUFFER_SHEEN 5
 #define GBUFFER_ANISOTROPY 6
+#define GBUFFER_IRIDESCENCE 7
+// Unit 7 is the light texels' (constants.glsl's LIGHT_TEXELS_UNIT) in the passes that read the G-buffer:
+// the iridescence target is read on unit 12, which only the geometry and forward passes' morph deltas
+// use (MORPH_DELTAS_UNIT; no G-buffer reader morphs). Unit 13, tried first, read as zeros in AOV-only
+// frames on llvmpipe (the lighting pass read it right); the cause was not found.
+#define GBUFFER_IRIDESCENCE_UNIT 12
 #endif

@@ -28,6 +28,9 @@ layout(binding = GBUFFER_SHEEN) uniform usampler2D gSheen;
 #ifdef HAS_ANISOTROPY_TARGET
 layout(binding = GBUFFER_ANISOTROPY) uniform usampler2D gAnisotropy;
 #endif
+#ifdef HAS_IRIDESCENCE_TARGET
+layout(binding = GBUFFER_IRIDESCENCE_UNIT) uniform usampler2D gIridescence;
+#endif
 
 // The camera-relative world position of a covered pixel. The surface target is not cleared: its words
 // mean something only where a surface was drawn, the only pixels the passes that read it shade (their
@@ -95,11 +98,28 @@ vec4 readAnisotropy(ivec2 pixel) {
 }
 #endif
 
+#ifdef HAS_IRIDESCENCE_TARGET
+// The film at a covered pixel (KHR_materials_iridescence): factor (0 where the material has none), film
+// index, thickness in nm.
+vec3 readIridescence(ivec2 pixel) {
+    return unpackHalf3(texelFetch(gIridescence, pixel, 0).xy);
+}
+#endif
+
 #ifdef HAS_LAYERS
 // The layers at a covered pixel over its base point (light_loop.glsl's SurfaceLayers); baseRoughness:
-// the base's perceptual roughness.
-SurfaceLayers readLayers(ivec2 pixel, BrdfPoint point, float baseRoughness) {
+// the base's perceptual roughness. With HAS_IRIDESCENCE the point's Fresnel ends become the film's
+// (iridescence.glsl), before the layers that read the point are prepared.
+SurfaceLayers readLayers(ivec2 pixel, inout BrdfPoint point, MaterialInputs material) {
+    float baseRoughness = material.perceptualRoughness;
     SurfaceLayers layers;
+#if !defined(HAS_ANISOTROPY) && !defined(HAS_SHEEN) && !defined(HAS_COAT)
+    layers.unused = 0.0f;  // the film alone: the placeholder (light_loop.glsl)
+#endif
+#ifdef HAS_IRIDESCENCE
+    vec3 film = readIridescence(pixel);
+    point = iridescentBrdfPoint(point, material, film.x, film.y, film.z);
+#endif
 #ifdef HAS_ANISOTROPY
     vec4 anisotropy = readAnisotropy(pixel);
     layers.anisotropy = prepareAnisotropyPoint(anisotropy.xyz, anisotropy.w, baseRoughness, point);

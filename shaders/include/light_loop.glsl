@@ -56,12 +56,21 @@ uniform int uLightCount;
 #define HAS_ANISOTROPY
 #include "include/anisotropy.glsl"
 #endif
-#if defined(HAS_COAT) || defined(HAS_SHEEN) || defined(HAS_ANISOTROPY)
+#if defined(HAS_IRIDESCENCE_TARGET) || (defined(FORWARD) && defined(WRITE_IRIDESCENCE))
+#define HAS_IRIDESCENCE
+#include "include/iridescence.glsl"
+#endif
+#if defined(HAS_COAT) || defined(HAS_SHEEN) || defined(HAS_ANISOTROPY) || defined(HAS_IRIDESCENCE)
 #define HAS_LAYERS
 // The glTF layering, inside out (the Khronos Sample Viewer's "Layer blending"): the base (its specular
-// lobe stretched with HAS_ANISOTROPY, anisotropy.glsl), under the sheen (sheen.glsl), under the coat
-// (clearcoat.glsl). Each layer scales what is under it and adds its own lobe.
+// lobe stretched with HAS_ANISOTROPY, anisotropy.glsl; its Fresnel ends a thin film's with
+// HAS_IRIDESCENCE, iridescence.glsl, folded into the BrdfPoint itself by readLayers), under the sheen
+// (sheen.glsl), under the coat (clearcoat.glsl). Each layer scales what is under it and adds its own lobe.
+// Without anisotropy, sheen or coat the struct holds only a placeholder (GLSL has no empty struct).
 struct SurfaceLayers {
+#if !defined(HAS_ANISOTROPY) && !defined(HAS_SHEEN) && !defined(HAS_COAT)
+    float unused;
+#endif
 #ifdef HAS_ANISOTROPY
     AnisotropyPoint anisotropy;
 #endif

@@ -88,6 +88,10 @@ nacre_add_sample_golden(SheenCloth NAME SheenCloth-env ARGS --env ${NACRE_SHARED
 # roughness (columns); the environment shows the bent reflection.
 nacre_add_sample_golden(AnisotropyStrengthTest)
 nacre_add_sample_golden(AnisotropyStrengthTest NAME AnisotropyStrengthTest-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
+# KHR_materials_iridescence: thin films over a dielectric, a metal and a transmissive base (drawn
+# opaque: transmission is issue 17's), under the scene's lights and with an environment.
+nacre_add_sample_golden(IridescenceSuzanne)
+nacre_add_sample_golden(IridescenceSuzanne NAME IridescenceSuzanne-env ARGS --env ${NACRE_SHARED_ASSETS}/hdr/studio_small_03_1k.hdr)
 nacre_add_sample_golden(Cameras NAME Cameras-perspective ARGS --camera 0)
 nacre_add_sample_golden(Cameras NAME Cameras-orthographic ARGS --camera 1)
 nacre_add_sample_golden(MultipleScenes NAME MultipleScenes-scene0 ARGS --scene 0)

@@ -285,6 +285,12 @@ TEST(FramePlan, OptionalTargetsOnlyForTheSceneThatNeedsThem) {
     EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines, [](const gl::ShaderDefine& d) {
         return d.name == "HAS_ANISOTROPY_TARGET";
     }));
+    EXPECT_FALSE(planFrame(in).hasTarget(TARGET_IRIDESCENCE));
+    in.features.iridescenceTarget = true; // KHR_materials_iridescence: its target and lighting variant
+    EXPECT_TRUE(planFrame(in).hasTarget(TARGET_IRIDESCENCE));
+    EXPECT_TRUE(std::ranges::any_of(planFrame(in).lightingDefines, [](const gl::ShaderDefine& d) {
+        return d.name == "HAS_IRIDESCENCE_TARGET";
+    }));
     in.settings.path = RenderPath::Forward; // the forward path keeps no G-buffer target
     EXPECT_EQ(planFrame(in).targets, TARGET_DEPTH | TARGET_DISPLAY);
 }

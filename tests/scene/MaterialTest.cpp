@@ -264,6 +264,50 @@ TEST(Material, AnisotropyExtension) {
     }
 }
 
+TEST(Material, IridescenceExtension) {
+    GltfWriter writer = texturedWriter(Json::array({
+        {{"extensions",
+          {{"KHR_materials_iridescence",
+            {{"iridescenceFactor", 0.7},
+             {"iridescenceTexture", {{"index", 0}}},
+             {"iridescenceIor", 1.8},
+             {"iridescenceThicknessMinimum", 200},
+             {"iridescenceThicknessMaximum", 600},
+             {"iridescenceThicknessTexture", {{"index", 0}, {"texCoord", 1}}}}}}}},
+        {{"extensions", {{"KHR_materials_iridescence", Json::object()}}}},
+    }));
+    const auto scene = writer.load(testFolder() / "iridescence.gltf");
+    const auto& m = scene.materials.at(0);
+    EXPECT_FLOAT_EQ(m.iridescenceFactor, 0.7f);
+    EXPECT_FLOAT_EQ(m.iridescenceIor, 1.8f);
+    EXPECT_FLOAT_EQ(m.iridescenceThicknessMinimum, 200.0f);
+    EXPECT_FLOAT_EQ(m.iridescenceThicknessMaximum, 600.0f);
+    EXPECT_TRUE(m.iridescenceTexture.present());
+    EXPECT_EQ(m.iridescenceThicknessTexture.texCoord, 1);
+    EXPECT_TRUE(m.hasIridescence());
+    const auto& defaults = scene.materials.at(1); // the extension's defaults: factor 0, 1.3, 100-400 nm
+    EXPECT_FALSE(defaults.hasIridescence());
+    EXPECT_FLOAT_EQ(defaults.iridescenceIor, 1.3f);
+    EXPECT_FLOAT_EQ(defaults.iridescenceThicknessMinimum, 100.0f);
+    EXPECT_FLOAT_EQ(defaults.iridescenceThicknessMaximum, 400.0f);
+
+    const std::pair<Json, const char*> bad[] = {
+        {{{"iridescenceFactor", 1.5}}, "iridescenceFactor must be in [0, 1]"},
+        {{{"iridescenceIor", 0.5}}, "iridescenceIor must be >= 1"},
+        {{{"iridescenceThicknessMaximum", -1}}, "iridescenceThicknessMaximum must be >= 0"},
+    };
+    for (const auto& [extension, message] : bad) {
+        GltfWriter badWriter =
+            texturedWriter(Json::array({{{"extensions", {{"KHR_materials_iridescence", extension}}}}}));
+        try {
+            (void)badWriter.load(testFolder() / "bad-iridescence.gltf");
+            ADD_FAILURE() << "loaded " << extension.dump();
+        } catch (const nacre::scene::LoadError& error) {
+            EXPECT_NE(std::string(error.what()).find(message), std::string::npos) << error.what();
+        }
+    }
+}
+
 TEST(Sampler, GlEnumsAndDefaultsForUndefinedFilters) {
     GltfWriter writer;
     writer.push("images", {{"uri", pngDataUri()}});

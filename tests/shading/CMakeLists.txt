@@ -4,6 +4,7 @@ nacre_add_gtest(NAME shading_tests
         ClearcoatTest.cpp
         SheenTest.cpp
         AnisotropyTest.cpp
+        IridescenceTest.cpp
         WhiteFurnaceTest.cpp
         LightsTest.cpp
         LightRadiusTest.cpp

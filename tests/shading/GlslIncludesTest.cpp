@@ -57,6 +57,9 @@ void main() {
     AnisotropyPoint aniso = prepareAnisotropyPoint(vec3(1.0, 0.0, 0.0), 0.5, 0.3, base);
     c += anisotropicBrdfTimesCosineAt(base, aniso, normalize(vec3(0.1, 0.2, 1.0))) + anisotropicBentNormal(aniso, base, 0.3)
          + vec3(D_GGX_anisotropic(0.9, 0.1, 0.2, 0.3, 0.1));
+    BrdfPoint filmed = iridescentBrdfPoint(base, m, 0.8, 1.3, 300.0);
+    c += environmentTimesBrdfAt(filmed, vec3(0.5), vec3(1.0), vec2(0.9, 0.05)) + iridescenceFresnel(1.3, 0.5, 300.0, vec3(0.04))
+         + iridescenceSensitivity(600.0, vec3(0.0));
     c = applyExposure(c, 1.0);
     c = tonemapPbrNeutral(c) + tonemapAces(c) + tonemapAcesExposureBoost(c) + acesRrtOdtFit(c);
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
@@ -76,7 +79,7 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
         std::ofstream out(body);
         for (const char* include :
              {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl",
-              "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl", "anisotropy.glsl"})
+              "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl", "anisotropy.glsl", "iridescence.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -128,6 +131,7 @@ TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
         {{"Clearcoat.cpp"}, "clearcoat.glsl"},
         {{"Sheen.cpp"}, "sheen.glsl"},
         {{"Anisotropy.cpp"}, "anisotropy.glsl"},
+        {{"Iridescence.cpp"}, "iridescence.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;

@@ -17,12 +17,12 @@ constexpr std::array kSupportedExtensions = {
     std::string_view("KHR_texture_transform"),
     std::string_view("KHR_materials_ior"),
     std::string_view("KHR_materials_specular"),
-    std::string_view("KHR_materials_clearcoat"), // Material::clearcoat*: the coat target (docs/pipeline.md)
-    std::string_view("KHR_materials_sheen"),
-    std::string_view("KHR_materials_anisotropy"),   // Material::anisotropy*: the anisotropy target     //
-                                                    // Material::sheen*: the sheen target (docs/pipeline.md)
-    std::string_view("KHR_materials_variants"),     // Scene::materialVariants, scene/MaterialVariants.h
-    std::string_view("KHR_materials_unlit"),        // Material::unlit: the base color is the radiance
+    std::string_view("KHR_materials_clearcoat"),   // Material::clearcoat*: the coat target (docs/pipeline.md)
+    std::string_view("KHR_materials_sheen"),       // Material::sheen*: the sheen target (docs/pipeline.md)
+    std::string_view("KHR_materials_anisotropy"),  // Material::anisotropy*: the anisotropy target
+    std::string_view("KHR_materials_iridescence"), // Material::iridescence*: the iridescence target
+    std::string_view("KHR_materials_variants"),    // Scene::materialVariants, scene/MaterialVariants.h
+    std::string_view("KHR_materials_unlit"),       // Material::unlit: the base color is the radiance
     std::string_view("KHR_draco_mesh_compression"), // DracoDecoder.h, with Debian's libdraco
     std::string_view("EXT_meshopt_compression"),    // MeshoptDecoder.h, with Debian's libmeshoptimizer
     std::string_view("KHR_mesh_quantization"),      // integer attributes: AccessorReader converts them

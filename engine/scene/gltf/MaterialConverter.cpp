@@ -161,6 +161,33 @@ void convertExtensions(const tinygltf::Material& source, Material& material,
         material.anisotropyTexture =
             textureRefFromValue(*anisotropy, "anisotropyTexture", textures, context, place);
     }
+    if (const auto* film = findExtension(source.extensions, "KHR_materials_iridescence", context, where)) {
+        const std::string place = where + ".extensions.KHR_materials_iridescence";
+        const auto number = [&](const char* key, double fallback) {
+            const double value = optionalNumber(*film, key, context, place).value_or(fallback);
+            if (!std::isfinite(value)) context.fail(std::string(key) + " must be finite", place + "." + key);
+            return value;
+        };
+        const double factor = number("iridescenceFactor", 0.0);
+        if (!(factor >= 0.0 && factor <= 1.0))
+            context.fail("iridescenceFactor must be in [0, 1]", place + ".iridescenceFactor");
+        const double ior = number("iridescenceIor", 1.3);
+        if (!(ior >= 1.0)) context.fail("iridescenceIor must be >= 1", place + ".iridescenceIor");
+        const double minimum = number("iridescenceThicknessMinimum", 100.0);
+        const double maximum = number("iridescenceThicknessMaximum", 400.0);
+        if (!(minimum >= 0.0))
+            context.fail("iridescenceThicknessMinimum must be >= 0", place + ".iridescenceThicknessMinimum");
+        if (!(maximum >= 0.0))
+            context.fail("iridescenceThicknessMaximum must be >= 0", place + ".iridescenceThicknessMaximum");
+        material.iridescenceFactor = static_cast<float>(factor);
+        material.iridescenceIor = static_cast<float>(ior);
+        material.iridescenceThicknessMinimum = static_cast<float>(minimum);
+        material.iridescenceThicknessMaximum = static_cast<float>(maximum);
+        material.iridescenceTexture =
+            textureRefFromValue(*film, "iridescenceTexture", textures, context, place);
+        material.iridescenceThicknessTexture =
+            textureRefFromValue(*film, "iridescenceThicknessTexture", textures, context, place);
+    }
     if (const auto* ior = findExtension(source.extensions, "KHR_materials_ior", context, where)) {
         const std::string place = where + ".extensions.KHR_materials_ior";
         material.ior = static_cast<float>(optionalNumber(*ior, "ior", context, place).value_or(1.5));
