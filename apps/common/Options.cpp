@@ -99,8 +99,10 @@ std::string shotUsage() {
            "  --max-total-image-pixels N  refuse images of more pixels in all (default 100000000)\n"
            "  --max-buffer-bytes N    refuse buffers declaring more bytes in all (default 1073741824)\n"
            "  --max-node-depth N      refuse a node hierarchy deeper than N levels (default 1024)\n"
+           "  --max-accessor-bytes N  refuse accessors decoding to more bytes in all, a shared one counted\n"
+           "                          at each use (default 536870912)\n"
            "  --max-gpu-bytes N       refuse a scene whose upload would take more GPU memory (default\n"
-           "                          1610612736, estimated before the upload)\n"
+           "                          805306368, estimated before the upload)\n"
            "  --env FILE              equirectangular HDR environment (.hdr, .exr), +Y up\n"
            "  --env-intensity X       environment radiance scale (default 1)\n"
            "  --env-rotation DEG      environment rotation about +Y (default 0)\n"
@@ -202,6 +204,8 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.limits.maxTotalImagePixels = parseCount(argument, value());
         } else if (argument == "--max-buffer-bytes") {
             options.limits.maxBufferBytes = parseCount(argument, value());
+        } else if (argument == "--max-accessor-bytes") {
+            options.limits.maxAccessorBytes = parseCount(argument, value());
         } else if (argument == "--max-node-depth") {
             options.limits.maxNodeDepth = parseInt(argument, value(), 1);
         } else if (argument == "--max-gpu-bytes") {

@@ -43,7 +43,9 @@ struct ShotOptions {
     // --max-total-image-pixels, --max-buffer-bytes, --max-node-depth; and the GPU memory its upload
     // would take, estimated before it (--max-gpu-bytes).
     scene::LoadLimits limits;
-    std::uint64_t maxGpuBytes = std::uint64_t{3} << 29; // 1.5 GiB
+    // 768 MiB: the sample models need at most 203 MB; on llvmpipe "GPU" memory is the process's own, and
+    // a scene at this estimate peaks near 1.7 GiB resident (docs/reliability.md), under the 2 GiB bound.
+    std::uint64_t maxGpuBytes = std::uint64_t{3} << 28;
     // Environment light (docs/environment.md); none unless --env is given.
     std::filesystem::path environment;
     render::EnvironmentSettings environmentSettings;

@@ -84,7 +84,7 @@ Scene convertModel(tinygltf::Model& model, const std::vector<bool>& undecodedIma
     // any other.
     gltf::decodeMeshoptViews(model, context);
     gltf::decodeDracoPrimitives(model, context);
-    const gltf::AccessorReader reader(model, context);
+    const gltf::AccessorReader reader(model, context, limits.maxAccessorBytes);
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
         scene.meshes.push_back(gltf::convertMesh(model, m, reader, context));
     scene.cameras = gltf::convertCameras(model, context);

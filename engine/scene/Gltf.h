@@ -27,6 +27,10 @@ struct LoadLimits {
         std::uint64_t{100} * 1000 * 1000;                  // all of them (--max-total-image-pixels)
     std::uint64_t maxBufferBytes = std::uint64_t{1} << 30; // the buffers' byteLength sum (--max-buffer-bytes)
     int maxNodeDepth = 1024;                               // nodes from a root to a leaf (--max-node-depth)
+    // The bytes the accessors decode to, counted at every read: an accessor shared by many primitives
+    // or morph targets (or one without a bufferView, all zeros) is counted at each use, so that a small
+    // file cannot decode to gigabytes before the GPU estimate sees it (--max-accessor-bytes).
+    std::uint64_t maxAccessorBytes = std::uint64_t{512} << 20;
 };
 
 struct LoadOptions {

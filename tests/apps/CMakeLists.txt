@@ -39,7 +39,8 @@ nacre_add_shot_tests(bad_input control missing-file malformed-json glb-bad-magic
     accessor-outside-view index-out-of-range texture-out-of-range required-extension image-decode uri-escape
     scene-index camera-index camera-index-without-context)
 # Limits a file meets before it is allocated (docs/reliability.md).
-nacre_add_shot_tests(limits image-pixels total-image-pixels buffer-bytes node-depth gpu-bytes pixel-bomb report)
+nacre_add_shot_tests(limits image-pixels total-image-pixels buffer-bytes node-depth gpu-bytes accessor-bytes
+    shared-accessor-bomb pixel-bomb report)
 # Bad command lines: exit 2 with the usage text.
 nacre_add_shot_tests(usage control unknown-option size-zero size-missing-value output-jpg aov-unknown aov-png
     forward-aov light-culling-unknown)

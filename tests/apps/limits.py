@@ -85,6 +85,46 @@ def node_depth(env):
                         r"the node hierarchy is deeper than the limit of 5 levels")
 
 
+def shared_morph_targets(targets):
+    """The quad with `targets` morph targets all reading one accessor (its positions as displacements):
+    each use is decoded, so the bytes grow with the targets, not with the file."""
+    document, _ = quad_gltf()
+    primitive = document["meshes"][0]["primitives"][0]
+    primitive["targets"] = [{"POSITION": 0} for _ in range(targets)]
+    document["meshes"][0]["weights"] = [0.0] * targets
+    return document
+
+
+def accessor_bytes(env):
+    # The quad's reads: positions, normals, texcoords (4 x 12, 12, 8 bytes as floats) and 6 indices
+    # (4 bytes each as uint32), then 12 targets of 4 x 12 bytes.
+    decoded = 4 * 12 + 4 * 12 + 4 * 8 + 6 * 4 + 12 * 4 * 12
+    refused_then_raised(env, shared_morph_targets(12), "morph", "--max-accessor-bytes", decoded - 1, decoded,
+                        rf"the accessors would decode to more than {decoded - 1} bytes")
+
+
+def shared_accessor_bomb(env):
+    """2048 morph targets sharing one 65 536-vertex accessor, a 3 MB file that decodes to 1.6 GB: refused by
+    the default limit before the allocations, in little memory."""
+    import struct
+    n = 256
+    positions = b"".join(struct.pack("<3f", x / n, y / n, 0.0) for y in range(n) for x in range(n))
+    document = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0},
+                                    "targets": [{"POSITION": 0} for _ in range(2048)]}]}],
+        "buffers": [{"byteLength": len(positions), "uri": "grid.bin"}],
+        "bufferViews": [{"buffer": 0, "byteLength": len(positions)}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": n * n, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 1, 0]}],
+    }
+    (env.work / "grid.bin").write_bytes(positions)
+    scene = write_json(env.work / "bomb.gltf", document)
+    result = env.shot(scene, "-o", env.work / "out.png", "--size", "16x16")
+    check(result.returncode == EXIT_BAD_INPUT, "expected exit 2" + result.describe())
+    check("--max-accessor-bytes N raises it" in result.stderr, "no limit message" + result.describe())
+
+
 def gpu_bytes(env):
     refused_then_raised(env, quad_gltf()[0], "quad", "--max-gpu-bytes", 100, 100000,
                         r"the scene would take about \d+ bytes of GPU memory, over the limit of 100")
@@ -113,6 +153,8 @@ CASES = {
     "buffer-bytes": buffer_bytes,
     "node-depth": node_depth,
     "gpu-bytes": gpu_bytes,
+    "accessor-bytes": accessor_bytes,
+    "shared-accessor-bomb": shared_accessor_bomb,
     "pixel-bomb": pixel_bomb,
     "report": report,
 }

@@ -162,6 +162,14 @@ std::vector<Out> AccessorReader::read(int accessorIndex, const std::string& used
     if (count > kMaxValues / components)
         context_.fail("accessor count " + std::to_string(count) + " too large", where);
     const std::uint64_t elementSize = size * components;
+    // LoadLimits::maxAccessorBytes, before the values are allocated.
+    const std::uint64_t decoded = count * components * sizeof(Out);
+    if (decoded > maxDecodedBytes_ - std::min(decodedBytes_, maxDecodedBytes_))
+        context_.fail("the accessors would decode to more than " + std::to_string(maxDecodedBytes_) +
+                          " bytes (" + std::to_string(decodedBytes_) + " so far, this one " +
+                          std::to_string(decoded) + "; nacre-shot --max-accessor-bytes N raises it)",
+                      where);
+    decodedBytes_ += decoded;
 
     // §3.6.2.3: an accessor without a bufferView is all zeros (sparse values may then override some).
     std::vector<Out> values(count * components, Out{});

@@ -14,8 +14,10 @@ namespace nacre::scene::gltf {
 
 class AccessorReader {
   public:
-    AccessorReader(const tinygltf::Model& model, const LoadContext& context)
-        : model_(model), context_(context) {}
+    // maxDecodedBytes: the bytes every read together may decode to (LoadLimits::maxAccessorBytes).
+    AccessorReader(const tinygltf::Model& model, const LoadContext& context,
+                   std::uint64_t maxDecodedBytes = UINT64_MAX)
+        : model_(model), context_(context), maxDecodedBytes_(maxDecodedBytes) {}
 
     // Every component as float: count * components values. Integers are converted as values, or by
     // §3.11's normalization formulas when accessor.normalized is set. `allowedComponentCounts` lists the
@@ -31,6 +33,9 @@ class AccessorReader {
 
     std::size_t elementCount(int accessorIndex, const std::string& usedBy) const;
 
+    // The bytes the reads so far decoded to.
+    std::uint64_t decodedBytes() const { return decodedBytes_; }
+
   private:
     const tinygltf::Accessor& accessor(int accessorIndex, const std::string& usedBy) const;
 
@@ -39,6 +44,8 @@ class AccessorReader {
 
     const tinygltf::Model& model_;
     const LoadContext& context_;
+    std::uint64_t maxDecodedBytes_;
+    mutable std::uint64_t decodedBytes_ = 0;
 };
 
 // Components of an accessor type (TINYGLTF_TYPE_SCALAR 1 ... MAT4 16; 0 for anything else).
