@@ -3,21 +3,16 @@
 // the G-buffer's own position, normal and material (AOVs) plus the emission under the coat, on the
 // deferred path (the coat target) and the forward path; the same sphere without its coat must be told
 // apart. Deferred and forward also agree with an environment (the coat's share of it included).
-#include "environment/EnvironmentMap.h"
-#include "render/Renderer.h"
+#include "MaterialTwinFrame.h"
 #include "shading/Clearcoat.h"
-#include "shading/Lights.h"
 #include "support/GlContext.h"
 #include "support/Shapes.h"
 
-#include <algorithm>
-#include <cmath>
 #include <gtest/gtest.h>
 
 namespace nacre::test {
 namespace {
 
-constexpr int SIZE = 128;
 constexpr float COAT = 0.9f, COAT_ROUGHNESS = 0.15f;
 const glm::vec3 EMISSION(0.05f, 0.02f, 0.01f);
 // GPU against CPU on the G-buffer's inputs, relative to the pixel's value (floor 1e-3): measured at
@@ -37,91 +32,18 @@ scene::Material coated(bool coat) {
     return m;
 }
 
-struct Frame {
-    std::vector<float> radiance, position, normal, albedo, roughness, metallic;
-};
-
-glm::dmat4 lightAt() {
-    glm::dmat4 world(1.0);
-    world[3] = glm::dvec4(1.2, 1.4, 2.6, 1.0);
-    return world;
-}
-
-scene::Light pointLight() {
-    scene::Light point;
-    point.type = scene::Light::Type::Point;
-    point.intensity = 30.0f;
-    return point;
-}
-
-Frame render(bool coat, render::RenderPath path, const render::GpuEnvironment* environment = nullptr) {
-    scene::Scene scene = singleObjectScene(uvSphere(1.0f, 192, 96), coated(coat), 1.25f);
-    addLight(scene, pointLight(), lightAt());
-    const scene::FlatScene flat = scene::flatten(scene, 0);
-    render::GpuScene gpu(scene, flat);
-    const render::CameraView view = render::cameraFromScene(scene, flat, 0, 1.0f);
-    const render::LightSet lights = render::lightsFromScene(scene, flat, view);
-    render::Renderer renderer(gl::defaultShaderRoot());
-    render::FrameSettings settings;
-    settings.width = settings.height = SIZE;
-    settings.output = render::Output::Radiance;
-    settings.path = path;
-    Frame frame;
-    renderer.render(gpu, view, lights, settings, environment);
-    frame.radiance = renderer.readLinear();
-    settings.path = render::RenderPath::Deferred;
-    settings.output = render::Output::AovImage;
-    const std::pair<render::Aov, std::vector<float>*> aovs[] = {{render::Aov::Position, &frame.position},
-                                                                {render::Aov::Normal, &frame.normal},
-                                                                {render::Aov::Albedo, &frame.albedo},
-                                                                {render::Aov::Roughness, &frame.roughness},
-                                                                {render::Aov::Metallic, &frame.metallic}};
-    for (const auto& [aov, out] : aovs) {
-        settings.aov = aov;
-        renderer.render(gpu, view, lights, settings, environment);
-        *out = renderer.readLinear();
-    }
-    return frame;
-}
-
-glm::vec3 at(const std::vector<float>& image, std::size_t pixel) {
-    return {image[pixel * 4], image[pixel * 4 + 1], image[pixel * 4 + 2]};
+twin::Frame render(bool coat, render::RenderPath path, const render::GpuEnvironment* environment = nullptr) {
+    return twin::renderFrame(uvSphere(1.0f, 192, 96), coated(coat), path, environment);
 }
 
 // The CPU twin of the lighting pass for the scene's one light, with or without the coat.
-glm::vec3 twin(const Frame& f, std::size_t pixel, bool coat) {
-    shading::MaterialInputs m;
-    m.baseColor = at(f.albedo, pixel);
-    m.perceptualRoughness = at(f.roughness, pixel).x;
-    m.metallic = at(f.metallic, pixel).x;
-    const glm::vec3 position = at(f.position, pixel), n = at(f.normal, pixel);
-    const glm::vec3 v(0.0f, 0.0f, 1.0f); // the test scene's camera is orthographic, looking down -Z
-    const glm::vec3 toLight = glm::vec3(lightAt()[3]) - position;
-    const float distance = glm::length(toLight);
-    const glm::vec3 l = toLight / distance;
-    const float attenuation = shading::inverseSquareAttenuation(distance, 0.0f);
-    const shading::CoatPoint c = shading::prepareCoatPoint(coat ? COAT : 0.0f, COAT_ROUGHNESS, n, v);
-    const glm::vec3 light = shading::coatedBrdfTimesCosineAt(shading::prepareBrdfPoint(m, n, v), c, l) *
-                            pointLight().intensity * attenuation;
+glm::vec3 shade(const twin::Frame& f, std::size_t pixel, bool coat) {
+    const twin::PixelInputs in = twin::pixelInputs(f, pixel);
+    const shading::CoatPoint c = shading::prepareCoatPoint(coat ? COAT : 0.0f, COAT_ROUGHNESS, in.n, in.v);
+    const glm::vec3 light =
+        shading::coatedBrdfTimesCosineAt(shading::prepareBrdfPoint(in.material, in.n, in.v), c, in.l) *
+        in.irradiance;
     return EMISSION * c.baseWeight + light;
-}
-
-struct Comparison {
-    int covered = 0;
-    double maxRelative = 0.0;
-};
-
-Comparison compare(const Frame& f, bool coatInTwin) {
-    Comparison r;
-    for (std::size_t p = 0; p < std::size_t(SIZE) * SIZE; ++p) {
-        if (f.position[p * 4 + 3] == 0.0f) continue;
-        ++r.covered;
-        const glm::vec3 gpu = at(f.radiance, p), cpu = twin(f, p, coatInTwin);
-        const float scale = std::max({cpu.x, cpu.y, cpu.z, 1e-3f});
-        const glm::vec3 d = glm::abs(gpu - cpu) / scale;
-        r.maxRelative = std::max(r.maxRelative, double(std::max({d.x, d.y, d.z})));
-    }
-    return r;
 }
 
 struct PathCase {
@@ -132,14 +54,16 @@ struct PathCase {
 class ClearcoatGLTest : public GlTest, public ::testing::WithParamInterface<PathCase> {};
 
 TEST_P(ClearcoatGLTest, GpuMatchesTheCpuTwin) {
-    const Frame frame = render(true, GetParam().path);
-    const Comparison c = compare(frame, true);
+    const twin::Frame frame = render(true, GetParam().path);
+    const twin::Comparison c =
+        twin::compareToTwin(frame, [&](std::size_t p) { return shade(frame, p, true); });
     EXPECT_GT(c.covered, 8000); // the disc: pi (SIZE / 2.5)^2 = 8235
     EXPECT_LT(c.maxRelative, MAX_RELATIVE_TO_TWIN) << GetParam().name;
     std::printf("[ clearcoat %s ] %d pixels, GPU vs CPU twin: max %.3g relative\n", GetParam().name,
                 c.covered, c.maxRelative);
     // The twin without the coat is far from the coated image: the comparison can fail.
-    EXPECT_GT(compare(frame, false).maxRelative, 10 * MAX_RELATIVE_TO_TWIN);
+    EXPECT_GT(twin::compareToTwin(frame, [&](std::size_t p) { return shade(frame, p, false); }).maxRelative,
+              10 * MAX_RELATIVE_TO_TWIN);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, ClearcoatGLTest,
@@ -153,31 +77,16 @@ class ClearcoatEnvironmentGLTest : public GlTest {};
 
 // With an environment the coat's share (its prefiltered reflection) is added on both paths alike.
 TEST_F(ClearcoatEnvironmentGLTest, DeferredMatchesForward) {
-    std::vector<glm::vec3> texels;
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 64; ++x) texels.push_back(glm::vec3(0.2f) + glm::vec3(y < 8 ? 4.0f : 0.0f));
-    const auto map = environment::environmentFromTexels(64, 32, std::move(texels), "sky band");
-    render::EnvironmentSettings settings;
-    settings.useCache = false;
-    settings.background = render::EnvironmentBackground::None;
-    const render::GpuEnvironment environment(map, settings, gl::defaultShaderRoot());
-    const Frame deferred = render(true, render::RenderPath::Deferred, &environment);
-    const Frame forward = render(true, render::RenderPath::Forward, &environment);
-    const Frame uncoated = render(false, render::RenderPath::Deferred, &environment);
-    double peak = 0.0, largest = 0.0, coatEffect = 0.0;
-    for (std::size_t i = 0; i < deferred.radiance.size(); ++i)
-        if (i % 4 != 3) peak = std::max(peak, double(deferred.radiance[i]));
-    for (std::size_t i = 0; i < deferred.radiance.size(); ++i) {
-        if (i % 4 == 3) continue;
-        largest = std::max(largest, std::abs(double(deferred.radiance[i]) - forward.radiance[i]) / peak);
-        coatEffect =
-            std::max(coatEffect, std::abs(double(deferred.radiance[i]) - uncoated.radiance[i]) / peak);
-    }
+    const auto environment = twin::skyBandEnvironment();
+    const twin::EnvironmentAgreement r =
+        twin::compareUnderEnvironment(render(true, render::RenderPath::Deferred, environment.get()),
+                                      render(true, render::RenderPath::Forward, environment.get()),
+                                      render(false, render::RenderPath::Deferred, environment.get()));
     std::printf(
         "[ clearcoat environment ] deferred vs forward: max %.3g of the peak; the coat changes %.3g\n",
-        largest, coatEffect);
-    EXPECT_LT(largest, 1e-2);
-    EXPECT_GT(coatEffect, 0.05);
+        r.deferredVsForward, r.layerEffect);
+    EXPECT_LT(r.deferredVsForward, 1e-2);
+    EXPECT_GT(r.layerEffect, 0.05);
 }
 
 } // namespace
