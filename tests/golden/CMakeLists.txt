@@ -74,6 +74,11 @@ endforeach()
 # KHR_materials_unlit: flat colors, whatever the default light (render/UnlitGLTest.cpp holds the
 # radiance to the base color).
 nacre_add_sample_golden(UnlitTest)
+# KHR_materials_emissive_strength (emitters past 1), KHR_materials_specular (its factors and textures),
+# KHR_texture_transform on every slot, and KHR_materials_pbrSpecularGlossiness converted at load.
+foreach(model EmissiveStrengthTest SpecularTest TextureTransformMultiTest SpecGlossVsMetalRough)
+    nacre_add_sample_golden(${model})
+endforeach()
 # KHR_materials_clearcoat, under the default light and with an environment (the coat's reflection).
 nacre_add_sample_golden(ClearCoatTest)
 # KHR_materials_variants: each of the shoe's three variants (the default is midnight's materials).
