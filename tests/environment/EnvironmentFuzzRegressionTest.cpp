@@ -35,16 +35,18 @@ std::uint64_t peakResidentBytes() {
 class EnvironmentFuzzRegression : public testing::TestWithParam<fs::path> {};
 
 TEST_P(EnvironmentFuzzRegression, LoadsOrIsRefusedWithAnEnvironmentError) {
-    // The findings made OpenEXR allocate 1.8 GB (a 5 KB file) and 396 MB (518 bytes): the peak stays far
-    // below.
-    constexpr std::uint64_t PEAK_BOUND = std::uint64_t{128} << 20;
+    // The findings made OpenEXR allocate 1.8 GB (a 5 KB file) and 396 MB (518 bytes): the load raises the
+    // process's peak by far less. The rise is measured, not the peak itself: under scripts/sanitize.sh
+    // AddressSanitizer's own memory puts the process above 128 MiB before anything is loaded.
+    constexpr std::uint64_t PEAK_RISE_BOUND = std::uint64_t{64} << 20;
+    const std::uint64_t before = peakResidentBytes();
     try {
         (void)loadEnvironmentMap(GetParam());
     } catch (const EnvironmentError&) {
     } catch (const std::exception& error) {
         ADD_FAILURE() << GetParam() << ": escaped as " << typeid(error).name() << ": " << error.what();
     }
-    EXPECT_LT(peakResidentBytes(), PEAK_BOUND);
+    EXPECT_LT(peakResidentBytes() - before, PEAK_RISE_BOUND);
 }
 
 INSTANTIATE_TEST_SUITE_P(Findings, EnvironmentFuzzRegression, testing::ValuesIn(environmentCases()),
