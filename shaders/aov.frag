@@ -24,6 +24,12 @@ const int AOV_SHEEN_ROUGHNESS = 11;
 const int AOV_ANISOTROPY = 12;            // (strength, 0, 0)
 const int AOV_ANISOTROPY_DIRECTION = 13;
 const int AOV_IRIDESCENCE = 14;           // (factor, film index, thickness nm)
+const int AOV_NODE = 15;                  // the glTF node index
+const int AOV_MATERIAL = 16;              // the glTF material index (-1: the default material)
+
+#ifdef HAS_IDS_TARGET
+layout(binding = GBUFFER_IDS) uniform usampler2D gIds;
+#endif
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -57,6 +63,13 @@ void main() {
 #endif
 #ifdef HAS_IRIDESCENCE_TARGET
     if (uChannel == AOV_IRIDESCENCE) value = readIridescence(pixel);
+#endif
+#ifdef HAS_IDS_TARGET
+    // The words hold the indices' two's complement bits (the default material's -1): int() keeps the
+    // bits, and a float holds every index below 2^24 exactly.
+    uvec2 ids = texelFetch(gIds, pixel, 0).xy;
+    if (uChannel == AOV_NODE) value = vec3(float(int(ids.x)));
+    else if (uChannel == AOV_MATERIAL) value = vec3(float(int(ids.y)));
 #endif
     outValue = vec4(value, 1.0);
 }

@@ -88,6 +88,11 @@ layout(location = GBUFFER_ANISOTROPY) out uvec2 outAnisotropy;
 #ifdef WRITE_IRIDESCENCE
 layout(location = GBUFFER_IRIDESCENCE) out uvec2 outIridescence;
 #endif
+#ifdef WRITE_IDS
+// A frame-level variant (FramePlan::geometryDefines): the draw's glTF node and material index.
+layout(location = GBUFFER_IDS) out uvec2 outIds;
+uniform uvec2 uIds;
+#endif
 #endif  // FORWARD
 
 vec2 uvFor(int slot) {
@@ -170,6 +175,9 @@ void main() {
 #ifdef ALPHA_MASK
     // glTF 2.0 §3.9.4: MASK renders the fragment fully opaque when alpha >= alphaCutoff, else drops it.
     if (baseColor.a < uAlphaCutoff) discard;
+#endif
+#ifdef WRITE_IDS
+    outIds = uIds;
 #endif
 
 #ifdef UNLIT_MATERIAL

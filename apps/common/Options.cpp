@@ -81,6 +81,7 @@ std::string shotUsage() {
            "  --aov NAME              write a G-buffer channel (EXR): position normal albedo roughness\n"
            "                          metallic depth emissive clearcoat clearcoat-normal sheen\n"
            "                          sheen-roughness anisotropy anisotropy-direction iridescence\n"
+           "                          node material (glTF indices, background -1)\n"
            "                          light-count (lights evaluated per pixel)\n"
            "  --forward               render forward (one pass, every light at every fragment) instead of\n"
            "                          deferred; not with --aov\n"

@@ -36,6 +36,7 @@ class Program {
 
     void set(const char* n, int v) const { glProgramUniform1i(name(), uniform(n), v); }
     void set(const char* n, float v) const { glProgramUniform1f(name(), uniform(n), v); }
+    void set(const char* n, const glm::uvec2& v) const { glProgramUniform2uiv(name(), uniform(n), 1, &v.x); }
     void set(const char* n, const glm::vec2& v) const { glProgramUniform2fv(name(), uniform(n), 1, &v.x); }
     void set(const char* n, const glm::vec3& v) const { glProgramUniform3fv(name(), uniform(n), 1, &v.x); }
     void set(const char* n, const glm::vec4& v) const { glProgramUniform4fv(name(), uniform(n), 1, &v.x); }

@@ -6,7 +6,13 @@ void AovPass::run(const FrameContext& frame) {
     const CameraView& view = frame.view;
     const GLuint framebuffer = frame.targets().aovFramebuffer();
     frame.beginPass("aov", framebuffer);
-    clearBackground(framebuffer, false, false); // the background's channels are 0
+    // The background's channels are 0, or -1 for the ids (no node, no material), alpha 0.
+    if (readsIds(frame.settings.aov)) {
+        const float noId[4] = {-1.0f, -1.0f, -1.0f, 0.0f};
+        glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, noId);
+    } else {
+        clearBackground(framebuffer, false, false);
+    }
     const gl::Program& resolve =
         frame.program("aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}},
                       frame.plan.aovDefines);

@@ -94,6 +94,7 @@ void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     if (gbuffer.hasSheen()) glBindTextureUnit(GBUFFER_SHEEN, gbuffer.sheen.name());
     if (gbuffer.hasAnisotropy()) glBindTextureUnit(GBUFFER_ANISOTROPY, gbuffer.anisotropy.name());
     if (gbuffer.hasIridescence()) glBindTextureUnit(GBUFFER_IRIDESCENCE_UNIT, gbuffer.iridescence.name());
+    if (gbuffer.hasIds()) glBindTextureUnit(GBUFFER_IDS, gbuffer.ids.name());
 }
 
 void bindLayerResources(const GpuScene& scene) {

@@ -110,6 +110,18 @@ const char* FramePlan::lightCullingName() const {
 }
 
 namespace {
+// aov.frag's defines: the optional targets it may read.
+std::vector<gl::ShaderDefine> aovDefinesFor(const SceneFeatures& features, bool ids) {
+    std::vector<gl::ShaderDefine> defines;
+    addIf(defines, features.emission, "HAS_EMISSION_TARGET");
+    addIf(defines, features.coatTarget, "HAS_COAT_TARGET");
+    addIf(defines, features.sheenTarget, "HAS_SHEEN_TARGET");
+    addIf(defines, features.anisotropyTarget, "HAS_ANISOTROPY_TARGET");
+    addIf(defines, features.iridescenceTarget, "HAS_IRIDESCENCE_TARGET");
+    addIf(defines, ids, "HAS_IDS_TARGET");
+    return defines;
+}
+
 // The environment's background, where no surface was drawn, after the pass that lit the surfaces (into
 // its framebuffer: the display or radiance, or the volumes' radiance).
 void addBackgroundPass(FramePlan& plan, const FramePlanInputs& in, bool toDisplay) {
@@ -151,15 +163,23 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
     }
 
     plan.targets = gbufferTargets(in.features) | output | kept;
+    // The ids target only for a frame that reads it: an ids AOV, or kept ids.
+    const std::uint32_t aovsRead = aov ? aovBit(settings.aov) : settings.keptAovs;
+    if (aovsRead & (aovBit(Aov::Node) | aovBit(Aov::Material))) {
+        plan.targets |= TARGET_IDS;
+        plan.geometryDefines = {{"WRITE_IDS"}};
+    }
     if (aov && settings.aov != Aov::LightCount) {
         plan.lighting = LightingMode::None;
         plan.passes = {PassKind::Geometry, PassKind::Aov};
-        addIf(plan.aovDefines, in.features.emission, "HAS_EMISSION_TARGET");
-        addIf(plan.aovDefines, in.features.coatTarget, "HAS_COAT_TARGET");
-        addIf(plan.aovDefines, in.features.sheenTarget, "HAS_SHEEN_TARGET");
-        addIf(plan.aovDefines, in.features.anisotropyTarget, "HAS_ANISOTROPY_TARGET");
-        addIf(plan.aovDefines, in.features.iridescenceTarget, "HAS_IRIDESCENCE_TARGET");
+        plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
         return plan;
+    }
+    if (!aov && settings.keptAovs != 0) {
+        // The AOV pass runs after the frame (Renderer::renderKeptAov), on this frame's G-buffer.
+        plan.keptAovs = settings.keptAovs & ~aovBit(Aov::LightCount); // light-count is a frame of its own
+        plan.targets |= TARGET_AOV;
+        plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
     }
     if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
         const bool tiled = choosesTiledCulling(settings, in.lights);
@@ -232,7 +252,7 @@ FramePlan planFrame(const FramePlanInputs& in) {
 PassIo passIo(PassKind kind, const FramePlan& plan) {
     const std::uint32_t gbuffer =
         plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION | TARGET_COAT |
-                        TARGET_SHEEN | TARGET_ANISOTROPY | TARGET_IRIDESCENCE);
+                        TARGET_SHEEN | TARGET_ANISOTROPY | TARGET_IRIDESCENCE | TARGET_IDS);
     const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;

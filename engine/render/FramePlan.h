@@ -31,7 +31,7 @@ namespace nacre::render {
 
 // Every pass a frame can run, one class each in engine/render/<Name>Pass.cpp (FramePass.h).
 enum class PassKind {
-    Geometry,     // the G-buffer: depth, surface, [specular], [emission]
+    Geometry,     // the G-buffer: depth, surface, [specular], [emission], ..., [ids]
     LightUpload,  // the lights into the light texels (untimed: a buffer update)
     LightCull,    // the tiles' light lists (light_cull.comp)
     Lighting,     // the full-screen lighting pass (lighting.frag)
@@ -52,6 +52,7 @@ enum TargetBit : std::uint32_t {
     TARGET_DEPTH = 1u << 0,
     TARGET_STENCIL = 1u << 1, // the depth texture is DEPTH32F_STENCIL8 (light volumes)
     TARGET_SURFACE = 1u << 2,
+    TARGET_IDS = 1u << 3, // the node and material indices (--aov node|material, kept ids)
     TARGET_SPECULAR = 1u << 4,
     TARGET_EMISSION = 1u << 5,
     TARGET_COAT = 1u << 9,         // KHR_materials_clearcoat's normal, factor and roughness
@@ -107,6 +108,12 @@ struct FramePlan {
     // Frame-level variant defines, per program (a draw's own material bits are baked at load).
     std::vector<gl::ShaderDefine> lightingDefines, forwardDefines, backgroundDefines, resolveDefines,
         aovDefines, volumeDefines, unlitDefines;
+    // The geometry pass's frame-level defines, beside each draw's material bits: WRITE_IDS with the ids
+    // target.
+    std::vector<gl::ShaderDefine> geometryDefines;
+    // FrameSettings::keptAovs, where the frame keeps its G-buffer for them (deferred display or radiance
+    // frames; 0 otherwise): Renderer::renderKeptAov reads these after the frame.
+    std::uint32_t keptAovs = 0;
     bool unlitToDisplay = false; // Unlit draws into the display (else into the radiance)
 
     bool has(PassKind kind) const;

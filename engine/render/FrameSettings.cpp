@@ -19,7 +19,9 @@ std::optional<Aov> parseAov(const std::string& name) {
                                                         {"sheen-roughness", Aov::SheenRoughness},
                                                         {"anisotropy", Aov::Anisotropy},
                                                         {"anisotropy-direction", Aov::AnisotropyDirection},
-                                                        {"iridescence", Aov::Iridescence}};
+                                                        {"iridescence", Aov::Iridescence},
+                                                        {"node", Aov::Node},
+                                                        {"material", Aov::Material}};
     for (const auto& [text, aov] : names)
         if (name == text) return aov;
     return std::nullopt;

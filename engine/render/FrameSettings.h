@@ -6,6 +6,7 @@
 #include "shading/Constants.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -30,7 +31,20 @@ enum class Aov {
     Anisotropy = 12,          // KHR_materials_anisotropy: (strength, 0, 0); 0 without anisotropy
     AnisotropyDirection = 13, // the anisotropy direction (world space, unit, in the surface plane)
     Iridescence = 14,         // KHR_materials_iridescence: (factor, film index, thickness in nm)
+    // The glTF node and material index of the pixel's surface (-1: the default material), exact as
+    // floats up to 2^24; the background is -1 in every channel (alpha 0 as for every AOV).
+    Node = 15,
+    Material = 16,
 };
+inline constexpr int AOV_COUNT = 17;
+// One bit per AOV, for FrameSettings::keptAovs.
+constexpr std::uint32_t aovBit(Aov aov) {
+    return 1u << static_cast<int>(aov);
+}
+// The AOVs that read the ids target (GBuffer::ids), which only a frame asking for them allocates.
+constexpr bool readsIds(Aov aov) {
+    return aov == Aov::Node || aov == Aov::Material;
+}
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"
 
@@ -71,6 +85,11 @@ struct FrameSettings {
     // A display frame that also keeps its linear radiance, for readLinear() after it (the viewer's
     // screenshot writes its PNG and its EXR from one frame); the radiance target is allocated then only.
     bool keepRadiance = false;
+    // AOVs a deferred display or radiance frame keeps readable after it (aovBit set;
+    // Renderer::renderKeptAov): the frame allocates the AOV target (and the ids target for Node and
+    // Material) and the AOV pass reads its G-buffer later, so that the color, the depth and the ids of
+    // one view cost one G-buffer pass. The forward path has no G-buffer and keeps none.
+    std::uint32_t keptAovs = 0;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
     std::optional<CameraView> cullingView;

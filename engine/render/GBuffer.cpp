@@ -6,7 +6,9 @@
 namespace nacre::render {
 namespace {
 // Attachment points follow gbuffer_layout.glsl's output locations.
-// Location 0 has no target: positions are reconstructed from the depth (gbuffer_position.glsl).
+// Location 0 holds no position: positions are reconstructed from the depth (gbuffer_position.glsl); the
+// ids target, when a frame asks for it, takes the location.
+constexpr GLenum ATTACH_IDS = GL_COLOR_ATTACHMENT0 + GBUFFER_IDS;
 constexpr GLenum ATTACH_SURFACE = GL_COLOR_ATTACHMENT0 + GBUFFER_SURFACE;
 constexpr GLenum ATTACH_SPECULAR = GL_COLOR_ATTACHMENT0 + GBUFFER_SPECULAR;
 constexpr GLenum ATTACH_EMISSION = GL_COLOR_ATTACHMENT0 + GBUFFER_EMISSION;
@@ -16,7 +18,7 @@ constexpr GLenum ATTACH_ANISOTROPY = GL_COLOR_ATTACHMENT0 + GBUFFER_ANISOTROPY;
 constexpr GLenum ATTACH_IRIDESCENCE = GL_COLOR_ATTACHMENT0 + GBUFFER_IRIDESCENCE;
 constexpr std::uint32_t GBUFFER_BITS = TARGET_DEPTH | TARGET_STENCIL | TARGET_SURFACE | TARGET_SPECULAR |
                                        TARGET_EMISSION | TARGET_COAT | TARGET_SHEEN | TARGET_ANISOTROPY |
-                                       TARGET_IRIDESCENCE;
+                                       TARGET_IRIDESCENCE | TARGET_IDS;
 } // namespace
 
 std::size_t bytesPerPixel(GLenum format) {
@@ -67,6 +69,7 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (layout_ & TARGET_SHEEN) sheen = makeTarget(SHEEN_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_ANISOTROPY) anisotropy = makeTarget(ANISOTROPY_FORMAT, width, height, bytes_);
     if (layout_ & TARGET_IRIDESCENCE) iridescence = makeTarget(IRIDESCENCE_FORMAT, width, height, bytes_);
+    if (layout_ & TARGET_IDS) ids = makeTarget(IDS_FORMAT, width, height, bytes_);
 
     geometryPass = gl::Framebuffer::create();
     glNamedFramebufferTexture(geometryPass.name(), ATTACH_SURFACE, surface.name(), 0);
@@ -77,9 +80,10 @@ GBuffer::GBuffer(int width, int height, std::uint32_t targets)
     if (anisotropy) glNamedFramebufferTexture(geometryPass.name(), ATTACH_ANISOTROPY, anisotropy.name(), 0);
     if (iridescence)
         glNamedFramebufferTexture(geometryPass.name(), ATTACH_IRIDESCENCE, iridescence.name(), 0);
+    if (ids) glNamedFramebufferTexture(geometryPass.name(), ATTACH_IDS, ids.name(), 0);
     const GLenum depthAttachment = hasStencil() ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     glNamedFramebufferTexture(geometryPass.name(), depthAttachment, depth.name(), 0);
-    const GLenum drawBuffers[] = {GL_NONE,
+    const GLenum drawBuffers[] = {ids ? ATTACH_IDS : GL_NONE,
                                   ATTACH_SURFACE,
                                   specular ? ATTACH_SPECULAR : GL_NONE,
                                   emission ? ATTACH_EMISSION : GL_NONE,

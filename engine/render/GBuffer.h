@@ -38,6 +38,9 @@ namespace nacre::render {
 //            bits, as the normal) and its strength (unorm16).
 //  iridescence RG32UI, only with KHR_materials_iridescence: factor, film index and thickness (nm),
 //            3 x half float.
+//  ids       RG32UI, only in a frame that asks for --aov node or material (or keeps them): the glTF
+//            node and material index of the drawn surface, as the draw's uniform gives them (the
+//            default material's -1 as 0xFFFFFFFF); exact, nothing to filter.
 //  radiance  RGBA32F: the lit image for linear output (EXR); a 10^5 lux sun beside a 0.01 cd candle
 //            stays exact, and no fp16 overflow to Inf is possible. Allocated only for EXR output:
 //            PNG output is tone mapped inside the lighting pass, straight into the 8-bit target.
@@ -52,6 +55,7 @@ constexpr GLenum COAT_FORMAT = GL_RG32UI;
 constexpr GLenum SHEEN_FORMAT = GL_R32UI;
 constexpr GLenum ANISOTROPY_FORMAT = GL_RG32UI;
 constexpr GLenum IRIDESCENCE_FORMAT = GL_RG32UI;
+constexpr GLenum IDS_FORMAT = GL_RG32UI;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
@@ -82,14 +86,17 @@ class GBuffer {
     bool hasSheen() const { return static_cast<bool>(sheen); }
     bool hasAnisotropy() const { return static_cast<bool>(anisotropy); }
     bool hasIridescence() const { return static_cast<bool>(iridescence); }
+    bool hasIds() const { return static_cast<bool>(ids); }
     bool hasStencil() const { return (layout_ & TARGET_STENCIL) != 0; }
     std::size_t bytes() const { return bytes_; }
 
     // The bits of a plan's targets that GBuffer holds.
     static std::uint32_t layoutOf(std::uint32_t targets);
 
-    gl::Texture depth, surface, specular, emission, coat, sheen, anisotropy, iridescence;
-    gl::Framebuffer geometryPass; // surface, [specular], [emission], [coat], [sheen], depth (not depth alone)
+    gl::Texture depth, surface, specular, emission, coat, sheen, anisotropy, iridescence, ids;
+    // [ids], surface, [specular], [emission], [coat], [sheen], [anisotropy], [iridescence], depth (not
+    // depth alone)
+    gl::Framebuffer geometryPass;
 
   private:
     int width_, height_;

@@ -72,6 +72,7 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
     // 5 ms, docs/performance.md) and the G-buffer's occlusion byte holds 1.
     const VariantBits frameMask =
         frame.environment ? ~VariantBits{0} : ~variantBit("gbuffer", "OCCLUSION_MAP");
+    const bool writesIds = !forward && frame.plan.hasTarget(TARGET_IDS);
     const gl::Program* program = nullptr;
     VariantBits programBits = 0;
     int boundMaterial = -2; // none yet (-1 is the default material)
@@ -82,7 +83,11 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
         const VariantBits variantBits = drawable->variantBits & frameMask;
         if (!program || variantBits != programBits) {
             std::vector<gl::ShaderDefine> defines = variantDefines("gbuffer", variantBits);
-            if (forward) defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
+            if (forward)
+                defines.insert(defines.end(), forward->defines.begin(), forward->defines.end());
+            else
+                defines.insert(defines.end(), frame.plan.geometryDefines.begin(),
+                               frame.plan.geometryDefines.end());
             program = &frame.program(kind, stages, defines);
             programBits = variantBits;
             boundMaterial = -2;
@@ -118,6 +123,9 @@ void drawGeometry(const FrameContext& frame, const ForwardDraw* forward) {
             }
         }
 
+        if (writesIds)
+            program->set("uIds", glm::uvec2(static_cast<std::uint32_t>(drawable->node),
+                                            static_cast<std::uint32_t>(primitive.material)));
         // Model matrix relative to the eye, composed in double before the cast to float.
         program->set("uModelRelative", cameraRelative(drawable->world, view.eye));
         program->set("uNormalMatrix", glm::mat3(glm::transpose(glm::inverse(glm::dmat3(drawable->world)))));

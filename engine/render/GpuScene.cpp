@@ -401,6 +401,7 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             if (primitive.positions.empty()) continue;
             Drawable drawable;
             drawable.meshInstance = static_cast<int>(i);
+            drawable.node = instance.node;
             drawable.mesh = instance.mesh;
             drawable.primitive = static_cast<int>(p);
             if (instance.instance >= 0) drawable.instanceGroup = instance.node;

@@ -60,6 +60,7 @@ struct GpuPrimitive {
 
 struct Drawable {
     int meshInstance = -1; // index into FlatScene::meshes
+    int node = -1;         // the glTF node (FlatScene::meshes[meshInstance].node): --aov node
     int mesh = -1;
     int primitive = -1;
     glm::dmat4 world{1.0};

@@ -14,6 +14,8 @@
 #include "render/UnlitPass.h"
 #include "render/VisibleSet.h"
 
+#include <stdexcept>
+
 namespace nacre::render {
 namespace {
 
@@ -105,11 +107,33 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     stats.lightCulling = plan_.lightCullingName();
     stats.path = plan_.path == RenderPath::Forward ? "forward" : "deferred";
 
+    lastScene_ = &scene;
+    lastView_ = view;
+    lastSettings_ = settings;
     glFinish();
     LightCullPass::collect(resources_.tiles, stats);
     resources_.timer.collect(stats);
     stats.frameMs = nowMs() - frameStart;
     return stats;
+}
+
+std::vector<float> Renderer::renderKeptAov(Aov aov) {
+    if (!lastScene_ || (plan_.keptAovs & aovBit(aov)) == 0)
+        throw std::logic_error("Renderer::renderKeptAov: the last frame did not keep this AOV "
+                               "(FrameSettings::keptAovs, deferred display or radiance frames)");
+    FrameStats stats;
+    FrameSettings settings = lastSettings_;
+    settings.aov = aov;
+    const FrameLights noLights;
+    const std::vector<const Drawable*> noDrawables;
+    glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    glViewport(0, 0, settings.width, settings.height);
+    resources_.state.invalidate();
+    const FrameContext frame{plan_,   settings,    *lastScene_, lastView_, noLights,
+                             nullptr, noDrawables, resources_,  stats};
+    pass(PassKind::Aov).run(frame);
+    resources_.timer.collect(stats); // its queries answered, so that the next frame's are its own
+    return readRgba32f(resources_.targets->aov, settings.width, settings.height);
 }
 
 const gl::Texture& Renderer::linearOutput() const {

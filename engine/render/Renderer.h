@@ -34,6 +34,11 @@ class Renderer {
     // RGBA32F: the AOV of an AOV frame, else the radiance (of a radiance frame, or a display frame that
     // kept it: FrameSettings::keepRadiance).
     std::vector<float> readLinear() const;
+    // One AOV of the last frame, read from its G-buffer (FrameSettings::keptAovs named it) as an AOV
+    // frame of the same view would give it, RGBA32F rows top to bottom, without drawing the scene
+    // again: the AOV pass alone. Throws std::logic_error when the last frame did not keep `aov` (an
+    // AOV frame, a forward frame, or keptAovs without it).
+    std::vector<float> renderKeptAov(Aov aov);
     // The last frame's output texture, bottom row first as GL stores it: the SRGB8_ALPHA8 display target
     // of a display frame, the RGBA32F AOV or radiance target otherwise; 0 before any frame.
     GLuint outputTexture() const;
@@ -50,6 +55,10 @@ class Renderer {
     FrameResources resources_;
     std::array<std::unique_ptr<FramePass>, PASS_KIND_COUNT> passes_;
     FramePlan plan_;
+    // What the last frame was, for renderKeptAov.
+    const GpuScene* lastScene_ = nullptr;
+    CameraView lastView_;
+    FrameSettings lastSettings_;
 };
 
 } // namespace nacre::render

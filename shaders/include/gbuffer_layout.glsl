@@ -10,7 +10,11 @@
 //   (Each target is read on the texture unit of its location's number, but iridescence's: below.)
 //   0 depth      DEPTH32F   reversed Z, for the depth test and the tile culling's depth bounds; the
 //                           lighting pass reads the same depth from the surface target's w.
-//                           Texture unit 0; no color output at location 0.
+//                           Texture unit 0 (a depth attachment: no color output).
+//   0 ids        RG32UI     only in a frame that asks for the node or material AOV: the glTF node
+//                           and material indices (the default material's -1 as 0xFFFFFFFF). Color
+//                           output location 0; read on unit 0 by the AOV pass, which has no depth
+//                           texture bound.
 //   1 surface    RGBA32UI   x: octahedral normal (2 x unorm16); y: perceptual roughness (low 16 bits),
 //                           metallic (high 16), unorm16; z: base color (3 x sRGB-encoded unorm8),
 //                           ambient occlusion (unorm8, high byte); w: the window depth's float bits.
@@ -25,6 +29,7 @@
 //                           y: strength (unorm16, low bits)
 //   7 iridescence RG32UI    KHR_materials_iridescence: factor, film index, thickness (nm), 3 x half float
 #define GBUFFER_DEPTH 0
+#define GBUFFER_IDS 0
 #define GBUFFER_SURFACE 1
 #define GBUFFER_SPECULAR 2
 #define GBUFFER_EMISSION 3

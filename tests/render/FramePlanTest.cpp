@@ -178,6 +178,51 @@ TEST(FramePlan, LightingDefinesInTheirOrder) {
                                         "OUTPUT_DISPLAY", "DISPLAY_ACES"}));
 }
 
+// The ids target exists only in a frame that reads it: --aov node or material, or kept ids; then the
+// geometry pass writes it (WRITE_IDS) and the AOV pass reads it (HAS_IDS_TARGET).
+TEST(FramePlan, IdsTargetOnlyWhereAnIdIsRead) {
+    FramePlanInputs in;
+    in.lights = oneDirectional();
+    in.settings.output = Output::AovImage;
+    for (const Aov aov : {Aov::Node, Aov::Material}) {
+        in.settings.aov = aov;
+        const FramePlan plan = planFrame(in);
+        EXPECT_TRUE(plan.hasTarget(TARGET_IDS));
+        EXPECT_EQ(names(plan.geometryDefines), std::vector<std::string>{"WRITE_IDS"});
+        EXPECT_EQ(names(plan.aovDefines), std::vector<std::string>{"HAS_IDS_TARGET"});
+        EXPECT_NE(passIo(PassKind::Geometry, plan).writes & TARGET_IDS, 0u);
+        EXPECT_NE(passIo(PassKind::Aov, plan).reads & TARGET_IDS, 0u);
+    }
+    in.settings.aov = Aov::Depth;
+    const FramePlan depth = planFrame(in);
+    EXPECT_FALSE(depth.hasTarget(TARGET_IDS));
+    EXPECT_TRUE(depth.geometryDefines.empty());
+    EXPECT_TRUE(depth.aovDefines.empty());
+}
+
+// A deferred display frame keeping AOVs allocates the AOV target (and ids for node or material) and
+// runs no AOV pass of its own; the forward path and AOV frames keep none; light-count is never kept.
+TEST(FramePlan, KeptAovs) {
+    FramePlanInputs in;
+    in.lights = oneDirectional();
+    in.settings.keptAovs = aovBit(Aov::Depth) | aovBit(Aov::Node) | aovBit(Aov::LightCount);
+    const FramePlan plan = planFrame(in);
+    EXPECT_EQ(plan.passes, (Passes{G, U, L}));
+    EXPECT_EQ(plan.targets, GB | TARGET_DISPLAY | TARGET_AOV | TARGET_IDS);
+    EXPECT_EQ(plan.keptAovs, aovBit(Aov::Depth) | aovBit(Aov::Node));
+    EXPECT_EQ(names(plan.geometryDefines), std::vector<std::string>{"WRITE_IDS"});
+
+    in.settings.keptAovs = aovBit(Aov::Depth);
+    const FramePlan depthOnly = planFrame(in);
+    EXPECT_EQ(depthOnly.targets, GB | TARGET_DISPLAY | TARGET_AOV);
+    EXPECT_TRUE(depthOnly.geometryDefines.empty());
+
+    in.settings.path = RenderPath::Forward;
+    const FramePlan forward = planFrame(in);
+    EXPECT_EQ(forward.keptAovs, 0u);
+    EXPECT_EQ(forward.targets & (TARGET_AOV | TARGET_IDS), 0u);
+}
+
 TEST(FramePlan, ShFlatInputsOnlyUpToOrderTwoAndWhereTheGlHasRoom) {
     FramePlanInputs in;
     in.lights = oneDirectional();
