@@ -20,6 +20,13 @@ set(NACRE_SHARED_ASSETS "${CMAKE_SOURCE_DIR}/../shared/assets" CACHE PATH
 
 option(NACRE_BUILD_TESTS "Build the tests" ON)
 option(NACRE_BUILD_BENCH "Build nacre-bench (Google Benchmark)" ON)
+# The Python module (python/, docs/python.md), linked from the same static libraries: they are built
+# position-independent for it (x86-64: no measurable cost; nacre-bench before and after in
+# docs/python.md).
+option(NACRE_BUILD_PYTHON "Build the Python module into build/python (pybind11)" ON)
+if(NACRE_BUILD_PYTHON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # scripts/fuzz.sh's build (clang-14 only): every library instrumented for libFuzzer, ASan and UBSan,
 # and the fuzz-* targets of fuzz/ (docs/reliability.md).
 option(NACRE_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan)" OFF)
@@ -41,6 +48,9 @@ enable_testing()
 add_subdirectory(engine)
 add_subdirectory(shaders)
 add_subdirectory(apps)
+if(NACRE_BUILD_PYTHON)
+    add_subdirectory(python)
+endif()
 if(NACRE_BUILD_TESTS)
     add_subdirectory(tests)
 endif()

@@ -21,6 +21,10 @@ packages=(
     x11-utils                                # xprop: the HiDPI window test sets Xft.dpi
     python3-imath                            # only so that Imath's CMake package finds the library it names (else every configure warns)
     git clang-format                         # repo.format: the tree formatted as .clang-format says
+    pybind11-dev python3-dev python3-numpy   # the Python module (import nacre, docs/python.md)
+    python3-pytest                           # its tests
+    python3-distributed                      # its batches on a Dask cluster (nacre.dask) and their test
+    python3-setuptools python3-pip python3-venv   # pip install . (setup.py drives the CMake build)
 )
 
 # --fuzz: also clang-14 and its runtimes (libFuzzer, ASan, UBSan), for scripts/fuzz.sh only: the

@@ -19,7 +19,7 @@ function(nacre_add_gtest)
 endfunction()
 
 add_subdirectory(support)
-foreach(module repo math shading tools image environment scene geometry spatial gl render apps golden stiff view)
+foreach(module repo math shading tools image environment scene geometry spatial gl render apps golden stiff view python)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST NACRE_DEV_SKIP_MODULES)
         add_subdirectory(${module})
     endif()

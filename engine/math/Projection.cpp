@@ -43,6 +43,17 @@ glm::mat4 perspectiveReversedZ(float fovY, float aspect, float near, std::option
     return m;
 }
 
+glm::mat4 perspectiveFromIntrinsics(double fx, double fy, double cx, double cy, int width, int height,
+                                    float near, std::optional<float> far) {
+    glm::mat4 m = perspectiveReversedZ(1.0f, 1.0f, near, far); // its depth rows; x and y below
+    const double w = static_cast<double>(width), h = static_cast<double>(height);
+    m[0][0] = static_cast<float>(2.0 * fx / w);
+    m[1][1] = static_cast<float>(2.0 * fy / h);
+    m[2][0] = static_cast<float>(1.0 - 2.0 * (cx + 0.5) / w);
+    m[2][1] = static_cast<float>(2.0 * (cy + 0.5) / h - 1.0);
+    return m;
+}
+
 glm::mat4 orthographicReversedZ(float xmag, float ymag, float near, float far) {
     glm::mat4 m(1.0f);
     m[0][0] = 1.0f / xmag;

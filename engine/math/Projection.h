@@ -38,6 +38,20 @@ glm::mat4 orthographicCourse(float left, float right, float bottom, float top, f
 // gives z_ndc = n / d: depth 0 exactly at infinity, and nothing is ever clipped by a far plane.
 glm::mat4 perspectiveReversedZ(float fovY, float aspect, float near, std::optional<float> far);
 
+// Reversed-Z perspective from a pinhole camera's intrinsics in OpenCV's convention (the Python
+// module's cameras, docs/python.md): focal lengths fx, fy and principal point (cx, cy) in pixels of a
+// width x height image, pixel (0, 0) the CENTER of the top-left pixel, u right and v down, so that a
+// point (x, y, z) of OpenCV's camera frame (x right, y down, z forward) lands at
+//     u = fx x / z + cx,   v = fy y / z + cy.
+// The matrix works in the renderer's view space (x right, y up, looking down -z: x = X, y = -Y,
+// z = -Z) and GL's window coordinates (origin at the bottom-left corner, pixel centers at +0.5), so
+//     x_ndc = 2 (u + 1/2) / width - 1,   y_ndc = 1 - 2 (v + 1/2) / height,
+// which with w = -Z = d gives m[0][0] = 2 fx / width, m[2][0] = 1 - 2 (cx + 1/2) / width,
+// m[1][1] = 2 fy / height, m[2][1] = 2 (cy + 1/2) / height - 1; depth as perspectiveReversedZ's.
+// cx = (width - 1) / 2 and fy = fx: the symmetric matrix of yfov = 2 atan(height / (2 fy)).
+glm::mat4 perspectiveFromIntrinsics(double fx, double fy, double cx, double cy, int width, int height,
+                                    float near, std::optional<float> far);
+
 // Reversed-Z orthographic for glTF cameras (glTF 2.0 §3.10.3): xmag and ymag are the HALF extents of
 // the view volume; depth is linear, d = near -> 1 and d = far -> 0.
 glm::mat4 orthographicReversedZ(float xmag, float ymag, float near, float far);

@@ -95,6 +95,44 @@ CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double 
     return turned;
 }
 
+CameraView cameraFromPose(const glm::dmat4& cameraToWorld, const glm::mat4& projection, float znear,
+                          std::optional<float> zfar) {
+    CameraView view;
+    view.eye = glm::dvec3(cameraToWorld[3]);
+    view.worldFromCamera = orthonormalRotation(cameraToWorld);
+    view.projection = projection;
+    view.znear = znear;
+    view.zfar = zfar;
+    return view;
+}
+
+CameraView cameraFromOpenCv(const glm::dmat4& worldToCamera, double fx, double fy, double cx, double cy,
+                            int width, int height, float znear, std::optional<float> zfar) {
+    if (!(fx > 0.0 && fy > 0.0 && std::isfinite(fx) && std::isfinite(fy) && std::isfinite(cx) &&
+          std::isfinite(cy)))
+        throw std::invalid_argument("intrinsics: fx and fy must be positive, and fx, fy, cx, cy finite");
+    const double determinant = glm::determinant(glm::dmat3(worldToCamera));
+    if (!(std::abs(determinant) > 1e-12) || !std::isfinite(determinant))
+        throw std::invalid_argument("the OpenCV pose's rotation is singular");
+    // OpenCV's camera axes are OpenGL's with y and z negated: camera-to-world(GL) =
+    // inverse(worldToCamera) * diag(1, -1, -1, 1).
+    const glm::dmat4 flip(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, -1, 0),
+                          glm::dvec4(0, 0, 0, 1));
+    return cameraFromPose(glm::inverse(worldToCamera) * flip,
+                          math::perspectiveFromIntrinsics(fx, fy, cx, cy, width, height, znear, zfar), znear,
+                          zfar);
+}
+
+float nearPlaneFor(const glm::dvec3& eye, const glm::dvec3& boundsMin, const glm::dvec3& boundsMax) {
+    if (boundsMin.x > boundsMax.x) return 0.01f; // no bounds: the glTF examples' usual near plane
+    const glm::dvec3 center = 0.5 * (boundsMin + boundsMax);
+    const double radius = std::max(glm::length(0.5 * (boundsMax - boundsMin)), 1e-6);
+    const double distance = glm::length(eye - center);
+    const double near =
+        distance > radius ? std::max(distance - radius, distance * 1e-3) * 0.9 : radius * 1e-3;
+    return static_cast<float>(near);
+}
+
 CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect) {
     if (!flat.cameras.empty()) return cameraFromScene(scene, flat, 0, aspect);
     return cameraFramingBounds(flat.boundsMin, flat.boundsMax, aspect);

@@ -39,6 +39,24 @@ glm::mat4 cameraRelative(const glm::dmat4& world, const glm::dvec3& eye);
 // alike (a turntable; counter-clockwise seen from above).
 CameraView orbitCamera(const CameraView& view, const glm::dvec3& center, double degrees);
 
+// A camera at a pose given from outside the scene (the Python module): `cameraToWorld` in glTF's and
+// OpenGL's axes (+X right, +Y up, looking down -Z; scale is orthonormalized away as for camera nodes),
+// with its projection and near plane (far absent: infinite).
+CameraView cameraFromPose(const glm::dmat4& cameraToWorld, const glm::mat4& projection, float znear,
+                          std::optional<float> zfar);
+
+// A camera from OpenCV's conventions: `worldToCamera` the extrinsics [R | t] (x right, y down, z
+// forward, as solvePnP gives them) and the intrinsics of a width x height image
+// (math::perspectiveFromIntrinsics). Throws std::invalid_argument for a singular pose or focal
+// lengths that are not positive and finite.
+CameraView cameraFromOpenCv(const glm::dmat4& worldToCamera, double fx, double fy, double cx, double cy,
+                            int width, int height, float znear, std::optional<float> zfar);
+
+// A near plane for a camera at `eye` that sees the bounds: just in front of them, never closer than
+// 1e-3 of the distance to their center (reversed-Z float depth keeps its precision), as the framing
+// camera's; inside the bounds, 1e-3 of their radius.
+float nearPlaneFor(const glm::dvec3& eye, const glm::dvec3& boundsMin, const glm::dvec3& boundsMax);
+
 // The default when the scene has a camera: its first; otherwise the framing camera.
 CameraView defaultCamera(const scene::Scene& scene, const scene::FlatScene& flat, float aspect);
 

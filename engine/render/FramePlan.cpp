@@ -163,23 +163,22 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
     }
 
     plan.targets = gbufferTargets(in.features) | output | kept;
+    // Kept AOVs: the AOV pass runs after the frame (Renderer::renderKeptAov), on this frame's G-buffer;
+    // light-count is a lighting frame of its own, never kept.
+    plan.keptAovs = settings.keptAovs & ~aovBit(Aov::LightCount);
+    if (plan.keptAovs != 0) plan.targets |= TARGET_AOV;
     // The ids target only for a frame that reads it: an ids AOV, or kept ids.
-    const std::uint32_t aovsRead = aov ? aovBit(settings.aov) : settings.keptAovs;
+    const std::uint32_t aovsRead = (aov ? aovBit(settings.aov) : 0u) | plan.keptAovs;
     if (aovsRead & (aovBit(Aov::Node) | aovBit(Aov::Material))) {
         plan.targets |= TARGET_IDS;
         plan.geometryDefines = {{"WRITE_IDS"}};
     }
+    if ((aov && settings.aov != Aov::LightCount) || plan.keptAovs != 0)
+        plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
     if (aov && settings.aov != Aov::LightCount) {
         plan.lighting = LightingMode::None;
         plan.passes = {PassKind::Geometry, PassKind::Aov};
-        plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
         return plan;
-    }
-    if (!aov && settings.keptAovs != 0) {
-        // The AOV pass runs after the frame (Renderer::renderKeptAov), on this frame's G-buffer.
-        plan.keptAovs = settings.keptAovs & ~aovBit(Aov::LightCount); // light-count is a frame of its own
-        plan.targets |= TARGET_AOV;
-        plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
     }
     if (aov) { // light-count: the lighting pass's loop, counting instead of shading; no environment
         const bool tiled = choosesTiledCulling(settings, in.lights);

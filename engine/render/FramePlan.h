@@ -111,8 +111,8 @@ struct FramePlan {
     // The geometry pass's frame-level defines, beside each draw's material bits: WRITE_IDS with the ids
     // target.
     std::vector<gl::ShaderDefine> geometryDefines;
-    // FrameSettings::keptAovs, where the frame keeps its G-buffer for them (deferred display or radiance
-    // frames; 0 otherwise): Renderer::renderKeptAov reads these after the frame.
+    // FrameSettings::keptAovs but light-count, on the deferred path (0 on the forward path):
+    // Renderer::renderKeptAov reads these after the frame.
     std::uint32_t keptAovs = 0;
     bool unlitToDisplay = false; // Unlit draws into the display (else into the radiance)
 

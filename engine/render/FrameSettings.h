@@ -85,10 +85,11 @@ struct FrameSettings {
     // A display frame that also keeps its linear radiance, for readLinear() after it (the viewer's
     // screenshot writes its PNG and its EXR from one frame); the radiance target is allocated then only.
     bool keepRadiance = false;
-    // AOVs a deferred display or radiance frame keeps readable after it (aovBit set;
-    // Renderer::renderKeptAov): the frame allocates the AOV target (and the ids target for Node and
-    // Material) and the AOV pass reads its G-buffer later, so that the color, the depth and the ids of
-    // one view cost one G-buffer pass. The forward path has no G-buffer and keeps none.
+    // AOVs a deferred frame keeps readable after it (aovBit set; Renderer::renderKeptAov): the frame
+    // allocates the AOV target (and the ids target for Node and Material) and the AOV pass reads its
+    // G-buffer later, so that the color, the depth and the ids of one view cost one G-buffer pass (an
+    // AOV frame keeps others beside its own). The forward path has no G-buffer and keeps none;
+    // light-count, a lighting frame, is never kept.
     std::uint32_t keptAovs = 0;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.

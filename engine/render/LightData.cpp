@@ -44,27 +44,30 @@ GpuLight paddingLight() {
     return light; // position 0, range 0 (infinite), intensity 0, inverse-square model
 }
 
+GpuLight gpuLightFrom(const scene::Light& light, const glm::dmat4& world, const CameraView& view) {
+    GpuLight gpu{};
+    const glm::dvec3 worldPosition = glm::dvec3(world[3]);
+    const glm::dvec3 back = glm::dvec3(world[2]);
+    // KHR_lights_punctual: lights point down the node's -Z; a degenerate (zero-scale) node
+    // keeps -Z of the world.
+    const glm::dvec3 direction = glm::length(back) > 0.0 ? -glm::normalize(back) : glm::dvec3(0, 0, -1);
+    LightType type = light.type == scene::Light::Type::Directional ? LightType::Directional
+                     : light.type == scene::Light::Type::Spot      ? LightType::Spot
+                                                                   : LightType::Point;
+    gpu.positionRange = glm::vec4(glm::vec3(worldPosition - view.eye), light.range.value_or(0.0f));
+    gpu.directionType = glm::vec4(glm::vec3(direction), static_cast<float>(type));
+    gpu.intensityModel =
+        glm::vec4(radiantIntensity(light.color, light.intensity), light.classicAttenuation ? 1.0f : 0.0f);
+    gpu.spotCones = glm::vec4(std::cos(light.outerConeAngle), std::cos(light.innerConeAngle), 0.0f, 0.0f);
+    gpu.classic = glm::vec4(light.classicAttenuation.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
+    return gpu;
+}
+
 LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat, const CameraView& view) {
     LightSet set;
-    for (const auto& instance : flat.lights) {
-        const auto& light = scene.lights.at(static_cast<std::size_t>(instance.light));
-        GpuLight gpu{};
-        const glm::dvec3 worldPosition = glm::dvec3(instance.world[3]);
-        const glm::dvec3 back = glm::dvec3(instance.world[2]);
-        // KHR_lights_punctual: lights point down the node's -Z; a degenerate (zero-scale) node
-        // keeps -Z of the world.
-        const glm::dvec3 direction = glm::length(back) > 0.0 ? -glm::normalize(back) : glm::dvec3(0, 0, -1);
-        LightType type = light.type == scene::Light::Type::Directional ? LightType::Directional
-                         : light.type == scene::Light::Type::Spot      ? LightType::Spot
-                                                                       : LightType::Point;
-        gpu.positionRange = glm::vec4(glm::vec3(worldPosition - view.eye), light.range.value_or(0.0f));
-        gpu.directionType = glm::vec4(glm::vec3(direction), static_cast<float>(type));
-        gpu.intensityModel =
-            glm::vec4(radiantIntensity(light.color, light.intensity), light.classicAttenuation ? 1.0f : 0.0f);
-        gpu.spotCones = glm::vec4(std::cos(light.outerConeAngle), std::cos(light.innerConeAngle), 0.0f, 0.0f);
-        gpu.classic = glm::vec4(light.classicAttenuation.value_or(glm::vec3(0.0f, 0.0f, 1.0f)), 0.0f);
-        set.lights.push_back(gpu);
-    }
+    for (const auto& instance : flat.lights)
+        set.lights.push_back(
+            gpuLightFrom(scene.lights.at(static_cast<std::size_t>(instance.light)), instance.world, view));
     return set;
 }
 

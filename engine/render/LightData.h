@@ -33,6 +33,9 @@ struct LightSet {
     std::vector<GpuLight> lights; // the light-type variants come from these (render::summarizeLights)
 };
 
+// One KHR_lights_punctual light at `world` (it points down the frame's -Z), relative to the view's eye.
+GpuLight gpuLightFrom(const scene::Light& light, const glm::dmat4& world, const CameraView& view);
+
 // The scene's lights, relative to the view's eye (world positions composed in double).
 LightSet lightsFromScene(const scene::Scene& scene, const scene::FlatScene& flat, const CameraView& view);
 

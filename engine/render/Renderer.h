@@ -35,9 +35,10 @@ class Renderer {
     // kept it: FrameSettings::keepRadiance).
     std::vector<float> readLinear() const;
     // One AOV of the last frame, read from its G-buffer (FrameSettings::keptAovs named it) as an AOV
-    // frame of the same view would give it, RGBA32F rows top to bottom, without drawing the scene
+    // frame of the same view gives it, RGBA32F rows top to bottom, without drawing the scene
     // again: the AOV pass alone. Throws std::logic_error when the last frame did not keep `aov` (an
-    // AOV frame, a forward frame, or keptAovs without it).
+    // forward frame, or keptAovs without it).
+    // It draws into the AOV target: read an AOV frame's own image (readLinear) before.
     std::vector<float> renderKeptAov(Aov aov);
     // The last frame's output texture, bottom row first as GL stores it: the SRGB8_ALPHA8 display target
     // of a display frame, the RGBA32F AOV or radiance target otherwise; 0 before any frame.

@@ -110,5 +110,32 @@ TEST(ProjectionTest, ReversedZOrthographicMapsNearToOneAndFarToZero) {
     EXPECT_FLOAT_EQ(corner.w, 1.0f);
 }
 
+// OpenCV's pinhole model, point by point: u = fx x / z + cx, v = fy y / z + cy with pixel (0, 0) the
+// center of the top-left pixel, against the matrix's window coordinates (origin bottom-left, centers at
+// +0.5) after the y flip; and the centered case equals the symmetric perspective of its yfov.
+TEST(ProjectionTest, IntrinsicsProjectAsOpenCvPinhole) {
+    constexpr int W = 640, H = 480;
+    constexpr double FX = 525.0, FY = 530.0, CX = 319.5 + 17.25, CY = 239.5 - 9.5;
+    const glm::dmat4 m = glm::dmat4(perspectiveFromIntrinsics(FX, FY, CX, CY, W, H, NEAR, FAR));
+    for (const glm::dvec3 cv :
+         {glm::dvec3(0.0, 0.0, 2.0), glm::dvec3(0.3, -0.2, 1.5), glm::dvec3(-1.0, 0.7, 4.0)}) {
+        const double u = FX * cv.x / cv.z + CX, v = FY * cv.y / cv.z + CY;
+        const glm::dvec4 clip = m * glm::dvec4(cv.x, -cv.y, -cv.z, 1.0); // OpenCV -> GL camera axes
+        const double windowX = (clip.x / clip.w + 1.0) * 0.5 * W;
+        const double windowYFromBottom = (clip.y / clip.w + 1.0) * 0.5 * H;
+        EXPECT_NEAR(windowX, u + 0.5, 1e-4) << cv.x << "," << cv.y << "," << cv.z;
+        EXPECT_NEAR(H - windowYFromBottom, v + 0.5, 1e-4) << cv.x << "," << cv.y << "," << cv.z;
+        EXPECT_NEAR(clip.z / clip.w,
+                    depthAt(perspectiveReversedZ(FOV_Y, ASPECT, NEAR, FAR), static_cast<float>(cv.z)), 1e-6);
+    }
+    const double f = 0.5 * H / std::tan(FOV_Y / 2.0);
+    const glm::mat4 centered =
+        perspectiveFromIntrinsics(f, f, (W - 1) / 2.0, (H - 1) / 2.0, W, H, NEAR, std::nullopt);
+    const glm::mat4 symmetric = perspectiveReversedZ(FOV_Y, static_cast<float>(W) / H, NEAR, std::nullopt);
+    for (int column = 0; column < 4; ++column)
+        for (int row = 0; row < 4; ++row)
+            EXPECT_NEAR(centered[column][row], symmetric[column][row], 1e-6f) << column << "," << row;
+}
+
 } // namespace
 } // namespace nacre::math

@@ -201,7 +201,8 @@ TEST(FramePlan, IdsTargetOnlyWhereAnIdIsRead) {
 }
 
 // A deferred display frame keeping AOVs allocates the AOV target (and ids for node or material) and
-// runs no AOV pass of its own; the forward path and AOV frames keep none; light-count is never kept.
+// runs no AOV pass of its own; an AOV frame keeps others beside its own; the forward path keeps none;
+// light-count is never kept.
 TEST(FramePlan, KeptAovs) {
     FramePlanInputs in;
     in.lights = oneDirectional();
@@ -217,6 +218,16 @@ TEST(FramePlan, KeptAovs) {
     EXPECT_EQ(depthOnly.targets, GB | TARGET_DISPLAY | TARGET_AOV);
     EXPECT_TRUE(depthOnly.geometryDefines.empty());
 
+    in.settings.output = Output::AovImage;
+    in.settings.aov = Aov::Depth;
+    in.settings.keptAovs = aovBit(Aov::Material);
+    const FramePlan aovFrame = planFrame(in);
+    EXPECT_EQ(aovFrame.passes, (Passes{G, A}));
+    EXPECT_EQ(aovFrame.targets, GB | TARGET_AOV | TARGET_IDS);
+    EXPECT_EQ(aovFrame.keptAovs, aovBit(Aov::Material));
+    EXPECT_EQ(names(aovFrame.aovDefines), std::vector<std::string>{"HAS_IDS_TARGET"});
+
+    in.settings.output = Output::Display;
     in.settings.path = RenderPath::Forward;
     const FramePlan forward = planFrame(in);
     EXPECT_EQ(forward.keptAovs, 0u);

@@ -1,0 +1,54 @@
+#pragma once
+// The outputs Renderer.render can return, each a numpy array of one view, H x W [x C], rows top to
+// bottom (docs/python.md has the table):
+//   color        uint8   x4  the display image nacre-shot writes to a PNG (exposure, tone mapping, sRGB)
+//   radiance     float32 x4  linear radiance, alpha the coverage (nacre-shot's EXR)
+//   depth        float32     the distance along the view axis (metres); +inf on the background
+//   instance     int32       the glTF node index (--aov node); -1 on the background
+//   material     int32       the glTF material index (--aov material); -1 on the background and for
+//                            the default material
+//   light-count  float32     the lights the lighting pass evaluated (--aov light-count)
+//   every other --aov name: float32, x3 for vectors (position, normal, albedo, ...), one channel for
+//   scalars (roughness, metallic, sheen-roughness, anisotropy's strength); 0 on the background.
+
+#include "render/FrameSettings.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nacre::python {
+
+enum class OutputSource { Display, Radiance, Aov, LightCount };
+enum class ElementType { UInt8, Float32, Int32 };
+
+struct OutputKind {
+    std::string name;
+    OutputSource source;
+    render::Aov aov = render::Aov::Position; // with Aov
+    int channels;                            // 1: H x W; else H x W x channels
+    ElementType type;
+};
+
+// The kind of an output name; nullopt for an unknown one.
+std::optional<OutputKind> outputKind(const std::string& name);
+// Every name, for messages and docs.
+std::vector<std::string> outputNames();
+
+// One output stacked over a batch of views: `data` of views x height x width x channels elements of
+// `type`, in one of the three vectors.
+struct OutputArray {
+    OutputKind kind;
+    int views = 0, height = 0, width = 0;
+    std::vector<std::uint8_t> u8;
+    std::vector<float> f32;
+    std::vector<std::int32_t> i32;
+};
+
+// One view's pixels of `kind` into `out` at view `index`, from what the frame read back: RGBA8 display
+// rows, or RGBA32F rows (radiance, an AOV or light-count).
+void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* display,
+               const std::vector<float>* rgba);
+
+} // namespace nacre::python

@@ -1,0 +1,71 @@
+"""The arrays are nacre-shot's files of the same view, exactly: color is the PNG, radiance the EXR,
+depth, instance, material and the other AOVs the --aov EXRs; with their shapes, types and the
+background conventions (depth +inf, ids -1)."""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import DEFAULT_SCENE, HEIGHT, WIDTH
+from shotfiles import read_exr, read_png
+
+SIZE = f"{WIDTH}x{HEIGHT}"
+
+
+def run_shot(shot, *arguments):
+    result = subprocess.run([shot, *map(str, arguments)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    return result
+
+
+def test_shapes_and_types(renderer, default_scene):
+    out = renderer.render(default_scene, outputs=["color", "radiance", "depth", "instance", "material", "normal",
+                                                  "roughness"])
+    assert out["color"].shape == (HEIGHT, WIDTH, 4) and out["color"].dtype == np.uint8
+    assert out["radiance"].shape == (HEIGHT, WIDTH, 4) and out["radiance"].dtype == np.float32
+    assert out["depth"].shape == (HEIGHT, WIDTH) and out["depth"].dtype == np.float32
+    assert out["instance"].shape == (HEIGHT, WIDTH) and out["instance"].dtype == np.int32
+    assert out["material"].dtype == np.int32
+    assert out["normal"].shape == (HEIGHT, WIDTH, 3)
+    assert out["roughness"].shape == (HEIGHT, WIDTH)
+    # The arrays own their memory (no copy was made from the engine's buffer into another array).
+    assert out["color"].flags["C_CONTIGUOUS"] and out["color"].base is not None
+
+
+@pytest.mark.parametrize("camera", [None, 0])
+def test_color_is_the_png(renderer, default_scene, shot, tmp_path, camera):
+    arguments = [] if camera is None else ["--camera", camera]
+    run_shot(shot, DEFAULT_SCENE, "-o", tmp_path / "shot.png", "--size", SIZE, *arguments)
+    out = renderer.render(default_scene, camera=camera, outputs=["color"])
+    np.testing.assert_array_equal(out["color"], read_png(tmp_path / "shot.png"))
+
+
+def test_radiance_is_the_exr(renderer, default_scene, shot, tmp_path):
+    run_shot(shot, DEFAULT_SCENE, "-o", tmp_path / "shot.exr", "--size", SIZE)
+    out = renderer.render(default_scene, outputs=["radiance", "color"])  # one frame keeping its radiance
+    np.testing.assert_array_equal(out["radiance"], read_exr(tmp_path / "shot.exr"))
+
+
+@pytest.mark.parametrize("name,aov", [("depth", "depth"), ("instance", "node"), ("material", "material"),
+                                      ("normal", "normal"), ("albedo", "albedo"), ("roughness", "roughness")])
+def test_aovs_are_the_aov_exrs(renderer, default_scene, shot, tmp_path, name, aov):
+    run_shot(shot, DEFAULT_SCENE, "-o", tmp_path / "aov.exr", "--size", SIZE, "--aov", aov)
+    exr = read_exr(tmp_path / "aov.exr")
+    # Kept after a display frame, and from an AOV frame of their own: the same values.
+    for outputs in (["color", name], [name]):
+        array = renderer.render(default_scene, outputs=outputs)[name]
+        covered = exr[..., 3] > 0
+        if name == "depth":
+            np.testing.assert_array_equal(array[covered], exr[..., 0][covered])
+            assert np.all(np.isposinf(array[~covered]))
+        elif array.ndim == 3:
+            np.testing.assert_array_equal(array, exr[..., :3])
+        else:
+            np.testing.assert_array_equal(array, exr[..., 0].astype(array.dtype))
+
+
+def test_every_output_name_renders(renderer, default_scene):
+    out = renderer.render(default_scene, outputs=list(__import__("nacre").output_names()))
+    assert set(out) == set(__import__("nacre").output_names())
+    assert np.all(out["light-count"][out["instance"] >= 0] >= 1)
