@@ -4,7 +4,12 @@
 #include "include/gbuffer_layout.glsl"
 #include "include/brdf.glsl"
 #include "include/gbuffer_read.glsl"
-uniform int uChannel;       // AOV_* below
+// The channel, a compile-time constant (AovPass.cpp defines AOV_CHANNEL, render::Aov): each AOV's
+// program decodes only what its channel reads (the depth's reads the surface word's depth bits alone).
+#ifndef AOV_CHANNEL
+#define AOV_CHANNEL 0
+#endif
+const int CHANNEL = AOV_CHANNEL;
 uniform vec3 uEyeWorld;     // camera position (float; the CPU adds it in double for far scenes)
 uniform vec3 uViewForward;
 
@@ -38,38 +43,38 @@ void main() {
     float occlusion;
     MaterialInputs material = readMaterial(pixel, surface, occlusion);
     vec3 value = vec3(0.0);
-    if (uChannel == AOV_POSITION) value = position + uEyeWorld;
-    else if (uChannel == AOV_NORMAL) value = surfaceNormal(surface);
-    else if (uChannel == AOV_ALBEDO) value = material.baseColor;
-    else if (uChannel == AOV_ROUGHNESS) value = vec3(material.perceptualRoughness);
-    else if (uChannel == AOV_METALLIC) value = vec3(material.metallic);
-    else if (uChannel == AOV_DEPTH) value = vec3(dot(position, uViewForward));  // view-space depth
+    if (CHANNEL == AOV_POSITION) value = position + uEyeWorld;
+    else if (CHANNEL == AOV_NORMAL) value = surfaceNormal(surface);
+    else if (CHANNEL == AOV_ALBEDO) value = material.baseColor;
+    else if (CHANNEL == AOV_ROUGHNESS) value = vec3(material.perceptualRoughness);
+    else if (CHANNEL == AOV_METALLIC) value = vec3(material.metallic);
+    else if (CHANNEL == AOV_DEPTH) value = vec3(dot(position, uViewForward));  // view-space depth
 #ifdef HAS_EMISSION_TARGET
-    else if (uChannel == AOV_EMISSIVE) value = readEmission(pixel);
+    else if (CHANNEL == AOV_EMISSIVE) value = readEmission(pixel);
 #endif
 #ifdef HAS_COAT_TARGET
-    else if (uChannel == AOV_CLEARCOAT) value = vec3(unpackUnorm2x16(texelFetch(gCoat, pixel, 0).y), 0.0);
-    else if (uChannel == AOV_CLEARCOAT_NORMAL) value = unpackNormal(texelFetch(gCoat, pixel, 0).x);
+    else if (CHANNEL == AOV_CLEARCOAT) value = vec3(unpackUnorm2x16(texelFetch(gCoat, pixel, 0).y), 0.0);
+    else if (CHANNEL == AOV_CLEARCOAT_NORMAL) value = unpackNormal(texelFetch(gCoat, pixel, 0).x);
 #else
-    else if (uChannel == AOV_CLEARCOAT_NORMAL) value = surfaceNormal(surface);  // no coat: the surface's
+    else if (CHANNEL == AOV_CLEARCOAT_NORMAL) value = surfaceNormal(surface);  // no coat: the surface's
 #endif
 #ifdef HAS_SHEEN_TARGET
-    if (uChannel == AOV_SHEEN) value = readSheen(pixel).rgb;
-    else if (uChannel == AOV_SHEEN_ROUGHNESS) value = vec3(readSheen(pixel).a);
+    if (CHANNEL == AOV_SHEEN) value = readSheen(pixel).rgb;
+    else if (CHANNEL == AOV_SHEEN_ROUGHNESS) value = vec3(readSheen(pixel).a);
 #endif
 #ifdef HAS_ANISOTROPY_TARGET
-    if (uChannel == AOV_ANISOTROPY) value = vec3(readAnisotropy(pixel).w, 0.0, 0.0);
-    else if (uChannel == AOV_ANISOTROPY_DIRECTION) value = readAnisotropy(pixel).xyz;
+    if (CHANNEL == AOV_ANISOTROPY) value = vec3(readAnisotropy(pixel).w, 0.0, 0.0);
+    else if (CHANNEL == AOV_ANISOTROPY_DIRECTION) value = readAnisotropy(pixel).xyz;
 #endif
 #ifdef HAS_IRIDESCENCE_TARGET
-    if (uChannel == AOV_IRIDESCENCE) value = readIridescence(pixel);
+    if (CHANNEL == AOV_IRIDESCENCE) value = readIridescence(pixel);
 #endif
 #ifdef HAS_IDS_TARGET
     // The words hold the indices' two's complement bits (the default material's -1): int() keeps the
     // bits, and a float holds every index below 2^24 exactly.
     uvec2 ids = texelFetch(gIds, pixel, 0).xy;
-    if (uChannel == AOV_NODE) value = vec3(float(int(ids.x)));
-    else if (uChannel == AOV_MATERIAL) value = vec3(float(int(ids.y)));
+    if (CHANNEL == AOV_NODE) value = vec3(float(int(ids.x)));
+    else if (CHANNEL == AOV_MATERIAL) value = vec3(float(int(ids.y)));
 #endif
     outValue = vec4(value, 1.0);
 }

@@ -13,10 +13,12 @@ void AovPass::run(const FrameContext& frame) {
     } else {
         clearBackground(framebuffer, false, false);
     }
-    const gl::Program& resolve =
-        frame.program("aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}},
-                      frame.plan.aovDefines);
-    resolve.set("uChannel", static_cast<int>(frame.settings.aov));
+    // One program per channel (AOV_CHANNEL): the compiler drops every decode the channel does not
+    // read (the depth's program: 1.0 of 2.8 ms at 640x480 on llvmpipe, docs/python.md).
+    std::vector<gl::ShaderDefine> defines = frame.plan.aovDefines;
+    defines.push_back({"AOV_CHANNEL", std::to_string(static_cast<int>(frame.settings.aov))});
+    const gl::Program& resolve = frame.program(
+        "aov", {{GL_VERTEX_SHADER, "fullscreen.vert"}, {GL_FRAGMENT_SHADER, "aov.frag"}}, defines);
     resolve.set("uEyeWorld", glm::vec3(view.eye));
     resolve.set("uViewForward", view.forward());
     setPositionReconstruction(resolve, view, frame.settings.width, frame.settings.height);

@@ -10,5 +10,8 @@ namespace nacre::render {
 
 std::vector<std::uint8_t> readRgba8(const gl::Texture& texture, int width, int height); // RGBA8
 std::vector<float> readRgba32f(const gl::Texture& texture, int width, int height);      // RGBA32F
+// The first `channels` (1, 3 or 4) of a float texture: R, RGB or RGBA floats a pixel, rows top to bottom
+// (a scalar AOV reads a quarter of the bytes).
+std::vector<float> readFloatChannels(const gl::Texture& texture, int width, int height, int channels);
 
 } // namespace nacre::render

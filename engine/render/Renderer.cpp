@@ -117,7 +117,7 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
     return stats;
 }
 
-std::vector<float> Renderer::renderKeptAov(Aov aov) {
+std::vector<float> Renderer::renderKeptAov(Aov aov, int channels) {
     if (!lastScene_ || (plan_.keptAovs & aovBit(aov)) == 0)
         throw std::logic_error("Renderer::renderKeptAov: the last frame did not keep this AOV "
                                "(FrameSettings::keptAovs, deferred display or radiance frames)");
@@ -133,7 +133,7 @@ std::vector<float> Renderer::renderKeptAov(Aov aov) {
                              nullptr, noDrawables, resources_,  stats};
     pass(PassKind::Aov).run(frame);
     resources_.timer.collect(stats); // its queries answered, so that the next frame's are its own
-    return readRgba32f(resources_.targets->aov, settings.width, settings.height);
+    return readFloatChannels(resources_.targets->aov, settings.width, settings.height, channels);
 }
 
 const gl::Texture& Renderer::linearOutput() const {

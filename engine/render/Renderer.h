@@ -38,8 +38,9 @@ class Renderer {
     // frame of the same view gives it, RGBA32F rows top to bottom, without drawing the scene
     // again: the AOV pass alone. Throws std::logic_error when the last frame did not keep `aov` (an
     // forward frame, or keptAovs without it).
-    // It draws into the AOV target: read an AOV frame's own image (readLinear) before.
-    std::vector<float> renderKeptAov(Aov aov);
+    // It draws into the AOV target: read an AOV frame's own image (readLinear) before. `channels` 1
+    // or 3 read back R or RGB only (the background then shows as 0, or -1 for the ids, in R).
+    std::vector<float> renderKeptAov(Aov aov, int channels = 4);
     // The last frame's output texture, bottom row first as GL stores it: the SRGB8_ALPHA8 display target
     // of a display frame, the RGBA32F AOV or radiance target otherwise; 0 before any frame.
     GLuint outputTexture() const;

@@ -230,7 +230,12 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
             std::vector<render::FrameStats> stats;
             std::vector<std::uint8_t> display;
             std::vector<float> radiance;
-            std::vector<std::pair<render::Aov, std::vector<float>>> aovImages;
+            struct AovImage {
+                render::Aov aov;
+                std::vector<float> values;
+                int channels; // 4: an AOV frame's own image; a kept one reads only the output's channels
+            };
+            std::vector<AovImage> aovImages;
             const auto frame = [&](const render::FrameSettings& settings) {
                 stats.push_back(
                     renderer_->render(*file.gpu, camera, lights, settings, file.environment.get()));
@@ -253,11 +258,16 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
                 settings.aov = grouped.aovs.front();
                 settings.keptAovs = aovBits(grouped.aovs, 1);
                 frame(settings);
-                aovImages.emplace_back(grouped.aovs.front(), renderer_->readLinear());
+                aovImages.push_back({grouped.aovs.front(), renderer_->readLinear(), 4});
                 keptFrom = 1;
             }
-            for (std::size_t a = keptFrom; a < grouped.aovs.size(); ++a)
-                aovImages.emplace_back(grouped.aovs[a], renderer_->renderKeptAov(grouped.aovs[a]));
+            for (std::size_t a = keptFrom; a < grouped.aovs.size(); ++a) {
+                const render::Aov aov = grouped.aovs[a];
+                const int channels = std::find_if(kinds.begin(), kinds.end(), [&](const OutputKind& k) {
+                                         return k.source == OutputSource::Aov && k.aov == aov;
+                                     })->channels;
+                aovImages.push_back({aov, renderer_->renderKeptAov(aov, channels), channels});
+            }
             std::vector<float> lightCount;
             if (grouped.lightCount) {
                 render::FrameSettings settings = base;
@@ -271,13 +281,17 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
 
             for (OutputArray& array : arrays) {
                 const OutputKind& kind = array.kind;
-                const std::vector<float>* rgba = nullptr;
-                if (kind.source == OutputSource::Radiance) rgba = &radiance;
-                if (kind.source == OutputSource::LightCount) rgba = &lightCount;
+                const std::vector<float>* values = nullptr;
+                int channels = 4;
+                if (kind.source == OutputSource::Radiance) values = &radiance;
+                if (kind.source == OutputSource::LightCount) values = &lightCount;
                 if (kind.source == OutputSource::Aov)
-                    for (const auto& [aov, image] : aovImages)
-                        if (aov == kind.aov) rgba = &image;
-                storeView(array, static_cast<int>(v), &display, rgba);
+                    for (const AovImage& image : aovImages)
+                        if (image.aov == kind.aov) {
+                            values = &image.values;
+                            channels = image.channels;
+                        }
+                storeView(array, static_cast<int>(v), &display, values, channels);
             }
             lastStats_ = std::move(stats);
         }

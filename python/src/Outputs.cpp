@@ -49,7 +49,7 @@ std::vector<std::string> outputNames() {
 }
 
 void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* display,
-               const std::vector<float>* rgba) {
+               const std::vector<float>* values, int sourceChannels) {
     const std::size_t pixels = static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height);
     const std::size_t channels = static_cast<std::size_t>(out.kind.channels);
     const std::size_t base = static_cast<std::size_t>(index) * pixels * channels;
@@ -60,18 +60,21 @@ void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* dis
     case ElementType::Int32:
         // Exact: the AOV holds the index as a float (every index below 2^24), -1 on the background.
         for (std::size_t p = 0; p < pixels; ++p)
-            out.i32[base + p] = static_cast<std::int32_t>((*rgba)[p * 4]);
+            out.i32[base + p] =
+                static_cast<std::int32_t>((*values)[p * static_cast<std::size_t>(sourceChannels)]);
         return;
     case ElementType::Float32:
         break;
     }
     const bool depth = out.kind.source == OutputSource::Aov && out.kind.aov == Aov::Depth;
     for (std::size_t p = 0; p < pixels; ++p) {
-        const float* texel = rgba->data() + p * 4;
+        const float* texel = values->data() + p * static_cast<std::size_t>(sourceChannels);
         float* to = out.f32.data() + base + p * channels;
         if (depth) {
-            // The background has no distance: +inf (alpha 0 marks it in every AOV).
-            to[0] = texel[3] > 0.0f ? texel[0] : std::numeric_limits<float>::infinity();
+            // The background has no distance: +inf. Alpha 0 marks it in an RGBA image; read alone, its
+            // R is the clear value 0, which no drawn surface has (it lies beyond the near plane).
+            const bool covered = sourceChannels == 4 ? texel[3] > 0.0f : texel[0] > 0.0f;
+            to[0] = covered ? texel[0] : std::numeric_limits<float>::infinity();
             continue;
         }
         for (std::size_t c = 0; c < channels; ++c) to[c] = texel[c];

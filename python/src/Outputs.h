@@ -47,8 +47,9 @@ struct OutputArray {
 };
 
 // One view's pixels of `kind` into `out` at view `index`, from what the frame read back: RGBA8 display
-// rows, or RGBA32F rows (radiance, an AOV or light-count).
+// rows, or float rows of `channels` values a pixel (RGBA: radiance, light-count, an AOV frame's image;
+// R or RGB: a kept AOV read back with only its output's channels).
 void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* display,
-               const std::vector<float>* rgba);
+               const std::vector<float>* values, int channels);
 
 } // namespace nacre::python
