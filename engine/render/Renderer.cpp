@@ -118,6 +118,14 @@ FrameStats Renderer::render(const GpuScene& scene, const CameraView& view, const
 }
 
 std::vector<float> Renderer::renderKeptAov(Aov aov, int channels) {
+    std::vector<float> values(static_cast<std::size_t>(lastSettings_.width) *
+                              static_cast<std::size_t>(lastSettings_.height) *
+                              static_cast<std::size_t>(channels));
+    renderKeptAovInto(aov, channels, values.data());
+    return values;
+}
+
+void Renderer::renderKeptAovInto(Aov aov, int channels, float* values) {
     if (!lastScene_ || (plan_.keptAovs & aovBit(aov)) == 0)
         throw std::logic_error("Renderer::renderKeptAov: the last frame did not keep this AOV "
                                "(FrameSettings::keptAovs, deferred display or radiance frames)");
@@ -133,7 +141,7 @@ std::vector<float> Renderer::renderKeptAov(Aov aov, int channels) {
                              nullptr, noDrawables, resources_,  stats};
     pass(PassKind::Aov).run(frame);
     resources_.timer.collect(stats); // its queries answered, so that the next frame's are its own
-    return readFloatChannels(resources_.targets->aov, settings.width, settings.height, channels);
+    readFloatChannelsInto(resources_.targets->aov, settings.width, settings.height, channels, values);
 }
 
 const gl::Texture& Renderer::linearOutput() const {
@@ -142,6 +150,16 @@ const gl::Texture& Renderer::linearOutput() const {
 
 std::vector<std::uint8_t> Renderer::readDisplay() const {
     return readRgba8(resources_.targets->display, resources_.gbuffer->width(), resources_.gbuffer->height());
+}
+
+void Renderer::readDisplayInto(std::uint8_t* pixels) const {
+    readRgba8Into(resources_.targets->display, resources_.gbuffer->width(), resources_.gbuffer->height(),
+                  pixels);
+}
+
+void Renderer::readLinearInto(float* values) const {
+    readFloatChannelsInto(linearOutput(), resources_.gbuffer->width(), resources_.gbuffer->height(), 4,
+                          values);
 }
 
 std::vector<float> Renderer::readLinear() const {

@@ -41,6 +41,11 @@ class Renderer {
     // It draws into the AOV target: read an AOV frame's own image (readLinear) before. `channels` 1
     // or 3 read back R or RGB only (the background then shows as 0, or -1 for the ids, in R).
     std::vector<float> renderKeptAov(Aov aov, int channels = 4);
+    // The same reads into memory the caller owns (the Python module's arrays): width * height * 4
+    // bytes; width * height * channels floats.
+    void readDisplayInto(std::uint8_t* pixels) const;
+    void readLinearInto(float* values) const; // RGBA
+    void renderKeptAovInto(Aov aov, int channels, float* values);
     // The last frame's output texture, bottom row first as GL stores it: the SRGB8_ALPHA8 display target
     // of a display frame, the RGBA32F AOV or radiance target otherwise; 0 before any frame.
     GLuint outputTexture() const;

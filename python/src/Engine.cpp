@@ -195,12 +195,10 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
         array.views = static_cast<int>(views.size());
         array.width = settings_.width;
         array.height = settings_.height;
-        const std::size_t elements = views.size() * static_cast<std::size_t>(settings_.width) *
-                                     static_cast<std::size_t>(settings_.height) *
-                                     static_cast<std::size_t>(kind->channels);
-        if (kind->type == ElementType::UInt8) array.u8.resize(elements);
-        if (kind->type == ElementType::Float32) array.f32.resize(elements);
-        if (kind->type == ElementType::Int32) array.i32.resize(elements);
+        const std::size_t elements = views.size() * array.viewElements();
+        if (kind->type == ElementType::UInt8) array.u8.allocate(elements);
+        if (kind->type == ElementType::Float32) array.f32.allocate(elements);
+        if (kind->type == ElementType::Int32) array.i32.allocate(elements);
         arrays.push_back(std::move(array));
     }
     const FramePlanForOutputs grouped = groupOutputs(kinds);
@@ -228,18 +226,20 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
                 lights.lights.push_back(render::gpuLightFrom(light.light, light.world, camera));
             app::addDefaultLight(lights, camera, request.defaultLight, file.environment != nullptr);
             std::vector<render::FrameStats> stats;
-            std::vector<std::uint8_t> display;
-            std::vector<float> radiance;
-            struct AovImage {
-                render::Aov aov;
-                std::vector<float> values;
-                int channels; // 4: an AOV frame's own image; a kept one reads only the output's channels
-            };
-            std::vector<AovImage> aovImages;
             const auto frame = [&](const render::FrameSettings& settings) {
                 stats.push_back(
                     renderer_->render(*file.gpu, camera, lights, settings, file.environment.get()));
             };
+            const auto outputsOf = [&](OutputSource source, render::Aov aov) {
+                std::vector<OutputArray*> found;
+                for (OutputArray& array : arrays)
+                    if (array.kind.source == source && (source != OutputSource::Aov || array.kind.aov == aov))
+                        found.push_back(&array);
+                return found;
+            };
+            const auto at = [&](const OutputArray& array) { return v * array.viewElements(); };
+            // The display, the radiance and the kept AOVs are read straight into their arrays; an AOV
+            // frame's own image and the light count come back as RGBA, converted by storeView.
             std::size_t keptFrom = 0; // grouped.aovs[keptFrom...] are the frame's kept AOVs
             const bool deferred = request.path == render::RenderPath::Deferred;
             if (grouped.display || grouped.radiance) {
@@ -248,8 +248,10 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
                 settings.keepRadiance = grouped.display && grouped.radiance;
                 if (deferred) settings.keptAovs = aovBits(grouped.aovs, 0);
                 frame(settings);
-                if (grouped.display) display = renderer_->readDisplay();
-                if (grouped.radiance) radiance = renderer_->readLinear();
+                for (OutputArray* array : outputsOf(OutputSource::Display, {}))
+                    renderer_->readDisplayInto(array->u8.data.get() + at(*array));
+                for (OutputArray* array : outputsOf(OutputSource::Radiance, {}))
+                    renderer_->readLinearInto(array->f32.data.get() + at(*array));
             }
             if (!grouped.aovs.empty() && !(deferred && (grouped.display || grouped.radiance))) {
                 // An AOV frame of the first, keeping the others (AOVs always come from the G-buffer).
@@ -258,41 +260,35 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
                 settings.aov = grouped.aovs.front();
                 settings.keptAovs = aovBits(grouped.aovs, 1);
                 frame(settings);
-                aovImages.push_back({grouped.aovs.front(), renderer_->readLinear(), 4});
+                const std::vector<float> image = renderer_->readLinear();
+                for (OutputArray* array : outputsOf(OutputSource::Aov, grouped.aovs.front()))
+                    storeView(*array, static_cast<int>(v), nullptr, &image, 4);
                 keptFrom = 1;
             }
             for (std::size_t a = keptFrom; a < grouped.aovs.size(); ++a) {
-                const render::Aov aov = grouped.aovs[a];
-                const int channels = std::find_if(kinds.begin(), kinds.end(), [&](const OutputKind& k) {
-                                         return k.source == OutputSource::Aov && k.aov == aov;
-                                     })->channels;
-                aovImages.push_back({aov, renderer_->renderKeptAov(aov, channels), channels});
+                for (OutputArray* array : outputsOf(OutputSource::Aov, grouped.aovs[a])) {
+                    if (array->kind.type == ElementType::Int32) { // floats first, then the integers
+                        const std::vector<float> ids = renderer_->renderKeptAov(grouped.aovs[a], 1);
+                        storeView(*array, static_cast<int>(v), nullptr, &ids, 1);
+                        continue;
+                    }
+                    float* values = array->f32.data.get() + at(*array);
+                    renderer_->renderKeptAovInto(grouped.aovs[a], array->kind.channels, values);
+                    if (grouped.aovs[a] == render::Aov::Depth)
+                        backgroundDepthToInfinity(values, array->viewElements());
+                }
             }
-            std::vector<float> lightCount;
             if (grouped.lightCount) {
                 render::FrameSettings settings = base;
                 settings.output = render::Output::AovImage;
                 settings.aov = render::Aov::LightCount;
                 frame(settings);
-                lightCount = renderer_->readLinear();
+                const std::vector<float> counts = renderer_->readLinear();
+                for (OutputArray* array : outputsOf(OutputSource::LightCount, {}))
+                    storeView(*array, static_cast<int>(v), nullptr, &counts, 4);
             }
             const auto errors = debug_->takeErrors();
             if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
-
-            for (OutputArray& array : arrays) {
-                const OutputKind& kind = array.kind;
-                const std::vector<float>* values = nullptr;
-                int channels = 4;
-                if (kind.source == OutputSource::Radiance) values = &radiance;
-                if (kind.source == OutputSource::LightCount) values = &lightCount;
-                if (kind.source == OutputSource::Aov)
-                    for (const AovImage& image : aovImages)
-                        if (image.aov == kind.aov) {
-                            values = &image.values;
-                            channels = image.channels;
-                        }
-                storeView(array, static_cast<int>(v), &display, values, channels);
-            }
             lastStats_ = std::move(stats);
         }
     });

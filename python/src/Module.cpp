@@ -20,11 +20,11 @@ using nacre::python::LoadedFile;
 
 namespace {
 
-// A numpy array over a vector it takes over: the capsule frees the vector with the array.
-template <class T> py::array arrayOwning(std::vector<T>&& data, std::vector<py::ssize_t> shape) {
-    auto* owned = new std::vector<T>(std::move(data));
-    py::capsule free(owned, [](void* pointer) { delete static_cast<std::vector<T>*>(pointer); });
-    return py::array_t<T>(shape, owned->data(), free);
+// A numpy array over the buffer the frames were read into: the capsule frees it with the array.
+template <class T> py::array arrayOwning(python::Buffer<T>&& buffer, std::vector<py::ssize_t> shape) {
+    T* owned = buffer.data.release();
+    py::capsule free(owned, [](void* pointer) { delete[] static_cast<T*>(pointer); });
+    return py::array_t<T>(shape, owned, free);
 }
 
 glm::dmat4 matrixFrom(const py::handle& object, const std::string& what) {

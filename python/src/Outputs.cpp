@@ -48,6 +48,11 @@ std::vector<std::string> outputNames() {
     return names;
 }
 
+void backgroundDepthToInfinity(float* depth, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i)
+        if (depth[i] <= 0.0f) depth[i] = std::numeric_limits<float>::infinity();
+}
+
 void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* display,
                const std::vector<float>* values, int sourceChannels) {
     const std::size_t pixels = static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height);
@@ -55,12 +60,12 @@ void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* dis
     const std::size_t base = static_cast<std::size_t>(index) * pixels * channels;
     switch (out.kind.type) {
     case ElementType::UInt8:
-        std::copy(display->begin(), display->end(), out.u8.begin() + static_cast<std::ptrdiff_t>(base));
+        std::copy(display->begin(), display->end(), out.u8.data.get() + base);
         return;
     case ElementType::Int32:
         // Exact: the AOV holds the index as a float (every index below 2^24), -1 on the background.
         for (std::size_t p = 0; p < pixels; ++p)
-            out.i32[base + p] =
+            out.i32.data[base + p] =
                 static_cast<std::int32_t>((*values)[p * static_cast<std::size_t>(sourceChannels)]);
         return;
     case ElementType::Float32:
@@ -69,7 +74,7 @@ void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* dis
     const bool depth = out.kind.source == OutputSource::Aov && out.kind.aov == Aov::Depth;
     for (std::size_t p = 0; p < pixels; ++p) {
         const float* texel = values->data() + p * static_cast<std::size_t>(sourceChannels);
-        float* to = out.f32.data() + base + p * channels;
+        float* to = out.f32.data.get() + base + p * channels;
         if (depth) {
             // The background has no distance: +inf. Alpha 0 marks it in an RGBA image; read alone, its
             // R is the clear value 0, which no drawn surface has (it lies beyond the near plane).

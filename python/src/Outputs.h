@@ -14,6 +14,7 @@
 #include "render/FrameSettings.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,19 +37,38 @@ std::optional<OutputKind> outputKind(const std::string& name);
 // Every name, for messages and docs.
 std::vector<std::string> outputNames();
 
-// One output stacked over a batch of views: `data` of views x height x width x channels elements of
-// `type`, in one of the three vectors.
+// Elements allocated without being zeroed: every one is written by a frame before the array is
+// returned (a batch of 200 640x480 color and depth views is 490 MB that would be cleared for nothing).
+template <class T> struct Buffer {
+    std::unique_ptr<T[]> data;
+    std::size_t size = 0;
+    void allocate(std::size_t n) {
+        data.reset(new T[n]);
+        size = n;
+    }
+};
+
+// One output stacked over a batch of views: views x height x width x channels elements of `type`, in
+// one of the three buffers.
 struct OutputArray {
     OutputKind kind;
     int views = 0, height = 0, width = 0;
-    std::vector<std::uint8_t> u8;
-    std::vector<float> f32;
-    std::vector<std::int32_t> i32;
+    Buffer<std::uint8_t> u8;
+    Buffer<float> f32;
+    Buffer<std::int32_t> i32;
+    std::size_t viewElements() const {
+        return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+               static_cast<std::size_t>(kind.channels);
+    }
 };
 
-// One view's pixels of `kind` into `out` at view `index`, from what the frame read back: RGBA8 display
-// rows, or float rows of `channels` values a pixel (RGBA: radiance, light-count, an AOV frame's image;
-// R or RGB: a kept AOV read back with only its output's channels).
+// In place, over one view's elements: a depth read back alone (R) becomes +inf where it is the
+// background's clear value 0 (no drawn surface has depth 0: it lies beyond the near plane).
+void backgroundDepthToInfinity(float* depth, std::size_t count);
+
+// One view's pixels of `kind` into `out` at view `index`, from what a frame read back into a vector:
+// RGBA8 display rows, or float rows of `channels` values a pixel (RGBA: light-count, an AOV frame's
+// own image; R: ids read as floats).
 void storeView(OutputArray& out, int index, const std::vector<std::uint8_t>* display,
                const std::vector<float>* values, int channels);
 
