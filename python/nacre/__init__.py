@@ -28,7 +28,8 @@ class Renderer(_nacre.Renderer):
     """One headless GL context and the frames rendered with it.
 
     Renderer(width=640, height=480, backend="auto")
-      load(path, scene=None, variant="", env="", env_intensity=1.0, env_rotation=0.0, ...) -> Scene
+      load(path, scene=None, variant="", env="", env_intensity=1.0, env_rotation=0.0, env_background="blur",
+           sh_order=2, sh_window=None, max_*=..., anisotropy=1.0) -> Scene
       render(scene, *, camera=None, pose=None, poses=None, yfov=0.8, intrinsics=None, cv_pose=None,
              cv_poses=None, znear=None, zfar=None, outputs=["color"], lights=None, scene_lights=True,
              default_light=True, exposure=0.0, tonemap="neutral", light_culling="auto",

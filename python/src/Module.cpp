@@ -5,6 +5,7 @@
 #include "environment/EnvironmentMap.h"
 #include "image/Image.h"
 #include "scene/Gltf.h"
+#include "shading/ShIrradiance.h"
 
 #include <cmath>
 #include <numbers>
@@ -212,18 +213,44 @@ class Renderer {
 
     Scene load(const std::filesystem::path& path, std::optional<int> sceneIndex, const std::string& variant,
                const std::string& environment, float environmentIntensity, float environmentRotation,
+               const std::string& environmentBackground, int shOrder, std::optional<std::string> shWindow,
                std::uint64_t maxTriangles, std::uint64_t maxGpuBytes, std::uint64_t maxImagePixels,
-               float anisotropy) {
+               std::uint64_t maxTotalImagePixels, std::uint64_t maxBufferBytes,
+               std::uint64_t maxAccessorBytes, int maxNodeDepth, float anisotropy) {
         python::LoadRequest request;
         request.file = path;
         request.sceneIndex = sceneIndex;
         request.variant = variant;
         request.environment = environment;
-        request.environmentSettings.intensity = environmentIntensity;
-        request.environmentSettings.rotationDegrees = environmentRotation;
+        render::EnvironmentSettings& env = request.environmentSettings;
+        env.intensity = environmentIntensity;
+        env.rotationDegrees = environmentRotation;
+        if (environmentBackground == "blur")
+            env.background = render::EnvironmentBackground::Blur;
+        else if (environmentBackground == "sharp")
+            env.background = render::EnvironmentBackground::Sharp;
+        else if (environmentBackground == "none")
+            env.background = render::EnvironmentBackground::None;
+        else
+            throw std::invalid_argument("env_background: \"" + environmentBackground +
+                                        "\" is not blur, sharp or none");
+        if (shOrder < 0 || shOrder > 8) throw std::invalid_argument("sh_order: 0 to 8");
+        env.shOrder = shOrder;
+        if (shWindow) {
+            try {
+                env.window = shading::parseShWindow(*shWindow);
+            } catch (const std::invalid_argument&) {
+                throw std::invalid_argument("sh_window: \"" + *shWindow + "\" is not none, hann or lanczos");
+            }
+        }
         request.maxTriangles = maxTriangles;
         request.maxGpuBytes = maxGpuBytes;
         request.limits.maxImagePixels = maxImagePixels;
+        request.limits.maxTotalImagePixels = maxTotalImagePixels;
+        request.limits.maxBufferBytes = maxBufferBytes;
+        request.limits.maxAccessorBytes = maxAccessorBytes;
+        if (maxNodeDepth < 1) throw std::invalid_argument("max_node_depth: at least 1");
+        request.limits.maxNodeDepth = maxNodeDepth;
         if (!(anisotropy >= 1.0f)) throw std::invalid_argument("anisotropy must be >= 1");
         request.anisotropy = anisotropy;
         std::shared_ptr<LoadedFile> file;
@@ -387,9 +414,14 @@ PYBIND11_MODULE(_nacre, m) {
              py::arg("height") = 480, py::arg("backend") = "auto", py::arg("shader_root") = "")
         .def("load", &Renderer::load, py::arg("path"), py::arg("scene") = py::none(), py::arg("variant") = "",
              py::arg("env") = "", py::arg("env_intensity") = 1.0f, py::arg("env_rotation") = 0.0f,
+             py::arg("env_background") = "blur", py::arg("sh_order") = 2, py::arg("sh_window") = py::none(),
              py::arg("max_triangles") = geometry::kDefaultMaxTriangles,
              py::arg("max_gpu_bytes") = std::uint64_t{3} << 28,
-             py::arg("max_image_pixels") = scene::LoadLimits{}.maxImagePixels, py::arg("anisotropy") = 1.0f)
+             py::arg("max_image_pixels") = scene::LoadLimits{}.maxImagePixels,
+             py::arg("max_total_image_pixels") = scene::LoadLimits{}.maxTotalImagePixels,
+             py::arg("max_buffer_bytes") = scene::LoadLimits{}.maxBufferBytes,
+             py::arg("max_accessor_bytes") = scene::LoadLimits{}.maxAccessorBytes,
+             py::arg("max_node_depth") = scene::LoadLimits{}.maxNodeDepth, py::arg("anisotropy") = 1.0f)
         .def("render", &Renderer::render, py::arg("scene"), py::kw_only(), py::arg("camera") = py::none(),
              py::arg("pose") = py::none(), py::arg("poses") = py::none(), py::arg("yfov") = 0.8,
              py::arg("intrinsics") = py::none(), py::arg("cv_pose") = py::none(),

@@ -11,6 +11,8 @@ foreach(file IN LISTS python_test_files)
         # -B and no cache provider: nothing written into the source tree.
         COMMAND ${NACRE_PYTHON} -B -m pytest -q -p no:cacheprovider --basetemp=${PROJECT_BINARY_DIR}/test-output/python/${name}
                 ${CMAKE_CURRENT_SOURCE_DIR}/test_${file}.py)
-    set_tests_properties(python.${name} PROPERTIES LABELS gl TIMEOUT 300
+    # One at a time: python.pip-install brings nacre_python up to date in this build folder (a no-op
+    # unless a source changed since the build), which must not replace the module under another test.
+    set_tests_properties(python.${name} PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK nacre_python_module
         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;NACRE_SHOT=$<TARGET_FILE:nacre-shot>;NACRE_PIXELS=$<TARGET_FILE:nacre-pixels>;NACRE_SOURCE_DIR=${PROJECT_SOURCE_DIR};NACRE_BUILD_DIR=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()

@@ -118,3 +118,25 @@ def test_no_context_is_a_runtime_error():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert result.returncode == 0, result.stderr
     assert result.stdout.startswith("RuntimeError") and "no OpenGL 4.5 core context could be made" in result.stdout
+
+
+def test_load_options_are_nacre_shots(renderer, shot, tmp_path):
+    hdr = SOURCE.parent / "shared" / "assets" / "hdr" / "studio_small_03_1k.hdr"
+    if not hdr.exists():
+        pytest.skip(f"{hdr} not found")
+    options = ["--env", hdr, "--env-background", "sharp", "--sh-order", "3", "--sh-window", "hann",
+               "--env-intensity", "0.5", "--env-rotation", "30"]
+    size = f"{renderer.width}x{renderer.height}"
+    result = subprocess.run([shot, str(DEFAULT_SCENE), "-o", str(tmp_path / "env.png"), "--size", size,
+                             *map(str, options)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    from shotfiles import read_png
+    scene = renderer.load(DEFAULT_SCENE, env=hdr, env_background="sharp", sh_order=3, sh_window="hann",
+                          env_intensity=0.5, env_rotation=30.0)
+    np.testing.assert_array_equal(renderer.render(scene, outputs=["color"])["color"], read_png(tmp_path / "env.png"))
+    for options, message in [({"env_background": "x"}, "env_background"), ({"sh_order": 9}, "sh_order"),
+                             ({"sh_window": "box"}, "sh_window"), ({"max_node_depth": 0}, "max_node_depth")]:
+        with pytest.raises(ValueError, match=message):
+            renderer.load(DEFAULT_SCENE, **options)
+    with pytest.raises(ValueError, match="max-image-pixels|image"):
+        renderer.load(SOURCE / "assets" / "displacement" / "perlin-terrain.gltf", max_image_pixels=16)
