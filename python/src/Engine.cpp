@@ -1,5 +1,6 @@
 #include "Engine.h"
 
+#include "common/Options.h"
 #include "gl/ShaderSource.h"
 #include "math/Projection.h"
 #include "render/PassTimer.h"
@@ -208,13 +209,15 @@ std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<View
     std::vector<render::CameraView> cameras;
     for (const ViewRequest& view : views) cameras.push_back(cameraFor(file, view));
 
-    render::FrameSettings base;
-    base.width = settings_.width;
-    base.height = settings_.height;
-    base.exposureEv = request.exposureEv;
-    base.tonemap = request.tonemap;
-    base.lightCulling = request.lightCulling;
-    base.path = request.path;
+    // The frame nacre-shot renders for the same options (app::frameSettingsFrom, its one place).
+    app::ShotOptions shot;
+    shot.width = settings_.width;
+    shot.height = settings_.height;
+    shot.exposureEv = request.exposureEv;
+    shot.tonemap = request.tonemap;
+    shot.lightCulling = request.lightCulling;
+    shot.path = request.path;
+    const render::FrameSettings base = app::frameSettingsFrom(shot);
 
     thread_->run([&] {
         for (std::size_t v = 0; v < cameras.size(); ++v) {
