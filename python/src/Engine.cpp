@@ -178,6 +178,21 @@ render::CameraView Engine::cameraFor(const LoadedFile& file, const ViewRequest& 
 
 std::vector<OutputArray> Engine::render(LoadedFile& file, const std::vector<ViewRequest>& views,
                                         const FrameRequest& request) {
+    // All of it on the render thread, the pose and the cameras too: two Python threads rendering one
+    // scene at two times must not pose it at once.
+    return thread_->run([&] { return renderOnThread(file, views, request); });
+}
+
+std::vector<render::FrameStats> Engine::lastStats() const {
+    return thread_->run([this] { return lastStats_; });
+}
+
+double Engine::lastRenderMs() const {
+    return thread_->run([this] { return lastRenderMs_; });
+}
+
+std::vector<OutputArray> Engine::renderOnThread(LoadedFile& file, const std::vector<ViewRequest>& views,
+                                                const FrameRequest& request) {
     const double start = render::nowMs();
     if (views.empty()) throw std::invalid_argument("no view to render");
     if (request.outputs.empty()) throw std::invalid_argument("no output asked for");

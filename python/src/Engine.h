@@ -112,14 +112,16 @@ class Engine : public std::enable_shared_from_this<Engine> {
     const std::string& backend() const { return backend_; }
     const std::string& glRenderer() const { return glRenderer_; }
     // The last render call's frame statistics (the last view's frames, in order).
-    std::vector<render::FrameStats> lastStats() const { return lastStats_; }
+    std::vector<render::FrameStats> lastStats() const;
     // The last render call's wall time in C++ (posing, cameras, frames, read-backs, arrays filled):
     // what the Python call adds above it is the binding's overhead (apps/bench/python_peer.py).
-    double lastRenderMs() const { return lastRenderMs_; }
+    double lastRenderMs() const;
 
   private:
     explicit Engine(const EngineSettings& settings);
     void poseAt(LoadedFile& file, const FrameRequest& request);
+    std::vector<OutputArray> renderOnThread(LoadedFile& file, const std::vector<ViewRequest>& views,
+                                            const FrameRequest& request);
 
     EngineSettings settings_;
     std::string backend_, glRenderer_;
