@@ -114,21 +114,23 @@ std::shared_ptr<LoadedFile> Engine::load(const LoadRequest& request) {
 }
 
 void Engine::poseAt(LoadedFile& file, const FrameRequest& request) {
-    if (!request.time && !file.posed) return;
+    // Posed once for as many calls as ask for the same pose (a batch of views at one time).
+    if (request.time == file.posedTime && (!request.time || request.animation == file.posedAnimation)) return;
     scene::Scene& scene = file.loaded.scene;
-    scene.nodes = file.restNodes;
+    scene::AnimationSelection selection;
     if (request.time) {
-        scene::AnimationSelection selection;
-        try {
+        try { // before anything changes: a bad name leaves the pose as it was
             selection = scene::parseAnimationSelection(scene, request.animation);
         } catch (const std::invalid_argument& error) {
             throw std::out_of_range(std::string("animation: ") + error.what()); // bad input
         }
-        scene::applyAnimations(scene, selection, *request.time);
     }
+    scene.nodes = file.restNodes;
+    if (request.time) scene::applyAnimations(scene, selection, *request.time);
     file.loaded.flat = scene::flatten(scene, file.loaded.flat.sceneIndex);
     thread_->run([&] { file.gpu->setPose(file.loaded.flat); });
-    file.posed = request.time.has_value();
+    file.posedTime = request.time;
+    file.posedAnimation = request.animation;
 }
 
 render::CameraView Engine::cameraFor(const LoadedFile& file, const ViewRequest& view) const {

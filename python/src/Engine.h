@@ -82,7 +82,9 @@ struct LoadedFile {
     app::LoadedScene loaded;
     scene::FlatScene rest;              // the rest pose's flat scene (frames the default camera)
     std::vector<scene::Node> restNodes; // the nodes before any animation
-    bool posed = false;
+    // The pose the GPU scene holds: none (the rest pose), or the animations' at a time.
+    std::optional<double> posedTime;
+    std::string posedAnimation;
     std::unique_ptr<render::GpuScene> gpu;
     std::optional<environment::EnvironmentMap> environmentMap;
     std::unique_ptr<render::GpuEnvironment> environment;
