@@ -128,7 +128,7 @@ std::vector<float> Renderer::renderKeptAov(Aov aov, int channels) {
 void Renderer::renderKeptAovInto(Aov aov, int channels, float* values) {
     if (!lastScene_ || (plan_.keptAovs & aovBit(aov)) == 0)
         throw std::logic_error("Renderer::renderKeptAov: the last frame did not keep this AOV "
-                               "(FrameSettings::keptAovs, deferred display or radiance frames)");
+                               "(FrameSettings::keptAovs, on the deferred path)");
     FrameStats stats;
     FrameSettings settings = lastSettings_;
     settings.aov = aov;

@@ -38,7 +38,8 @@ class Renderer {
     // frame of the same view gives it, RGBA32F rows top to bottom, without drawing the scene
     // again: the AOV pass alone. Throws std::logic_error when the last frame did not keep `aov` (an
     // forward frame, or keptAovs without it).
-    // It draws into the AOV target: read an AOV frame's own image (readLinear) before. `channels` 1
+    // It draws into the AOV target: read an AOV frame's own image (readLinear) before. The last
+    // frame's GpuScene must still exist. `channels` 1
     // or 3 read back R or RGB only (the background then shows as 0, or -1 for the ids, in R).
     std::vector<float> renderKeptAov(Aov aov, int channels = 4);
     // The same reads into memory the caller owns (the Python module's arrays): width * height * 4

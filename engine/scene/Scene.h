@@ -303,6 +303,9 @@ struct Light {
     // Absent: the physical inverse square law with the spec's range window.
     std::optional<glm::vec3> classicAttenuation;
 };
+// KHR_lights_punctual's rule for a spot light's cones, 0 <= inner < outer <= pi/2 (within 1e-6 of
+// pi/2, for files that write it rounded), as the loader and the Python module check it.
+bool validSpotCones(double innerConeAngle, double outerConeAngle);
 
 // ---- Node hierarchy -------------------------------------------------------------------------------
 

@@ -141,7 +141,7 @@ python::LightRequest lightFrom(const py::handle& object, std::size_t index) {
         const double inner = d.contains("inner_cone_angle") ? d["inner_cone_angle"].cast<double>() : 0.0;
         const double outer =
             d.contains("outer_cone_angle") ? d["outer_cone_angle"].cast<double>() : std::numbers::pi / 4;
-        if (!(inner >= 0.0 && inner < outer && outer <= std::numbers::pi / 2 + 1e-6))
+        if (!scene::validSpotCones(inner, outer))
             throw std::invalid_argument(where + ": cone angles must satisfy 0 <= inner_cone_angle < "
                                                 "outer_cone_angle <= pi/2");
         light.innerConeAngle = static_cast<float>(inner);

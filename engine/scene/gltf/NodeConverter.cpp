@@ -78,8 +78,7 @@ Light convertLight(const tinygltf::Light& source, std::size_t index, const LoadC
         light.type = Light::Type::Spot;
         const double inner = source.spot.innerConeAngle;
         const double outer = source.spot.outerConeAngle;
-        // KHR_lights_punctual: 0 <= inner < outer <= pi/2.
-        if (!(inner >= 0.0 && inner < outer && outer <= std::numbers::pi / 2 + 1e-6))
+        if (!validSpotCones(inner, outer))
             context.fail("spot cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2",
                          where + ".spot");
         light.innerConeAngle = static_cast<float>(inner);
