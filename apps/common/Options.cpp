@@ -221,14 +221,10 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.environmentSettings.rotationDegrees = parseFloat(argument, value());
         } else if (argument == "--env-background") {
             const std::string& name = value();
-            if (name == "blur")
-                options.environmentSettings.background = render::EnvironmentBackground::Blur;
-            else if (name == "sharp")
-                options.environmentSettings.background = render::EnvironmentBackground::Sharp;
-            else if (name == "none")
-                options.environmentSettings.background = render::EnvironmentBackground::None;
-            else
+            const auto background = render::parseEnvironmentBackground(name);
+            if (!background)
                 throw UsageError("--env-background: expected blur, sharp or none, got '" + name + "'");
+            options.environmentSettings.background = *background;
         } else if (argument == "--sh-order") {
             options.environmentSettings.shOrder = parseInt(argument, value(), 0);
             if (options.environmentSettings.shOrder > 8) throw UsageError("--sh-order: at most 8");

@@ -6,10 +6,18 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace nacre::render {
 
 enum class EnvironmentBackground { Blur, Sharp, None };
+// "blur", "sharp", "none" (--env-background, and the Python module's env_background); nullopt otherwise.
+inline std::optional<EnvironmentBackground> parseEnvironmentBackground(const std::string& name) {
+    if (name == "blur") return EnvironmentBackground::Blur;
+    if (name == "sharp") return EnvironmentBackground::Sharp;
+    if (name == "none") return EnvironmentBackground::None;
+    return std::nullopt;
+}
 
 struct EnvironmentSettings {
     float intensity = 1.0f;

@@ -1,30 +1,29 @@
 #include "render/FrameSettings.h"
 
-#include <utility>
-
 namespace nacre::render {
 
+namespace {
+// In render::Aov's order: AOV_NAMES[int(aov)] is its name.
+constexpr const char* AOV_NAMES[] = {"position",    "normal",
+                                     "albedo",      "roughness",
+                                     "metallic",    "depth",
+                                     "emissive",    "light-count",
+                                     "clearcoat",   "clearcoat-normal",
+                                     "sheen",       "sheen-roughness",
+                                     "anisotropy",  "anisotropy-direction",
+                                     "iridescence", "node",
+                                     "material"};
+static_assert(sizeof(AOV_NAMES) / sizeof(AOV_NAMES[0]) == AOV_COUNT, "one name per render::Aov");
+} // namespace
+
 std::optional<Aov> parseAov(const std::string& name) {
-    static const std::pair<const char*, Aov> names[] = {{"position", Aov::Position},
-                                                        {"normal", Aov::Normal},
-                                                        {"albedo", Aov::Albedo},
-                                                        {"roughness", Aov::Roughness},
-                                                        {"metallic", Aov::Metallic},
-                                                        {"depth", Aov::Depth},
-                                                        {"emissive", Aov::Emissive},
-                                                        {"light-count", Aov::LightCount},
-                                                        {"clearcoat", Aov::Clearcoat},
-                                                        {"clearcoat-normal", Aov::ClearcoatNormal},
-                                                        {"sheen", Aov::Sheen},
-                                                        {"sheen-roughness", Aov::SheenRoughness},
-                                                        {"anisotropy", Aov::Anisotropy},
-                                                        {"anisotropy-direction", Aov::AnisotropyDirection},
-                                                        {"iridescence", Aov::Iridescence},
-                                                        {"node", Aov::Node},
-                                                        {"material", Aov::Material}};
-    for (const auto& [text, aov] : names)
-        if (name == text) return aov;
+    for (int aov = 0; aov < AOV_COUNT; ++aov)
+        if (name == AOV_NAMES[aov]) return static_cast<Aov>(aov);
     return std::nullopt;
+}
+
+const char* aovName(Aov aov) {
+    return AOV_NAMES[static_cast<int>(aov)];
 }
 
 std::optional<LightCulling> parseLightCulling(const std::string& name) {

@@ -46,6 +46,7 @@ constexpr bool readsIds(Aov aov) {
     return aov == Aov::Node || aov == Aov::Material;
 }
 std::optional<Aov> parseAov(const std::string& name);         // nullopt for an unknown name
+const char* aovName(Aov aov);                                 // "position", ... (parseAov's names)
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"
 
 enum class Output {

@@ -186,13 +186,6 @@ render::LightCulling cullingFrom(const std::string& name) {
     return *culling;
 }
 
-gl::Backend backendFrom(const std::string& name) {
-    if (name == "auto") return gl::Backend::Auto;
-    if (name == "egl") return gl::Backend::Egl;
-    if (name == "osmesa") return gl::Backend::Osmesa;
-    throw std::invalid_argument("backend: \"" + name + "\" is not auto, egl or osmesa");
-}
-
 class Scene {
   public:
     Scene(std::shared_ptr<LoadedFile> file) : file_(std::move(file)) {}
@@ -205,7 +198,7 @@ class Scene {
 class Renderer {
   public:
     Renderer(int width, int height, const std::string& backend, const std::string& shaderRoot) {
-        python::EngineSettings settings{width, height, backendFrom(backend),
+        python::EngineSettings settings{width, height, gl::parseBackend(backend),
                                         std::filesystem::path(shaderRoot)};
         py::gil_scoped_release release;
         engine_ = Engine::create(settings);
@@ -225,15 +218,11 @@ class Renderer {
         render::EnvironmentSettings& env = request.environmentSettings;
         env.intensity = environmentIntensity;
         env.rotationDegrees = environmentRotation;
-        if (environmentBackground == "blur")
-            env.background = render::EnvironmentBackground::Blur;
-        else if (environmentBackground == "sharp")
-            env.background = render::EnvironmentBackground::Sharp;
-        else if (environmentBackground == "none")
-            env.background = render::EnvironmentBackground::None;
-        else
+        const auto background = render::parseEnvironmentBackground(environmentBackground);
+        if (!background)
             throw std::invalid_argument("env_background: \"" + environmentBackground +
                                         "\" is not blur, sharp or none");
+        env.background = *background;
         if (shOrder < 0 || shOrder > 8) throw std::invalid_argument("sh_order: 0 to 8");
         env.shOrder = shOrder;
         if (shWindow) {

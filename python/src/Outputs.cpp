@@ -14,17 +14,6 @@ bool isScalar(Aov aov) {
            aov == Aov::Anisotropy || aov == Aov::Node || aov == Aov::Material;
 }
 
-const char* const AOV_NAMES[] = {"position",    "normal",
-                                 "albedo",      "roughness",
-                                 "metallic",    "depth",
-                                 "emissive",    "light-count",
-                                 "clearcoat",   "clearcoat-normal",
-                                 "sheen",       "sheen-roughness",
-                                 "anisotropy",  "anisotropy-direction",
-                                 "iridescence", "node",
-                                 "material"};
-static_assert(sizeof(AOV_NAMES) / sizeof(AOV_NAMES[0]) == render::AOV_COUNT);
-
 } // namespace
 
 std::optional<OutputKind> outputKind(const std::string& name) {
@@ -43,8 +32,8 @@ std::optional<OutputKind> outputKind(const std::string& name) {
 
 std::vector<std::string> outputNames() {
     std::vector<std::string> names = {"color", "radiance", "instance"};
-    for (const char* name : AOV_NAMES)
-        if (std::string(name) != "node") names.push_back(name);
+    for (int aov = 0; aov < render::AOV_COUNT; ++aov)
+        if (static_cast<Aov>(aov) != Aov::Node) names.push_back(render::aovName(static_cast<Aov>(aov)));
     return names;
 }
 
