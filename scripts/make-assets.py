@@ -640,6 +640,29 @@ def stiff_scenes():
 
 # ---- displacement (NACRE_materials_displacement, NACRE_texture_procedural; docs/displacement.md) --
 
+# The anti-aliasing reference (docs/antialiasing.md): a white emissive square on black, turned by an
+# irrational angle so that its edges cross the pixel grid at every phase; the tests and nacre-bench
+# compute each pixel's covered area exactly from its corners.
+ANTIALIASING_SQUARE_HALF_SIZE = 0.6
+ANTIALIASING_SQUARE_ANGLE = (math.sqrt(5.0) - 1.0) / 2.0  # radians: 1/golden ratio, about 35.4 degrees
+
+
+def antialiasing_square():
+    g = Gltf("Anti-aliasing reference: a white emissive square (no lights) turned by (sqrt 5 - 1) / 2 rad "
+             "about the view axis, under an orthographic camera; render with --no-default-light.")
+    c, s = math.cos(ANTIALIASING_SQUARE_ANGLE), math.sin(ANTIALIASING_SQUARE_ANGLE)
+    h = ANTIALIASING_SQUARE_HALF_SIZE
+    corners = [(-h, -h), (h, -h), (h, h), (-h, h)]  # counter-clockwise seen from +Z
+    positions = [[tidy(c * x - s * y), tidy(s * x + c * y), 0.0] for x, y in corners]
+    square = Mesh(positions, [0, 1, 2, 0, 2, 3], [[0.0, 0.0, 1.0]] * 4, None, None)
+    white = g.material("white-emitter", (0.0, 0.0, 0.0), 0.0, 1.0, emissive=(1.0, 1.0, 1.0))
+    nodes = [g.mesh_node("square", g.geometry(square), white)]
+    nodes.append(g.orthographic_camera("camera", eye=(0.0, 0.0, 2.0), direction=(0.0, 0.0, -1.0), xmag=1.0,
+                                       ymag=1.0, znear=0.5, zfar=4.0))
+    g.scene("rotated-square", nodes)
+    return {"antialiasing/" + k: v for k, v in g.files("rotated-square.gltf").items()}
+
+
 def grid_y(half_size, quads):
     """Square in the XZ plane facing +Y, quads x quads cells; uv (0, 0) at (-s, -s), (1, 1) at (s, s)."""
     positions, normals, uvs, indices = [], [], [], []
@@ -822,6 +845,7 @@ def all_files():
     for group in (default_scene(), analytic_scenes(), stiff_scenes(), displacement_terrain()):
         files.update(group)
     files.update(many_objects_scene())
+    files.update(antialiasing_square())
     files.update(bench_scenes())
     for name, data in files.items():
         limit = BENCH_SIZE_LIMIT if name.startswith("bench/") else SIZE_LIMIT

@@ -21,4 +21,6 @@ set(NACRE_SHADER_PROGRAMS
     "env_background|fullscreen.vert env_background.frag|OUTPUT_DISPLAY DISPLAY_PBR_NEUTRAL DISPLAY_ACES KEEP_RADIANCE ENV_SPECULAR_SH SH_ORDER"
     "channel_range|channel_range.comp|"
     "channel_view|fullscreen.vert channel_view.frag|"
+    "sample_accumulate|fullscreen.vert sample_accumulate.frag|"
+    "sample_resolve|fullscreen.vert sample_resolve.frag|"
 )

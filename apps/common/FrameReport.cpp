@@ -36,6 +36,8 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     report["renderer"] = context.renderer;
     report["size"] = {context.width, context.height};
     report["frames"] = frames.size();
+    // Each frame of the report is one image: `samples` jittered frames averaged (frame_ms the image's).
+    report["samples"] = last.samples;
     report["frame_ms"] = timing(frames, [](const auto& f) { return f.frameMs; });
     Json passes = Json::array();
     for (std::size_t p = 0; p < last.passes.size(); ++p) {
@@ -63,6 +65,7 @@ std::string frameReportJson(const ReportContext& context, const RunTimings& timi
     report["path"] = last.path;
     report["variants"] = last.variants;
     report["memory_bytes"] = {{"gbuffer", context.gbufferBytes},
+                              {"samples", context.sampleBytes},
                               {"textures", context.textureBytes},
                               {"buffers", context.bufferBytes},
                               {"estimated_gpu", context.estimatedGpuBytes},

@@ -54,6 +54,7 @@ struct ReportContext {
     std::string renderer; // GL_RENDERER
     int width = 0, height = 0;
     std::size_t gbufferBytes = 0, textureBytes = 0, bufferBytes = 0;
+    std::size_t sampleBytes = 0;         // the supersampling targets (render::Supersampler::bytes)
     std::uint64_t estimatedGpuBytes = 0; // app::estimatedGpuBytes, checked against --max-gpu-bytes
     std::uint64_t peakMemoryBytes = 0;   // the process's peak resident memory when the report is written
     std::optional<EnvironmentReport> environment; // absent: "environment": null

@@ -89,6 +89,10 @@ std::string shotUsage() {
            "                          tiled from 8 point or spot lights; volumes: stenciled light volumes)\n"
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
+           "  --samples N             anti-aliasing: N sub-pixel-jittered frames averaged into each image,\n"
+           "                          1 to 256 (default 1; position,\n"
+           "                          normal, depth, directions and ids never blend: the sample nearest\n"
+           "                          the pixel's center)\n"
            "  --no-default-light      no directional light when the scene has none\n"
            "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top "
            "row);\n"
@@ -121,6 +125,11 @@ std::string shotUsage() {
            "  --orbit DEGREES         turn the default camera about the scene's up axis (+Y) by DEGREES;\n"
            "                          in a sequence, frame i of N by DEGREES * i / N (a turntable)\n"
            "exit status: 0 ok, 1 internal error, 2 bad input or command line, 3 no GL context\n";
+}
+
+int shotSamples(const ShotOptions& options) {
+    if (options.samples) return *options.samples;
+    return options.aov ? 1 : DEFAULT_SHOT_SAMPLES;
 }
 
 render::FrameSettings frameSettingsFrom(const ShotOptions& options) {
@@ -194,6 +203,10 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.json = true;
         } else if (argument == "--repeat") {
             options.repeat = parseInt(argument, value(), 1);
+        } else if (argument == "--samples") {
+            options.samples = parseInt(argument, value(), 1);
+            if (*options.samples > MAX_SHOT_SAMPLES)
+                throw UsageError("--samples: at most " + std::to_string(MAX_SHOT_SAMPLES));
         } else if (argument == "--anisotropy") {
             options.anisotropy = static_cast<float>(parseInt(argument, value(), 1));
             if (options.anisotropy > 16.0f) throw UsageError("--anisotropy: at most 16");

@@ -60,8 +60,17 @@ struct ShotOptions {
     // --variant NAME|N: the KHR_materials_variants variant drawn (empty: the file's default materials).
     std::string variant;
     std::optional<double> orbitDegrees; // --orbit: the default camera turned about the scene's up axis
+    // --samples N: sub-pixel-jittered frames averaged into each image (render::Supersampler). Unset:
+    // DEFAULT_SHOT_SAMPLES for display and radiance images, one for an AOV (shotSamples).
+    std::optional<int> samples;
     bool help = false;
 };
+
+// The samples of an image when --samples is not given (docs/antialiasing.md: what it costs and buys).
+inline constexpr int DEFAULT_SHOT_SAMPLES = 1;
+inline constexpr int MAX_SHOT_SAMPLES = 256;
+// The samples an image of these options takes: --samples, else the default of its output.
+int shotSamples(const ShotOptions& options);
 
 // The times of a --time-range sequence: START, START + 1/fps, ... up to END (within a millionth of a
 // frame, so that 0:1 at 24 fps gives 25 frames, both ends included).

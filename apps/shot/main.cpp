@@ -10,6 +10,7 @@
 #include "gl/DebugOutput.h"
 #include "image/Image.h"
 #include "render/Renderer.h"
+#include "render/Supersampler.h"
 #include "scene/Animation.h"
 #include "scene/Gltf.h"
 #include "scene/MaterialVariants.h"
@@ -194,13 +195,19 @@ int run(const nacre::app::ShotOptions& options) {
     }
 
     render::Renderer renderer(gl::defaultShaderRoot());
+    // Each image is shotSamples jittered frames of this renderer, averaged (docs/antialiasing.md).
+    render::Supersampler supersampler(gl::defaultShaderRoot());
+    const int samples = app::shotSamples(options);
+    const auto renderImage = [&] {
+        return supersampler.render(renderer, gpuScene, view, lights, settings, gpuEnvironment.get(), samples);
+    };
     std::vector<render::FrameStats> frames;
     const auto writeOutput = [&](const std::filesystem::path& file) {
         if (settings.output == render::Output::Display) {
-            const auto pixels = renderer.readDisplay();
+            const auto pixels = supersampler.readDisplay();
             image::writePng8(file, options.width, options.height, 4, pixels.data());
         } else {
-            image::ImageF linear{options.width, options.height, 4, renderer.readLinear()};
+            image::ImageF linear{options.width, options.height, 4, supersampler.readLinear()};
             image::writeExrFloat(file, linear);
         }
     };
@@ -216,7 +223,7 @@ int run(const nacre::app::ShotOptions& options) {
                 lights = render::lightsFromScene(loaded.scene, loaded.flat, view);
                 app::addDefaultLight(lights, view, options.defaultLight, environmentMap.has_value());
             }
-            frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+            frames.push_back(renderImage());
             writeOutput(app::sequenceFrameName(options.output, frame));
             const double elapsed = msSince(sequenceStart);
             if (elapsed > 1000.0 && elapsed - lastProgress > 1000.0) {
@@ -227,12 +234,9 @@ int run(const nacre::app::ShotOptions& options) {
             }
         }
     } else {
-        if (options.repeat > 0)
-            renderer.render(gpuScene, view, lights, settings,
-                            gpuEnvironment.get()); // warm-up: compiles, first-use costs
+        if (options.repeat > 0) renderImage(); // warm-up: compiles, first-use costs
         const int count = options.repeat > 0 ? options.repeat : 1;
-        for (int i = 0; i < count; ++i)
-            frames.push_back(renderer.render(gpuScene, view, lights, settings, gpuEnvironment.get()));
+        for (int i = 0; i < count; ++i) frames.push_back(renderImage());
     }
 
     const auto errors = debug.takeErrors();
@@ -249,6 +253,7 @@ int run(const nacre::app::ShotOptions& options) {
         report.textureBytes = gpuScene.textureBytes();
         report.bufferBytes = gpuScene.bufferBytes();
         report.gbufferBytes = renderer.gbufferBytes();
+        report.sampleBytes = supersampler.bytes();
         report.estimatedGpuBytes = app::estimatedGpuBytes(loaded.scene);
         report.peakMemoryBytes = app::peakMemoryBytes();
         if (gpuEnvironment) {

@@ -7,4 +7,5 @@ nacre_add_library(math
         Barycentric.cpp
         DoubleTransform.cpp
         SphericalHarmonics.cpp
+        PolygonCoverage.cpp
     DEPS glm::glm)

@@ -31,6 +31,10 @@ nacre_add_library(render
         Renderer.cpp
         GpuEnvironment.cpp
         CullingOverlay.cpp
+        FrameStats.cpp
+        SubpixelJitter.cpp
+        SampleAccumulator.cpp
+        Supersampler.cpp
     DEPS nacre::gl nacre::math nacre::scene nacre::spatial nacre::environment nacre::shading glm::glm)
 
 # The program table of shaders/Programs.cmake, for C++ (render/ProgramVariants.h): one row a program.

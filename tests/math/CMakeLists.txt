@@ -7,4 +7,5 @@ nacre_add_gtest(NAME math_tests
         BarycentricTest.cpp
         DoubleTransformTest.cpp
         SphericalHarmonicsTest.cpp
+        PolygonCoverageTest.cpp
     DEPS nacre::math)

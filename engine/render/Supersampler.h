@@ -1,0 +1,55 @@
+#pragma once
+// A supersampled image: N frames of one view, each through a camera jittered to one offset of the
+// sub-pixel pattern (SubpixelJitter.h), rendered by the same Renderer (one scene upload, one set of
+// programs and targets) and averaged by a SampleAccumulator. One sample is the Renderer's frame
+// alone: no jitter, no accumulation target, nothing else allocated. docs/antialiasing.md.
+//
+// What is averaged: display images after tone mapping (display-linear), radiance as it is, and the
+// AOVs that blend (aovBlendsAcrossSamples). The AOVs that
+// must not blend across an edge (a depth halfway between a surface and the background is neither)
+// are one frame at the pattern's offset nearest the pixel's center.
+
+#include "render/Renderer.h"
+#include "render/SampleAccumulator.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace nacre::render {
+
+// False for position, normal, depth, the coat normal, the anisotropy direction and the node and
+// material ids: a mean of two surfaces' values is neither's.
+bool aovBlendsAcrossSamples(Aov aov);
+
+class Supersampler {
+  public:
+    explicit Supersampler(std::filesystem::path shaderRoot) : accumulator_(std::move(shaderRoot)) {}
+
+    // The image `settings` asks for, at `samples` samples a pixel (subpixelPattern; throws
+    // std::invalid_argument below 1). Its stats are the frames' sums (FrameStats::samples, addStats)
+    // with the accumulation and resolve passes, frameMs the whole image's wall time.
+    FrameStats render(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                      const LightSet& lights, const FrameSettings& settings,
+                      const GpuEnvironment* environment, int samples);
+
+    // The last image, rows top to bottom, as Renderer's reads give a frame: RGBA8 for a display
+    // image, RGBA32F otherwise. Throws std::logic_error before any image.
+    std::vector<std::uint8_t> readDisplay() const;
+    std::vector<float> readLinear() const;
+    void readDisplayInto(std::uint8_t* pixels) const;
+    void readLinearInto(float* values) const;
+
+    // The accumulation targets' bytes (0 until an image has more than one sample).
+    std::size_t bytes() const { return accumulator_.bytes(); }
+
+  private:
+    const Renderer& last() const;
+
+    SampleAccumulator accumulator_;
+    const Renderer* renderer_ = nullptr;
+    bool accumulated_ = false; // the last image is the accumulator's mean, not the renderer's frame
+    int width_ = 0, height_ = 0;
+};
+
+} // namespace nacre::render

@@ -1,0 +1,12 @@
+// The mean of a supersampled display frame's samples (engine/render/SampleAccumulator.cpp): the sum
+// times 1/N, stored through the sRGB curve by the SRGB8_ALPHA8 target.
+#include "include/constants.glsl"
+
+layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uSum;
+uniform float uInverseSampleCount;
+
+layout(location = 0) out vec4 outColor;
+
+void main() {
+    outColor = texelFetch(uSum, ivec2(gl_FragCoord.xy), 0) * uInverseSampleCount;
+}
