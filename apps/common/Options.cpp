@@ -90,7 +90,7 @@ std::string shotUsage() {
            "  --json                  print frame statistics as one JSON object on stdout\n"
            "  --repeat N              render N measured frames after one warm-up (timings: median/min/max)\n"
            "  --samples N             anti-aliasing: N sub-pixel-jittered frames averaged into each image,\n"
-           "                          1 to 256 (default 1; position,\n"
+           "                          1 to 256 (default 8 for PNG and radiance EXR, 1 for --aov; position,\n"
            "                          normal, depth, directions and ids never blend: the sample nearest\n"
            "                          the pixel's center)\n"
            "  --no-default-light      no directional light when the scene has none\n"

@@ -67,7 +67,7 @@ struct ShotOptions {
 };
 
 // The samples of an image when --samples is not given (docs/antialiasing.md: what it costs and buys).
-inline constexpr int DEFAULT_SHOT_SAMPLES = 1;
+inline constexpr int DEFAULT_SHOT_SAMPLES = 8;
 inline constexpr int MAX_SHOT_SAMPLES = 256;
 // The samples an image of these options takes: --samples, else the default of its output.
 int shotSamples(const ShotOptions& options);

@@ -15,7 +15,6 @@ void addPasses(FrameStats& total, const FrameStats& part) {
             same->cpuMs += pass.cpuMs;
         }
     }
-    total.drawCalls += part.drawCalls;
     for (const std::string& variant : part.variants)
         if (std::find(total.variants.begin(), total.variants.end(), variant) == total.variants.end())
             total.variants.push_back(variant);
@@ -25,7 +24,8 @@ void addStats(FrameStats& total, const FrameStats& part) {
     addPasses(total, part);
     total.frameMs += part.frameMs;
     total.cullMs += part.cullMs;
-    total.triangles += part.triangles;
+    total.drawCalls = part.drawCalls;
+    total.triangles = part.triangles;
     total.objectsTotal = part.objectsTotal;
     total.objectsVisible = part.objectsVisible;
     total.lightsTotal = part.lightsTotal;

@@ -31,16 +31,16 @@ struct FrameStats {
     std::string lightCulling = "none"; // "tiled", "none" or "volumes"
     std::string path = "deferred";     // "deferred" or "forward"
     std::vector<std::string> variants; // program variants the frame used
-    // The frames averaged into this image (render::Supersampler): its times, draw calls and triangles
-    // are their sums, its passes summed by name.
+    // The frames averaged into this image (render::Supersampler): its times are their sums (passes
+    // summed by name), its counts (draw calls, triangles, objects, lights) one frame's.
     int samples = 1;
 };
 
-// `part`'s passes added into `total`: summed by name (new names appended in order), with its draw
-// calls; its variants united with total's.
+// `part`'s passes added into `total`: summed by name (new names appended in order); its variants
+// united with total's.
 void addPasses(FrameStats& total, const FrameStats& part);
-// `part`, one more frame of an image, added into `total`: addPasses, and its frame, culling and
-// triangles summed; the counts of objects and lights and the light statistics are the last frame's.
+// `part`, one more frame of an image, added into `total`: addPasses, and its frame and culling times
+// summed; the counts (draw calls, triangles, objects, lights, light statistics) are the last frame's.
 void addStats(FrameStats& total, const FrameStats& part);
 
 } // namespace nacre::render

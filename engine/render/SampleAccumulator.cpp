@@ -65,7 +65,6 @@ void SampleAccumulator::add(GLuint source, FrameStats& stats) {
     state_.apply(state);
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++pass.drawCalls;
     timer_.end(pass);
     state_.apply(PipelineState{});
     timer_.collect(pass);
@@ -99,7 +98,6 @@ void SampleAccumulator::resolveDisplay(FrameStats& stats) {
     state_.apply(state);
     glBindVertexArray(emptyVertexArray_.name());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++pass.drawCalls;
     timer_.end(pass);
     state_.apply(PipelineState{});
     timer_.collect(pass);

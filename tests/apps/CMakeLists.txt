@@ -50,7 +50,7 @@ nacre_add_shot_tests(render_warnings clean optional-extension blend default-ligh
 nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-works osmesa-without-dri
     backends-agree)
 # --json and --repeat.
-nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes)
+nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes samples)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)

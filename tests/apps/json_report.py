@@ -8,6 +8,8 @@ import sys
 from shotlib import TestFailure, check, finite_positive, main, quad_gltf, write_json
 
 TIMINGS = ("load_ms", "upload_ms")
+# A PNG of more than one sample (8 by default) sums its jittered frames and resolves their mean.
+SAMPLE_PASSES = ["sample_accumulate", "sample_resolve"]
 
 
 def report(env, *arguments, scene=None):
@@ -80,7 +82,7 @@ def forward(env):
     data, _ = report(env, "--forward")
     check(data.get("path") == "forward", f"path: {data.get('path')}, expected forward")
     names = [p.get("name") for p in data.get("passes", [])]
-    check(names == ["forward"], f"pass names: {names}, expected ['forward']")
+    check(names == ["forward", *SAMPLE_PASSES], f"pass names: {names}, expected forward and the samples' passes")
     check(data.get("lights", {}).get("per_pixel", {}).get("max") == 3, f"lights: {data.get('lights')}")
     deferred, _ = report(env)
     check(deferred.get("path") == "deferred", f"path without --forward: {deferred.get('path')}")
@@ -94,14 +96,33 @@ def light_volumes(env):
     check(lights.get("culling") == "volumes", f"lights: {lights}")
     check("per_pixel" in lights and lights["per_pixel"] is None, f"per_pixel: {lights.get('per_pixel')}")
     names = [p.get("name") for p in data.get("passes", [])]
-    check(names == ["gbuffer", "lighting", "light_volumes", "resolve"], f"pass names: {names}")
+    check(names[:4] == ["gbuffer", "lighting", "light_volumes", "resolve"], f"pass names: {names}")
     tiled, _ = report(env, "--light-culling", "tiled")
     check(tiled.get("lights", {}).get("culling") == "tiled", f"lights: {tiled.get('lights')}")
     check("light_cull" in [p.get("name") for p in tiled.get("passes", [])], f"passes: {tiled.get('passes')}")
     check(tiled["lights"]["per_pixel"]["mean"] > 0, f"per_pixel: {tiled['lights']['per_pixel']}")
 
 
-CASES = {"single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr, "forward": forward,
+def samples(env):
+    """--samples: "samples" and the samples' passes and memory; the counts are one frame's (the sums of
+    the times: tests/render/FrameStatsTest.cpp)."""
+    one, _ = report(env, "--samples", "1")
+    four, _ = report(env, "--samples", "4")
+    default, _ = report(env)
+    check(one.get("samples") == 1 and four.get("samples") == 4 and default.get("samples") == 8,
+          f"samples: {one.get('samples')}, {four.get('samples')}, {default.get('samples')}; expected 1, 4, 8")
+    one_names = [p["name"] for p in one["passes"]]
+    four_names = [p["name"] for p in four["passes"]]
+    check(not set(SAMPLE_PASSES) & set(one_names), f"one sample has sample passes: {one_names}")
+    check(four_names == one_names + SAMPLE_PASSES, f"passes of 4 samples: {four_names}")
+    check(one["memory_bytes"]["samples"] == 0, f"one sample allocated {one['memory_bytes']['samples']} bytes")
+    # The RGBA32F sum and the 8-bit resolve target of 64x48 pixels.
+    check(four["memory_bytes"]["samples"] == 64 * 48 * (16 + 4), f"samples memory: {four['memory_bytes']}")
+    check(four["triangles"] == one["triangles"] and four["draw_calls"] == one["draw_calls"],
+          f"counts: {four['triangles']}, {four['draw_calls']} against one sample's {one['triangles']}, "
+          f"{one['draw_calls']}")
+
+CASES = {"samples": samples, "single": single, "repeat": repeat, "messages-on-stderr": messages_on_stderr, "forward": forward,
          "light-volumes": light_volumes}
 
 if __name__ == "__main__":

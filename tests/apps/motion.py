@@ -205,7 +205,10 @@ def instancing(env):
     wide = instanced_quads([0.0, 40.0, 0.75, 1.5])
     wide["cameras"][0]["orthographic"]["xmag"] = 4.0
     scene = write_json(env.work / "wide.gltf", wide)
-    report = json.loads(env.shot_ok(scene, "-o", env.work / "wide.png", "--size", f"{SIZE}x{SIZE}", "--json").stdout)
+    # One sample: the instance at 1.5 touches the frustum's right plane (x = 1: the square image keeps
+    # ymag), which a jittered sample's frustum, a fraction of a pixel to the left, leaves outside.
+    report = json.loads(env.shot_ok(scene, "-o", env.work / "wide.png", "--size", f"{SIZE}x{SIZE}", "--json",
+                                    "--samples", "1").stdout)
     check(report["triangles"] == 6 and report["draw_calls"] == 1 + 1,
           f"{report['triangles']} triangles in {report['draw_calls']} draws, expected 6 in 1")
 

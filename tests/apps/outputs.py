@@ -171,7 +171,8 @@ def emissive_strength(env):
 
 
 def exr_radiance(env):
-    exr = render(env, "radiance.exr")
+    # One sample: the display transform of a mean is not the mean of the display transforms.
+    exr = render(env, "radiance.exr", "--samples", "1")
     channels = exr_channels(exr)
     check(channels == {c: 2 for c in "RGBA"}, f"EXR channels: {channels}, expected 32-bit float R, G, B, A")
     _, _, _, radiance = env.pixels(exr)
@@ -180,7 +181,7 @@ def exr_radiance(env):
     # Linear and scene-referred: highlights above 1 survive, and the same frame displayed with no
     # tone mapping is the sRGB encoding of the radiance clamped to [0, 1].
     check(max(p[0] for _, _, p in covered) > 1, "no radiance above 1: the EXR looks display-referred")
-    _, _, _, display = env.pixels(render(env, "display.png", "--tonemap", "none"))
+    _, _, _, display = env.pixels(render(env, "display.png", "--tonemap", "none", "--samples", "1"))
     for x, y, p in covered:
         expected = tuple(srgb_encode(min(max(v, 0.0), 1.0)) for v in p[:3])
         check(close(display[y][x][:3], expected, 1.5 / 255),

@@ -46,7 +46,9 @@ def lines_scene(mode, normals=False):
 
 def covered(env, scene, name, *arguments):
     output = env.work / name
-    env.shot_ok(scene, "-o", output, "--size", f"{SIZE}x{SIZE}", "--no-default-light", *arguments)
+    # One sample: a one-pixel point covers one pixel (jittered samples would spread it over four).
+    env.shot_ok(scene, "-o", output, "--size", f"{SIZE}x{SIZE}", "--no-default-light", "--samples", "1",
+                *arguments)
     _, _, _, rows = env.pixels(output)
     return {(x, y): p for y, row in enumerate(rows) for x, p in enumerate(row) if p[3] > 0.0}
 

@@ -14,7 +14,8 @@ SIZE = f"{WIDTH}x{HEIGHT}"
 
 
 def run_shot(shot, *arguments):
-    result = subprocess.run([shot, *map(str, arguments)], capture_output=True, text=True)
+    # One sample a pixel, the module's default (nacre-shot anti-aliases PNG and radiance with 8).
+    result = subprocess.run([shot, *map(str, arguments), "--samples", "1"], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     return result
 

@@ -128,7 +128,7 @@ def test_load_options_are_nacre_shots(renderer, shot, tmp_path):
                "--env-intensity", "0.5", "--env-rotation", "30"]
     size = f"{renderer.width}x{renderer.height}"
     result = subprocess.run([shot, str(DEFAULT_SCENE), "-o", str(tmp_path / "env.png"), "--size", size,
-                             *map(str, options)], capture_output=True, text=True)
+                             "--samples", "1", *map(str, options)], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     from shotfiles import read_png
     scene = renderer.load(DEFAULT_SCENE, env=hdr, env_background="sharp", sh_order=3, sh_window="hann",

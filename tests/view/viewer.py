@@ -65,7 +65,8 @@ class ViewEnv(Env):
 
     def shot_image(self, name, scene, *arguments):
         output = self.work / name
-        self.shot_ok(scene, "-o", output, "--size", SIZE, *arguments)
+        # One sample, as the viewer renders its frames (nacre-shot anti-aliases with 8 by default).
+        self.shot_ok(scene, "-o", output, "--size", SIZE, "--samples", "1", *arguments)
         return output
 
 
@@ -553,7 +554,7 @@ def case_shader_reload_env(env):
     run_env = dict(os.environ, NACRE_SHADER_DIR=str(shaders), NACRE_CACHE_DIR=str(env.work / "cache"))
     options = ["--env", str(sky), "--env-background", "sharp"]
     shot = env.work / "shot.png"
-    result = env.shot(scene, "-o", shot, "--size", SIZE, *options, env=run_env)
+    result = env.shot(scene, "-o", shot, "--size", SIZE, "--samples", "1", *options, env=run_env)
     check(result.returncode == EXIT_OK, "nacre-shot failed" + result.describe())
     output, failed, _ = break_then_fix_shader(env, scene, to_cube, run_env, *options)
     check("env_to_cube.comp" in failed, f"the message names no environment shader: {failed}")
@@ -617,7 +618,7 @@ def case_hidpi(env):
         image_width, image_height, _, _ = env.pixels(output)
         check(f"{image_width}x{image_height}" == doubled, f"screenshot {image_width}x{image_height}, expected {doubled}")
         shot = env.work / "shot.png"
-        env.shot_ok(scene, "-o", shot, "--size", doubled)
+        env.shot_ok(scene, "-o", shot, "--size", doubled, "--samples", "1")
         largest, _ = difference(env, output, shot)
         check(largest == 0.0, f"at content scale 2 the frame differs from nacre-shot's at {doubled} by {largest}")
     finally:
