@@ -6,7 +6,9 @@
 #include "environment/SpecularSh.h"
 #include "geometry/PrepareForRendering.h"
 #include "gl/Program.h"
+#include "math/PolygonCoverage.h"
 #include "render/Renderer.h"
+#include "render/Supersampler.h"
 #include "scene/Gltf.h"
 
 #include <algorithm>
@@ -546,6 +548,148 @@ void subdivisionKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTa
     publish(std::move(table), out, csv, tables);
 }
 
+// ---- anti-aliasing ----------------------------------------------------------------------------------
+
+// The rotated square's corners in image coordinates (assets/antialiasing/rotated-square.gltf lists
+// them in order), projected in double through the frame's camera.
+std::vector<glm::dvec2> imageSquare(const app::LoadedScene& loaded, const render::CameraView& view, int width,
+                                    int height) {
+    const scene::MeshInstance& instance = loaded.flat.meshes.at(0);
+    const scene::Primitive& square =
+        loaded.scene.meshes.at(static_cast<std::size_t>(instance.mesh)).primitives.at(0);
+    std::vector<glm::dvec2> corners;
+    for (const glm::vec3& p : square.positions) {
+        const glm::dvec3 world = glm::dvec3(instance.world * glm::dvec4(glm::dvec3(p), 1.0));
+        corners.push_back(math::clipToImage(
+            glm::dmat4(view.viewProjection()) * glm::dvec4(world - view.eye, 1.0), width, height));
+    }
+    return corners;
+}
+
+// Over the pixels the square's edge crosses (0 < coverage < 1): |red - coverage|, the white square's
+// radiance against its exact area in the pixel.
+void setEdgeError(KnobRow& row, const std::vector<float>& radiance, const std::vector<double>& coverage) {
+    double sum = 0.0, worst = 0.0, coverageSum = 0.0;
+    std::size_t pixels = 0;
+    for (std::size_t i = 0; i < coverage.size(); ++i) {
+        if (coverage[i] <= 0.0 || coverage[i] >= 1.0) continue;
+        const double error = std::abs(static_cast<double>(radiance[i * 4]) - coverage[i]);
+        sum += error;
+        worst = std::max(worst, error);
+        coverageSum += coverage[i];
+        ++pixels;
+    }
+    row.maxError = worst;
+    row.meanError = pixels ? sum / static_cast<double>(pixels) : 0.0;
+    row.relativeMeanError = coverageSum > 0.0 ? sum / coverageSum : 0.0;
+}
+
+constexpr int AA_SAMPLE_COUNTS[] = {1, 2, 4, 8, 16};
+
+// One image of each sample count per round, the rounds interleaved (the machine's drift spreads over
+// every setting alike): the image times of each setting and, per round, each one's ratio to one sample.
+struct InterleavedSamples {
+    std::vector<std::vector<double>> imageMs; // [setting][round]
+    std::vector<std::vector<float>> radiance; // [setting], the last round's image
+};
+InterleavedSamples renderInterleaved(render::Renderer& renderer, render::Supersampler& supersampler,
+                                     const render::GpuScene& gpu, const render::CameraView& view,
+                                     const render::LightSet& lights, const render::FrameSettings& settings,
+                                     int rounds) {
+    constexpr std::size_t SETTINGS = std::size(AA_SAMPLE_COUNTS);
+    InterleavedSamples result{std::vector<std::vector<double>>(SETTINGS),
+                              std::vector<std::vector<float>>(SETTINGS)};
+    for (const int samples : AA_SAMPLE_COUNTS) // warm-up: compiles, first-use costs, the sum target
+        supersampler.render(renderer, gpu, view, lights, settings, nullptr, samples);
+    for (int round = 0; round < rounds; ++round)
+        for (std::size_t s = 0; s < SETTINGS; ++s) {
+            const render::FrameStats stats =
+                supersampler.render(renderer, gpu, view, lights, settings, nullptr, AA_SAMPLE_COUNTS[s]);
+            result.imageMs[s].push_back(stats.frameMs);
+            if (round + 1 == rounds) result.radiance[s] = supersampler.readLinear();
+        }
+    return result;
+}
+
+// The exact-coverage reference (the rotated square: error against each pixel's covered area) and the
+// cost on a real scene (DamagedHelmet, default light: time, ratio to one sample, error against 16).
+void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& err,
+                       std::vector<KnobTable>& tables, std::ostream* csv) {
+    render::Renderer renderer(gl::defaultShaderRoot());
+    render::Supersampler supersampler(gl::defaultShaderRoot());
+    render::FrameSettings settings;
+    settings.output = render::Output::Radiance;
+    {
+        const app::LoadedScene loaded =
+            app::loadScene(o.source / "assets/antialiasing/rotated-square.gltf", std::nullopt);
+        const render::GpuScene gpu(loaded.scene, loaded.flat);
+        settings.width = o.knobWidth;
+        settings.height = o.knobHeight;
+        const render::CameraView view = render::defaultCamera(
+            loaded.scene, loaded.flat, static_cast<float>(o.knobWidth) / static_cast<float>(o.knobHeight));
+        const std::vector<double> coverage = math::convexPolygonCoverage(
+            imageSquare(loaded, view, o.knobWidth, o.knobHeight), o.knobWidth, o.knobHeight);
+        const InterleavedSamples measured =
+            renderInterleaved(renderer, supersampler, gpu, view, render::LightSet{}, settings, o.frames);
+        KnobTable table{"aa_edges",
+                        "anti-aliasing, samples a pixel (Halton 2,3, box filter): the white emissive square "
+                        "turned by (sqrt 5 - 1) / 2 rad on black, " +
+                            sizeText(o.knobWidth, o.knobHeight) +
+                            "; error of the edge pixels against their exact covered area",
+                        {}};
+        for (std::size_t s = 0; s < std::size(AA_SAMPLE_COUNTS); ++s) {
+            KnobRow row;
+            row.value = std::to_string(AA_SAMPLE_COUNTS[s]);
+            row.frame = summarize(measured.imageMs[s]);
+            setEdgeError(row, measured.radiance[s], coverage);
+            table.rows.push_back(row);
+        }
+        publish(std::move(table), out, csv, tables);
+    }
+
+    const fs::path helmet = o.sharedAssets / "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb";
+    if (!fs::exists(helmet)) {
+        skipped(err, "aa_cost", helmet);
+        return;
+    }
+    const app::LoadedScene loaded = app::loadScene(helmet, std::nullopt);
+    const render::GpuScene gpu(loaded.scene, loaded.flat);
+    settings.width = o.width;
+    settings.height = o.height;
+    const render::CameraView view = render::defaultCamera(
+        loaded.scene, loaded.flat, static_cast<float>(o.width) / static_cast<float>(o.height));
+    render::LightSet lights;
+    lights.lights.push_back(render::defaultDirectionalLight(view));
+    const InterleavedSamples measured =
+        renderInterleaved(renderer, supersampler, gpu, view, lights, settings, o.frames);
+    std::vector<Sample> rows;
+    for (std::size_t s = 0; s < std::size(AA_SAMPLE_COUNTS); ++s) {
+        Sample sample;
+        sample.row.value = std::to_string(AA_SAMPLE_COUNTS[s]);
+        sample.row.frame = summarize(measured.imageMs[s]);
+        sample.image = measured.radiance[s];
+        rows.push_back(std::move(sample));
+    }
+    KnobTable table{"aa_cost",
+                    "anti-aliasing, samples a pixel: DamagedHelmet, default light, " +
+                        sizeText(o.width, o.height) +
+                        ", the settings interleaved round by round; error in radiance against 16 samples",
+                    againstLast(rows)};
+    publish(std::move(table), out, csv, tables);
+    // Each round's image time over the same round's one-sample image: the ratio the drift of the
+    // machine between rounds leaves alone.
+    for (std::size_t s = 1; s < std::size(AA_SAMPLE_COUNTS); ++s) {
+        std::vector<double> ratios;
+        for (std::size_t r = 0; r < measured.imageMs[s].size(); ++r)
+            ratios.push_back(measured.imageMs[s][r] / measured.imageMs[0][r]);
+        const Summary ratio = summarize(ratios);
+        out << "  " << AA_SAMPLE_COUNTS[s] << " samples / 1 sample: " << format("%.2f", ratio.median) << "x ("
+            << format("%.2f", ratio.min) << "-" << format("%.2f", ratio.max) << " over " << ratios.size()
+            << " rounds)\n";
+    }
+    out.flush();
+}
+
 bool wanted(const KnobOptions& o, const std::string& group) {
     return o.only.empty() || std::find(o.only.begin(), o.only.end(), group) != o.only.end();
 }
@@ -584,6 +728,7 @@ std::vector<KnobTable> runKnobs(const KnobOptions& o, std::ostream& out, std::os
             skipped(err, "anisotropy", helmet);
     }
     if (wanted(o, "subdivision")) subdivisionKnob(o, out, tables, csv);
+    if (wanted(o, "antialiasing")) antialiasingKnobs(o, out, err, tables, csv);
     return tables;
 }
 

@@ -56,8 +56,8 @@ struct KnobOptions {
     std::vector<std::string> only; // knob groups to run; empty: all (see KNOB_GROUPS)
 };
 
-// The groups --knobs selects from: cutoff, sh, prefilter, anisotropy, subdivision.
-inline constexpr const char* KNOB_GROUPS = "cutoff,sh,prefilter,anisotropy,subdivision";
+// The groups --knobs selects from: cutoff, sh, prefilter, anisotropy, subdivision, antialiasing.
+inline constexpr const char* KNOB_GROUPS = "cutoff,sh,prefilter,anisotropy,subdivision,antialiasing";
 
 // Needs a current GL context. Prints each table to `out` as it is measured and, when `csv` is given,
 // its rows; a knob whose assets are absent is skipped with a message on `err`.

@@ -20,13 +20,15 @@ from pathlib import Path
 from shotlib import EXIT_NO_CONTEXT, TestSkipped, check, run_checks
 
 # Knobs on the project's own assets, and those on the shared ones (venice_sunset_1k, sample models).
-OWN = ["light_cutoff", "subdivision"]
+OWN = ["light_cutoff", "subdivision", "aa_edges"]
 SHARED = {"sh_order": "hdr/venice_sunset_1k.hdr", "sh_window": "hdr/venice_sunset_1k.hdr",
           "prefilter_samples": "gltf/MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf",
           "cube_size": "gltf/MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf",
-          "anisotropy": "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb"}
-# Knobs whose reference is a brute-force integral rather than one of their settings: no reference row.
-BRUTE_FORCE = {"sh_order", "sh_window"}
+          "anisotropy": "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb",
+          "aa_cost": "gltf/DamagedHelmet/glTF-Binary/DamagedHelmet.glb"}
+# Knobs whose reference is a brute-force integral or an exact value rather than one of their settings
+# (aa_edges: each pixel's covered area): no reference row.
+BRUTE_FORCE = {"sh_order", "sh_window", "aa_edges"}
 
 
 def number(text):
@@ -111,6 +113,10 @@ def run(args):
           f"subdivision triangles do not grow about 4x per level: {triangles}")
     check(errors["subdivision"][-2][1][1] < errors["subdivision"][0][1][1],
           "subdivision: the level below the reference is no closer to it than level 0")
+    edges = [e[1] for _, e in errors["aa_edges"]]  # samples 1, 2, 4, 8, 16
+    check([v for v, _ in errors["aa_edges"]] == ["1", "2", "4", "8", "16"], f"aa_edges settings {errors['aa_edges']}")
+    check(all(b < a for a, b in zip(edges, edges[1:])), f"aa_edges: the edge error does not fall with samples: {edges}")
+    check(edges[0] > 0.1 and edges[3] < 0.07, f"aa_edges: mean edge errors {edges} (one sample about 0.17)")
     if "cube_size" in knobs:
         cube_bytes = [number(row["bytes"]) for _, row in knobs["cube_size"]]
         check(all(b > a for a, b in zip(cube_bytes, cube_bytes[1:])), f"cube bytes do not grow: {cube_bytes}")
@@ -122,15 +128,17 @@ def run(args):
     # Without the shared assets, their knobs are skipped with a message, and the run still succeeds.
     absent = work / "no-shared-assets"
     lone = work / "lone.csv"
-    result = subprocess.run([args.bench, "--knobs-only", "--knobs", "sh,prefilter,anisotropy", "--shared-assets",
+    result = subprocess.run([args.bench, "--knobs-only", "--knobs", "sh,prefilter,anisotropy,antialiasing", "--shared-assets",
                              str(absent), "--csv", str(lone)], capture_output=True, text=True, timeout=120,
                             env=environment)
     check(result.returncode == 0, f"without shared assets: exit {result.returncode}: {result.stderr}")
     for knob in SHARED:
         check(f"{knob}" in result.stderr, f"without shared assets, stderr does not name {knob}: {result.stderr}")
-    check(result.stderr.count("skipped") == 3 and str(absent) in result.stderr,
-          f"without shared assets, not three skip messages naming the folder: {result.stderr}")
-    check(len(lone.read_text().splitlines()) == 1, "without shared assets, knob rows were written anyway")
+    check(result.stderr.count("skipped") == 4 and str(absent) in result.stderr,
+          f"without shared assets, not four skip messages naming the folder: {result.stderr}")
+    # Only aa_edges, on the project's own square, has rows.
+    lone_rows = [line.partition(",")[0].partition("=")[0] for line in lone.read_text().splitlines()[1:]]
+    check(set(lone_rows) == {"knob:aa_edges"}, f"without shared assets, rows of {sorted(set(lone_rows))}")
     print(f"PASS: {len(rows)} rows, knobs {', '.join(sorted(knobs))}; shared-asset knobs skipped without them")
 
 
