@@ -23,6 +23,7 @@ void BackgroundPass::run(const FrameContext& frame) {
     state.depthFunc = GL_EQUAL;
     state.depthWrite = false;
     state.framebufferSrgb = true;
+    if (plan.sumsSamples) addToSampleSum(state); // into the lighting pass's sample sum
     frame.resources.state.apply(state);
     frame.drawFullScreen();
     frame.resources.state.apply(PipelineState{});

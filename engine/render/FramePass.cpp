@@ -85,6 +85,12 @@ void clearBackground(GLuint framebuffer, bool toDisplay, bool keepRadiance) {
     if (keepRadiance) glClearNamedFramebufferfv(framebuffer, GL_COLOR, 1, zero);
 }
 
+void addToSampleSum(PipelineState& state) {
+    state.blend = true;
+    state.blendSource = GL_ONE;
+    state.blendDestination = GL_ONE;
+}
+
 void bindGBufferInputs(const GBuffer& gbuffer, bool specular, bool emission) {
     glBindTextureUnit(GBUFFER_SURFACE, gbuffer.surface.name());
     if (specular && gbuffer.hasSpecular()) glBindTextureUnit(GBUFFER_SPECULAR, gbuffer.specular.name());

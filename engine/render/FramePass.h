@@ -147,5 +147,7 @@ PipelineState coveredPixelsOnly();
 // What a frame shows where no surface was drawn and no background pass draws: opaque black in the
 // display, zero radiance and coverage in a radiance, AOV or kept radiance target (location 1).
 void clearBackground(GLuint framebuffer, bool toDisplay, bool keepRadiance);
+// `state` made to add its output to the sample sum (FramePlan::sumsSamples): blending GL_ONE, GL_ONE.
+void addToSampleSum(PipelineState& state);
 
 } // namespace nacre::render

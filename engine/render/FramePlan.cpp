@@ -214,6 +214,12 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
     }
     const bool tiled = choosesTiledCulling(settings, in.lights);
     plan.lighting = tiled ? LightingMode::Tiled : LightingMode::Unculled;
+    // A sample of a supersampled image adds itself to the sum where nothing draws over the lighting.
+    if (settings.sampleSum != SampleSum::None && !plan.keepRadiance && !in.features.unlitPrimitives) {
+        plan.sumsSamples = true;
+        plan.clearsSampleSum = settings.sampleSum == SampleSum::First;
+        plan.targets = (plan.targets & ~output) | TARGET_SAMPLE_SUM;
+    }
     plan.passes = {PassKind::Geometry, PassKind::LightUpload};
     if (tiled) plan.passes.push_back(PassKind::LightCull);
     plan.passes.push_back(PassKind::Lighting);
@@ -252,7 +258,8 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
     const std::uint32_t gbuffer =
         plan.targets & (TARGET_DEPTH | TARGET_SURFACE | TARGET_SPECULAR | TARGET_EMISSION | TARGET_COAT |
                         TARGET_SHEEN | TARGET_ANISOTROPY | TARGET_IRIDESCENCE | TARGET_IDS);
-    const std::uint32_t output = plan.output == Output::Display    ? TARGET_DISPLAY
+    const std::uint32_t output = plan.sumsSamples                  ? TARGET_SAMPLE_SUM
+                                 : plan.output == Output::Display  ? TARGET_DISPLAY
                                  : plan.output == Output::AovImage ? TARGET_AOV
                                                                    : TARGET_RADIANCE;
     const std::uint32_t kept = plan.keepRadiance ? TARGET_RADIANCE : 0u;

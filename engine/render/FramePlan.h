@@ -65,6 +65,7 @@ enum TargetBit : std::uint32_t {
     RESOURCE_LIGHTS = 1u << 10,     // the light texels
     RESOURCE_TILE_LISTS = 1u << 11, // the tiles' light lists
     RESOURCE_DRAW_DATA = 1u << 12,  // the frame's skin matrices and morph weights
+    TARGET_SAMPLE_SUM = 1u << 16,   // the sum of a supersampled image's frames (FramePlan::sumsSamples)
 };
 
 struct PassIo {
@@ -115,6 +116,12 @@ struct FramePlan {
     // Renderer::renderKeptAov reads these after the frame.
     std::uint32_t keptAovs = 0;
     bool unlitToDisplay = false; // Unlit draws into the display (else into the radiance)
+    // FrameSettings::sampleSum honoured: the lighting and background passes add their output into the
+    // sample sum (TARGET_SAMPLE_SUM, instead of the display or radiance target), which they write once a
+    // pixel each. Only the deferred path's lit display and radiance frames without a pass that draws
+    // over them (unlit primitives, light volumes) or a kept radiance; clearsSampleSum: the first sample.
+    bool sumsSamples = false;
+    bool clearsSampleSum = false;
 
     bool has(PassKind kind) const;
     bool hasTarget(TargetBit target) const { return (targets & target) != 0; }

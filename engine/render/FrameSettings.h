@@ -69,6 +69,12 @@ enum class LightCulling { Auto, Tiled, None, Volumes };
 std::optional<LightCulling> parseLightCulling(const std::string& name); // auto tiled none volumes
 inline constexpr std::size_t AUTO_TILED_CULLING_MIN_LIGHTS = 8;
 
+// A frame of a supersampled image (render::Supersampler): it adds its output (display-linear values
+// for Display, radiance for Radiance) into the renderer's sample sum, an RGBA32F target with additive
+// blending, instead of writing its own target, where its plan can (FramePlan::sumsSamples); First
+// clears the sum before. Where the plan cannot, the frame writes its own target as usual.
+enum class SampleSum { None, First, Add };
+
 struct FrameSettings {
     int width = 1280;
     int height = 720;
@@ -92,6 +98,7 @@ struct FrameSettings {
     // AOV frame keeps others beside its own). The forward path has no G-buffer and keeps none;
     // light-count, a lighting frame, is never kept.
     std::uint32_t keptAovs = 0;
+    SampleSum sampleSum = SampleSum::None;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
     std::optional<CameraView> cullingView;

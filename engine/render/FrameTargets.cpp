@@ -43,6 +43,10 @@ void FrameTargets::ensure(const FramePlan& plan) {
         aov = makeTarget(RADIANCE_FORMAT, w, h, bytes_);
         aovPass_ = colorTargets({&aov}, depth, depthAttachment, "AOV target");
     }
+    if (plan.hasTarget(TARGET_SAMPLE_SUM) && !sampleSum) {
+        sampleSum = makeTarget(SAMPLE_SUM_FORMAT, w, h, bytes_);
+        sampleSumPass_ = colorTargets({&sampleSum}, depth, depthAttachment, "sample sum target");
+    }
     if (plan.keepRadiance && !displayKeepPass_)
         displayKeepPass_ =
             colorTargets({&display, &radiance}, depth, depthAttachment, "display and radiance target");

@@ -28,15 +28,17 @@ class FrameTargets {
     // depth-stencil then).
     GLuint radianceFramebuffer() const { return radiancePass_.name(); }
     GLuint aovFramebuffer() const { return aovPass_.name(); }
+    // The sample sum (FramePlan::sumsSamples), with the G-buffer's depth for the covered-pixels test.
+    GLuint sampleSumFramebuffer() const { return sampleSumPass_.name(); }
 
-    gl::Texture display, radiance, aov;
+    gl::Texture display, radiance, aov, sampleSum;
 
   private:
     gl::Framebuffer colorTargets(std::initializer_list<const gl::Texture*> colors, const gl::Texture* depth,
                                  GLenum depthAttachment, const char* what);
 
     const GBuffer& gbuffer_;
-    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_;
+    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_, sampleSumPass_;
     std::size_t bytes_ = 0;
 };
 

@@ -58,6 +58,9 @@ constexpr GLenum IRIDESCENCE_FORMAT = GL_RG32UI;
 constexpr GLenum IDS_FORMAT = GL_RG32UI;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
+// The sum of a supersampled image's frames (FramePlan::sumsSamples): exact for sums of 8-bit values
+// and floats alike.
+constexpr GLenum SAMPLE_SUM_FORMAT = GL_RGBA32F;
 constexpr GLenum DEPTH_FORMAT = GL_DEPTH_COMPONENT32F;
 // With stenciled light volumes only (LightCulling::Volumes): the same depth and an 8-bit stencil.
 constexpr GLenum DEPTH_STENCIL_FORMAT = GL_DEPTH32F_STENCIL8;

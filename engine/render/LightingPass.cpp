@@ -13,9 +13,10 @@ void LightingPass::run(const FrameContext& frame) {
     const bool lightCount = plan.lighting == LightingMode::LightCount;
     const bool toDisplay = plan.output == Output::Display && !volumes;
     // Volumes: the full-screen lights into the radiance, which the volumes then add to.
-    const GLuint framebuffer = lightCount  ? frame.targets().aovFramebuffer()
-                               : toDisplay ? frame.targets().displayFramebuffer(plan.keepRadiance)
-                                           : frame.targets().radianceFramebuffer();
+    const GLuint framebuffer = lightCount         ? frame.targets().aovFramebuffer()
+                               : plan.sumsSamples ? frame.targets().sampleSumFramebuffer()
+                               : toDisplay        ? frame.targets().displayFramebuffer(plan.keepRadiance)
+                                                  : frame.targets().radianceFramebuffer();
     frame.beginPass("lighting", framebuffer);
     static const bool earlyZ = std::getenv("NACRE_EXP_EARLYZ") != nullptr;
     if (earlyZ) {
@@ -39,8 +40,13 @@ void LightingPass::run(const FrameContext& frame) {
     if (toDisplay) lighting.set("uExposureEv", frame.settings.exposureEv);
     // Only covered pixels are shaded (coveredPixelsOnly): the background is cleared here, or drawn by
     // the background pass that follows.
-    if (!plan.has(PassKind::Background))
+    // A sample added to a sum: only the first sample clears it, and the background adds nothing (0).
+    if (plan.sumsSamples) {
+        constexpr float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+        if (plan.clearsSampleSum) glClearNamedFramebufferfv(framebuffer, GL_COLOR, 0, zero);
+    } else if (!plan.has(PassKind::Background)) {
         clearBackground(framebuffer, toDisplay, toDisplay && plan.keepRadiance);
+    }
     setPositionReconstruction(lighting, view, frame.settings.width, frame.settings.height);
     bindGBufferInputs(frame.gbuffer(), true, true);
     bindLayerResources(frame.scene);
@@ -51,6 +57,7 @@ void LightingPass::run(const FrameContext& frame) {
     glUseProgram(lighting.name());
     PipelineState state = coveredPixelsOnly();
     state.framebufferSrgb = true; // the display target's store applies the sRGB curve (GBuffer.h)
+    if (plan.sumsSamples) addToSampleSum(state); // display-linear values: the sum is not sRGB
     if (earlyZ) {
         state.depthTest = true;
         state.depthFunc = GL_LESS;

@@ -166,8 +166,15 @@ std::vector<float> Renderer::readLinear() const {
     return readRgba32f(linearOutput(), resources_.gbuffer->width(), resources_.gbuffer->height());
 }
 
+const gl::Texture& Renderer::sampleSum() const {
+    if (!resources_.targets || !plan_.sumsSamples)
+        throw std::logic_error("Renderer::sampleSum: the last frame added nothing to a sample sum");
+    return resources_.targets->sampleSum;
+}
+
 GLuint Renderer::outputTexture() const {
     if (!resources_.targets) return 0;
+    if (plan_.sumsSamples) return resources_.targets->sampleSum.name();
     return plan_.output == Output::Display ? resources_.targets->display.name() : linearOutput().name();
 }
 

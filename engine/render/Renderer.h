@@ -50,6 +50,9 @@ class Renderer {
     // The last frame's output texture, bottom row first as GL stores it: the SRGB8_ALPHA8 display target
     // of a display frame, the RGBA32F AOV or radiance target otherwise; 0 before any frame.
     GLuint outputTexture() const;
+    // The sample sum a frame with FrameSettings::sampleSum added itself to (lastPlan().sumsSamples);
+    // throws std::logic_error when the last frame did not.
+    const gl::Texture& sampleSum() const;
     // Bytes of every frame target (the G-buffer's and the outputs').
     std::size_t gbufferBytes() const;
     // What the last frame did.

@@ -23,8 +23,14 @@ std::vector<glm::dvec2> subpixelPattern(int sampleCount) {
     std::vector<glm::dvec2> pattern;
     pattern.reserve(static_cast<std::size_t>(sampleCount));
     // Index 0 is the origin in every base: the sequence starts at 1 (Halton points 1..N).
-    for (int index = 1; index <= sampleCount; ++index)
+    glm::dvec2 centroid(0.0);
+    for (int index = 1; index <= sampleCount; ++index) {
         pattern.emplace_back(radicalInverse(2, index) - 0.5, radicalInverse(3, index) - 0.5);
+        centroid += pattern.back() / static_cast<double>(sampleCount);
+    }
+    // Into [-1/2, 1/2) again: one step back or forth at most (the centroid lies inside the pixel).
+    const auto wrap = [](double v) { return v >= 0.5 ? v - 1.0 : v < -0.5 ? v + 1.0 : v; };
+    for (glm::dvec2& offset : pattern) offset = {wrap(offset.x - centroid.x), wrap(offset.y - centroid.y)};
     return pattern;
 }
 

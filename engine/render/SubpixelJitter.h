@@ -7,9 +7,10 @@
 // (docs/antialiasing.md).
 //
 // The pattern is the Halton sequence in bases 2 and 3 (Halton 1964; the pattern temporal
-// anti-aliasing commonly jitters by, e.g. Karis 2014), points 1..N, each coordinate minus 1/2: a
-// low-discrepancy set whose every prefix is well spread, so that N samples and the first N of a
-// longer accumulation (the viewer's) are the same points. One sample is the pixel's center.
+// anti-aliasing commonly jitters by, e.g. Karis 2014), points 1..N, moved so that their centroid is
+// the pixel's center: a low-discrepancy set whose estimate of the box filter is not shifted by a
+// fraction of a pixel (Halton's first two points average to (-1/8, 0): the 2-sample image would sit
+// 1/8 pixel left of the one-sample image and of the AOVs). One sample is the pixel's center.
 
 #include "render/CameraView.h"
 
@@ -23,7 +24,9 @@ double radicalInverse(int base, int index);
 
 // The offsets of an N-sample frame, in pixels from the pixel's center, x right and y down as image
 // rows go, each coordinate in [-1/2, 1/2): (0, 0) for N = 1, otherwise Halton(2, 3) points 1..N
-// minus 1/2. Throws std::invalid_argument for N < 1.
+// minus 1/2, then moved by minus their centroid, wrapping around the pixel (a Cranley-Patterson
+// rotation: the set stays as well spread). Their mean is (0, 0) but where a point wraps (N = 93, 94,
+// 253, 255, 256 up to 256), and then within 1/N. Throws std::invalid_argument for N < 1.
 std::vector<glm::dvec2> subpixelPattern(int sampleCount);
 
 // The index of the pattern's offset nearest the pixel's center (the first of equals): the sample

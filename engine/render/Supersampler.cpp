@@ -1,5 +1,6 @@
 #include "render/Supersampler.h"
 
+#include "render/GBuffer.h"
 #include "render/PassTimer.h"
 #include "render/SubpixelJitter.h"
 
@@ -29,6 +30,8 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
     renderer_ = &renderer;
     width_ = settings.width;
     height_ = settings.height;
+    samples_ = samples;
+    display_ = settings.output == Output::Display;
     const bool blends = settings.output != Output::AovImage || aovBlendsAcrossSamples(settings.aov);
     if (samples == 1 || !blends) {
         accumulated_ = false;
@@ -39,19 +42,26 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
 
     accumulated_ = true;
     const double start = nowMs();
-    const SampleBlend blend = settings.output == Output::Display ? SampleBlend::Display : SampleBlend::Linear;
-    accumulator_.begin(width_, height_, blend);
     FrameStats image;
     image.samples = samples;
-    for (const glm::dvec2& offset : pattern) {
-        FrameStats frame = renderer.render(scene, jitteredView(view, offset, width_, height_), lights,
-                                           settings, environment);
-        accumulator_.add(renderer.outputTexture(), frame);
+    FrameSettings sample = settings;
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        // Each frame adds itself to the renderer's sum where its plan can (FramePlan::sumsSamples);
+        // otherwise its output is added here, by one more full-screen pass.
+        sample.sampleSum = i == 0 ? SampleSum::First : SampleSum::Add;
+        FrameStats frame = renderer.render(scene, jitteredView(view, pattern[i], width_, height_), lights,
+                                           sample, environment);
+        rendererSums_ = renderer.lastPlan().sumsSamples;
+        if (!rendererSums_) accumulator_.add(renderer.outputTexture(), width_, height_, i == 0, frame);
         addStats(image, frame);
     }
-    if (blend == SampleBlend::Display) accumulator_.resolveDisplay(image);
+    if (display_) accumulator_.resolveDisplay(sum(), width_, height_, samples, image);
     image.frameMs = nowMs() - start;
     return image;
+}
+
+const gl::Texture& Supersampler::sum() const {
+    return rendererSums_ ? renderer_->sampleSum() : accumulator_.sum();
 }
 
 const Renderer& Supersampler::last() const {
@@ -73,19 +83,26 @@ std::vector<float> Supersampler::readLinear() const {
 }
 
 void Supersampler::readDisplayInto(std::uint8_t* pixels) const {
-    if (accumulated_) {
-        accumulator_.readDisplayInto(pixels);
+    if (!accumulated_) {
+        last().readDisplayInto(pixels);
         return;
     }
-    last().readDisplayInto(pixels);
+    if (!display_) throw std::logic_error("Supersampler::readDisplay: the last image is not a display image");
+    accumulator_.readDisplayInto(pixels);
 }
 
 void Supersampler::readLinearInto(float* values) const {
-    if (accumulated_) {
-        accumulator_.readLinearInto(values, 4);
+    if (!accumulated_) {
+        last().readLinearInto(values);
         return;
     }
-    last().readLinearInto(values);
+    if (display_) throw std::logic_error("Supersampler::readLinear: the last image is a display image");
+    SampleAccumulator::readMeanInto(sum(), width_, height_, samples_, values, 4);
+}
+
+std::size_t Supersampler::bytes() const {
+    const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    return accumulator_.bytes() + (rendererSums_ ? pixels * bytesPerPixel(SAMPLE_SUM_FORMAT) : 0);
 }
 
 } // namespace nacre::render

@@ -1,8 +1,10 @@
 #pragma once
 // A supersampled image: N frames of one view, each through a camera jittered to one offset of the
 // sub-pixel pattern (SubpixelJitter.h), rendered by the same Renderer (one scene upload, one set of
-// programs and targets) and averaged by a SampleAccumulator. One sample is the Renderer's frame
-// alone: no jitter, no accumulation target, nothing else allocated. docs/antialiasing.md.
+// programs and targets) and averaged. A deferred frame adds its lit pixels to the renderer's sample
+// sum itself (FrameSettings::sampleSum, FramePlan::sumsSamples: no pass of its own); other frames are
+// added by a SampleAccumulator pass. One sample is the Renderer's frame alone: no jitter, no sum,
+// nothing else allocated. docs/antialiasing.md.
 //
 // What is averaged: display images after tone mapping (display-linear), radiance as it is, and the
 // AOVs that blend (aovBlendsAcrossSamples). The AOVs that
@@ -40,16 +42,19 @@ class Supersampler {
     void readDisplayInto(std::uint8_t* pixels) const;
     void readLinearInto(float* values) const;
 
-    // The accumulation targets' bytes (0 until an image has more than one sample).
-    std::size_t bytes() const { return accumulator_.bytes(); }
+    // The bytes of the sample sum and the display target of the last image (0 for one sample).
+    std::size_t bytes() const;
 
   private:
     const Renderer& last() const;
+    const gl::Texture& sum() const; // the last image's: the renderer's, or the accumulator's
 
     SampleAccumulator accumulator_;
     const Renderer* renderer_ = nullptr;
-    bool accumulated_ = false; // the last image is the accumulator's mean, not the renderer's frame
-    int width_ = 0, height_ = 0;
+    bool accumulated_ = false;  // the last image is a mean of several frames, not the renderer's frame
+    bool rendererSums_ = false; // its frames added themselves to the renderer's sum (sumsSamples)
+    bool display_ = false;
+    int width_ = 0, height_ = 0, samples_ = 1;
 };
 
 } // namespace nacre::render

@@ -8,8 +8,10 @@ import sys
 from shotlib import TestFailure, check, finite_positive, main, quad_gltf, write_json
 
 TIMINGS = ("load_ms", "upload_ms")
-# A PNG of more than one sample (8 by default) sums its jittered frames and resolves their mean.
-SAMPLE_PASSES = ["sample_accumulate", "sample_resolve"]
+# A PNG of more than one sample (8 by default) sums its jittered frames and resolves their mean: a
+# deferred frame adds itself to the sum in its lighting pass, a forward frame by a pass of its own.
+SAMPLE_PASSES = ["sample_resolve"]
+FORWARD_SAMPLE_PASSES = ["sample_accumulate", "sample_resolve"]
 
 
 def report(env, *arguments, scene=None):
@@ -82,7 +84,7 @@ def forward(env):
     data, _ = report(env, "--forward")
     check(data.get("path") == "forward", f"path: {data.get('path')}, expected forward")
     names = [p.get("name") for p in data.get("passes", [])]
-    check(names == ["forward", *SAMPLE_PASSES], f"pass names: {names}, expected forward and the samples' passes")
+    check(names == ["forward", *FORWARD_SAMPLE_PASSES], f"pass names: {names}, expected forward and the samples' passes")
     check(data.get("lights", {}).get("per_pixel", {}).get("max") == 3, f"lights: {data.get('lights')}")
     deferred, _ = report(env)
     check(deferred.get("path") == "deferred", f"path without --forward: {deferred.get('path')}")

@@ -158,6 +158,76 @@ INSTANTIATE_TEST_SUITE_P(Combinations, FramePlanTable, testing::ValuesIn(CASES),
                              return nacre::test::testNameOf(row.param.name);
                          });
 
+// FrameSettings::sampleSum: the frames of a supersampled image that add themselves to the sum (the
+// deferred lit display and radiance frames whose pixels the lighting and background passes write once)
+// and those that write their own target for render::SampleAccumulator to add.
+struct SampleSumCase {
+    const char* name;
+    Output output;
+    RenderPath path;
+    LightCulling culling;
+    SampleSum sampleSum;
+    bool environment;
+    bool keepRadiance;
+    SceneFeatures features;
+    bool sums;
+};
+
+// clang-format off
+const SampleSumCase SAMPLE_SUM_CASES[] = {
+    // name                               output             path                  culling                 sum               env    keep   features           sums
+    {"display, first sample",             Output::Display,   RenderPath::Deferred, LightCulling::Auto,    SampleSum::First, false, false, {},                true},
+    {"radiance, next sample",             Output::Radiance,  RenderPath::Deferred, LightCulling::Auto,    SampleSum::Add,   false, false, {},                true},
+    {"display with a background",         Output::Display,   RenderPath::Deferred, LightCulling::Tiled,   SampleSum::Add,   true,  false, {},                true},
+    {"not asked",                         Output::Display,   RenderPath::Deferred, LightCulling::Auto,    SampleSum::None,  false, false, {},                false},
+    {"forward draws over itself",         Output::Display,   RenderPath::Forward,  LightCulling::Auto,    SampleSum::First, false, false, {},                false},
+    {"volumes add to the radiance",       Output::Display,   RenderPath::Deferred, LightCulling::Volumes, SampleSum::Add,   false, false, {},                false},
+    {"unlit lines draw over the lighting",Output::Display,   RenderPath::Deferred, LightCulling::Auto,    SampleSum::Add,   false, false, withUnlitLines(),  false},
+    {"kept radiance",                     Output::Display,   RenderPath::Deferred, LightCulling::Auto,    SampleSum::First, false, true,  {},                false},
+    {"aov frames",                        Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    SampleSum::First, false, false, {},                false},
+};
+// clang-format on
+
+class SampleSumTable : public testing::TestWithParam<SampleSumCase> {};
+
+TEST_P(SampleSumTable, SumsWhereNothingDrawsOverTheLighting) {
+    const SampleSumCase& c = GetParam();
+    FramePlanInputs in;
+    in.settings.output = c.output;
+    in.settings.path = c.path;
+    in.settings.lightCulling = c.culling;
+    in.settings.aov = Aov::Albedo;
+    in.settings.keepRadiance = c.keepRadiance;
+    in.settings.sampleSum = c.sampleSum;
+    in.lights = pointLights(4);
+    in.volumeLights = in.lights;
+    in.features = c.features;
+    if (c.environment) in.environment = EnvironmentSummary{true, false, 2};
+    const FramePlan plan = planFrame(in);
+    EXPECT_EQ(plan.sumsSamples, c.sums);
+    EXPECT_EQ(plan.clearsSampleSum, c.sums && c.sampleSum == SampleSum::First);
+    EXPECT_EQ(plan.hasTarget(TARGET_SAMPLE_SUM), c.sums);
+    const std::uint32_t own = c.output == Output::Display    ? TARGET_DISPLAY
+                              : c.output == Output::AovImage ? TARGET_AOV
+                                                             : TARGET_RADIANCE;
+    EXPECT_EQ(plan.hasTarget(static_cast<TargetBit>(own)), !c.sums); // the sum replaces the output
+    // Every pass that writes the output writes the sum instead.
+    for (const PassKind kind : plan.passes) {
+        const PassIo io = passIo(kind, plan);
+        if (c.sums) {
+            EXPECT_EQ(io.writes & own, 0u) << passKindName(kind);
+        }
+        if (kind == PassKind::Lighting) {
+            EXPECT_EQ((io.writes & TARGET_SAMPLE_SUM) != 0, c.sums);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Frames, SampleSumTable, testing::ValuesIn(SAMPLE_SUM_CASES),
+                         [](const testing::TestParamInfo<SampleSumCase>& row) {
+                             return nacre::test::testNameOf(row.param.name);
+                         });
+
 TEST(FramePlan, LightingDefinesInTheirOrder) {
     FramePlanInputs in;
     in.settings.tonemap = Tonemap::Aces;

@@ -28,28 +28,46 @@ TEST(SubpixelJitterTest, OneSampleIsThePixelCenter) {
     EXPECT_THROW(subpixelPattern(0), std::invalid_argument);
 }
 
-TEST(SubpixelJitterTest, HaltonPointsInsideThePixelAndStratified) {
+TEST(SubpixelJitterTest, HaltonPointsCenteredInsideThePixelAndStratified) {
+    // Halton points 1..4 minus 1/2: (0, -1/6), (-1/4, 1/6), (1/4, -7/18), (-3/8, -1/18); their centroid
+    // (-3/32, -1/9) moved to the center.
     const auto four = subpixelPattern(4);
-    EXPECT_EQ(four[0], glm::dvec2(0.0, 1.0 / 3.0 - 0.5));
-    EXPECT_EQ(four[1], glm::dvec2(-0.25, 2.0 / 3.0 - 0.5));
-    // A prefix of a longer pattern: the viewer's accumulation and a shot of N samples agree.
+    EXPECT_NEAR(four[0].x, 3.0 / 32.0, 1e-15);
+    EXPECT_NEAR(four[0].y, -1.0 / 6.0 + 1.0 / 9.0, 1e-15);
+    EXPECT_NEAR(four[3].x, -3.0 / 8.0 + 3.0 / 32.0, 1e-15);
+    for (const int n : {2, 3, 4, 8, 16, 64, 93, 256}) {
+        const auto pattern = subpixelPattern(n);
+        ASSERT_EQ(pattern.size(), static_cast<std::size_t>(n));
+        glm::dvec2 mean(0.0);
+        for (const glm::dvec2& p : pattern) {
+            EXPECT_GE(p.x, -0.5);
+            EXPECT_LT(p.x, 0.5);
+            EXPECT_GE(p.y, -0.5);
+            EXPECT_LT(p.y, 0.5);
+            mean += p / static_cast<double>(n);
+        }
+        // Centered but where a point wraps around the pixel (93 and 256 of these), then within 1/N.
+        const double bound = n == 93 || n == 256 ? 1.0 / n : 1e-12;
+        EXPECT_LE(std::abs(mean.x), bound) << n;
+        EXPECT_LE(std::abs(mean.y), bound) << n;
+    }
+    // A shift keeps the stratification modulo the pixel: base 2 puts 16 consecutive points in 16
+    // distinct columns, base 3 puts 9 in 9 distinct rows (the columns and rows shifted alike).
     const auto sixteen = subpixelPattern(16);
-    for (std::size_t i = 0; i < four.size(); ++i) EXPECT_EQ(four[i], sixteen[i]);
-    // Base 2 puts 2^k consecutive points in 2^k distinct columns; base 3, 3^k in distinct rows.
+    const auto nine = subpixelPattern(9);
     std::set<int> columns, rows;
     for (std::size_t i = 0; i < 16; ++i) {
-        EXPECT_GE(sixteen[i].x, -0.5);
-        EXPECT_LT(sixteen[i].x, 0.5);
-        EXPECT_GE(sixteen[i].y, -0.5);
-        EXPECT_LT(sixteen[i].y, 0.5);
-        // (Rounding: 1/9 is a hair below its row's start in binary.)
-        columns.insert(static_cast<int>(std::floor((sixteen[i].x + 0.5) * 16.0 + 1e-9)));
-        if (i < 9) rows.insert(static_cast<int>(std::floor((subpixelPattern(9)[i].y + 0.5) * 9.0 + 1e-9)));
+        const double shifted = sixteen[i].x - sixteen[0].x + 0.5; // the first point's column at 0.5
+        columns.insert(static_cast<int>(std::floor(std::fmod(shifted + 2.0, 1.0) * 16.0 + 1e-9)) % 16);
+        if (i < 9) {
+            const double row = nine[i].y - nine[0].y + 0.5;
+            rows.insert(static_cast<int>(std::floor(std::fmod(row + 2.0, 1.0) * 9.0 + 1e-9)) % 9);
+        }
     }
     EXPECT_EQ(columns.size(), 16u);
     EXPECT_EQ(rows.size(), 9u);
-    EXPECT_EQ(nearestToCenter(four), 0);                                   // (0, -1/6)
     EXPECT_EQ(nearestToCenter({{0.4, 0.4}, {0.1, -0.2}, {-0.1, 0.2}}), 1); // the first of equals
+    EXPECT_EQ(nearestToCenter(subpixelPattern(1)), 0);
 }
 
 glm::dvec2 imageOf(const CameraView& view, const glm::dvec3& world, int width, int height) {

@@ -156,6 +156,35 @@ TEST_F(SupersamplingGLTest, RadianceEqualsTheCpuTwinAndApproachesExactCoverage) 
     }
 }
 
+// The deferred frames add themselves to the renderer's sum; forward frames are added by the
+// accumulator's pass: the same means, display and radiance.
+TEST_F(SupersamplingGLTest, RendererSumAndAccumulatorPassAgree) {
+    SquareScene s;
+    for (const render::Output output : {render::Output::Radiance, render::Output::Display}) {
+        render::FrameSettings settings = s.settings(output);
+        const render::FrameStats deferred =
+            s.supersampler.render(s.renderer, s.gpu, s.view, s.noLights, settings, nullptr, 8);
+        EXPECT_TRUE(s.renderer.lastPlan().sumsSamples);
+        EXPECT_TRUE(std::none_of(deferred.passes.begin(), deferred.passes.end(),
+                                 [](const render::PassTiming& p) { return p.name == "sample_accumulate"; }));
+        const auto deferredDisplay =
+            output == render::Output::Display ? s.supersampler.readDisplay() : std::vector<std::uint8_t>{};
+        const auto deferredRadiance =
+            output == render::Output::Radiance ? s.supersampler.readLinear() : std::vector<float>{};
+        settings.path = render::RenderPath::Forward;
+        const render::FrameStats forward =
+            s.supersampler.render(s.renderer, s.gpu, s.view, s.noLights, settings, nullptr, 8);
+        EXPECT_FALSE(s.renderer.lastPlan().sumsSamples);
+        EXPECT_TRUE(std::any_of(forward.passes.begin(), forward.passes.end(),
+                                [](const render::PassTiming& p) { return p.name == "sample_accumulate"; }));
+        if (output == render::Output::Display) {
+            EXPECT_EQ(s.supersampler.readDisplay(), deferredDisplay);
+        } else {
+            EXPECT_EQ(s.supersampler.readLinear(), deferredRadiance);
+        }
+    }
+}
+
 TEST_F(SupersamplingGLTest, OneSampleIsTheUnjitteredFrame) {
     SquareScene s;
     const render::FrameStats stats = s.render(render::Output::Radiance, 1);
