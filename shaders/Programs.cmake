@@ -23,4 +23,5 @@ set(NACRE_SHADER_PROGRAMS
     "channel_view|fullscreen.vert channel_view.frag|"
     "sample_accumulate|fullscreen.vert sample_accumulate.frag|"
     "sample_resolve|fullscreen.vert sample_resolve.frag|"
+    "fxaa|fullscreen.vert fxaa.frag|"
 )

@@ -611,6 +611,36 @@ InterleavedSamples renderInterleaved(render::Renderer& renderer, render::Supersa
     return result;
 }
 
+// One-sample display frames without and with FXAA (FrameSettings::postAa), interleaved frame by frame:
+// the frame times of each, and FXAA's image decoded from sRGB to display-linear values.
+struct InterleavedFxaa {
+    std::vector<double> noneMs, fxaaMs;
+    std::vector<float> fxaaImage; // display-linear RGBA
+};
+InterleavedFxaa renderFxaaInterleaved(render::Renderer& renderer, const render::GpuScene& gpu,
+                                      const render::CameraView& view, const render::LightSet& lights,
+                                      render::FrameSettings settings, int rounds) {
+    settings.output = render::Output::Display;
+    render::FrameSettings fxaa = settings;
+    fxaa.postAa = render::PostAa::Fxaa;
+    renderer.render(gpu, view, lights, settings); // warm-up: compiles, the post target
+    renderer.render(gpu, view, lights, fxaa);
+    InterleavedFxaa result;
+    for (int round = 0; round < rounds; ++round) {
+        result.noneMs.push_back(renderer.render(gpu, view, lights, settings).frameMs);
+        result.fxaaMs.push_back(renderer.render(gpu, view, lights, fxaa).frameMs);
+    }
+    const std::vector<std::uint8_t> codes = renderer.readDisplay();
+    result.fxaaImage.resize(codes.size());
+    for (std::size_t i = 0; i < codes.size(); ++i) {
+        const double v = codes[i] / 255.0;
+        result.fxaaImage[i] =
+            i % 4 == 3 ? static_cast<float>(v)
+                       : static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+    }
+    return result;
+}
+
 // The exact-coverage reference (the rotated square: error against each pixel's covered area) and the
 // cost on a real scene (DamagedHelmet, default light: time, ratio to one sample, error against 16).
 void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& err,
@@ -631,12 +661,14 @@ void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& er
             imageSquare(loaded, view, o.knobWidth, o.knobHeight), o.knobWidth, o.knobHeight);
         const InterleavedSamples measured =
             renderInterleaved(renderer, supersampler, gpu, view, render::LightSet{}, settings, o.frames);
-        KnobTable table{"aa_edges",
-                        "anti-aliasing, samples a pixel (Halton 2,3, box filter): the white emissive square "
-                        "turned by (sqrt 5 - 1) / 2 rad on black, " +
-                            sizeText(o.knobWidth, o.knobHeight) +
-                            "; error of the edge pixels against their exact covered area",
-                        {}};
+        KnobTable table{
+            "aa_edges",
+            "anti-aliasing, samples a pixel (Halton 2,3, box filter) or fxaa (one sample, its display "
+            "image filtered, decoded to display-linear values): the white emissive square "
+            "turned by (sqrt 5 - 1) / 2 rad on black, " +
+                sizeText(o.knobWidth, o.knobHeight) +
+                "; error of the edge pixels against their exact covered area",
+            {}};
         for (std::size_t s = 0; s < std::size(AA_SAMPLE_COUNTS); ++s) {
             KnobRow row;
             row.value = std::to_string(AA_SAMPLE_COUNTS[s]);
@@ -644,6 +676,17 @@ void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& er
             setEdgeError(row, measured.radiance[s], coverage);
             table.rows.push_back(row);
         }
+        // FXAA filters the one-sample display image: tone map none, so that its display-linear value is
+        // the radiance (to the 8-bit sRGB step, under 0.005 here).
+        render::FrameSettings display = settings;
+        display.tonemap = render::Tonemap::None;
+        const InterleavedFxaa fxaa =
+            renderFxaaInterleaved(renderer, gpu, view, render::LightSet{}, display, o.frames);
+        KnobRow row;
+        row.value = "fxaa";
+        row.frame = summarize(fxaa.fxaaMs);
+        setEdgeError(row, fxaa.fxaaImage, coverage);
+        table.rows.push_back(row);
         publish(std::move(table), out, csv, tables);
     }
 
@@ -687,6 +730,16 @@ void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& er
             << format("%.2f", ratio.min) << "-" << format("%.2f", ratio.max) << " over " << ratios.size()
             << " rounds)\n";
     }
+    // FXAA's cost on the same frame: one-sample display frames with and without it, interleaved (its
+    // error is aa_edges' "fxaa" row: it filters the 8-bit image, so a radiance error is not its own).
+    const InterleavedFxaa fxaa = renderFxaaInterleaved(renderer, gpu, view, lights, settings, o.frames);
+    std::vector<double> ratios;
+    for (std::size_t r = 0; r < fxaa.fxaaMs.size(); ++r) ratios.push_back(fxaa.fxaaMs[r] / fxaa.noneMs[r]);
+    const Summary ratio = summarize(ratios), none = summarize(fxaa.noneMs), with = summarize(fxaa.fxaaMs);
+    out << "  fxaa: one-sample display frame " << format("%.2f", with.median) << " ms against "
+        << format("%.2f", none.median) << " ms without, " << format("%.2f", ratio.median) << "x ("
+        << format("%.2f", ratio.min) << "-" << format("%.2f", ratio.max) << " over " << ratios.size()
+        << " rounds)\n";
     out.flush();
 }
 

@@ -93,6 +93,8 @@ std::string shotUsage() {
            "                          1 to 256 (default 8 for PNG and radiance EXR, 1 for --aov; position,\n"
            "                          normal, depth, directions and ids never blend: the sample nearest\n"
            "                          the pixel's center)\n"
+           "  --aa none|fxaa          post-process anti-aliasing of a one-sample PNG instead (default\n"
+           "                          none; --samples then defaults to 1)\n"
            "  --no-default-light      no directional light when the scene has none\n"
            "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top "
            "row);\n"
@@ -129,7 +131,7 @@ std::string shotUsage() {
 
 int shotSamples(const ShotOptions& options) {
     if (options.samples) return *options.samples;
-    return options.aov ? 1 : DEFAULT_SHOT_SAMPLES;
+    return options.aov || options.postAa != render::PostAa::None ? 1 : DEFAULT_SHOT_SAMPLES;
 }
 
 render::FrameSettings frameSettingsFrom(const ShotOptions& options) {
@@ -138,6 +140,7 @@ render::FrameSettings frameSettingsFrom(const ShotOptions& options) {
     settings.height = options.height;
     settings.exposureEv = options.exposureEv;
     settings.tonemap = options.tonemap;
+    settings.postAa = options.postAa;
     settings.path = options.path;
     settings.lightCulling = options.lightCulling;
     return settings;
@@ -203,6 +206,11 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             options.json = true;
         } else if (argument == "--repeat") {
             options.repeat = parseInt(argument, value(), 1);
+        } else if (argument == "--aa") {
+            const std::string& name = value();
+            const auto postAa = render::parsePostAa(name);
+            if (!postAa) throw UsageError("--aa: expected none or fxaa, got '" + name + "'");
+            options.postAa = *postAa;
         } else if (argument == "--samples") {
             options.samples = parseInt(argument, value(), 1);
             if (*options.samples > MAX_SHOT_SAMPLES)
@@ -316,6 +324,12 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
                              " frames");
         if (options.pick) throw UsageError("--pick looks at one frame: leave out --time-range");
         if (options.repeat > 0) throw UsageError("--repeat times one frame: leave out --time-range");
+    }
+    if (options.postAa != render::PostAa::None) {
+        if (options.samples && *options.samples > 1)
+            throw UsageError("--aa filters a one-sample image: leave out --samples (or give 1)");
+        if (options.aov || options.output.extension() == ".exr")
+            throw UsageError("--aa filters the display image: PNG output only (not --aov or .exr)");
     }
     if (options.path == render::RenderPath::Forward && options.aov)
         throw UsageError("--aov reads the G-buffer, which --forward does not write: leave out one of them");

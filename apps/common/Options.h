@@ -63,13 +63,16 @@ struct ShotOptions {
     // --samples N: sub-pixel-jittered frames averaged into each image (render::Supersampler). Unset:
     // DEFAULT_SHOT_SAMPLES for display and radiance images, one for an AOV (shotSamples).
     std::optional<int> samples;
+    // --aa fxaa: post-process anti-aliasing of a one-sample PNG (and of the viewer's frames).
+    render::PostAa postAa = render::PostAa::None;
     bool help = false;
 };
 
 // The samples of an image when --samples is not given (docs/antialiasing.md: what it costs and buys).
 inline constexpr int DEFAULT_SHOT_SAMPLES = 8;
 inline constexpr int MAX_SHOT_SAMPLES = 256;
-// The samples an image of these options takes: --samples, else the default of its output.
+// The samples an image of these options takes: --samples, else the default of its output (one with
+// --aa, which filters a one-sample image).
 int shotSamples(const ShotOptions& options);
 
 // The times of a --time-range sequence: START, START + 1/fps, ... up to END (within a millionth of a

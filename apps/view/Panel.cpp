@@ -14,6 +14,7 @@
 namespace nacre::view {
 namespace {
 constexpr std::array<const char*, 3> TONEMAP_NAMES = {"none", "neutral", "aces"}; // render::Tonemap order
+constexpr std::array<const char*, 2> POST_AA_NAMES = {"none", "fxaa"};            // render::PostAa order
 } // namespace
 
 void Panel::draw() {
@@ -69,6 +70,12 @@ void Panel::draw() {
     int tonemap = static_cast<int>(state.settings.tonemap);
     if (ImGui::Combo("tone map", &tonemap, TONEMAP_NAMES.data(), static_cast<int>(TONEMAP_NAMES.size()))) {
         state.settings.tonemap = static_cast<render::Tonemap>(tonemap);
+        viewer_.changed();
+    }
+    int postAa = static_cast<int>(state.settings.postAa);
+    if (ImGui::Combo("anti-aliasing", &postAa, POST_AA_NAMES.data(),
+                     static_cast<int>(POST_AA_NAMES.size()))) {
+        state.settings.postAa = static_cast<render::PostAa>(postAa);
         viewer_.changed();
     }
     if (viewer_.hasEnvironmentMap()) {

@@ -9,7 +9,8 @@ namespace nacre::view {
 std::string viewUsage() {
     return "usage: nacre-view [SCENE] [options]   (no SCENE: an empty window; drop a glTF on it)\n"
            "  nacre-shot's options apply: --size WxH (window size), --scene N, --camera N, --exposure EV,\n"
-           "  --tonemap neutral|aces|none, --aov NAME (first view), --no-default-light, --anisotropy N,\n"
+           "  --tonemap neutral|aces|none, --aa none|fxaa, --aov NAME (first view), --no-default-light,\n"
+           "  --anisotropy N,\n"
            "  --max-triangles N, --env FILE, --env-intensity X, --env-rotation DEG, --env-background B,\n"
            "  --sh-order L, --sh-window W (see nacre-shot --help); not -o, --json, --repeat, --pick, "
            "--backend,\n"
@@ -41,6 +42,7 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
     ViewOptions options;
     std::vector<std::string> shotArguments;
     std::string animation = "all";
+    render::PostAa postAa = render::PostAa::None;
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         auto value = [&]() -> const std::string& {
@@ -78,6 +80,12 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
             if (end != text.c_str() + text.size() || !(seconds > 0.0) || !std::isfinite(seconds))
                 throw app::UsageError("--quit-after: expected a number of seconds > 0, got '" + text + "'");
             options.quitAfter = seconds;
+        } else if (argument == "--aa") {
+            // Taken here: nacre-shot's parser allows it with a PNG only, and the viewer's -o is an .exr.
+            const std::string& name = value();
+            const auto parsed = render::parsePostAa(name);
+            if (!parsed) throw app::UsageError("--aa: expected none or fxaa, got '" + name + "'");
+            postAa = *parsed;
         } else if (argument == "--animation") {
             // Taken here: nacre-shot's parser wants --time with it, the viewer plays it without.
             animation = value();
@@ -105,6 +113,7 @@ ViewOptions parseViewOptions(const std::vector<std::string>& arguments) {
         options.noScene = true;
     }
     options.shot.animation = animation;
+    options.shot.postAa = postAa;
     return options;
 }
 

@@ -25,6 +25,7 @@ nacre_add_library(render
         AovPass.cpp
         LightVolumesPass.cpp
         ResolvePass.cpp
+        PostAaPass.cpp
         ForwardPass.cpp
         BackgroundPass.cpp
         ReadBack.cpp

@@ -70,7 +70,7 @@ std::vector<gl::ShaderDefine> lightingDefinesFor(const FramePlanInputs& in, cons
 const char* passKindName(PassKind kind) {
     static const char* const names[PASS_KIND_COUNT] = {"Geometry",   "LightUpload",  "LightCull", "Lighting",
                                                        "Aov",        "LightVolumes", "Resolve",   "Forward",
-                                                       "Background", "DrawUpload",   "Unlit"};
+                                                       "Background", "DrawUpload",   "Unlit",     "PostAa"};
     return names[static_cast<int>(kind)];
 }
 
@@ -245,6 +245,11 @@ FramePlan planFrame(const FramePlanInputs& in) {
                                  : plan.passes.end();
         plan.passes.insert(at, PassKind::Unlit);
     }
+    // Post-process anti-aliasing of the finished display image, last.
+    if (in.settings.postAa != PostAa::None && plan.output == Output::Display && !plan.sumsSamples) {
+        plan.passes.push_back(PassKind::PostAa);
+        plan.targets |= TARGET_POST_DISPLAY;
+    }
     // Skin matrices and morph weights before the first pass that draws the scene's geometry.
     if (in.features.drawData) {
         std::vector<PassKind> passes = {PassKind::DrawUpload};
@@ -290,6 +295,8 @@ PassIo passIo(PassKind kind, const FramePlan& plan) {
         return {TARGET_RADIANCE, TARGET_DISPLAY};
     case PassKind::Forward:
         return {RESOURCE_LIGHTS | motion, TARGET_DEPTH | output | kept};
+    case PassKind::PostAa:
+        return {TARGET_DISPLAY, TARGET_POST_DISPLAY};
     case PassKind::Background:
         return {TARGET_DEPTH, plan.lighting == LightingMode::Volumes ? TARGET_RADIANCE : output | kept};
     }

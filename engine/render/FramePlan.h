@@ -11,6 +11,7 @@
 //   volumes   Geometry -> LightUpload -> Lighting -> [Background] -> LightVolumes -> [Resolve]
 //   forward   LightUpload -> Forward -> [Background]
 // clang-format on
+// A display frame asking for FrameSettings::postAa (and not summing samples) runs PostAa last.
 // A scene with skinned, morphed or instanced drawables (SceneFeatures::drawData) runs DrawUpload first;
 // one with unlit lines or points (SceneFeatures::unlitPrimitives) runs Unlit last before Resolve
 // (display and radiance frames: AOVs read the G-buffer, where unlit primitives are not).
@@ -42,8 +43,9 @@ enum class PassKind {
     Background,   // the forward path's environment background (env_background.frag)
     DrawUpload,   // the visible drawables' skin, morph and instance data (untimed: a buffer update)
     Unlit,        // lines and points without normals, unlit, over the lit frame (gbuffer.frag, UNLIT)
+    PostAa,       // FXAA over the finished display image (fxaa.frag), into the post target
 };
-inline constexpr int PASS_KIND_COUNT = 11;
+inline constexpr int PASS_KIND_COUNT = 12;
 const char* passKindName(PassKind kind); // "Geometry", ...
 
 // The frame's targets and shared resources, as bits: what the plan allocates and what a pass
@@ -66,6 +68,7 @@ enum TargetBit : std::uint32_t {
     RESOURCE_TILE_LISTS = 1u << 11, // the tiles' light lists
     RESOURCE_DRAW_DATA = 1u << 12,  // the frame's skin matrices and morph weights
     TARGET_SAMPLE_SUM = 1u << 16,   // the sum of a supersampled image's frames (FramePlan::sumsSamples)
+    TARGET_POST_DISPLAY = 1u << 17, // the display image after post-process anti-aliasing (PostAa)
 };
 
 struct PassIo {

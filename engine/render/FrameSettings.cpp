@@ -34,6 +34,12 @@ std::optional<LightCulling> parseLightCulling(const std::string& name) {
     return std::nullopt;
 }
 
+std::optional<PostAa> parsePostAa(const std::string& name) {
+    if (name == "none") return PostAa::None;
+    if (name == "fxaa") return PostAa::Fxaa;
+    return std::nullopt;
+}
+
 std::optional<Tonemap> parseTonemap(const std::string& name) {
     if (name == "neutral") return Tonemap::PbrNeutral;
     if (name == "aces") return Tonemap::Aces;

@@ -49,6 +49,12 @@ std::optional<Aov> parseAov(const std::string& name);         // nullopt for an 
 const char* aovName(Aov aov);                                 // "position", ... (parseAov's names)
 std::optional<Tonemap> parseTonemap(const std::string& name); // "neutral", "aces", "none"
 
+// Post-process anti-aliasing of a display frame (PostAaPass.cpp, docs/antialiasing.md): FXAA over the
+// finished 8-bit image. Display frames only, and not the frames of a supersampled image (which are
+// anti-aliased by their samples).
+enum class PostAa { None, Fxaa };
+std::optional<PostAa> parsePostAa(const std::string& name); // "none", "fxaa"
+
 enum class Output {
     Display,  // exposure, tone mapping, sRGB: 8-bit RGBA
     Radiance, // linear scene-referred radiance, 32-bit float RGBA
@@ -99,6 +105,7 @@ struct FrameSettings {
     // light-count, a lighting frame, is never kept.
     std::uint32_t keptAovs = 0;
     SampleSum sampleSum = SampleSum::None;
+    PostAa postAa = PostAa::None;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
     std::optional<CameraView> cullingView;

@@ -43,6 +43,15 @@ void FrameTargets::ensure(const FramePlan& plan) {
         aov = makeTarget(RADIANCE_FORMAT, w, h, bytes_);
         aovPass_ = colorTargets({&aov}, depth, depthAttachment, "AOV target");
     }
+    if (plan.hasTarget(TARGET_POST_DISPLAY) && !postDisplay) {
+        postDisplay = makeTarget(DISPLAY_FORMAT, w, h, bytes_);
+        postDisplayPass_ = colorTargets({&postDisplay}, nullptr, GL_NONE, "post-processed display target");
+        // FXAA reads the display image bilinearly, clamped to its edge (GL's defaults would repeat it).
+        glTextureParameteri(display.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(display.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(display.name(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(display.name(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
     if (plan.hasTarget(TARGET_SAMPLE_SUM) && !sampleSum) {
         sampleSum = makeTarget(SAMPLE_SUM_FORMAT, w, h, bytes_);
         sampleSumPass_ = colorTargets({&sampleSum}, depth, depthAttachment, "sample sum target");

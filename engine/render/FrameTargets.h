@@ -31,14 +31,17 @@ class FrameTargets {
     // The sample sum (FramePlan::sumsSamples), with the G-buffer's depth for the covered-pixels test.
     GLuint sampleSumFramebuffer() const { return sampleSumPass_.name(); }
 
-    gl::Texture display, radiance, aov, sampleSum;
+    // The post-process anti-aliased display image (PostAa).
+    GLuint postDisplayFramebuffer() const { return postDisplayPass_.name(); }
+
+    gl::Texture display, radiance, aov, sampleSum, postDisplay;
 
   private:
     gl::Framebuffer colorTargets(std::initializer_list<const gl::Texture*> colors, const gl::Texture* depth,
                                  GLenum depthAttachment, const char* what);
 
     const GBuffer& gbuffer_;
-    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_, sampleSumPass_;
+    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_, sampleSumPass_, postDisplayPass_;
     std::size_t bytes_ = 0;
 };
 

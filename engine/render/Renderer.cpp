@@ -9,6 +9,7 @@
 #include "render/LightUploadPass.h"
 #include "render/LightVolumesPass.h"
 #include "render/LightingPass.h"
+#include "render/PostAaPass.h"
 #include "render/ReadBack.h"
 #include "render/ResolvePass.h"
 #include "render/UnlitPass.h"
@@ -44,6 +45,8 @@ std::unique_ptr<FramePass> makePass(PassKind kind) {
         return std::make_unique<DrawUploadPass>();
     case PassKind::Unlit:
         return std::make_unique<UnlitPass>();
+    case PassKind::PostAa:
+        return std::make_unique<PostAaPass>();
     }
     return nullptr;
 }
@@ -148,13 +151,16 @@ const gl::Texture& Renderer::linearOutput() const {
     return plan_.output == Output::AovImage ? resources_.targets->aov : resources_.targets->radiance;
 }
 
+const gl::Texture& Renderer::displayOutput() const {
+    return plan_.has(PassKind::PostAa) ? resources_.targets->postDisplay : resources_.targets->display;
+}
+
 std::vector<std::uint8_t> Renderer::readDisplay() const {
-    return readRgba8(resources_.targets->display, resources_.gbuffer->width(), resources_.gbuffer->height());
+    return readRgba8(displayOutput(), resources_.gbuffer->width(), resources_.gbuffer->height());
 }
 
 void Renderer::readDisplayInto(std::uint8_t* pixels) const {
-    readRgba8Into(resources_.targets->display, resources_.gbuffer->width(), resources_.gbuffer->height(),
-                  pixels);
+    readRgba8Into(displayOutput(), resources_.gbuffer->width(), resources_.gbuffer->height(), pixels);
 }
 
 void Renderer::readLinearInto(float* values) const {
@@ -175,7 +181,7 @@ const gl::Texture& Renderer::sampleSum() const {
 GLuint Renderer::outputTexture() const {
     if (!resources_.targets) return 0;
     if (plan_.sumsSamples) return resources_.targets->sampleSum.name();
-    return plan_.output == Output::Display ? resources_.targets->display.name() : linearOutput().name();
+    return plan_.output == Output::Display ? displayOutput().name() : linearOutput().name();
 }
 
 std::size_t Renderer::gbufferBytes() const {

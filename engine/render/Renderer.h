@@ -62,6 +62,7 @@ class Renderer {
     void ensureTargets(const GpuScene& scene, const FrameSettings& settings);
     FramePass& pass(PassKind kind) { return *passes_[static_cast<std::size_t>(kind)]; }
     const gl::Texture& linearOutput() const;
+    const gl::Texture& displayOutput() const; // the display target, or the post-processed one
 
     FrameResources resources_;
     std::array<std::unique_ptr<FramePass>, PASS_KIND_COUNT> passes_;

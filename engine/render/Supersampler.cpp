@@ -45,6 +45,7 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
     FrameStats image;
     image.samples = samples;
     FrameSettings sample = settings;
+    sample.postAa = PostAa::None; // the samples anti-alias the image; a post filter would blur it more
     for (std::size_t i = 0; i < pattern.size(); ++i) {
         // Each frame adds itself to the renderer's sum where its plan can (FramePlan::sumsSamples);
         // otherwise its output is added here, by one more full-screen pass.

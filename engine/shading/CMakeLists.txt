@@ -15,4 +15,5 @@ nacre_add_library(shading
         SheenAlbedo.cpp
         Anisotropy.cpp
         Iridescence.cpp
+        Fxaa.cpp
     DEPS nacre::math glm::glm)

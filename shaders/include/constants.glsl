@@ -226,3 +226,14 @@ NACRE_CONSTANT(int, LIGHT_SPOT, 2)
 // 65504 cd/m^2 is far above any emissive surface a glTF asset describes (a bright display is ~1000,
 // KHR_materials_emissive_strength examples stay below 100); a brighter emitter saturates, never wraps.
 NACRE_CONSTANT(float, MAX_EMISSION_GBUFFER, 65504.0)
+// ---- FXAA (fxaa.frag, engine/shading/Fxaa.h) ------------------------------------------------------
+// Lottes 2009, "FXAA" (NVIDIA white paper) and FXAA 3.11's quality preset 39 (Fxaa3_11.h): a pixel is
+// an edge when the luma range of its cross exceeds max(FXAA_EDGE_THRESHOLD_MIN, FXAA_EDGE_THRESHOLD x
+// its largest luma), 1/32 and 1/8 ("high quality" in the white paper's table; the defaults of 3.11).
+NACRE_CONSTANT(float, FXAA_EDGE_THRESHOLD_MIN, 0.03125)
+NACRE_CONSTANT(float, FXAA_EDGE_THRESHOLD, 0.125)
+// The sub-pixel blend's strength, FXAA_QUALITY__SUBPIX's default 0.75 (1: softest, 0: off).
+NACRE_CONSTANT(float, FXAA_SUBPIXEL_QUALITY, 0.75)
+// Steps of the search along the edge for its two ends (preset 39, "extreme quality": 1, 1, 1, 1, 1,
+// 1.5, 2, 2, 2, 2, 4, 8 texels, 26.5 each way at most; fxaaSearchStep).
+NACRE_CONSTANT(int, FXAA_SEARCH_STEPS, 12)

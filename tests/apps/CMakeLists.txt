@@ -52,7 +52,7 @@ nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-wo
 # --json and --repeat.
 nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes samples)
 # Anti-aliasing against exact coverage (docs/antialiasing.md).
-nacre_add_shot_tests(antialiasing default-png)
+nacre_add_shot_tests(antialiasing default-png fxaa-png)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)

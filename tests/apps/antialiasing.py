@@ -1,8 +1,8 @@
 """nacre-shot's anti-aliasing (docs/antialiasing.md) against exact coverage: the white emissive
 square of assets/antialiasing/rotated-square.gltf on black, its area in each pixel computed here
 independently of the engine (the square's corners from the file and its orthographic camera,
-clipped against each pixel in Python), against the PNG nacre-shot writes by default and with one
-sample. Python 3 standard library only."""
+clipped against each pixel in Python), against the PNG nacre-shot writes by default, with one
+sample, and with --aa fxaa. Python 3 standard library only."""
 
 import base64
 import json
@@ -86,7 +86,23 @@ def default_png(env):
     check(one_mean > 0.12, f"one sample's mean edge error {one_mean:.4f}: the reference cannot tell aliasing")
 
 
-CASES = {"default-png": default_png}
+def fxaa_png(env):
+    """--aa fxaa: one sample, filtered; closer to the exact coverage than one sample, further than 8."""
+    mean, worst = edge_error(env, "fxaa.png", "--aa", "fxaa")
+    one_mean, _ = edge_error(env, "one.png", "--samples", "1")
+    default_mean, _ = edge_error(env, "default.png")
+    print(f"mean edge error: fxaa {mean:.4f} (max {worst:.4f}), one sample {one_mean:.4f}, "
+          f"default {default_mean:.4f}")
+    check(mean < 0.8 * one_mean, f"fxaa's mean edge error {mean:.4f} is not below one sample's {one_mean:.4f}")
+    check(mean > default_mean, f"fxaa's mean edge error {mean:.4f} below 8 samples' {default_mean:.4f}")
+    result = env.shot_ok(env.asset("antialiasing/rotated-square.gltf"), "-o", env.work / "fxaa-json.png",
+                         "--aa", "fxaa", "--json")
+    report = json.loads(result.stdout)
+    check(report["samples"] == 1, f"--aa fxaa rendered {report['samples']} samples, not one")
+    check([p["name"] for p in report["passes"]][-1] == "fxaa", f"passes {report['passes']}: fxaa not last")
+
+
+CASES = {"default-png": default_png, "fxaa-png": fxaa_png}
 
 if __name__ == "__main__":
     sys.exit(main(CASES))

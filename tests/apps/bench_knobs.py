@@ -113,10 +113,13 @@ def run(args):
           f"subdivision triangles do not grow about 4x per level: {triangles}")
     check(errors["subdivision"][-2][1][1] < errors["subdivision"][0][1][1],
           "subdivision: the level below the reference is no closer to it than level 0")
-    edges = [e[1] for _, e in errors["aa_edges"]]  # samples 1, 2, 4, 8, 16
-    check([v for v, _ in errors["aa_edges"]] == ["1", "2", "4", "8", "16"], f"aa_edges settings {errors['aa_edges']}")
+    edges = [e[1] for _, e in errors["aa_edges"]]  # samples 1, 2, 4, 8, 16, then fxaa (one sample, filtered)
+    check([v for v, _ in errors["aa_edges"]] == ["1", "2", "4", "8", "16", "fxaa"],
+          f"aa_edges settings {errors['aa_edges']}")
+    edges, fxaa = edges[:5], edges[5]
     check(all(b < a for a, b in zip(edges, edges[1:])), f"aa_edges: the edge error does not fall with samples: {edges}")
     check(edges[0] > 0.1 and edges[3] < 0.07, f"aa_edges: mean edge errors {edges} (one sample about 0.17)")
+    check(fxaa < 0.8 * edges[0], f"aa_edges: fxaa's mean edge error {fxaa} is not below one sample's {edges[0]}")
     if "cube_size" in knobs:
         cube_bytes = [number(row["bytes"]) for _, row in knobs["cube_size"]]
         check(all(b > a for a, b in zip(cube_bytes, cube_bytes[1:])), f"cube bytes do not grow: {cube_bytes}")

@@ -19,7 +19,7 @@ using Passes = std::vector<PassKind>;
 constexpr PassKind G = PassKind::Geometry, U = PassKind::LightUpload, C = PassKind::LightCull,
                    L = PassKind::Lighting, A = PassKind::Aov, V = PassKind::LightVolumes,
                    R = PassKind::Resolve, F = PassKind::Forward, B = PassKind::Background,
-                   D = PassKind::DrawUpload, N = PassKind::Unlit;
+                   D = PassKind::DrawUpload, N = PassKind::Unlit, P = PassKind::PostAa;
 
 SceneFeatures withDrawData() {
     SceneFeatures features;
@@ -67,6 +67,7 @@ struct PlanCase {
     Aov aov = Aov::Position;
     bool keepRadiance = false;
     SceneFeatures features = {};
+    PostAa postAa = PostAa::None;
 };
 
 constexpr std::uint32_t GB = TARGET_DEPTH | TARGET_SURFACE;
@@ -102,6 +103,12 @@ const PlanCase CASES[] = {
     {"unlit lines before the resolve",           Output::Display,   RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    false, {G, U, L, V, N, R},  GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE,                       LightingMode::Volumes,    "volumes", Aov::Position, false, withUnlitLines()},
     {"unlit lines, forward radiance",            Output::Radiance,  RenderPath::Forward,  LightCulling::Auto,    oneDirectional(),  false, {U, F, N},           TARGET_DEPTH | TARGET_RADIANCE,                                              LightingMode::Unculled,   "none", Aov::Position, false, withUnlitLines()},
     {"aov leaves unlit lines out",               Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, A},              GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Normal, false, withUnlitLines()},
+    {"fxaa last",                                Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  true,  {G, U, L, B, P},     GB | TARGET_DISPLAY | TARGET_POST_DISPLAY,                                   LightingMode::Unculled,   "none", Aov::Position, false, {}, PostAa::Fxaa},
+    {"fxaa after the resolve",                   Output::Display,   RenderPath::Deferred, LightCulling::Volumes, pointLights(4),    false, {G, U, L, V, R, P},  GB | TARGET_STENCIL | TARGET_DISPLAY | TARGET_RADIANCE | TARGET_POST_DISPLAY, LightingMode::Volumes,    "volumes", Aov::Position, false, {}, PostAa::Fxaa},
+    {"fxaa after unlit lines",                   Output::Display,   RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L, N, P},     GB | TARGET_DISPLAY | TARGET_POST_DISPLAY,                                   LightingMode::Unculled,   "none", Aov::Position, false, withUnlitLines(), PostAa::Fxaa},
+    {"fxaa, forward",                            Output::Display,   RenderPath::Forward,  LightCulling::Auto,    pointLights(64),   false, {U, F, P},           TARGET_DEPTH | TARGET_DISPLAY | TARGET_POST_DISPLAY,                         LightingMode::Unculled,   "none", Aov::Position, false, {}, PostAa::Fxaa},
+    {"radiance ignores fxaa",                    Output::Radiance,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, U, L},           GB | TARGET_RADIANCE,                                                        LightingMode::Unculled,   "none", Aov::Position, false, {}, PostAa::Fxaa},
+    {"aov ignores fxaa",                         Output::AovImage,  RenderPath::Deferred, LightCulling::Auto,    oneDirectional(),  false, {G, A},              GB | TARGET_AOV,                                                             LightingMode::None,       "none", Aov::Normal, false, {}, PostAa::Fxaa},
 };
 // clang-format on
 
@@ -116,6 +123,7 @@ FramePlanInputs inputsOf(const PlanCase& c) {
     in.fullScreenLights = LightSummary{};
     in.volumeLights = c.lights;
     in.features = c.features;
+    in.settings.postAa = c.postAa;
     if (c.environment) in.environment = EnvironmentSummary{true, false, 2};
     return in;
 }
@@ -207,6 +215,9 @@ TEST_P(SampleSumTable, SumsWhereNothingDrawsOverTheLighting) {
     EXPECT_EQ(plan.sumsSamples, c.sums);
     EXPECT_EQ(plan.clearsSampleSum, c.sums && c.sampleSum == SampleSum::First);
     EXPECT_EQ(plan.hasTarget(TARGET_SAMPLE_SUM), c.sums);
+    // A summed frame is one sample of an anti-aliased image: FXAA asked for is not run on it.
+    in.settings.postAa = PostAa::Fxaa;
+    EXPECT_EQ(planFrame(in).has(PassKind::PostAa), !c.sums && c.output == Output::Display);
     const std::uint32_t own = c.output == Output::Display    ? TARGET_DISPLAY
                               : c.output == Output::AovImage ? TARGET_AOV
                                                              : TARGET_RADIANCE;

@@ -8,7 +8,7 @@
 // - Display frames: averaged in display-linear values (after the display transform, before the sRGB
 //   curve), not in sRGB codes.
 // - Depth never blends: an N-sample depth AOV is the one frame at the offset nearest the center.
-#include "common/SceneLoading.h"
+#include "RotatedSquare.h"
 #include "math/PolygonCoverage.h"
 #include "render/SubpixelJitter.h"
 #include "render/Supersampler.h"
@@ -21,45 +21,7 @@
 namespace nacre::test {
 namespace {
 
-constexpr int WIDTH = 160, HEIGHT = 90;
-
-struct SquareScene {
-    app::LoadedScene loaded = app::loadScene(
-        std::filesystem::path(NACRE_SOURCE_DIR) / "assets/antialiasing/rotated-square.gltf", std::nullopt);
-    render::GpuScene gpu{loaded.scene, loaded.flat};
-    render::CameraView view = render::defaultCamera(loaded.scene, loaded.flat,
-                                                    static_cast<float>(WIDTH) / static_cast<float>(HEIGHT));
-    render::LightSet noLights;
-    render::Renderer renderer{gl::defaultShaderRoot()};
-    render::Supersampler supersampler{gl::defaultShaderRoot()};
-
-    // The square's corners in image coordinates, projected in double (the asset lists them in order).
-    std::vector<glm::dvec2> imageSquare() const {
-        const scene::MeshInstance& instance = loaded.flat.meshes.at(0);
-        const scene::Primitive& square =
-            loaded.scene.meshes.at(static_cast<std::size_t>(instance.mesh)).primitives.at(0);
-        std::vector<glm::dvec2> corners;
-        for (const glm::vec3& p : square.positions) {
-            const glm::dvec3 world = glm::dvec3(instance.world * glm::dvec4(glm::dvec3(p), 1.0));
-            corners.push_back(math::clipToImage(
-                glm::dmat4(view.viewProjection()) * glm::dvec4(world - view.eye, 1.0), WIDTH, HEIGHT));
-        }
-        return corners;
-    }
-    render::FrameSettings settings(render::Output output) const {
-        render::FrameSettings s;
-        s.width = WIDTH;
-        s.height = HEIGHT;
-        s.output = output;
-        s.tonemap = render::Tonemap::None; // display values are then the radiance, clamped
-        return s;
-    }
-    render::FrameStats render(render::Output output, int samples, render::Aov aov = render::Aov::Position) {
-        render::FrameSettings s = settings(output);
-        s.aov = aov;
-        return supersampler.render(renderer, gpu, view, noLights, s, nullptr, samples);
-    }
-};
+using namespace square;
 
 bool insideConvex(const std::vector<glm::dvec2>& polygon, glm::dvec2 p, double& nearestEdge) {
     bool inside = true;
@@ -94,25 +56,6 @@ Twin cpuTwin(const std::vector<glm::dvec2>& square, int samples) {
             twin.value[static_cast<std::size_t>(y * WIDTH + x)] = static_cast<double>(inside) / samples;
         }
     return twin;
-}
-
-struct EdgeError {
-    double mean = 0.0, max = 0.0;
-    int pixels = 0;
-};
-
-// Over the pixels the square's edge crosses (0 < coverage < 1): |value - coverage|.
-EdgeError edgeError(const std::vector<float>& rgba, const std::vector<double>& coverage) {
-    EdgeError e;
-    for (std::size_t i = 0; i < coverage.size(); ++i) {
-        if (coverage[i] <= 0.0 || coverage[i] >= 1.0) continue;
-        const double error = std::abs(static_cast<double>(rgba[i * 4]) - coverage[i]);
-        e.mean += error;
-        e.max = std::max(e.max, error);
-        ++e.pixels;
-    }
-    e.mean /= std::max(1, e.pixels);
-    return e;
 }
 
 class SupersamplingGLTest : public GlTest {};

@@ -127,6 +127,17 @@ def case_matches_shot_options(env):
     # No glTF camera: both frame the scene the same way; a point light in front of the quad.
     document, _ = quad_gltf(camera=False, lights=[{"type": "point", "intensity": 0.6, "color": [1, 0.9, 0.8]}])
     check_matches_shot(env, write_json(env.work / "quad.gltf", document), "--tonemap", "none")
+    # --aa fxaa: the viewer's frame filtered as nacre-shot's one-sample PNG is (PNG only: FXAA filters
+    # the display image), and visibly not the unfiltered frame.
+    viewed = env.screenshot("view-fxaa.png", env.asset(DEFAULT), "--aa", "fxaa")
+    shot = env.shot_image("shot-fxaa.png", env.asset(DEFAULT), "--aa", "fxaa")
+    largest, fraction = difference(env, viewed, shot)
+    print(f"viewer vs nacre-shot --aa fxaa: max {largest:.6f}, {100 * fraction:.3f}% of pixels differ")
+    check(largest <= MATCH_TOLERANCE, f"with --aa fxaa the viewer's screenshot differs from nacre-shot's by {largest}")
+    unfiltered = env.shot_image("shot-no-aa.png", env.asset(DEFAULT))
+    largest, fraction = difference(env, viewed, unfiltered)
+    check(largest > MATCH_TOLERANCE and fraction > 0.001,
+          f"--aa fxaa changed the viewer's frame by only {largest} on {100 * fraction:.2f}% of the pixels")
 
 
 def case_orbit_changes(env):
