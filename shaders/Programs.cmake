@@ -23,5 +23,7 @@ set(NACRE_SHADER_PROGRAMS
     "channel_view|fullscreen.vert channel_view.frag|"
     "sample_accumulate|fullscreen.vert sample_accumulate.frag|"
     "sample_resolve|fullscreen.vert sample_resolve.frag|"
+    "fxaa_luma|fullscreen.vert fxaa_luma.frag|"
+    "fxaa_edges|fullscreen.vert fxaa_edges.frag|"
     "fxaa|fullscreen.vert fxaa.frag|"
 )

@@ -1,19 +1,22 @@
-// FXAA: post-process anti-aliasing of a one-sample display image (engine/render/PostAaPass.cpp;
-// docs/antialiasing.md). Lottes 2009 ("FXAA", NVIDIA white paper) and FXAA 3.11's quality path with
+// FXAA, step 2: post-process anti-aliasing of a one-sample display image (engine/render/PostAaPass.cpp;
+// docs/antialiasing.md), at the pixels of fxaa_edges.frag's mask (the depth test; the others keep the
+// display's value, copied before). Lottes 2009 ("FXAA", NVIDIA white paper) and FXAA 3.11's quality path with
 // preset 39's search steps; the constants are constants.glsl's FXAA_*. The CPU twin, step for step:
 // engine/shading/Fxaa.cpp.
-//  1. Luma of the pixel and its cross; too small a range (against FXAA_EDGE_THRESHOLD*) is no edge.
+//  1. Luma of the pixel and its cross (fxaa_luma.frag's image); too small a range (against
+//     FXAA_EDGE_THRESHOLD*) is no edge.
 //  2. The edge's orientation from the 3x3 second differences; its side from the steeper neighbour.
 //  3. Search along the edge, half a texel to that side, both ways, until the luma leaves the
 //     edge's average by a quarter of its gradient: the edge's two ends.
 //  4. The pixel moves towards the edge by how far it is from the nearer end (a step's staircase
 //     becomes a ramp), or by the sub-pixel blend where that is larger; one bilinear read there.
-// The display target is read through its sRGB texture (display-linear values, bilinear filtering in
-// linear light); luma is perceptual, sqrt of the Rec. 601 weights' luminance (FXAA wants gamma-space
-// luma: sqrt is the white paper's approximation of it).
-#include "include/constants.glsl"
+// The luma reads are of the 16-bit luma image (bilinear where the search reads between texels); the
+// final read is of the display target through its sRGB texture (display-linear values, bilinear
+// filtering in linear light).
+#include "include/fxaa.glsl"
 
 layout(binding = SOURCE_IMAGE_UNIT) uniform sampler2D uDisplay;
+layout(binding = FXAA_LUMA_UNIT) uniform sampler2D uLuma;
 
 layout(location = 0) out vec4 outColor;
 
@@ -22,16 +25,8 @@ float fxaaSearchStep(int i) {
     return i < 5 ? 1.0 : i == 5 ? 1.5 : i < 10 ? 2.0 : i == 10 ? 4.0 : 8.0;
 }
 
-float luma(vec3 displayLinear) {
-    return sqrt(dot(displayLinear, vec3(0.299, 0.587, 0.114)));
-}
-
 float lumaAt(vec2 uv) {
-    return luma(textureLod(uDisplay, uv, 0.0).rgb);
-}
-
-float lumaAt(ivec2 texel) {
-    return luma(texelFetch(uDisplay, clamp(texel, ivec2(0), textureSize(uDisplay, 0) - 1), 0).rgb);
+    return textureLod(uLuma, uv, 0.0).r;
 }
 
 void main() {
@@ -40,25 +35,31 @@ void main() {
     const vec2 uv = gl_FragCoord.xy * texelSize;
     const vec4 center = texelFetch(uDisplay, texel, 0);
 
-    // 1. The cross.
-    const float lumaCenter = luma(center.rgb);
-    const float lumaDown = lumaAt(texel + ivec2(0, -1));
-    const float lumaUp = lumaAt(texel + ivec2(0, 1));
-    const float lumaLeft = lumaAt(texel + ivec2(-1, 0));
-    const float lumaRight = lumaAt(texel + ivec2(1, 0));
+    // 1. The cross, and the 3x3 neighbourhood's corners, in four gathers at the pixel's corners
+    // (textureGather's order: (i0, j1), (i1, j1), (i1, j0), (i0, j0)); the sampler clamps to the edge.
+    const vec2 corner = floor(gl_FragCoord.xy);
+    const vec4 lowerLeft = textureGather(uLuma, corner * texelSize, 0);                    // L C D DL
+    const vec4 upperRight = textureGather(uLuma, (corner + 1.0) * texelSize, 0);           // U UR R C
+    const vec4 upperLeft = textureGather(uLuma, (corner + vec2(0.0, 1.0)) * texelSize, 0); // UL U C L
+    const vec4 lowerRight = textureGather(uLuma, (corner + vec2(1.0, 0.0)) * texelSize, 0); // C R DR D
+    const float lumaCenter = lowerLeft.y;
+    const float lumaDown = lowerLeft.z;
+    const float lumaUp = upperRight.x;
+    const float lumaLeft = lowerLeft.x;
+    const float lumaRight = upperRight.z;
     const float lumaMin = min(lumaCenter, min(min(lumaDown, lumaUp), min(lumaLeft, lumaRight)));
     const float lumaMax = max(lumaCenter, max(max(lumaDown, lumaUp), max(lumaLeft, lumaRight)));
     const float lumaRange = lumaMax - lumaMin;
-    if (lumaRange < max(FXAA_EDGE_THRESHOLD_MIN, lumaMax * FXAA_EDGE_THRESHOLD)) {
+    if (!fxaaIsEdge(lumaRange, lumaMax)) { // not reached through the mask; kept for the twin's sake
         outColor = center;
         return;
     }
 
     // 2. Orientation and side.
-    const float lumaDownLeft = lumaAt(texel + ivec2(-1, -1));
-    const float lumaUpRight = lumaAt(texel + ivec2(1, 1));
-    const float lumaUpLeft = lumaAt(texel + ivec2(-1, 1));
-    const float lumaDownRight = lumaAt(texel + ivec2(1, -1));
+    const float lumaDownLeft = lowerLeft.w;
+    const float lumaUpRight = upperRight.y;
+    const float lumaUpLeft = upperLeft.x;
+    const float lumaDownRight = lowerRight.z;
     const float lumaDownUp = lumaDown + lumaUp;
     const float lumaLeftRight = lumaLeft + lumaRight;
     const float lumaLeftCorners = lumaDownLeft + lumaUpLeft;

@@ -45,12 +45,19 @@ void FrameTargets::ensure(const FramePlan& plan) {
     }
     if (plan.hasTarget(TARGET_POST_DISPLAY) && !postDisplay) {
         postDisplay = makeTarget(DISPLAY_FORMAT, w, h, bytes_);
-        postDisplayPass_ = colorTargets({&postDisplay}, nullptr, GL_NONE, "post-processed display target");
-        // FXAA reads the display image bilinearly, clamped to its edge (GL's defaults would repeat it).
-        glTextureParameteri(display.name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(display.name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTextureParameteri(display.name(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTextureParameteri(display.name(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        postEdges = makeTarget(POST_EDGES_FORMAT, w, h, bytes_);
+        postDisplayPass_ =
+            colorTargets({&postDisplay}, &postEdges, GL_DEPTH_ATTACHMENT, "post-processed display target");
+        postLuma = makeTarget(POST_LUMA_FORMAT, w, h, bytes_);
+        postLumaPass_ = colorTargets({&postLuma}, nullptr, GL_NONE, "FXAA luma target");
+        // FXAA reads the display and luma images bilinearly, clamped to their edges (GL's defaults
+        // would repeat them).
+        for (const gl::Texture* texture : {&display, &postLuma}) {
+            glTextureParameteri(texture->name(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTextureParameteri(texture->name(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            glTextureParameteri(texture->name(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            glTextureParameteri(texture->name(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
     }
     if (plan.hasTarget(TARGET_SAMPLE_SUM) && !sampleSum) {
         sampleSum = makeTarget(SAMPLE_SUM_FORMAT, w, h, bytes_);

@@ -31,17 +31,20 @@ class FrameTargets {
     // The sample sum (FramePlan::sumsSamples), with the G-buffer's depth for the covered-pixels test.
     GLuint sampleSumFramebuffer() const { return sampleSumPass_.name(); }
 
-    // The post-process anti-aliased display image (PostAa).
+    // The post-process anti-aliased display image (PostAa), with the edge mask as its depth; and
+    // FXAA's luma image.
     GLuint postDisplayFramebuffer() const { return postDisplayPass_.name(); }
+    GLuint postLumaFramebuffer() const { return postLumaPass_.name(); }
 
-    gl::Texture display, radiance, aov, sampleSum, postDisplay;
+    gl::Texture display, radiance, aov, sampleSum, postDisplay, postLuma, postEdges;
 
   private:
     gl::Framebuffer colorTargets(std::initializer_list<const gl::Texture*> colors, const gl::Texture* depth,
                                  GLenum depthAttachment, const char* what);
 
     const GBuffer& gbuffer_;
-    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_, sampleSumPass_, postDisplayPass_;
+    gl::Framebuffer displayPass_, displayKeepPass_, radiancePass_, aovPass_, sampleSumPass_, postDisplayPass_,
+        postLumaPass_;
     std::size_t bytes_ = 0;
 };
 

@@ -37,6 +37,9 @@ std::size_t bytesPerPixel(GLenum format) {
     case GL_R32F:
     case GL_R32UI:
         return 4;
+    case GL_DEPTH_COMPONENT16:
+    case GL_R16:
+        return 2;
     default:
         return 16;
     }

@@ -58,6 +58,12 @@ constexpr GLenum IRIDESCENCE_FORMAT = GL_RG32UI;
 constexpr GLenum IDS_FORMAT = GL_RG32UI;
 constexpr GLenum RADIANCE_FORMAT = GL_RGBA32F;
 constexpr GLenum DISPLAY_FORMAT = GL_SRGB8_ALPHA8;
+// FXAA (PostAaPass): the luma it searches, in 16 bits (FXAA 3.11 keeps 8 in alpha; llvmpipe filters an
+// 8-bit texture with 8-bit weights and results, 16 bits in float, which is also faster there), and its
+// edge mask as a depth (1 at the pixels it filters, 0 elsewhere) that lets llvmpipe skip the blocks
+// of the other pixels.
+constexpr GLenum POST_LUMA_FORMAT = GL_R16;
+constexpr GLenum POST_EDGES_FORMAT = GL_DEPTH_COMPONENT16;
 // The sum of a supersampled image's frames (FramePlan::sumsSamples): exact for sums of 8-bit values
 // and floats alike.
 constexpr GLenum SAMPLE_SUM_FORMAT = GL_RGBA32F;

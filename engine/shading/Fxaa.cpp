@@ -8,18 +8,19 @@
 namespace nacre::shading {
 namespace {
 
-struct Image {
-    const std::vector<glm::vec4>& texels;
+// An image as GL samples it: reads outside clamp to the edge, bilinear between texel centers.
+template <typename Texel> struct Sampled {
+    const std::vector<Texel>& texels;
     int width, height;
 
-    glm::vec4 fetch(int x, int y) const {
+    Texel fetch(int x, int y) const {
         x = std::clamp(x, 0, width - 1);
         y = std::clamp(y, 0, height - 1);
         return texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
                       static_cast<std::size_t>(x)];
     }
     // GL's bilinear filter at texture coordinates uv (texel centers at (i + 1/2) / size), clamped.
-    glm::vec4 bilinear(glm::vec2 uv) const {
+    Texel bilinear(glm::vec2 uv) const {
         const float x = uv.x * static_cast<float>(width) - 0.5f, y = uv.y * static_cast<float>(height) - 0.5f;
         const float x0 = std::floor(x), y0 = std::floor(y);
         const float fx = x - x0, fy = y - y0;
@@ -27,8 +28,24 @@ struct Image {
         return glm::mix(glm::mix(fetch(i, j), fetch(i + 1, j), fx),
                         glm::mix(fetch(i, j + 1), fetch(i + 1, j + 1), fx), fy);
     }
-    float lumaAt(int x, int y) const { return fxaaLuma(glm::vec3(fetch(x, y))); }
-    float lumaAt(glm::vec2 uv) const { return fxaaLuma(glm::vec3(bilinear(uv))); }
+};
+
+// fxaa_luma.frag's image: the luma stored in 16 bits (GL_R16 rounds to the nearest step).
+std::vector<float> lumaImage(const std::vector<glm::vec4>& image) {
+    std::vector<float> luma(image.size());
+    for (std::size_t i = 0; i < image.size(); ++i)
+        luma[i] = std::round(std::clamp(fxaaLuma(glm::vec3(image[i])), 0.0f, 1.0f) * 65535.0f) / 65535.0f;
+    return luma;
+}
+
+struct Image {
+    Sampled<glm::vec4> color;
+    Sampled<float> luma;
+    int width, height;
+    glm::vec4 fetch(int x, int y) const { return color.fetch(x, y); }
+    glm::vec4 bilinear(glm::vec2 uv) const { return color.bilinear(uv); }
+    float lumaAt(int x, int y) const { return luma.fetch(x, y); }
+    float lumaAt(glm::vec2 uv) const { return luma.bilinear(uv); }
 };
 
 glm::vec4 fxaaPixel(const Image& image, int x, int y) {
@@ -37,7 +54,7 @@ glm::vec4 fxaaPixel(const Image& image, int x, int y) {
     const glm::vec2 uv = (glm::vec2(x, y) + 0.5f) * texelSize;
     const glm::vec4 center = image.fetch(x, y);
 
-    const float lumaCenter = fxaaLuma(glm::vec3(center));
+    const float lumaCenter = image.lumaAt(x, y);
     const float lumaDown = image.lumaAt(x, y - 1), lumaUp = image.lumaAt(x, y + 1);
     const float lumaLeft = image.lumaAt(x - 1, y), lumaRight = image.lumaAt(x + 1, y);
     const float lumaMin = std::min({lumaCenter, lumaDown, lumaUp, lumaLeft, lumaRight});
@@ -127,7 +144,8 @@ float fxaaSearchStep(int i) {
 }
 
 std::vector<glm::vec4> fxaa(const std::vector<glm::vec4>& image, int width, int height) {
-    const Image source{image, width, height};
+    const std::vector<float> luma = lumaImage(image);
+    const Image source{{image, width, height}, {luma, width, height}, width, height};
     std::vector<glm::vec4> out(image.size());
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)

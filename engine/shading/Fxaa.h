@@ -1,8 +1,9 @@
 #pragma once
-// The CPU twin of shaders/fxaa.frag (FXAA, Lottes 2009, FXAA 3.11's quality path with preset 39's
-// search; docs/antialiasing.md), step for step, on a display-linear RGBA image: tests hold the GPU's
-// pass to it. Reads outside the image clamp to its edge; bilinear reads interpolate in the image's
-// (linear) values, as the GPU's filtering of an sRGB texture does after decoding.
+// The CPU twin of FXAA's passes (shaders/fxaa_luma.frag, fxaa_edges.frag, fxaa.frag: Lottes 2009,
+// FXAA 3.11's quality path with preset 39's search; docs/antialiasing.md), step for step, on a
+// display-linear RGBA image: tests hold the GPU's passes to it. The luma is stored in 16 bits, as the
+// GPU's R16 image holds it; reads outside the image clamp to its edge; bilinear reads interpolate in
+// the image's (linear) values, as the GPU's filtering of an sRGB texture does after decoding.
 
 #include <glm/glm.hpp>
 #include <vector>

@@ -129,6 +129,8 @@ NACRE_CONSTANT(int, MATERIAL_MAP_COUNT, 15)
 // The image a full-screen pass or a compute pass transforms: display_resolve.frag's radiance, the
 // environment's equirectangular map and prefilter source; and the image unit a compute pass writes.
 NACRE_CONSTANT(int, SOURCE_IMAGE_UNIT, 0)
+// FXAA's luma image (fxaa_luma.frag writes it; fxaa_edges.frag and fxaa.frag read it).
+NACRE_CONSTANT(int, FXAA_LUMA_UNIT, 1)
 NACRE_CONSTANT(int, TARGET_IMAGE_UNIT, 0)
 // Shader storage buffers: the tiles' light lists and their statistics (light_cull.comp writes them,
 // lighting.frag reads the lists), the CPU's light bins (light_cull.comp reads them).
