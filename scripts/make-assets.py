@@ -663,6 +663,56 @@ def antialiasing_square():
     return {"antialiasing/" + k: v for k, v in g.files("rotated-square.gltf").items()}
 
 
+# The specular anti-aliasing scene (docs/antialiasing.md): a polished metal plane under a sun placed
+# for its mirror highlight, its normal map a field of random bumps far finer than the pixels at the
+# default framing, so that each pixel's normals spread; tilted 60 degrees back from the default
+# camera, which --orbit turns (no camera in the file).
+SPECULAR_AA_BUMP_MAP_SIZE = 64
+SPECULAR_AA_BUMP_TILT = 0.35  # the largest tangent-space slope of a bump
+SPECULAR_AA_PLANE_TILT = math.radians(60.0)
+
+
+def random_bump_normal_map(size, tilt, seed=12345):
+    """size x size tangent-space normals, slopes uniform in [-tilt, tilt] (a fixed LCG: the file is
+    reproducible), wrapping so that the map tiles."""
+    state = seed
+    rows = []
+    for _ in range(size):
+        row = []
+        for _ in range(size):
+            slopes = []
+            for _ in range(2):
+                state = (1103515245 * state + 12345) % (1 << 31)
+                slopes.append((state / (1 << 31) * 2.0 - 1.0) * tilt)
+            n = normalize([slopes[0], slopes[1], 1.0])
+            row += [round((c * 0.5 + 0.5) * 255) for c in n]
+        rows.append(row)
+    return png_bytes(size, size, rows)
+
+
+def specular_aa_plane():
+    g = Gltf("Specular anti-aliasing: a polished metal plane with a normal map of random bumps finer than "
+             "the pixels, tilted 60 degrees back, a sun at its mirror direction; the default camera.")
+    c, s = math.cos(SPECULAR_AA_PLANE_TILT), math.sin(SPECULAR_AA_PLANE_TILT)
+    h, repeat = 1.0, 24.0
+    positions = [[-h, -h * c, h * s], [h, -h * c, h * s], [h, h * c, -h * s], [-h, h * c, -h * s]]
+    normal = [0.0, tidy(s), tidy(c)]
+    uvs = [[0.0, repeat], [repeat, repeat], [repeat, 0.0], [0.0, 0.0]]
+    plane = Mesh([[tidy(v) for v in p] for p in positions], [0, 1, 2, 0, 2, 3], [normal] * 4, uvs,
+                 [[1.0, 0.0, 0.0, 1.0]] * 4)
+    bumps = g.texture_from_png("random-bumps-64.png")
+    metal = g.material("polished-metal", (0.95, 0.93, 0.88), 1.0, 0.08, normal_texture=bumps)
+    nodes = [g.mesh_node("plane", g.geometry(plane), metal)]
+    # The mirror direction of the view (+Z) about the plane's normal, reversed: the sun shines along it.
+    mirror = [0.0, 2.0 * c * s, 2.0 * c * c - 1.0]
+    nodes.append(g.sun("sun", direction=(0.0, -mirror[1], -mirror[2]), lux=3.0))
+    g.scene("specular-aa-plane", nodes)
+    files = {"antialiasing/" + k: v for k, v in g.files("bumpy-metal-plane.gltf").items()}
+    files["antialiasing/random-bumps-64.png"] = random_bump_normal_map(SPECULAR_AA_BUMP_MAP_SIZE,
+                                                                        SPECULAR_AA_BUMP_TILT)
+    return files
+
+
 def grid_y(half_size, quads):
     """Square in the XZ plane facing +Y, quads x quads cells; uv (0, 0) at (-s, -s), (1, 1) at (s, s)."""
     positions, normals, uvs, indices = [], [], [], []
@@ -846,6 +896,7 @@ def all_files():
         files.update(group)
     files.update(many_objects_scene())
     files.update(antialiasing_square())
+    files.update(specular_aa_plane())
     files.update(bench_scenes())
     for name, data in files.items():
         limit = BENCH_SIZE_LIMIT if name.startswith("bench/") else SIZE_LIMIT

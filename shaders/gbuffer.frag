@@ -6,6 +6,7 @@
 #include "include/gbuffer_layout.glsl"
 #include "include/gbuffer_packing.glsl"
 #include "include/vectors.glsl"
+#include "include/specular_aa.glsl"
 
 in vec3 vPosition;
 in vec3 vNormal;
@@ -229,6 +230,15 @@ void main() {
     metallic *= normalTexel.a;  // the metallic-roughness map's blue
 #endif
     n = mappedNormal(n, normalTexel.xyz, uNormalScale);
+#endif
+#ifdef SPECULAR_AA
+    // Specular anti-aliasing (specular_aa.glsl): the roughness widened by the interpolated normal's
+    // variation across the pixel and by the spread the normal map's mip level averaged away.
+    float specularAaKernel = geometricRoughnessKernel(dFdx(geometricNormal), dFdy(geometricNormal));
+#if defined(NORMAL_MAP) && defined(HAS_TANGENTS)
+    specularAaKernel += normalMapRoughnessKernel(length(normalTexel.xyz * 2.0 - 1.0), uNormalScale);
+#endif
+    roughness = specularAntialiasedRoughness(clamp(roughness, 0.0, 1.0), specularAaKernel);
 #endif
 
 #ifdef WRITE_COAT

@@ -95,6 +95,9 @@ std::string shotUsage() {
            "                          the pixel's center)\n"
            "  --aa none|fxaa          post-process anti-aliasing of a one-sample PNG instead (default\n"
            "                          none; --samples then defaults to 1)\n"
+           "  --specular-aa on|off    widen the roughness by the normals' variance within each pixel\n"
+           "                          (default off: see docs/antialiasing.md; with on, the roughness\n"
+           "                          AOV is the widened one)\n"
            "  --no-default-light      no directional light when the scene has none\n"
            "  --pick X,Y              print, as JSON, what lies under pixel (X, Y) (Y down from the top "
            "row);\n"
@@ -143,6 +146,7 @@ render::FrameSettings frameSettingsFrom(const ShotOptions& options) {
     settings.postAa = options.postAa;
     settings.path = options.path;
     settings.lightCulling = options.lightCulling;
+    settings.specularAa = options.specularAa;
     return settings;
 }
 
@@ -211,6 +215,11 @@ ShotOptions parseShotOptions(const std::vector<std::string>& arguments) {
             const auto postAa = render::parsePostAa(name);
             if (!postAa) throw UsageError("--aa: expected none or fxaa, got '" + name + "'");
             options.postAa = *postAa;
+        } else if (argument == "--specular-aa") {
+            const std::string& state = value();
+            if (state != "on" && state != "off")
+                throw UsageError("--specular-aa: expected on or off, got '" + state + "'");
+            options.specularAa = state == "on";
         } else if (argument == "--samples") {
             options.samples = parseInt(argument, value(), 1);
             if (*options.samples > MAX_SHOT_SAMPLES)

@@ -51,6 +51,7 @@ struct ShotOptions {
     render::EnvironmentSettings environmentSettings;
     render::RenderPath path = render::RenderPath::Deferred;         // --forward: the forward path
     render::LightCulling lightCulling = render::LightCulling::Auto; // --light-culling
+    bool specularAa = false;                                        // --specular-aa on|off
     // Motion (docs/motion.md): the pose at --time T seconds, or a sequence of frames over --time-range at
     // --fps; without either, the scene's rest pose. --animation: "all" (default), an index or a name.
     std::optional<double> time;

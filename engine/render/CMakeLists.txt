@@ -26,6 +26,7 @@ nacre_add_library(render
         LightVolumesPass.cpp
         ResolvePass.cpp
         PostAaPass.cpp
+        UnitNormalTexels.cpp
         ForwardPass.cpp
         BackgroundPass.cpp
         ReadBack.cpp

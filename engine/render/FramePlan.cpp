@@ -152,6 +152,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         plan.targets = TARGET_DEPTH | output | kept;
         plan.passes = {PassKind::LightUpload, PassKind::Forward};
         plan.forwardDefines = {{"FORWARD"}};
+        addIf(plan.forwardDefines, settings.specularAa, "SPECULAR_AA");
         if (toDisplay) append(plan.forwardDefines, displayDefines(settings.tonemap));
         addIf(plan.forwardDefines, plan.keepRadiance, "KEEP_RADIANCE");
         append(plan.forwardDefines, lightTypeDefines(in.lights));
@@ -173,6 +174,7 @@ FramePlan planWithoutMotion(const FramePlanInputs& in) {
         plan.targets |= TARGET_IDS;
         plan.geometryDefines = {{"WRITE_IDS"}};
     }
+    addIf(plan.geometryDefines, settings.specularAa, "SPECULAR_AA");
     if ((aov && settings.aov != Aov::LightCount) || plan.keptAovs != 0)
         plan.aovDefines = aovDefinesFor(in.features, plan.hasTarget(TARGET_IDS));
     if (aov && settings.aov != Aov::LightCount) {

@@ -106,6 +106,11 @@ struct FrameSettings {
     std::uint32_t keptAovs = 0;
     SampleSum sampleSum = SampleSum::None;
     PostAa postAa = PostAa::None;
+    // Specular anti-aliasing (specular_aa.glsl, docs/antialiasing.md): the roughness the surfaces are
+    // shaded with, and the G-buffer's (the roughness AOV), widened by the normals' variance in the
+    // pixel. Off by default: measured, it moves one-sample images away from the supersampled ones and
+    // adds frame-to-frame change (docs/antialiasing.md); --specular-aa on to compare.
+    bool specularAa = false;
     // Debug (a frozen culling camera, render::CullingOverlay): frustum culling uses this camera instead
     // of the view's, so that moving the view away shows what the frozen frustum drops. Unset: the view.
     std::optional<CameraView> cullingView;

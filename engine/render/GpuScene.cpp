@@ -3,6 +3,7 @@
 #include "render/MaterialBlock.h"
 #include "render/MetallicRoughnessInAlpha.h"
 #include "render/ProgramVariants.h"
+#include "render/UnitNormalTexels.h"
 #include "shading/SheenAlbedo.h"
 
 #include <algorithm>
@@ -443,20 +444,20 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
             (materialVertexFeatures[m] & carriersSampled) == carriersSampled) {
             textures.baseColor = textureFor(material.baseColorTexture, true,
                                             &material.metallicRoughnessTexture, ROUGHNESS_CHANNEL);
-            textures.normal = textureFor(material.normalTexture, false, &material.metallicRoughnessTexture,
-                                         METALLIC_CHANNEL);
+            textures.normal =
+                normalMapFor(material.normalTexture, &material.metallicRoughnessTexture, METALLIC_CHANNEL);
             textures.metallicRoughnessInAlpha = true;
         } else {
             textures.baseColor = textureFor(material.baseColorTexture, true);
             textures.metallicRoughness = textureFor(material.metallicRoughnessTexture, false);
-            textures.normal = textureFor(material.normalTexture, false);
+            textures.normal = normalMapFor(material.normalTexture);
         }
         textures.occlusion = textureFor(material.occlusionTexture, false);
         textures.emissive = textureFor(material.emissiveTexture, true);
         if (material.hasClearcoat()) {
             textures.clearcoat = textureFor(material.clearcoatTexture, false);
             textures.clearcoatRoughness = textureFor(material.clearcoatRoughnessTexture, false);
-            textures.clearcoatNormal = textureFor(material.clearcoatNormalTexture, false);
+            textures.clearcoatNormal = normalMapFor(material.clearcoatNormalTexture);
             features_.coatTarget = true;
         }
         if (material.hasSheen()) {
@@ -583,11 +584,12 @@ GpuScene::GpuScene(const scene::Scene& scene, const scene::FlatScene& flat,
 }
 
 GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb, const scene::TextureRef* alphaFrom,
-                            int alphaChannel) {
+                            int alphaChannel, bool unitNormals) {
     if (!ref.present()) return 0;
     const auto& texture = scene_->textures.at(static_cast<std::size_t>(ref.texture));
     if (texture.image < 0) return 0;
     TextureKey key{texture.image, srgb};
+    key.unitNormals = unitNormals;
     if (alphaFrom) {
         key.alphaImage = scene_->textures.at(static_cast<std::size_t>(alphaFrom->texture)).image;
         key.alphaChannel = alphaChannel;
@@ -598,7 +600,11 @@ GLuint GpuScene::textureFor(const scene::TextureRef& ref, bool srgb, const scene
     if (alphaFrom)
         packed =
             withAlphaFrom(image, scene_->images.at(static_cast<std::size_t>(key.alphaImage)), alphaChannel);
-    const std::uint8_t* pixels = alphaFrom ? packed.data() : image.rgba.data();
+    if (unitNormals) {
+        if (!alphaFrom) packed = image.rgba;
+        normalizeNormalTexels(packed);
+    }
+    const std::uint8_t* pixels = alphaFrom || unitNormals ? packed.data() : image.rgba.data();
     const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
     // Color textures (base color, emissive, specular color) are sRGB-encoded (glTF 2.0 §3.9.2);
     // sampling an SRGB8_ALPHA8 texture decodes before filtering, as the spec expects.

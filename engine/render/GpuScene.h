@@ -145,7 +145,12 @@ class GpuScene {
     // The texture of `ref`'s image in that color space; with `alphaFrom`, its alpha replaced by channel
     // `alphaChannel` of the image of `alphaFrom` (MetallicRoughnessInAlpha.h). Uploaded once per key.
     GLuint textureFor(const scene::TextureRef& ref, bool srgb, const scene::TextureRef* alphaFrom = nullptr,
-                      int alphaChannel = 0);
+                      int alphaChannel = 0, bool unitNormals = false);
+    // A normal map: its texels normalized before the mip chain is built (specular anti-aliasing).
+    GLuint normalMapFor(const scene::TextureRef& ref, const scene::TextureRef* alphaFrom = nullptr,
+                        int alphaChannel = 0) {
+        return textureFor(ref, false, alphaFrom, alphaChannel, true);
+    }
 
     const scene::Scene* scene_;
     std::vector<std::vector<GpuPrimitive>> primitives_; // [mesh][primitive]
@@ -156,6 +161,7 @@ class GpuScene {
         bool srgb = false;
         int alphaImage = -1; // the image whose channel alphaChannel replaces the alpha; -1: none
         int alphaChannel = 0;
+        bool unitNormals = false; // a normal map, its texels normalized first (UnitNormalTexels.h)
         auto operator<=>(const TextureKey&) const = default;
     };
     std::map<TextureKey, gl::Texture> textures_;

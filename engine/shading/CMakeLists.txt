@@ -16,4 +16,5 @@ nacre_add_library(shading
         Anisotropy.cpp
         Iridescence.cpp
         Fxaa.cpp
+        SpecularAntialiasing.cpp
     DEPS nacre::math glm::glm)

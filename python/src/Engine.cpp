@@ -233,6 +233,7 @@ std::vector<OutputArray> Engine::renderOnThread(LoadedFile& file, const std::vec
     shot.exposureEv = request.exposureEv;
     shot.tonemap = request.tonemap;
     shot.lightCulling = request.lightCulling;
+    shot.specularAa = request.specularAa;
     shot.path = request.path;
     const render::FrameSettings base = app::frameSettingsFrom(shot);
 

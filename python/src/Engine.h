@@ -69,6 +69,7 @@ struct FrameRequest {
     bool defaultLight = true; // nacre-shot's default light when there is no light and no environment
     float exposureEv = 0.0f;
     render::Tonemap tonemap = render::Tonemap::PbrNeutral;
+    bool specularAa = false;
     render::LightCulling lightCulling = render::LightCulling::Auto;
     render::RenderPath path = render::RenderPath::Deferred;
     std::optional<double> time; // seconds (nacre-shot --time); none: the rest pose

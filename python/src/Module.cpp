@@ -260,7 +260,7 @@ class Renderer {
                     std::optional<float> zfar, const std::vector<std::string>& outputs, py::object lights,
                     bool sceneLights, bool defaultLight, float exposure, const std::string& tonemap,
                     const std::string& lightCulling, bool forward, std::optional<double> time,
-                    const std::string& animation) {
+                    const std::string& animation, bool specularAa) {
         std::vector<python::ViewRequest> views;
         bool batch = false;
         python::ViewRequest base;
@@ -300,6 +300,7 @@ class Renderer {
         request.path = forward ? render::RenderPath::Forward : render::RenderPath::Deferred;
         request.time = time;
         request.animation = animation;
+        request.specularAa = specularAa;
 
         std::vector<python::OutputArray> arrays;
         {
@@ -418,7 +419,7 @@ PYBIND11_MODULE(_nacre, m) {
              py::arg("outputs") = std::vector<std::string>{"color"}, py::arg("lights") = py::none(),
              py::arg("scene_lights") = true, py::arg("default_light") = true, py::arg("exposure") = 0.0f,
              py::arg("tonemap") = "neutral", py::arg("light_culling") = "auto", py::arg("forward") = false,
-             py::arg("time") = py::none(), py::arg("animation") = "all")
+             py::arg("time") = py::none(), py::arg("animation") = "all", py::arg("specular_aa") = false)
         .def("last_frame_stats", &Renderer::lastFrameStats,
              "The last render call's frames (the last view's): time, path, passes' GPU times")
         .def_property_readonly(

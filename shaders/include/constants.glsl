@@ -239,3 +239,14 @@ NACRE_CONSTANT(float, FXAA_SUBPIXEL_QUALITY, 0.75)
 // Steps of the search along the edge for its two ends (preset 39, "extreme quality": 1, 1, 1, 1, 1,
 // 1.5, 2, 2, 2, 2, 4, 8 texels, 26.5 each way at most; fxaaSearchStep).
 NACRE_CONSTANT(int, FXAA_SEARCH_STEPS, 12)
+// ---- Specular anti-aliasing (specular_aa.glsl, engine/shading/SpecularAntialiasing.h) -------------
+// The geometric term (Kaplanyan and Hoffman 2016; Tokuyoshi and Kaplanyan 2019, "Improved Geometric
+// Specular Antialiasing", I3D): the variance of the pixel's filter kernel in screen space, 1/(2 pi)
+// (their Gaussian pixel filter), and the largest roughness^2 the normal's screen-space variation may
+// add (their kappa, 0.18: derivatives are noisy at silhouettes and at a quad's triangle edges).
+NACRE_CONSTANT(float, SPECULAR_AA_PIXEL_VARIANCE, 0.15915494)
+NACRE_CONSTANT(float, SPECULAR_AA_THRESHOLD, 0.18)
+// The normal map's term (Toksvig 2005; the von Mises-Fisher fit of Han et al. 2007): the mip-averaged
+// normal's length r < 1 measures the spread of the normals it averages. A unit normal stored in 8 bits
+// a channel is off by up to sqrt(3)/255 = 0.0068 in length: that much shortening is no spread.
+NACRE_CONSTANT(float, NORMAL_MAP_LENGTH_NOISE, 0.0068)

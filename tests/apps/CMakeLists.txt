@@ -53,6 +53,8 @@ nacre_add_shot_tests(context egl-without-driver egl-without-vendor no-backend-wo
 nacre_add_shot_tests(json_report single repeat messages-on-stderr forward light-volumes samples)
 # Anti-aliasing against exact coverage (docs/antialiasing.md).
 nacre_add_shot_tests(antialiasing default-png fxaa-png)
+# Specular anti-aliasing through the roughness AOV (docs/antialiasing.md).
+nacre_add_shot_tests(specular_aa plane sphere)
 # EXR radiance, the AOVs, and the PNG display options.
 nacre_add_shot_tests(outputs exr-radiance aov-position aov-normal aov-albedo aov-roughness aov-metallic
     aov-depth aov-emissive emissive-strength aov-light-count exposure tonemap size)

@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import DEFAULT_SCENE, HEIGHT, WIDTH
+from conftest import DEFAULT_SCENE, HEIGHT, SPHERE_SCENE, WIDTH
 from shotfiles import read_exr, read_png
 
 SIZE = f"{WIDTH}x{HEIGHT}"
@@ -70,3 +70,14 @@ def test_every_output_name_renders(renderer, default_scene):
     out = renderer.render(default_scene, outputs=list(__import__("nacre").output_names()))
     assert set(out) == set(__import__("nacre").output_names())
     assert np.all(out["light-count"][out["instance"] >= 0] >= 1)
+
+
+def test_specular_aa_is_nacre_shots(renderer, sphere_scene, shot, tmp_path):
+    """specular_aa=True is --specular-aa on: the same widened roughness; off (the default) the material's."""
+    run_shot(shot, SPHERE_SCENE, "-o", tmp_path / "on.exr", "--size", SIZE, "--aov", "roughness", "--specular-aa", "on")
+    on = renderer.render(sphere_scene, outputs=["roughness"], specular_aa=True)["roughness"]
+    off = renderer.render(sphere_scene, outputs=["roughness"])["roughness"]
+    exr = read_exr(tmp_path / "on.exr")
+    covered = exr[..., 3] > 0
+    np.testing.assert_array_equal(on[covered], exr[..., 0][covered])
+    assert (on[covered] >= off[covered]).all() and (on[covered] > off[covered]).any()

@@ -358,6 +358,28 @@ TEST(FramePlan, LightCountHasNoEnvironmentAndNoDisplay) {
               (std::vector<std::string>{"HAS_POINT", "FIXED_LIGHT_COUNT=2", "LIGHT_COUNT"}));
 }
 
+// Specular anti-aliasing widens the roughness where the surfaces are drawn: every geometry and forward
+// program of a frame, AOV frames included (the roughness AOV is the one the surfaces are shaded with),
+// unless it is off.
+TEST(FramePlan, SpecularAaInEveryGeometryProgram) {
+    for (const bool on : {true, false})
+        for (const Output output : {Output::Display, Output::Radiance, Output::AovImage})
+            for (const RenderPath path : {RenderPath::Deferred, RenderPath::Forward}) {
+                FramePlanInputs in;
+                in.lights = oneDirectional();
+                in.settings.output = output;
+                in.settings.path = path;
+                in.settings.aov = Aov::Roughness;
+                in.settings.specularAa = on;
+                const FramePlan plan = planFrame(in);
+                const auto& defines =
+                    plan.path == RenderPath::Forward ? plan.forwardDefines : plan.geometryDefines;
+                const std::vector<std::string> all = names(defines);
+                EXPECT_EQ(std::count(all.begin(), all.end(), "SPECULAR_AA"), on ? 1 : 0)
+                    << on << " " << static_cast<int>(output) << " " << static_cast<int>(path);
+            }
+}
+
 TEST(FramePlan, ForwardDefinesLeaveTheBackgroundToItsPass) {
     FramePlanInputs in;
     in.settings.path = RenderPath::Forward;

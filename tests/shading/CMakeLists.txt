@@ -12,6 +12,7 @@ nacre_add_gtest(NAME shading_tests
         NormalEncodingTest.cpp
         GBufferPackingTest.cpp
         VectorsTest.cpp
+        SpecularAntialiasingTest.cpp
     DEPS nacre::shading)
 
 # The GLSL twins compile: every shaders/include file Nacre's shading owns is assembled the way the

@@ -65,7 +65,9 @@ void main() {
     outColor = vec4(linearToSrgb(c) + srgbToLinear(c) + vec3(linearToSrgbChannel(c.x) + srgbToLinearChannel(c.y))
                     + vec3(octSignNotZero(c.xy), PI) + anyPerpendicular(n)
                     + unpackNormal(packNormal(n)) + unpackBaseColorOcclusion(packBaseColorOcclusion(c, 0.5)).xyz
-                    + unpackUnorm4x16(packUnorm4x16(vec4(c, 1.0))).xyz + unpackHalf3(packHalf3(c)), 1.0);
+                    + unpackUnorm4x16(packUnorm4x16(vec4(c, 1.0))).xyz + unpackHalf3(packHalf3(c))
+                    + vec3(specularAntialiasedRoughness(0.3, geometricRoughnessKernel(c, n)
+                                                        + normalMapRoughnessKernel(0.9, 1.0))), 1.0);
 }
 )";
 
@@ -77,9 +79,9 @@ TEST(GlslIncludesTest, CompileAsOpenGlGlsl450) {
     const std::filesystem::path body = outputDir / "all_includes_body.frag";
     {
         std::ofstream out(body);
-        for (const char* include :
-             {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl", "vectors.glsl",
-              "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl", "anisotropy.glsl", "iridescence.glsl"})
+        for (const char* include : {"brdf.glsl", "lights.glsl", "tonemap.glsl", "normal_encoding.glsl",
+                                    "vectors.glsl", "gbuffer_packing.glsl", "clearcoat.glsl", "sheen.glsl",
+                                    "anisotropy.glsl", "iridescence.glsl", "specular_aa.glsl"})
             out << "#include \"include/" << include << "\"\n";
         out << TEST_SHADER_BODY;
     }
@@ -132,6 +134,7 @@ TEST(GlslIncludesTest, GlslBodiesAreTheCppBodies) {
         {{"Sheen.cpp"}, "sheen.glsl"},
         {{"Anisotropy.cpp"}, "anisotropy.glsl"},
         {{"Iridescence.cpp"}, "iridescence.glsl"},
+        {{"SpecularAntialiasing.cpp"}, "specular_aa.glsl"},
     };
     for (const auto& [cppFiles, glslFile] : twins) {
         std::map<std::string, std::string> cpp;
