@@ -60,6 +60,8 @@ void Panel::draw() {
                 stats.objectsTotal - stats.objectsVisible);
     ImGui::Text("triangles %zu  draw calls %zu  lights %zu", stats.triangles, stats.drawCalls,
                 stats.lightsTotal);
+    if (viewer_.stillSamples() > 1)
+        ImGui::Text("samples %d / %d", viewer_.samplesShown(), viewer_.stillSamples());
     int view = state.view;
     if (ImGui::Combo("view", &view, VIEW_NAMES.data(), static_cast<int>(VIEW_NAMES.size()))) {
         state.view = view;

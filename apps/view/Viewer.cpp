@@ -315,6 +315,7 @@ void Viewer::reloadShaders(bool environmentTouched) {
     auto previousChannelPass = std::move(channelPass_);
     const bool previousEdited = environmentShadersEdited_;
     renderer_ = std::make_unique<render::Renderer>(shaderRoot_);
+    auto previousAccumulation = std::move(accumulation_); // made again, from the new shaders
     try {
         overlay_ = std::make_unique<render::CullingOverlay>(shaderRoot_); // compiles its program now
         if (previousChannelPass) channelPass_ = std::make_unique<ChannelViewPass>(shaderRoot_); // and its own
@@ -331,6 +332,7 @@ void Viewer::reloadShaders(bool environmentTouched) {
         std::cerr << "nacre-view: " << message_ << "\n";
     } catch (const std::exception& error) {
         renderer_ = std::move(previous);
+        accumulation_ = std::move(previousAccumulation);
         overlay_ = std::move(previousOverlay);
         channelPass_ = std::move(previousChannelPass);
         if (previousEnvironment) environment_ = std::move(previousEnvironment);
@@ -377,8 +379,12 @@ void Viewer::drawFrame(const std::filesystem::path& screenshotFile) {
     const bool screenshotDue = !screenshotFile.empty() || screenshotRequested_;
     // A screenshot of the final image writes its PNG and its EXR from one frame: the frame shown keeps
     // its radiance (FrameSettings::keepRadiance), rendered again only if the one on screen did not.
-    if (screenshotDue && state_.view == 0 && scene_ && !keptRadiance_) dirty_ = true;
-    if (dirty_) renderImage(width, height, screenshotDue);
+    // An accumulated image writes the samples it has (its EXR rendered at the screenshot).
+    if (screenshotDue && state_.view == 0 && scene_ && !keptRadiance_ && stillSamples() == 1) dirty_ = true;
+    if (dirty_)
+        renderImage(width, height, screenshotDue);
+    else if (accumulating())
+        accumulateSample(width, height);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
@@ -430,6 +436,19 @@ void Viewer::renderImage(int width, int height, bool keepRadiance) {
         frameSettings(width, height, final ? render::Output::Display : render::Output::AovImage);
     if (!final) settings.aov = static_cast<render::Aov>(state_.view - 1);
     settings.keepRadiance = final && keepRadiance;
+    if (final && stillSamples() > 1) {
+        // The first of the still image's samples; each frame after adds one (accumulateSample).
+        settings.keepRadiance = false;
+        if (!accumulation_) accumulation_ = std::make_unique<render::Supersampler>(shaderRoot_);
+        accumulation_->beginProgressive(stillSamples());
+        stats_ = accumulation_->addSample(*renderer_, *scene_->gpu, view, lights(view), settings,
+                                          environment_.get());
+        keptRadiance_ = false;
+        presenter_.showTexture(accumulation_->displayTexture());
+        overlayDrawn_ = false;
+        return;
+    }
+    if (accumulation_) accumulation_->beginProgressive(1); // nothing accumulating
     stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
     keptRadiance_ = settings.keepRadiance;
     if (final) {
@@ -448,6 +467,25 @@ void Viewer::renderImage(int width, int height, bool keepRadiance) {
                                        height, state_.overlaySettings);
         overlayDrawn_ = true;
     }
+}
+
+int Viewer::stillSamples() const {
+    if (state_.view != 0 || state_.overlayOn || state_.settings.postAa != render::PostAa::None) return 1;
+    return options_.shot.samples.value_or(app::DEFAULT_SHOT_SAMPLES);
+}
+
+bool Viewer::accumulating() const {
+    return scene_ && accumulation_ && state_.view == 0 && stillSamples() > 1 &&
+           accumulation_->progressiveSamples() > 0 && !accumulation_->progressiveComplete();
+}
+
+// One more jittered sample of the still image, and the mean so far shown.
+void Viewer::accumulateSample(int width, int height) {
+    const render::CameraView& view = camera_.view();
+    render::FrameSettings settings = frameSettings(width, height, render::Output::Display);
+    stats_ =
+        accumulation_->addSample(*renderer_, *scene_->gpu, view, lights(view), settings, environment_.get());
+    presenter_.showTexture(accumulation_->displayTexture());
 }
 
 // The PNG is the window's back buffer as presented (the panel not yet drawn); where the window has
@@ -474,7 +512,17 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
 
     std::filesystem::path exr = file;
     exr.replace_extension(".exr");
-    if (scene_) {
+    if (scene_ && state_.view == 0 && samplesShown() > 1) {
+        // The accumulated image's radiance: as many samples, rendered now (the renderer's sum is then
+        // this image's, and the still image starts again).
+        const render::CameraView& view = camera_.view();
+        const int samples = samplesShown();
+        render::FrameSettings settings = frameSettings(width, height, render::Output::Radiance);
+        accumulation_->render(*renderer_, *scene_->gpu, view, lights(view), settings, environment_.get(),
+                              samples);
+        image::writeExrFloat(exr, image::ImageF{width, height, 4, accumulation_->readLinear()});
+        dirty_ = true;
+    } else if (scene_) {
         // The frame shown: its AOV floats, or the radiance it kept (drawFrame).
         image::writeExrFloat(exr, image::ImageF{width, height, 4, renderer_->readLinear()});
     } else {

@@ -14,6 +14,7 @@
 #include "gl/Window.h"
 #include "render/CullingOverlay.h"
 #include "render/Renderer.h"
+#include "render/Supersampler.h"
 #include "view/AnimationPlayer.h"
 #include "view/ChannelView.h"
 #include "view/ChannelViewPass.h"
@@ -93,7 +94,14 @@ class Viewer {
     void changed(); // the image must be rendered again
     void touched(); // the panel may change, not the image
     // A playing animation wants every frame; otherwise only a change or an event does.
-    bool wantsFrame() const { return framesToDraw_ > 0 || dirty_ || (scene_ && scene_->animation.playing()); }
+    bool wantsFrame() const {
+        return framesToDraw_ > 0 || dirty_ || accumulating() || (scene_ && scene_->animation.playing());
+    }
+    // Still frames accumulate jittered samples (docs/viewer.md): how many the final image converges to
+    // (--samples, else nacre-shot's default; 1 for a G-buffer view, with --aa or the culling overlay),
+    // and how many it has.
+    int stillSamples() const;
+    int samplesShown() const { return accumulation_ ? accumulation_->progressiveSamples() : 0; }
 
     // The scene's animations (null without a scene): the panel and the script change them, and the
     // change shows from the next applyPose (the start of every frame, or a script's event).
@@ -174,6 +182,10 @@ class Viewer {
     std::unique_ptr<render::GpuEnvironment> environment_;
     std::filesystem::path shaderRoot_;
     std::unique_ptr<render::Renderer> renderer_;
+    // The still image's samples, added one a frame (render::Supersampler's progressive image).
+    std::unique_ptr<render::Supersampler> accumulation_;
+    bool accumulating() const;
+    void accumulateSample(int width, int height);
     std::unique_ptr<render::CullingOverlay> overlay_;
     bool overlayDrawn_ = false;
     render::CullingOverlayStats overlayStats_;

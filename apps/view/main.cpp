@@ -124,7 +124,8 @@ int run(const view::ViewOptions& options) {
         for (const auto& event : script) player.play(event);
         for (int frame = 0; frame < options.frames; ++frame) {
             glfwPollEvents();
-            viewer.changed(); // scripted frames are all drawn
+            viewer.touched(); // scripted frames are all drawn; the image again where it changed (or
+                              // accumulates)
             viewer.drawFrame(frame + 1 == options.frames ? options.screenshot : std::filesystem::path());
         }
         if (options.printPick) viewer.printPick(std::cout);

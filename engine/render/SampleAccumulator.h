@@ -41,7 +41,8 @@ class SampleAccumulator {
     static void readMeanInto(const gl::Texture& sum, int width, int height, int sampleCount, float* values,
                              int channels);
 
-    std::size_t bytes() const; // the sum and the display target, once made
+    std::size_t bytes() const;                              // the sum and the display target, once made
+    const gl::Texture& display() const { return display_; } // resolveDisplay's image
 
   private:
     void fullScreen(GLuint framebuffer, const gl::Program& program, const PipelineState& state,

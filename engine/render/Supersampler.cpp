@@ -27,6 +27,7 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
                                 const LightSet& lights, const FrameSettings& settings,
                                 const GpuEnvironment* environment, int samples) {
     const std::vector<glm::dvec2> pattern = subpixelPattern(samples); // throws below one sample
+    progressive_ = false;                                             // the sums are this image's now
     renderer_ = &renderer;
     width_ = settings.width;
     height_ = settings.height;
@@ -59,6 +60,48 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
     if (display_) accumulator_.resolveDisplay(sum(), width_, height_, samples, image);
     image.frameMs = nowMs() - start;
     return image;
+}
+
+void Supersampler::beginProgressive(int samples) {
+    pattern_ = subpixelPattern(samples); // throws below one sample
+    progressive_ = true;
+    progressiveDone_ = 0;
+}
+
+FrameStats Supersampler::addSample(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                                   const LightSet& lights, const FrameSettings& settings,
+                                   const GpuEnvironment* environment) {
+    if (!progressive_) throw std::logic_error("Supersampler::addSample before beginProgressive");
+    if (progressiveDone_ >= pattern_.size())
+        throw std::logic_error("Supersampler::addSample: the image has its samples already");
+    if (settings.output != Output::Display)
+        throw std::logic_error("Supersampler::addSample: progressive images are display images");
+    const double start = nowMs();
+    const std::size_t i = progressiveDone_;
+    renderer_ = &renderer;
+    width_ = settings.width;
+    height_ = settings.height;
+    display_ = true;
+    accumulated_ = true;
+    FrameSettings sample = settings;
+    sample.postAa = PostAa::None;
+    sample.sampleSum = i == 0 ? SampleSum::First : SampleSum::Add;
+    // One sample is the unjittered frame, as render() takes it (subpixelPattern(1) is the center).
+    FrameStats frame =
+        renderer.render(scene, jitteredView(view, pattern_[i], width_, height_), lights, sample, environment);
+    rendererSums_ = renderer.lastPlan().sumsSamples;
+    if (!rendererSums_) accumulator_.add(renderer.outputTexture(), width_, height_, i == 0, frame);
+    ++progressiveDone_;
+    samples_ = static_cast<int>(progressiveDone_);
+    accumulator_.resolveDisplay(sum(), width_, height_, samples_, frame);
+    frame.samples = samples_;
+    frame.frameMs = nowMs() - start;
+    return frame;
+}
+
+GLuint Supersampler::displayTexture() const {
+    if (!accumulated_) return last().outputTexture();
+    return accumulator_.display().name();
 }
 
 const gl::Texture& Supersampler::sum() const {

@@ -45,6 +45,20 @@ class Supersampler {
     // The bytes of the sample sum and the display target of the last image (0 for one sample).
     std::size_t bytes() const;
 
+    // Progressive accumulation, one frame at a time (the viewer's still frames, docs/viewer.md):
+    // beginProgressive(N) starts an N-sample display image; each addSample renders the next offset of
+    // subpixelPattern(N), in the order render() takes them, and resolves the mean of the frames so
+    // far, which displayTexture() then holds. After N frames the image is render()'s, bit for bit.
+    // The renderer must draw nothing else between them (it may hold the sum). Throws
+    // std::logic_error past N frames, or before beginProgressive.
+    void beginProgressive(int samples);
+    FrameStats addSample(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                         const LightSet& lights, const FrameSettings& settings,
+                         const GpuEnvironment* environment);
+    int progressiveSamples() const { return progressive_ ? static_cast<int>(progressiveDone_) : 0; }
+    bool progressiveComplete() const { return progressive_ && progressiveDone_ == pattern_.size(); }
+    GLuint displayTexture() const; // the last display image resolved: render()'s or addSample()'s
+
   private:
     const Renderer& last() const;
     const gl::Texture& sum() const; // the last image's: the renderer's, or the accumulator's
@@ -55,6 +69,9 @@ class Supersampler {
     bool rendererSums_ = false; // its frames added themselves to the renderer's sum (sumsSamples)
     bool display_ = false;
     int width_ = 0, height_ = 0, samples_ = 1;
+    bool progressive_ = false;
+    std::vector<glm::dvec2> pattern_; // the progressive image's
+    std::size_t progressiveDone_ = 0;
 };
 
 } // namespace nacre::render

@@ -16,7 +16,7 @@ set(NACRE_VIEW_TEST_OUTPUT "${PROJECT_BINARY_DIR}/test-output/view")
 foreach(case matches-shot matches-shot-options orbit-changes gbuffer-views broken-scene bad-script no-display
         pick-material light-edit fly-moves shader-reload no-scene drop hidpi idle light-count culling-overlay light-placement
         shader-reload-env animation-matches-shot animation-time morph-weight animation-lights-camera
-        animation-bad-script material-variant)
+        animation-bad-script material-variant still-accumulates)
     set(script_command ${NACRE_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/viewer.py
         --view $<TARGET_FILE:nacre-view> --shot $<TARGET_FILE:nacre-shot> --pixels $<TARGET_FILE:nacre-pixels>
         --source ${PROJECT_SOURCE_DIR} --shared ${NACRE_SHARED_ASSETS} --work ${NACRE_VIEW_TEST_OUTPUT})

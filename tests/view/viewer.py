@@ -41,7 +41,10 @@ class ViewEnv(Env):
         return path
 
     def view(self, *arguments, env=None, timeout=120):
-        command = [self.view_path, *[str(a) for a in arguments]]
+        # One sample, as nacre-shot --samples 1, unless a test asks: still frames otherwise accumulate
+        # samples (case_still_accumulates).
+        samples = [] if "--samples" in arguments else ["--samples", "1"]
+        command = [self.view_path, *[str(a) for a in arguments], *samples]
         run_env = dict(os.environ)
         if env is not None:
             run_env = env
@@ -138,6 +141,29 @@ def case_matches_shot_options(env):
     largest, fraction = difference(env, viewed, unfiltered)
     check(largest > MATCH_TOLERANCE and fraction > 0.001,
           f"--aa fxaa changed the viewer's frame by only {largest} on {100 * fraction:.2f}% of the pixels")
+
+
+def case_still_accumulates(env):
+    """Still, the viewer adds one jittered sample a frame: after N frames its screenshot is nacre-shot's
+    --samples N image, bit for bit, and its EXR nacre-shot's N-sample radiance; after fewer frames, an
+    image of fewer samples."""
+    scene = env.asset(DEFAULT)
+    samples = 4
+    viewed = env.screenshot("still.png", scene, "--samples", samples, frames=samples)
+    shot = env.work / "shot-4.png"
+    env.shot_ok(scene, "-o", shot, "--size", SIZE, "--samples", samples)
+    largest, fraction = difference(env, viewed, shot)
+    print(f"viewer after {samples} still frames vs nacre-shot --samples {samples}: max {largest}, {100 * fraction:.3f}%")
+    check(largest == 0.0, f"after {samples} still frames the viewer's image differs from nacre-shot's by {largest}")
+    shot_exr = env.work / "shot-4.exr"
+    env.shot_ok(scene, "-o", shot_exr, "--size", SIZE, "--samples", samples)
+    relative = relative_difference(env, viewed.with_suffix(".exr"), shot_exr)
+    check(relative <= 1e-6, f"the accumulated image's EXR differs from nacre-shot's by {relative} (relative)")
+    fewer = env.screenshot("still-2.png", scene, "--samples", samples, frames=2)
+    largest_four, _ = difference(env, fewer, shot)
+    largest_one, _ = difference(env, fewer, env.shot_image("shot-1.png", scene))
+    check(largest_four > 0.0 and largest_one > 0.0,
+          f"after 2 frames the image equals the {'4-sample' if largest_four == 0 else 'one-sample'} image")
 
 
 def case_orbit_changes(env):
@@ -298,7 +324,7 @@ def break_then_fix_shader(env, scene, shader, run_env, *options):
     output = env.work / "view.png"
     script = write_script(env, "reload", "wait-shaders 60\nwait-shaders 60\n")
     command = [env.view_path, str(scene), "--size", SIZE, "--frames", "2", "--screenshot", str(output), "--hidden",
-               "--script", str(script), *options]
+               "--script", str(script), "--samples", "1", *options]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=run_env)
     said = []
 
