@@ -66,6 +66,7 @@ Engine::Engine(const EngineSettings& settings)
         context_ = gl::createHeadlessContext({settings_.backend, true});
         debug_ = std::make_unique<gl::DebugOutput>(true);
         renderer_ = std::make_unique<render::Renderer>(settings_.shaderRoot);
+        supersampler_ = std::make_unique<render::Supersampler>(settings_.shaderRoot);
         backend_ = context_->description();
         glRenderer_ = context_->renderer();
     });
@@ -73,6 +74,7 @@ Engine::Engine(const EngineSettings& settings)
 
 Engine::~Engine() {
     thread_->run([this] {
+        supersampler_.reset();
         renderer_.reset();
         debug_.reset();
         context_.reset();
@@ -263,7 +265,25 @@ std::vector<OutputArray> Engine::renderOnThread(LoadedFile& file, const std::vec
             // frame's own image and the light count come back as RGBA, converted by storeView.
             std::size_t keptFrom = 0; // grouped.aovs[keptFrom...] are the frame's kept AOVs
             const bool deferred = request.path == render::RenderPath::Deferred;
-            if (grouped.display || grouped.radiance) {
+            const bool supersampled = request.samples > 1 && (grouped.display || grouped.radiance);
+            if (supersampled) {
+                // Each supersampled image on its own (display and radiance average in their own values).
+                render::FrameSettings settings = base;
+                if (grouped.display) {
+                    settings.output = render::Output::Display;
+                    stats.push_back(supersampler_->render(*renderer_, *file.gpu, camera, lights, settings,
+                                                          file.environment.get(), request.samples));
+                    for (OutputArray* array : outputsOf(OutputSource::Display, {}))
+                        supersampler_->readDisplayInto(array->u8.data.get() + at(*array));
+                }
+                if (grouped.radiance) {
+                    settings.output = render::Output::Radiance;
+                    stats.push_back(supersampler_->render(*renderer_, *file.gpu, camera, lights, settings,
+                                                          file.environment.get(), request.samples));
+                    for (OutputArray* array : outputsOf(OutputSource::Radiance, {}))
+                        supersampler_->readLinearInto(array->f32.data.get() + at(*array));
+                }
+            } else if (grouped.display || grouped.radiance) {
                 render::FrameSettings settings = base;
                 settings.output = grouped.display ? render::Output::Display : render::Output::Radiance;
                 settings.keepRadiance = grouped.display && grouped.radiance;
@@ -274,7 +294,8 @@ std::vector<OutputArray> Engine::renderOnThread(LoadedFile& file, const std::vec
                 for (OutputArray* array : outputsOf(OutputSource::Radiance, {}))
                     renderer_->readLinearInto(array->f32.data.get() + at(*array));
             }
-            if (!grouped.aovs.empty() && !(deferred && (grouped.display || grouped.radiance))) {
+            if (!grouped.aovs.empty() &&
+                (supersampled || !(deferred && (grouped.display || grouped.radiance)))) {
                 // An AOV frame of the first, keeping the others (AOVs always come from the G-buffer).
                 render::FrameSettings settings = base;
                 settings.output = render::Output::AovImage;

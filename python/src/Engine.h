@@ -11,6 +11,7 @@
 #include "gl/Context.h"
 #include "gl/DebugOutput.h"
 #include "render/Renderer.h"
+#include "render/Supersampler.h"
 
 #include <glm/glm.hpp>
 #include <memory>
@@ -70,6 +71,10 @@ struct FrameRequest {
     float exposureEv = 0.0f;
     render::Tonemap tonemap = render::Tonemap::PbrNeutral;
     bool specularAa = false;
+    // Sub-pixel-jittered frames averaged into the color and radiance (nacre-shot --samples,
+    // render::Supersampler); the AOVs stay one frame at the pixel's center, where the centered pattern's
+    // mean also lies (docs/python.md). 1: one frame.
+    int samples = 1;
     render::LightCulling lightCulling = render::LightCulling::Auto;
     render::RenderPath path = render::RenderPath::Deferred;
     std::optional<double> time; // seconds (nacre-shot --time); none: the rest pose
@@ -135,6 +140,7 @@ class Engine : public std::enable_shared_from_this<Engine> {
     std::unique_ptr<gl::HeadlessContext> context_;
     std::unique_ptr<gl::DebugOutput> debug_;
     std::unique_ptr<render::Renderer> renderer_;
+    std::unique_ptr<render::Supersampler> supersampler_; // the frames of `samples` > 1
 };
 
 } // namespace nacre::python

@@ -2,6 +2,7 @@
 // C++ requests first (with the GIL held), then the GIL is released while the engine loads or renders,
 // and the pixels come back as numpy arrays that own the engine's buffers (no copy). docs/python.md.
 #include "Engine.h"
+#include "common/Options.h"
 #include "environment/EnvironmentMap.h"
 #include "image/Image.h"
 #include "scene/Gltf.h"
@@ -260,7 +261,7 @@ class Renderer {
                     std::optional<float> zfar, const std::vector<std::string>& outputs, py::object lights,
                     bool sceneLights, bool defaultLight, float exposure, const std::string& tonemap,
                     const std::string& lightCulling, bool forward, std::optional<double> time,
-                    const std::string& animation, bool specularAa) {
+                    const std::string& animation, bool specularAa, int samples) {
         std::vector<python::ViewRequest> views;
         bool batch = false;
         python::ViewRequest base;
@@ -301,6 +302,10 @@ class Renderer {
         request.time = time;
         request.animation = animation;
         request.specularAa = specularAa;
+        if (samples < 1 || samples > app::MAX_SHOT_SAMPLES)
+            throw std::invalid_argument("samples: expected 1 to " + std::to_string(app::MAX_SHOT_SAMPLES) +
+                                        ", got " + std::to_string(samples));
+        request.samples = samples;
 
         std::vector<python::OutputArray> arrays;
         {
@@ -419,7 +424,8 @@ PYBIND11_MODULE(_nacre, m) {
              py::arg("outputs") = std::vector<std::string>{"color"}, py::arg("lights") = py::none(),
              py::arg("scene_lights") = true, py::arg("default_light") = true, py::arg("exposure") = 0.0f,
              py::arg("tonemap") = "neutral", py::arg("light_culling") = "auto", py::arg("forward") = false,
-             py::arg("time") = py::none(), py::arg("animation") = "all", py::arg("specular_aa") = false)
+             py::arg("time") = py::none(), py::arg("animation") = "all", py::arg("specular_aa") = false,
+             py::arg("samples") = 1)
         .def("last_frame_stats", &Renderer::lastFrameStats,
              "The last render call's frames (the last view's): time, path, passes' GPU times")
         .def_property_readonly(

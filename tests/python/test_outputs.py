@@ -14,8 +14,10 @@ SIZE = f"{WIDTH}x{HEIGHT}"
 
 
 def run_shot(shot, *arguments):
-    # One sample a pixel, the module's default (nacre-shot anti-aliases PNG and radiance with 8).
-    result = subprocess.run([shot, *map(str, arguments), "--samples", "1"], capture_output=True, text=True)
+    # One sample a pixel, the module's default (nacre-shot anti-aliases PNG and radiance with 8), unless
+    # the test asks for samples.
+    samples = [] if "--samples" in arguments else ["--samples", "1"]
+    result = subprocess.run([shot, *map(str, arguments), *samples], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     return result
 
@@ -81,3 +83,19 @@ def test_specular_aa_is_nacre_shots(renderer, sphere_scene, shot, tmp_path):
     covered = exr[..., 3] > 0
     np.testing.assert_array_equal(on[covered], exr[..., 0][covered])
     assert (on[covered] >= off[covered]).all() and (on[covered] > off[covered]).any()
+
+
+def test_samples_are_nacre_shots(renderer, default_scene, shot, tmp_path):
+    """samples=8 is nacre-shot's default PNG and EXR (8 samples); the AOVs stay one frame at the pixel
+    center; a count out of range is a ValueError."""
+    run_shot(shot, DEFAULT_SCENE, "-o", tmp_path / "shot.png", "--size", SIZE, "--samples", 8)
+    run_shot(shot, DEFAULT_SCENE, "-o", tmp_path / "shot.exr", "--size", SIZE, "--samples", 8)
+    out = renderer.render(default_scene, outputs=["color", "radiance", "depth"], samples=8)
+    np.testing.assert_array_equal(out["color"], read_png(tmp_path / "shot.png"))
+    np.testing.assert_array_equal(out["radiance"], read_exr(tmp_path / "shot.exr"))
+    one = renderer.render(default_scene, outputs=["color", "depth"])
+    np.testing.assert_array_equal(out["depth"], one["depth"])
+    assert (out["color"] != one["color"]).any()  # the edges are anti-aliased
+    for bad in (0, 257):
+        with pytest.raises(ValueError, match="samples"):
+            renderer.render(default_scene, samples=bad)
