@@ -1,5 +1,6 @@
 #include "KnobBench.h"
 
+#include "common/RotatedSquare.h"
 #include "common/SceneLoading.h"
 #include "environment/EnvironmentMap.h"
 #include "environment/ShProjection.h"
@@ -550,22 +551,6 @@ void subdivisionKnob(const KnobOptions& o, std::ostream& out, std::vector<KnobTa
 
 // ---- anti-aliasing ----------------------------------------------------------------------------------
 
-// The rotated square's corners in image coordinates (assets/antialiasing/rotated-square.gltf lists
-// them in order), projected in double through the frame's camera.
-std::vector<glm::dvec2> imageSquare(const app::LoadedScene& loaded, const render::CameraView& view, int width,
-                                    int height) {
-    const scene::MeshInstance& instance = loaded.flat.meshes.at(0);
-    const scene::Primitive& square =
-        loaded.scene.meshes.at(static_cast<std::size_t>(instance.mesh)).primitives.at(0);
-    std::vector<glm::dvec2> corners;
-    for (const glm::vec3& p : square.positions) {
-        const glm::dvec3 world = glm::dvec3(instance.world * glm::dvec4(glm::dvec3(p), 1.0));
-        corners.push_back(math::clipToImage(
-            glm::dmat4(view.viewProjection()) * glm::dvec4(world - view.eye, 1.0), width, height));
-    }
-    return corners;
-}
-
 // Over the pixels the square's edge crosses (0 < coverage < 1): |red - coverage|, the white square's
 // radiance against its exact area in the pixel.
 void setEdgeError(KnobRow& row, const std::vector<float>& radiance, const std::vector<double>& coverage) {
@@ -658,7 +643,7 @@ void antialiasingKnobs(const KnobOptions& o, std::ostream& out, std::ostream& er
         const render::CameraView view = render::defaultCamera(
             loaded.scene, loaded.flat, static_cast<float>(o.knobWidth) / static_cast<float>(o.knobHeight));
         const std::vector<double> coverage = math::convexPolygonCoverage(
-            imageSquare(loaded, view, o.knobWidth, o.knobHeight), o.knobWidth, o.knobHeight);
+            app::rotatedSquareInImage(loaded, view, o.knobWidth, o.knobHeight), o.knobWidth, o.knobHeight);
         const InterleavedSamples measured =
             renderInterleaved(renderer, supersampler, gpu, view, render::LightSet{}, settings, o.frames);
         KnobTable table{

@@ -4,6 +4,7 @@
 // (assets/antialiasing/rotated-square.gltf, docs/antialiasing.md), its corners projected to the image
 // in double, and the error of an image's edge pixels against the square's exact coverage.
 
+#include "common/RotatedSquare.h"
 #include "common/SceneLoading.h"
 #include "math/PolygonCoverage.h"
 #include "render/Supersampler.h"
@@ -30,16 +31,7 @@ struct SquareScene {
 
     // The square's corners in image coordinates, projected in double (the asset lists them in order).
     std::vector<glm::dvec2> imageSquare() const {
-        const scene::MeshInstance& instance = loaded.flat.meshes.at(0);
-        const scene::Primitive& square =
-            loaded.scene.meshes.at(static_cast<std::size_t>(instance.mesh)).primitives.at(0);
-        std::vector<glm::dvec2> corners;
-        for (const glm::vec3& p : square.positions) {
-            const glm::dvec3 world = glm::dvec3(instance.world * glm::dvec4(glm::dvec3(p), 1.0));
-            corners.push_back(math::clipToImage(
-                glm::dmat4(view.viewProjection()) * glm::dvec4(world - view.eye, 1.0), WIDTH, HEIGHT));
-        }
-        return corners;
+        return app::rotatedSquareInImage(loaded, view, WIDTH, HEIGHT);
     }
     render::FrameSettings settings(render::Output output) const {
         render::FrameSettings s;
