@@ -512,14 +512,13 @@ void Viewer::saveScreenshot(const std::filesystem::path& file) {
 
     std::filesystem::path exr = file;
     exr.replace_extension(".exr");
-    if (scene_ && state_.view == 0 && samplesShown() > 1) {
-        // The accumulated image's radiance: as many samples, rendered now (the renderer's sum is then
-        // this image's, and the still image starts again).
+    if (scene_ && state_.view == 0 && samplesShown() > 0) {
+        // The accumulated image's radiance: its samples' offsets, rendered now (the renderer's sum is
+        // then this image's, and the still image starts again).
         const render::CameraView& view = camera_.view();
-        const int samples = samplesShown();
         render::FrameSettings settings = frameSettings(width, height, render::Output::Radiance);
-        accumulation_->render(*renderer_, *scene_->gpu, view, lights(view), settings, environment_.get(),
-                              samples);
+        accumulation_->renderOffsets(*renderer_, *scene_->gpu, view, lights(view), settings,
+                                     environment_.get(), accumulation_->progressiveOffsets());
         image::writeExrFloat(exr, image::ImageF{width, height, 4, accumulation_->readLinear()});
         dirty_ = true;
     } else if (scene_) {

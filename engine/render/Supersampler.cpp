@@ -26,8 +26,16 @@ bool aovBlendsAcrossSamples(Aov aov) {
 FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const CameraView& view,
                                 const LightSet& lights, const FrameSettings& settings,
                                 const GpuEnvironment* environment, int samples) {
-    const std::vector<glm::dvec2> pattern = subpixelPattern(samples); // throws below one sample
-    progressive_ = false;                                             // the sums are this image's now
+    return renderOffsets(renderer, scene, view, lights, settings, environment,
+                         subpixelPattern(samples)); // throws below one sample
+}
+
+FrameStats Supersampler::renderOffsets(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                                       const LightSet& lights, const FrameSettings& settings,
+                                       const GpuEnvironment* environment, std::vector<glm::dvec2> pattern) {
+    if (pattern.empty()) throw std::invalid_argument("Supersampler::renderOffsets: no offsets");
+    const int samples = static_cast<int>(pattern.size());
+    progressive_ = false; // the sums are this image's now
     renderer_ = &renderer;
     width_ = settings.width;
     height_ = settings.height;
@@ -37,8 +45,9 @@ FrameStats Supersampler::render(Renderer& renderer, const GpuScene& scene, const
     if (samples == 1 || !blends) {
         accumulated_ = false;
         const glm::dvec2 nearest = pattern[static_cast<std::size_t>(nearestToCenter(pattern))];
-        return renderer.render(scene, samples == 1 ? view : jitteredView(view, nearest, width_, height_),
-                               lights, settings, environment);
+        return renderer.render(
+            scene, nearest == glm::dvec2(0.0) ? view : jitteredView(view, nearest, width_, height_), lights,
+            settings, environment);
     }
 
     accumulated_ = true;

@@ -34,6 +34,11 @@ class Supersampler {
     FrameStats render(Renderer& renderer, const GpuScene& scene, const CameraView& view,
                       const LightSet& lights, const FrameSettings& settings,
                       const GpuEnvironment* environment, int samples);
+    // The same through the given offsets (pixels from the center, as subpixelPattern gives them): the
+    // image of the first k samples of a progressive image (progressiveOffsets), for its radiance.
+    FrameStats renderOffsets(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                             const LightSet& lights, const FrameSettings& settings,
+                             const GpuEnvironment* environment, std::vector<glm::dvec2> pattern);
 
     // The last image, rows top to bottom, as Renderer's reads give a frame: RGBA8 for a display
     // image, RGBA32F otherwise. Throws std::logic_error before any image.
@@ -56,6 +61,10 @@ class Supersampler {
                          const LightSet& lights, const FrameSettings& settings,
                          const GpuEnvironment* environment);
     int progressiveSamples() const { return progressive_ ? static_cast<int>(progressiveDone_) : 0; }
+    // The offsets of the progressive image's samples so far.
+    std::vector<glm::dvec2> progressiveOffsets() const {
+        return {pattern_.begin(), pattern_.begin() + static_cast<std::ptrdiff_t>(progressiveSamples())};
+    }
     bool progressiveComplete() const { return progressive_ && progressiveDone_ == pattern_.size(); }
     GLuint displayTexture() const; // the last display image resolved: render()'s or addSample()'s
 

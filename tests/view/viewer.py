@@ -159,6 +159,8 @@ def case_still_accumulates(env):
     env.shot_ok(scene, "-o", shot_exr, "--size", SIZE, "--samples", samples)
     relative = relative_difference(env, viewed.with_suffix(".exr"), shot_exr)
     check(relative <= 1e-6, f"the accumulated image's EXR differs from nacre-shot's by {relative} (relative)")
+    # A screenshot of the first sample (the default 8 to come): its EXR from the same offset, no GL error.
+    env.screenshot("still-1.png", scene, "--samples", 8, frames=1)
     fewer = env.screenshot("still-2.png", scene, "--samples", samples, frames=2)
     largest_four, _ = difference(env, fewer, shot)
     largest_one, _ = difference(env, fewer, env.shot_image("shot-1.png", scene))
