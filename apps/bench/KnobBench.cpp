@@ -11,6 +11,7 @@
 #include "render/Renderer.h"
 #include "render/Supersampler.h"
 #include "scene/Gltf.h"
+#include "shading/ColorSpace.h"
 
 #include <algorithm>
 #include <chrono>
@@ -618,10 +619,8 @@ InterleavedFxaa renderFxaaInterleaved(render::Renderer& renderer, const render::
     const std::vector<std::uint8_t> codes = renderer.readDisplay();
     result.fxaaImage.resize(codes.size());
     for (std::size_t i = 0; i < codes.size(); ++i) {
-        const double v = codes[i] / 255.0;
-        result.fxaaImage[i] =
-            i % 4 == 3 ? static_cast<float>(v)
-                       : static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+        const float v = static_cast<float>(codes[i]) / 255.0f;
+        result.fxaaImage[i] = i % 4 == 3 ? v : shading::srgbToLinearChannel(v);
     }
     return result;
 }

@@ -19,8 +19,7 @@ namespace {
 using namespace square;
 
 float decode(std::uint8_t code) {
-    const double v = code / 255.0;
-    return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+    return shading::srgbToLinearChannel(static_cast<float>(code) / 255.0f);
 }
 std::vector<glm::vec4> displayLinear(const std::vector<std::uint8_t>& codes) {
     std::vector<glm::vec4> image(codes.size() / 4);

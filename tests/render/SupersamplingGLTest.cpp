@@ -12,6 +12,7 @@
 #include "math/PolygonCoverage.h"
 #include "render/SubpixelJitter.h"
 #include "render/Supersampler.h"
+#include "shading/ColorSpace.h"
 #include "support/GlContext.h"
 
 #include <algorithm>
@@ -139,8 +140,7 @@ TEST_F(SupersamplingGLTest, OneSampleIsTheUnjitteredFrame) {
 }
 
 float srgbToLinear(std::uint8_t code) {
-    const double v = code / 255.0;
-    return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+    return shading::srgbToLinearChannel(static_cast<float>(code) / 255.0f);
 }
 
 TEST_F(SupersamplingGLTest, DisplayAveragesInDisplayLinearValues) {
