@@ -448,7 +448,7 @@ void Viewer::renderImage(int width, int height, bool keepRadiance) {
         overlayDrawn_ = false;
         return;
     }
-    if (accumulation_) accumulation_->beginProgressive(1); // nothing accumulating
+    if (accumulation_) accumulation_->endProgressive();
     stats_ = renderer_->render(*scene_->gpu, view, lights(view), settings, environment_.get());
     keptRadiance_ = settings.keepRadiance;
     if (final) {

@@ -54,21 +54,26 @@ FrameStats Supersampler::renderOffsets(Renderer& renderer, const GpuScene& scene
     const double start = nowMs();
     FrameStats image;
     image.samples = samples;
-    FrameSettings sample = settings;
-    sample.postAa = PostAa::None; // the samples anti-alias the image; a post filter would blur it more
-    for (std::size_t i = 0; i < pattern.size(); ++i) {
-        // Each frame adds itself to the renderer's sum where its plan can (FramePlan::sumsSamples);
-        // otherwise its output is added here, by one more full-screen pass.
-        sample.sampleSum = i == 0 ? SampleSum::First : SampleSum::Add;
-        FrameStats frame = renderer.render(scene, jitteredView(view, pattern[i], width_, height_), lights,
-                                           sample, environment);
-        rendererSums_ = renderer.lastPlan().sumsSamples;
-        if (!rendererSums_) accumulator_.add(renderer.outputTexture(), width_, height_, i == 0, frame);
-        addStats(image, frame);
-    }
+    for (std::size_t i = 0; i < pattern.size(); ++i)
+        addStats(image, addFrame(renderer, scene, view, lights, settings, environment, pattern[i], i == 0));
     if (display_) accumulator_.resolveDisplay(sum(), width_, height_, samples, image);
     image.frameMs = nowMs() - start;
     return image;
+}
+
+FrameStats Supersampler::addFrame(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                                  const LightSet& lights, const FrameSettings& settings,
+                                  const GpuEnvironment* environment, glm::dvec2 offset, bool first) {
+    FrameSettings sample = settings;
+    sample.postAa = PostAa::None; // the samples anti-alias the image; a post filter would blur it more
+    sample.sampleSum = first ? SampleSum::First : SampleSum::Add;
+    // The frame adds itself to the renderer's sum where its plan can (FramePlan::sumsSamples);
+    // otherwise its output is added here, by one more full-screen pass.
+    FrameStats frame =
+        renderer.render(scene, jitteredView(view, offset, width_, height_), lights, sample, environment);
+    rendererSums_ = renderer.lastPlan().sumsSamples;
+    if (!rendererSums_) accumulator_.add(renderer.outputTexture(), width_, height_, first, frame);
+    return frame;
 }
 
 void Supersampler::beginProgressive(int samples) {
@@ -92,14 +97,7 @@ FrameStats Supersampler::addSample(Renderer& renderer, const GpuScene& scene, co
     height_ = settings.height;
     display_ = true;
     accumulated_ = true;
-    FrameSettings sample = settings;
-    sample.postAa = PostAa::None;
-    sample.sampleSum = i == 0 ? SampleSum::First : SampleSum::Add;
-    // One sample is the unjittered frame, as render() takes it (subpixelPattern(1) is the center).
-    FrameStats frame =
-        renderer.render(scene, jitteredView(view, pattern_[i], width_, height_), lights, sample, environment);
-    rendererSums_ = renderer.lastPlan().sumsSamples;
-    if (!rendererSums_) accumulator_.add(renderer.outputTexture(), width_, height_, i == 0, frame);
+    FrameStats frame = addFrame(renderer, scene, view, lights, settings, environment, pattern_[i], i == 0);
     ++progressiveDone_;
     samples_ = static_cast<int>(progressiveDone_);
     accumulator_.resolveDisplay(sum(), width_, height_, samples_, frame);

@@ -66,9 +66,14 @@ class Supersampler {
         return {pattern_.begin(), pattern_.begin() + static_cast<std::ptrdiff_t>(progressiveSamples())};
     }
     bool progressiveComplete() const { return progressive_ && progressiveDone_ == pattern_.size(); }
+    void endProgressive() { progressive_ = false; } // nothing accumulates until the next beginProgressive
     GLuint displayTexture() const; // the last display image resolved: render()'s or addSample()'s
 
   private:
+    // One jittered frame added to the sum (the first clears it): the renderer's own, or the accumulator's.
+    FrameStats addFrame(Renderer& renderer, const GpuScene& scene, const CameraView& view,
+                        const LightSet& lights, const FrameSettings& settings,
+                        const GpuEnvironment* environment, glm::dvec2 offset, bool first);
     const Renderer& last() const;
     const gl::Texture& sum() const; // the last image's: the renderer's, or the accumulator's
 
